@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(farlab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FARLAB_BUILD_APP "Build the interactive window (farlab)" ON)
+option(FARLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FARLAB_MPI "Share experiment jobs among MPI processes" OFF)
+option(FARLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+include(cmake/farlab_defaults.cmake)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(benchmark REQUIRED)
+include(cmake/imgui_backends.cmake)
+
+add_subdirectory(sim)
+add_subdirectory(headless)
+if(FARLAB_BUILD_APP AND EXISTS ${PROJECT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()
+if(FARLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

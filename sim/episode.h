@@ -1,0 +1,124 @@
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+#include "sim/field.h"
+#include "sim/poi_set.h"
+
+namespace farlab {
+
+// What one step did (SPEC section 2).
+enum class StepEvent : std::uint8_t {
+  Blind,       // moved into a free cell or the base holding no unvisited PoI
+  OutOfField,  // tried to leave the field; stayed
+  Collision,   // tried to enter fire or an obstacle; stayed
+  Visit,       // entered a cell with an unvisited PoI
+  Landed,      // L on the base
+  Hover,       // L anywhere else
+};
+
+// Why an episode ended, or Running.
+enum class EpisodeEnd : std::uint8_t { Running, Landed, BatteryExhausted, StepCap, Collision };
+
+// The reward component (Eq. 10) a step's reward belongs to; every step earns exactly one.
+enum class RewardPart : std::uint8_t { End, Poi, Col, Pow };
+
+// Everything a caller needs from one step; nobody recomputes it.
+struct StepResult {
+  StepEvent event = StepEvent::Blind;
+  RewardPart part = RewardPart::Pow;
+  double reward = 0;
+  double energy = 0;  // Eq. 7: e(t)
+  int poi = -1;       // the PoI visited, for Visit
+  EpisodeEnd end = EpisodeEnd::Running;
+
+  bool done() const { return end != EpisodeEnd::Running; }
+};
+
+// The mutable state of one episode: a flat value, cheap to copy.
+struct EpisodeState {
+  int cell = 0;  // Field::index of the UAV
+  int steps = 0;
+  int collisions = 0;
+  int visited_count = 0;
+  int unvisited_low = 0;  // N_LR(t) of Eq. 13
+  double battery = 0;     // En_T of Eq. 6
+  EpisodeEnd end = EpisodeEnd::Running;
+  PoiSet visited;
+
+  bool done() const { return end != EpisodeEnd::Running; }
+  friend bool operator==(const EpisodeState&, const EpisodeState&) = default;
+};
+
+// A battery within this of zero counts as empty: sums of E_base drift by a few ulps,
+// and a battery sized for exactly k steps must run out on step k.
+inline constexpr double kEmptyBattery = 1e-9;
+
+// The UAV on the base with a full battery.
+inline EpisodeState start_episode(const Field& field) {
+  EpisodeState s;
+  s.cell = field.base_index();
+  s.unvisited_low = field.count(Risk::Low);
+  s.battery = field.params().CE;
+  return s;
+}
+
+// One flight step of one second (SPEC section 2). Precondition: !state.done().
+inline StepResult step(const Field& field, EpisodeState& state, Action action) {
+  const Params& p = field.params();
+  StepResult r;
+  r.energy = p.E_base;
+  if (action == Action::Land) {
+    if (state.cell == field.base_index()) {
+      r.event = StepEvent::Landed;
+      r.part = RewardPart::End;
+      r.reward = 2.0 * state.visited_count;  // Eq. 11: 2 * (P - P_v)
+      r.end = EpisodeEnd::Landed;
+    } else {
+      r.event = StepEvent::Hover;
+      r.reward = field.blind_reward();
+    }
+  } else if (const int to = field.target(state.cell, action); to < 0) {
+    r.event = StepEvent::OutOfField;
+    r.reward = field.blind_reward();
+  } else if (field.blocked(to)) {
+    r.event = StepEvent::Collision;
+    r.part = RewardPart::Col;
+    r.reward = field.collision_reward();
+    r.energy += p.beta;
+    ++state.collisions;
+    if (p.terminate_on_collision) r.end = EpisodeEnd::Collision;
+  } else {
+    state.cell = to;
+    const int poi = field.poi_at(to);
+    if (poi >= 0 && !state.visited.contains(poi)) {
+      r.event = StepEvent::Visit;
+      r.part = RewardPart::Poi;
+      r.poi = poi;
+      r.energy += p.alpha;
+      const double n_lr = std::max(state.unvisited_low, p.nlr_floor);  // Eq. 13 with phi = 1
+      switch (field.pois()[poi].risk) {
+        case Risk::High: r.reward = 2.0 * n_lr; break;
+        case Risk::Moderate: r.reward = n_lr; break;
+        case Risk::Low: r.reward = 0.5; --state.unvisited_low; break;
+      }
+      state.visited.insert(poi);
+      ++state.visited_count;
+    } else {
+      r.reward = field.blind_reward();
+    }
+  }
+  ++state.steps;
+  state.battery -= r.energy;  // Eq. 6
+  if (r.end == EpisodeEnd::Running) {
+    if (state.battery <= kEmptyBattery)
+      r.end = EpisodeEnd::BatteryExhausted;
+    else if (p.max_steps && state.steps >= *p.max_steps)
+      r.end = EpisodeEnd::StepCap;
+  }
+  state.end = r.end;
+  return r;
+}
+
+}  // namespace farlab

@@ -1,0 +1,40 @@
+#include "sim/field.h"
+
+#include <stdexcept>
+
+namespace farlab {
+
+Field::Field(Scenario scenario) : scenario_(std::move(scenario)) {
+  if (auto problem = find_scenario_problem(scenario_))
+    throw std::invalid_argument(problem->field + ": " + problem->message);
+  const int n = cell_count();
+  kind_.assign(n, CellKind::Free);
+  code_.assign(n, kFreeCode);
+  for (Cell c : scenario_.fires) kind_[index(c)] = CellKind::Fire;
+  for (Cell c : scenario_.obstacles) kind_[index(c)] = CellKind::Obstacle;
+  for (int i = 0; i < n; ++i)
+    if (kind_[i] == CellKind::Fire || kind_[i] == CellKind::Obstacle) code_[i] = kBlockedCode;
+  base_index_ = index(scenario_.base);
+  kind_[base_index_] = CellKind::Base;
+
+  for (Cell c : scenario_.pois) {
+    const double d = distance_to_nearest_fire(c, scenario_.fires);
+    const Risk risk = classify_risk(d, scenario_.params);
+    code_[index(c)] = static_cast<std::int16_t>(pois_.size());
+    pois_.push_back({c, risk, d});
+    ++risk_count_[static_cast<int>(risk)];
+  }
+
+  target_.resize(static_cast<std::size_t>(n) * kActionCount);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < kActionCount; ++a) {
+      const Cell from = cell(i), to{from.x + kActionDx[a], from.y + kActionDy[a]};
+      target_[i * kActionCount + a] = inside(to) ? index(to) : -1;
+    }
+
+  const double area = static_cast<double>(n);  // M*M, width*height for non-square fields
+  blind_reward_ = -0.15 / area;
+  collision_reward_ = -scenario_.params.G / area;
+}
+
+}  // namespace farlab

@@ -1,0 +1,72 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sim/cell.h"
+#include "sim/risk.h"
+#include "sim/scenario.h"
+
+namespace farlab {
+
+enum class CellKind : std::uint8_t { Free, Fire, Obstacle, Base };
+
+// A PoI with its risk class (Eq. 3) for the field's current fires.
+struct Poi {
+  Cell cell;
+  Risk risk = Risk::Low;
+  double fire_distance = 0;  // to the nearest fire cell centre; infinite without fires
+};
+
+// The immutable definition an episode runs on, compiled once from a valid scenario:
+// cell kinds, PoI lookup, risk classes and the per-step rewards of Eqs. 12 and 14.
+// Rollouts copy an EpisodeState, never the Field.
+class Field {
+ public:
+  // Throws std::invalid_argument naming the problem if the scenario is invalid.
+  explicit Field(Scenario scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const Params& params() const { return scenario_.params; }
+  int width() const { return scenario_.width; }
+  int height() const { return scenario_.height; }
+  int cell_count() const { return scenario_.width * scenario_.height; }
+
+  int index(Cell c) const { return c.y * scenario_.width + c.x; }
+  Cell cell(int index) const { return {index % scenario_.width, index / scenario_.width}; }
+  bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width() && c.y < height(); }
+  CellKind kind(int index) const { return kind_[index]; }
+  // Fire and obstacle cells: flying into one is a collision.
+  bool blocked(int index) const { return code_[index] == kBlockedCode; }
+  // The PoI standing on a cell, or -1.
+  int poi_at(int index) const { return code_[index] >= 0 ? code_[index] : -1; }
+  int base_index() const { return base_index_; }
+
+  std::span<const Poi> pois() const { return pois_; }
+  int poi_count() const { return static_cast<int>(pois_.size()); }
+  int count(Risk risk) const { return risk_count_[static_cast<int>(risk)]; }
+
+  // The cell an action flies to, or -1 when it would leave the field. Land stays.
+  int target(int index, Action a) const { return target_[index * kActionCount + static_cast<int>(a)]; }
+
+  double blind_reward() const { return blind_reward_; }          // Eq. 14: r_pow
+  double collision_reward() const { return collision_reward_; }  // Eq. 12: r_col
+
+ private:
+  static constexpr std::int16_t kFreeCode = -1;
+  static constexpr std::int16_t kBlockedCode = -2;
+
+  Scenario scenario_;
+  std::vector<CellKind> kind_;
+  std::vector<std::int16_t> code_;  // PoI index, kFreeCode or kBlockedCode: one load per step
+  std::vector<std::int32_t> target_;
+  std::vector<Poi> pois_;
+  std::array<int, kRiskCount> risk_count_{};
+  int base_index_ = 0;
+  double blind_reward_ = 0;
+  double collision_reward_ = 0;
+};
+
+}  // namespace farlab

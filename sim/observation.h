@@ -1,0 +1,20 @@
+#pragma once
+
+#include <span>
+
+#include "sim/episode.h"
+
+namespace farlab {
+
+// The planes function approximators see (SPEC section 4), each width x height in row-major
+// order, then the battery fraction.
+enum class ObservationPlane { Fire, Obstacle, UnvisitedHigh, UnvisitedModerate, UnvisitedLow, Uav, Base };
+inline constexpr int kObservationPlanes = 7;
+
+// Floats in one observation of the field.
+int observation_size(const Field& field);
+
+// Writes the observation of `state`; `out` must hold observation_size(field) floats.
+void write_observation(const Field& field, const EpisodeState& state, std::span<float> out);
+
+}  // namespace farlab

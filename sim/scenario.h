@@ -1,0 +1,44 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/cell.h"
+#include "sim/params.h"
+
+namespace farlab {
+
+inline constexpr int kMinFieldSide = 2;
+inline constexpr int kMaxFieldSide = 64;
+// Visited sets are fixed-size bitsets so episode states copy cheaply (see poi_set.h).
+inline constexpr int kMaxPois = 256;
+
+// A scenario as a user paints it or a file holds it: plain, editable data.
+// Field::build compiles it into the immutable definition an episode runs on.
+struct Scenario {
+  std::string name;
+  int width = 8;
+  int height = 8;
+  Cell base{0, 0};
+  std::vector<Cell> fires;
+  std::vector<Cell> obstacles;
+  std::vector<Cell> pois;
+  Params params;
+
+  friend bool operator==(const Scenario&, const Scenario&) = default;
+};
+
+// What makes a scenario invalid, with the field named as in the scenario file
+// ("width", "fires[2]", "params.CE").
+struct ScenarioProblem {
+  std::string field;
+  std::string message;
+};
+
+// The first problem that makes the scenario impossible to run (SPEC section 5):
+// sizes outside 2..64, cells outside the field, duplicated or shared by two kinds,
+// too many PoIs, out-of-range parameters.
+std::optional<ScenarioProblem> find_scenario_problem(const Scenario& scenario);
+
+}  // namespace farlab
