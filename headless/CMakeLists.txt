@@ -1,1 +1,5 @@
-add_executable(farlab-headless main.cpp)
+file(GLOB FARLAB_HEADLESS_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(farlab-headless ${FARLAB_HEADLESS_SOURCES})
+farlab_defaults(farlab-headless)
+target_compile_definitions(farlab-headless PRIVATE FARLAB_VERSION="${FARLAB_VERSION}")
+target_link_libraries(farlab-headless PRIVATE sim CLI11::CLI11 benchmark::benchmark)

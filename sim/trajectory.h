@@ -17,8 +17,8 @@ struct Trajectory {
   std::vector<Action> actions;
   std::vector<Cell> cells;
   Metrics metrics;
-  // False when a file gave only SPEC's seven core metrics and not the reward parts
-  // and rescue steps; those are then neither written back nor compared.
+  // False when a file gave only SPEC's seven core metrics and not the reward parts and
+  // rescue steps: those are then not written back, and trajectory_disagreements skips them.
   bool detailed_metrics = true;
 
   friend bool operator==(const Trajectory&, const Trajectory&) = default;

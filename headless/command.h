@@ -1,0 +1,24 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+
+namespace farlab::headless {
+
+// Bad flags or input the user can fix: one line on stderr, exit status 2 (SPEC section 6).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// What a subcommand runs once its flags are parsed; returns the exit status.
+using CommandRun = std::function<int()>;
+
+// Each subcommand adds itself to the program and sets `run` when it is the one chosen.
+void add_generate_command(CLI::App& app, CommandRun& run);
+void add_evaluate_command(CLI::App& app, CommandRun& run);
+void add_bench_command(CLI::App& app, CommandRun& run);
+void add_demo_command(CLI::App& app, CommandRun& run);
+
+}  // namespace farlab::headless

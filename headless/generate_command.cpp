@@ -1,0 +1,94 @@
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include "headless/command.h"
+#include "headless/output_path.h"
+#include "sim/field_check.h"
+#include "sim/generation.h"
+#include "sim/json_writer.h"
+#include "sim/scenario_file.h"
+
+namespace farlab::headless {
+
+namespace {
+
+struct GenerateOptions {
+  std::string preset;
+  std::string size;
+  std::optional<int> pois, fires, obstacles;
+  std::uint64_t seed = 0;
+  std::string name;
+  std::string output;
+};
+
+std::string preset_rows(const Preset& p) {
+  std::string out;
+  for (const Configuration& c : p.configurations) out += fmt::format("{}{}", out.empty() ? "" : ", ", c.pois);
+  return out;
+}
+
+GenerationRequest preset_request(const GenerateOptions& o) {
+  const Preset* preset = find_preset(o.preset);
+  if (!preset) throw UsageError(fmt::format("--preset {}: unknown preset (forest8, forest10 or forest12)", o.preset));
+  if (!o.size.empty() || o.fires || o.obstacles)
+    throw UsageError("--preset sets the size, fires and obstacles: drop --size, --fires and --obstacles");
+  const int pois = o.pois.value_or(preset->configurations.front().pois);
+  const auto row = find_configuration(*preset, pois);
+  if (!row)
+    throw UsageError(fmt::format("--pois {}: {} has configurations with {} PoIs", pois, o.preset, preset_rows(*preset)));
+  GenerationRequest r;
+  r.width = r.height = preset->side;
+  r.counts = *row;
+  r.seed = o.seed;
+  r.name = o.name.empty() ? fmt::format("{}-{}-{}-{}-s{}", preset->name, row->pois, row->fires, row->obstacles, o.seed)
+                          : o.name;
+  return r;
+}
+
+GenerationRequest sized_request(const GenerateOptions& o) {
+  std::smatch m;
+  if (!std::regex_match(o.size, m, std::regex(R"((\d{1,3})x(\d{1,3}))")))
+    throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", o.size));
+  GenerationRequest r;
+  r.width = std::stoi(m[1]);
+  r.height = std::stoi(m[2]);
+  if (!o.pois) throw UsageError("--size needs --pois");
+  r.counts = {*o.pois, o.fires.value_or(0), o.obstacles.value_or(0)};
+  r.seed = o.seed;
+  r.name = o.name;
+  return r;
+}
+
+int run_generate(const GenerateOptions& o) {
+  if (o.preset.empty() && o.size.empty()) throw UsageError("give --preset NAME or --size WxH");
+  const bool to_stdout = o.output.empty() || o.output == "-";
+  if (!to_stdout) check_output_path("--output", o.output);
+  const Scenario s = generate_scenario(o.preset.empty() ? sized_request(o) : preset_request(o));
+  for (const FieldIssue& issue : check_field(s)) fmt::print(stderr, "farlab-headless: warning: {}\n", issue.message);
+  if (to_stdout)
+    std::cout << to_file_text(scenario_to_json(s));
+  else
+    write_scenario_file(o.output, s);
+  return 0;
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app, CommandRun& run) {
+  auto o = std::make_shared<GenerateOptions>();
+  CLI::App* sub = app.add_subcommand("generate", "Draw a random scenario from a seed (SPEC section 1)");
+  sub->add_option("--preset", o->preset, "forest8, forest10 or forest12: size, fires and obstacles from its table row");
+  sub->add_option("--size", o->size, "WIDTHxHEIGHT of any other field, 2..64 each");
+  sub->add_option("--pois", o->pois, "number of PoIs (with --preset: selects the row; default its first)");
+  sub->add_option("--fires", o->fires, "number of fire sources (with --size; default 0)");
+  sub->add_option("--obstacles", o->obstacles, "number of obstacles (with --size; default 0)");
+  sub->add_option("--seed", o->seed, "random seed (default 0)");
+  sub->add_option("--name", o->name, "scenario name (default from the preset, counts and seed)");
+  sub->add_option("-o,--output", o->output, "scenario file to write (default: standard output)");
+  sub->callback([o, &run] { run = [o] { return run_generate(*o); }; });
+}
+
+}  // namespace farlab::headless

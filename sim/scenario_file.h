@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "sim/json_reader.h"
+#include "sim/scenario.h"
+
+namespace farlab {
+
+inline constexpr std::string_view kScenarioFormat = "farlab-scenario/1";
+
+// Reads and checks a scenario file (SPEC section 5); throws FileError naming file, field and problem.
+Scenario read_scenario_file(const std::filesystem::path& path);
+// Reads and checks a scenario from parsed JSON; `source_name` stands for the file in messages.
+Scenario scenario_from_json(const nlohmann::json& json, std::string_view source_name);
+// Reads and checks the scenario held by `field`, naming its problems below the field's path.
+Scenario read_scenario_field(const JsonField& field);
+
+// The scenario as a file holds it, keys in SPEC order and params in full; throws
+// std::invalid_argument for a scenario find_scenario_problem rejects, so every file written reads back.
+nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
+// Writes a scenario file atomically; std::invalid_argument if invalid, std::system_error on I/O failure.
+void write_scenario_file(const std::filesystem::path& path, const Scenario& scenario);
+
+}  // namespace farlab

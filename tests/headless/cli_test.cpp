@@ -1,0 +1,158 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/generation.h"
+#include "sim/scenario_file.h"
+#include "sim/trajectory_file.h"
+#include "tests/headless/run_program.h"
+
+namespace farlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("farlab-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  testing::ProgramResult run(const std::string& args) { return testing::run_headless(args, (dir_ / "stderr").string()); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::size_t files_besides_stderr() const {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) n += e.path().filename() != "stderr";
+    return n;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, GenerateWritesThePresetField) {
+  const auto r = run("generate --preset forest8 --pois 16 --seed 7 -o " + path("f.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_scenario_file(path("f.json")),
+            generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 7));
+}
+
+TEST_F(Cli, GenerateAnySize) {
+  const auto r = run("generate --size 9x5 --pois 6 --fires 3 --obstacles 2 --seed 3 -o " + path("f.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Scenario s = read_scenario_file(path("f.json"));
+  EXPECT_EQ(s.width, 9);
+  EXPECT_EQ(s.height, 5);
+  EXPECT_EQ(s.pois.size(), 6u);
+  EXPECT_EQ(s.fires.size(), 3u);
+  EXPECT_EQ(s.obstacles.size(), 2u);
+}
+
+TEST_F(Cli, GenerateBadFlagsExitTwoAndWriteNothing) {
+  for (const std::string args : {"--preset forest9 --pois 16", "--preset forest8 --pois 5", "--size 9y5 --pois 2",
+                                 "--size 1x5 --pois 1", "--size 3x3 --pois 9", "--preset forest8 --seed x",
+                                 "--preset forest8 --size 8x8", ""}) {
+    const auto r = run("generate " + args + " -o " + path("f.json"));
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(files_besides_stderr(), 0u) << args;
+  }
+}
+
+TEST_F(Cli, GenerateIntoAMissingFolderExitsTwo) {
+  const auto r = run("generate --preset forest8 -o " + path("no/such/f.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, GenerateNamesTheProblem) {
+  EXPECT_EQ(run("generate --preset forest8 --pois 5").err,
+            "farlab-headless: --pois 5: forest8 has configurations with 16, 8, 4 PoIs\n");
+}
+
+// A hand-built trajectory on a 3x3 field: base (0, 0), PoI (1, 0) far from any fire (LR).
+nlohmann::json hand_built_trajectory() {
+  return nlohmann::json::parse(R"({
+    "format": "farlab-trajectory/1",
+    "scenario": {"format": "farlab-scenario/1", "name": "hand", "width": 3, "height": 3, "base": [0, 0],
+                 "fires": [], "obstacles": [[0, 1]], "pois": [[1, 0]]},
+    "planner": "hand",
+    "actions": ["E", "W", "S", "L"],
+    "cells": [[0, 0], [1, 0], [0, 0], [0, 0], [0, 0]],
+    "metrics": {"coverage": 1.0, "safety": 0.75, "energy": 0.9714, "steps": 4, "collisions": 1,
+                "returned": true, "reward": 2.038888888888889}})");
+}
+// By hand: E visits the LR PoI (+0.5, energy 0.066); W blind (-0.15/9); S into the obstacle
+// (-4/9, energy 0.11); L on the base (+2). Energy used 0.066 + 0.055 + 0.11 + 0.055 = 0.286.
+
+void write_json(const std::string& path, const nlohmann::json& j) { std::ofstream(path) << j.dump(2); }
+
+TEST_F(Cli, EvaluateAgreesWithAHandBuiltTrajectory) {
+  write_json(path("t.json"), hand_built_trajectory());
+  const auto r = run("evaluate --trajectory " + path("t.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto m = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(m["energy"].get<double>(), 0.9714);
+  EXPECT_DOUBLE_EQ(m["reward"].get<double>(), 0.5 - 0.15 / 9 - 4.0 / 9 + 2.0);
+  EXPECT_EQ(m["collisions"].get<int>(), 1);
+}
+
+TEST_F(Cli, EvaluateRejectsTamperedMetrics) {
+  auto t = hand_built_trajectory();
+  t["metrics"]["coverage"] = 0.5;
+  write_json(path("t.json"), t);
+  const auto r = run("evaluate --trajectory " + path("t.json"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("metrics.coverage: file has 0.5, replay gives 1"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, EvaluateRejectsTamperedCells) {
+  auto t = hand_built_trajectory();
+  t["cells"][2] = {1, 1};
+  write_json(path("t.json"), t);
+  const auto r = run("evaluate --trajectory " + path("t.json"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cells[2]: file has (1, 1), replay gives (0, 0)"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, EvaluateRejectsActionsAfterTheEnd) {
+  auto t = hand_built_trajectory();
+  t["actions"].push_back("E");
+  t["cells"].push_back({1, 0});
+  write_json(path("t.json"), t);
+  EXPECT_EQ(run("evaluate --trajectory " + path("t.json")).status, 1);
+}
+
+TEST_F(Cli, EvaluateBadFileExitsTwo) {
+  std::ofstream(path("t.json")) << "{";
+  const auto r = run("evaluate --trajectory " + path("t.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(path("t.json")), std::string::npos);
+  EXPECT_EQ(run("evaluate --trajectory " + path("missing.json")).status, 2);
+  EXPECT_EQ(run("evaluate").status, 2);
+}
+
+TEST_F(Cli, HelpForEverySubcommand) {
+  for (const std::string sub : {"generate", "evaluate", "bench", "demo"}) {
+    const auto r = run(sub + " --help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  }
+  EXPECT_NE(run("--help").out.find("evaluate"), std::string::npos);
+  EXPECT_EQ(run("frobnicate").status, 2);
+}
+
+TEST_F(Cli, DemoPrintsAFieldAndMetrics) {
+  const auto r = run("demo --seed 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("forest8-16-8-4-s2"), std::string::npos);
+  EXPECT_NE(r.out.find("CR "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace farlab
