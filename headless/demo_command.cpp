@@ -49,9 +49,10 @@ int run_demo(const DemoOptions& o) {
   fmt::print("field check: {}\n", issues.empty() ? "every PoI can be reached and brought home" : "");
   for (const FieldIssue& i : issues) fmt::print("  {}\n", i.message);
   const Metrics& m = r.metrics;
-  fmt::print("random policy (seed {}): CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {}  collisions {}  returned {}  "
-             "reward {:.4f}\n",
-             o.seed, m.coverage, m.safety, m.energy, m.steps, m.collisions, m.returned ? "yes" : "no", m.reward);
+  fmt::print(
+      "random policy (seed {}): CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {}  collisions {}  returned {}  "
+      "reward {:.4f}\n",
+      o.seed, m.coverage, m.safety, m.energy, m.steps, m.collisions, m.returned ? "yes" : "no", m.reward);
   fmt::print("mean rescue step: HR {}  MR {}  LR {}\n\n", rescue_text(m.rescue_step[0]), rescue_text(m.rescue_step[1]),
              rescue_text(m.rescue_step[2]));
   fmt::print("next: farlab-headless generate --preset forest8 --pois 16 --seed 7 -o field.json\n");

@@ -28,8 +28,9 @@ int run_evaluate(const std::string& path) {
 void add_evaluate_command(CLI::App& app, CommandRun& run) {
   auto path = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand(
-      "evaluate", "Replay a trajectory file's actions on its scenario and print the metrics as JSON; exit 1 when "
-                  "the file's cells or metrics disagree with the replay");
+      "evaluate",
+      "Replay a trajectory file's actions on its scenario and print the metrics as JSON; exit 1 when "
+      "the file's cells or metrics disagree with the replay");
   sub->add_option("--trajectory", *path, "trajectory file (farlab-trajectory/1)")->required();
   sub->callback([path, &run] { run = [path] { return run_evaluate(*path); }; });
 }

@@ -38,7 +38,8 @@ GenerationRequest preset_request(const GenerateOptions& o) {
   const int pois = o.pois.value_or(preset->configurations.front().pois);
   const auto row = find_configuration(*preset, pois);
   if (!row)
-    throw UsageError(fmt::format("--pois {}: {} has configurations with {} PoIs", pois, o.preset, preset_rows(*preset)));
+    throw UsageError(
+        fmt::format("--pois {}: {} has configurations with {} PoIs", pois, o.preset, preset_rows(*preset)));
   GenerationRequest r;
   r.width = r.height = preset->side;
   r.counts = *row;

@@ -23,8 +23,8 @@ std::string to_string(Cell cell);
 enum class Action : std::uint8_t { North, East, South, West, Land };
 
 inline constexpr int kActionCount = 5;
-inline constexpr std::array<Action, kActionCount> kAllActions = {
-    Action::North, Action::East, Action::South, Action::West, Action::Land};
+inline constexpr std::array<Action, kActionCount> kAllActions = {Action::North, Action::East, Action::South,
+                                                                 Action::West, Action::Land};
 
 // Column and row offsets of each action; N is y - 1.
 inline constexpr std::array<int, kActionCount> kActionDx = {0, 1, 0, -1, 0};

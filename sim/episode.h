@@ -101,7 +101,10 @@ inline StepResult step(const Field& field, EpisodeState& state, Action action) {
       switch (field.pois()[poi].risk) {
         case Risk::High: r.reward = 2.0 * n_lr; break;
         case Risk::Moderate: r.reward = n_lr; break;
-        case Risk::Low: r.reward = 0.5; --state.unvisited_low; break;
+        case Risk::Low:
+          r.reward = 0.5;
+          --state.unvisited_low;
+          break;
       }
       state.visited.insert(poi);
       ++state.visited_count;

@@ -45,8 +45,9 @@ std::vector<FieldIssue> check_field(const Scenario& s) {
   }
   if (open_neighbours == 0) {
     walls.insert(walls.begin(), s.base);
-    issues.push_back({FieldIssueKind::BaseWalledIn, walls,
-                      fmt::format("the base at {} is walled in by fire or obstacles on every side", to_string(s.base))});
+    issues.push_back(
+        {FieldIssueKind::BaseWalledIn, walls,
+         fmt::format("the base at {} is walled in by fire or obstacles on every side", to_string(s.base))});
   }
 
   std::vector<int> distance;
@@ -80,8 +81,7 @@ std::vector<FieldIssue> check_field(const Scenario& s) {
         {FieldIssueKind::PoiBeyondBattery, too_far,
          fmt::format("{} beyond the battery even alone (up to {:.4g} energy there and back with CE {:.4g}{}): {}",
                      plural(too_far.size(), "PoI is", "PoIs are"), worst_energy, p.CE,
-                     p.max_steps ? fmt::format(", or more than max_steps {}", *p.max_steps) : "",
-                     cell_list(too_far))});
+                     p.max_steps ? fmt::format(", or more than max_steps {}", *p.max_steps) : "", cell_list(too_far))});
   return issues;
 }
 

@@ -21,16 +21,18 @@ void check_request(const GenerationRequest& r) {
   probe.height = r.height;
   probe.base = r.base;
   probe.params = r.params;
-  if (auto problem = find_scenario_problem(probe)) throw std::invalid_argument(problem->field + ": " + problem->message);
+  if (auto problem = find_scenario_problem(probe))
+    throw std::invalid_argument(problem->field + ": " + problem->message);
   const Configuration& c = r.counts;
   if (c.pois < 0 || c.fires < 0 || c.obstacles < 0)
     throw std::invalid_argument("counts of PoIs, fires and obstacles must not be negative");
   if (c.pois > kMaxPois) throw std::invalid_argument(fmt::format("at most {} PoIs are supported", kMaxPois));
   const long room = static_cast<long>(r.width) * r.height - 1;
   if (static_cast<long>(c.pois) + c.fires + c.obstacles > room)
-    throw std::invalid_argument(fmt::format("{} fires + {} obstacles + {} PoIs do not fit in the {} cells of a {}x{} "
-                                            "field besides the base",
-                                            c.fires, c.obstacles, c.pois, room, r.width, r.height));
+    throw std::invalid_argument(
+        fmt::format("{} fires + {} obstacles + {} PoIs do not fit in the {} cells of a {}x{} "
+                    "field besides the base",
+                    c.fires, c.obstacles, c.pois, room, r.width, r.height));
 }
 
 }  // namespace
@@ -65,8 +67,8 @@ Scenario generate_scenario(const GenerationRequest& r) {
     if (!reachable) continue;
 
     Scenario s;
-    s.name = r.name.empty() ? fmt::format("random-{}x{}-{}-{}-{}-s{}", r.width, r.height, r.counts.pois,
-                                          r.counts.fires, r.counts.obstacles, r.seed)
+    s.name = r.name.empty() ? fmt::format("random-{}x{}-{}-{}-{}-s{}", r.width, r.height, r.counts.pois, r.counts.fires,
+                                          r.counts.obstacles, r.seed)
                             : r.name;
     s.width = r.width;
     s.height = r.height;
@@ -79,9 +81,10 @@ Scenario generate_scenario(const GenerationRequest& r) {
     }
     return s;
   }
-  throw std::invalid_argument(fmt::format("no draw with every PoI reachable from the base in {} attempts; "
-                                          "use fewer fires or obstacles",
-                                          kMaxDraws));
+  throw std::invalid_argument(
+      fmt::format("no draw with every PoI reachable from the base in {} attempts; "
+                  "use fewer fires or obstacles",
+                  kMaxDraws));
 }
 
 Scenario generate_preset_scenario(const Preset& preset, const Configuration& c, std::uint64_t seed) {

@@ -8,7 +8,7 @@ std::optional<ParamProblem> find_param_problem(const Params& p) {
   const struct {
     const char* name;
     double value;
-  } reals[] = {{"d_high", p.d_high}, {"d_mod", p.d_mod}, {"G", p.G},         {"E_base", p.E_base},
+  } reals[] = {{"d_high", p.d_high}, {"d_mod", p.d_mod}, {"G", p.G},  {"E_base", p.E_base},
                {"alpha", p.alpha},   {"beta", p.beta},   {"CE", p.CE}};
   for (const auto& r : reals)
     if (!std::isfinite(r.value)) return ParamProblem{r.name, "must be a finite number"};

@@ -7,9 +7,9 @@ namespace farlab {
 
 // The environment's parameters (SPEC section 2). Defaults marked [chosen] in SPEC.
 struct Params {
-  double d_high = 1.5;  // Eq. 3: HR when the distance to the nearest fire is at most this
-  double d_mod = 3.0;   // Eq. 3: MR when above d_high and at most this
-  double G = 4.0;       // Eq. 12: collision penalty constant
+  double d_high = 1.5;    // Eq. 3: HR when the distance to the nearest fire is at most this
+  double d_mod = 3.0;     // Eq. 3: MR when above d_high and at most this
+  double G = 4.0;         // Eq. 12: collision penalty constant
   double E_base = 0.055;  // Eq. 7: energy of one flight step (Matrice 200)
   double alpha = 0.011;   // Eq. 7: extra energy of a PoI visit
   double beta = 0.055;    // Eq. 7: extra energy of a collision

@@ -1,7 +1,7 @@
 #include "sim/trajectory.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace farlab {
 
@@ -54,14 +54,14 @@ std::string optional_text(const std::optional<double>& v) { return v ? fmt::form
 std::vector<std::string> trajectory_disagreements(const Trajectory& t, const Replay& r) {
   std::vector<std::string> out;
   if (r.steps_taken() < t.actions.size())
-    out.push_back(fmt::format("actions[{}]: the episode already ended after step {}", r.steps_taken(),
-                              r.steps_taken()));
+    out.push_back(
+        fmt::format("actions[{}]: the episode already ended after step {}", r.steps_taken(), r.steps_taken()));
   if (t.cells.size() != r.cells.size())
     out.push_back(fmt::format("cells: file has {} entries, replay gives {}", t.cells.size(), r.cells.size()));
   for (std::size_t i = 0; i < std::min(t.cells.size(), r.cells.size()); ++i)
     if (t.cells[i] != r.cells[i]) {
-      out.push_back(fmt::format("cells[{}]: file has {}, replay gives {}", i, to_string(t.cells[i]),
-                                to_string(r.cells[i])));
+      out.push_back(
+          fmt::format("cells[{}]: file has {}, replay gives {}", i, to_string(t.cells[i]), to_string(r.cells[i])));
       break;
     }
   const Metrics& f = t.metrics;

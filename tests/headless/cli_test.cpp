@@ -24,7 +24,9 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  testing::ProgramResult run(const std::string& args) { return testing::run_headless(args, (dir_ / "stderr").string()); }
+  testing::ProgramResult run(const std::string& args) {
+    return testing::run_headless(args, (dir_ / "stderr").string());
+  }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::size_t files_besides_stderr() const {
     std::size_t n = 0;
@@ -38,8 +40,7 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, GenerateWritesThePresetField) {
   const auto r = run("generate --preset forest8 --pois 16 --seed 7 -o " + path("f.json"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(read_scenario_file(path("f.json")),
-            generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 7));
+  EXPECT_EQ(read_scenario_file(path("f.json")), generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 7));
 }
 
 TEST_F(Cli, GenerateAnySize) {
@@ -54,9 +55,9 @@ TEST_F(Cli, GenerateAnySize) {
 }
 
 TEST_F(Cli, GenerateBadFlagsExitTwoAndWriteNothing) {
-  for (const std::string args : {"--preset forest9 --pois 16", "--preset forest8 --pois 5", "--size 9y5 --pois 2",
-                                 "--size 1x5 --pois 1", "--size 3x3 --pois 9", "--preset forest8 --seed x",
-                                 "--preset forest8 --size 8x8", ""}) {
+  for (const std::string args :
+       {"--preset forest9 --pois 16", "--preset forest8 --pois 5", "--size 9y5 --pois 2", "--size 1x5 --pois 1",
+        "--size 3x3 --pois 9", "--preset forest8 --seed x", "--preset forest8 --size 8x8", ""}) {
     const auto r = run("generate " + args + " -o " + path("f.json"));
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;

@@ -151,14 +151,11 @@ TEST(Step, LandingOnTheCappedStepCounts) {
 // 8x3, base at (4, 1), one fire at (7, 1). Risks by distance to the fire (Eq. 3):
 // M1 (5,1) d=2 MR, H1 (6,1) d=1 HR, H2 (7,2) d=1 HR, H3 (7,0) d=1 HR,
 // M2 (5,0) d=sqrt(5) MR, L1 (1,1) d=6 LR, L2 (0,1) d=7 LR.
-Scenario mixed_field(Params p = {}) {
-  return ascii_field({".....P.P", "PP..BPPF", ".......P"}, p);
-}
+Scenario mixed_field(Params p = {}) { return ascii_field({".....P.P", "PP..BPPF", ".......P"}, p); }
 
 // The whole route, with each step's reward worked out by hand (r_pow = -0.15/24, r_col = -4/24).
-const std::vector<Action> kMixedRoute = {
-    E, E, E, S, E, S, W, N, W, W, W, W, W,
-    L, E, E, E, N, E, W, W, W, W, W, S, N, E, E, E, E, E, E, E, W, W, W, S, L};
+const std::vector<Action> kMixedRoute = {E, E, E, S, E, S, W, N, W, W, W, W, W, L, E, E, E, N, E,
+                                         W, W, W, W, W, S, N, E, E, E, E, E, E, E, W, W, W, S, L};
 
 TEST(Step, PoiRewardsFollowTheLowRiskCount) {
   const Field f(mixed_field());
@@ -167,19 +164,19 @@ TEST(Step, PoiRewardsFollowTheLowRiskCount) {
   ASSERT_EQ(f.count(Risk::Low), 2);
   const double pow = -0.15 / 24, col = -4.0 / 24;
   const std::vector<double> expected = {
-      2,    // 1 E: M1, 1 * N_LR with N_LR = 2
-      4,    // 2 E: H1, 2 * 2
-      col,  // 3 E: into the fire, stays
-      pow,  // 4 S
-      4,    // 5 E: H2, 2 * 2
-      pow,  // 6 S: out of the field
-      pow, pow, pow, pow, pow, pow,  // 7-12: back west past visited PoIs and the base
-      0.5,                           // 13 W: L1; N_LR drops to 1
-      pow,                           // 14 L off the base: hover
-      pow, pow, pow, pow,            // 15-18
-      1,                             // 19 E: M2, 1 * N_LR with N_LR = 1
-      pow, pow, pow, pow, pow,       // 20-24
-      0.5,                           // 25 S: L2; N_LR drops to 0
+      2,                                  // 1 E: M1, 1 * N_LR with N_LR = 2
+      4,                                  // 2 E: H1, 2 * 2
+      col,                                // 3 E: into the fire, stays
+      pow,                                // 4 S
+      4,                                  // 5 E: H2, 2 * 2
+      pow,                                // 6 S: out of the field
+      pow, pow, pow, pow, pow, pow,       // 7-12: back west past visited PoIs and the base
+      0.5,                                // 13 W: L1; N_LR drops to 1
+      pow,                                // 14 L off the base: hover
+      pow, pow, pow, pow,                 // 15-18
+      1,                                  // 19 E: M2, 1 * N_LR with N_LR = 1
+      pow, pow, pow, pow, pow,            // 20-24
+      0.5,                                // 25 S: L2; N_LR drops to 0
       pow, pow, pow, pow, pow, pow, pow,  // 26-32
       0,                                  // 33 E: H3 is worth 2 * 0 once no LR is left
       pow, pow, pow, pow,                 // 34-37
@@ -238,8 +235,8 @@ TEST(Metrics, EmptyEpisodeAndFieldWithoutPois) {
 
 TEST(Metrics, SpecTrajectoryExample) {
   // SPEC section 5: E, S, W, N, L on an 8x8 field.
-  const Field f(ascii_field({"B.......", "........", "........", "........", "........", "........", "........",
-                             "........"}));
+  const Field f(
+      ascii_field({"B.......", "........", "........", "........", "........", "........", "........", "........"}));
   const Replay r = replay(f, std::vector<Action>{E, S, W, N, L});
   EXPECT_EQ(r.cells, (std::vector<Cell>{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}, {0, 0}}));
   EXPECT_DOUBLE_EQ(r.metrics.energy, 0.9725);

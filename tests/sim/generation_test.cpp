@@ -15,8 +15,22 @@ TEST(Generation, GoldenForest8Field) {
   EXPECT_EQ(s.name, "forest8-16-8-4-s7");
   EXPECT_EQ(s.fires, (std::vector<Cell>{{5, 4}, {5, 5}, {3, 5}, {7, 0}, {3, 6}, {7, 3}, {4, 0}, {7, 5}}));
   EXPECT_EQ(s.obstacles, (std::vector<Cell>{{0, 7}, {5, 2}, {7, 2}, {6, 3}}));
-  EXPECT_EQ(s.pois, (std::vector<Cell>{{3, 2}, {5, 0}, {2, 7}, {2, 5}, {6, 6}, {4, 5}, {5, 1}, {5, 6}, {0, 6}, {7, 6},
-                                       {2, 6}, {0, 2}, {1, 3}, {1, 4}, {2, 3}, {5, 7}}));
+  EXPECT_EQ(s.pois, (std::vector<Cell>{{3, 2},
+                                       {5, 0},
+                                       {2, 7},
+                                       {2, 5},
+                                       {6, 6},
+                                       {4, 5},
+                                       {5, 1},
+                                       {5, 6},
+                                       {0, 6},
+                                       {7, 6},
+                                       {2, 6},
+                                       {0, 2},
+                                       {1, 3},
+                                       {1, 4},
+                                       {2, 3},
+                                       {5, 7}}));
   EXPECT_EQ(s.base, (Cell{0, 0}));
 }
 

@@ -14,7 +14,7 @@ TEST(Risk, ExactBoundariesOfEq3) {
   Params p;
   p.d_high = 1.0;
   p.d_mod = 2.0;
-  EXPECT_EQ(classify_risk(1.0, p), Risk::High);      // d = d_high is HR
+  EXPECT_EQ(classify_risk(1.0, p), Risk::High);  // d = d_high is HR
   EXPECT_EQ(classify_risk(std::nextafter(1.0, 2.0), p), Risk::Moderate);
   EXPECT_EQ(classify_risk(2.0, p), Risk::Moderate);  // d = d_mod is MR
   EXPECT_EQ(classify_risk(std::nextafter(2.0, 3.0), p), Risk::Low);
