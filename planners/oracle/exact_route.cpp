@@ -1,0 +1,91 @@
+#include "planners/oracle/exact_route.h"
+
+#include <bit>
+#include <cstdint>
+#include <limits>
+
+namespace farlab {
+
+namespace {
+
+constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
+
+}  // namespace
+
+Route exact_route(const RouteProblem& problem, bool priority_first) {
+  const int n = static_cast<int>(problem.candidates.size());
+  const std::uint32_t full = (std::uint32_t{1} << n) - 1;
+  const auto& d = problem.distance;  // node k + 1 is bit k
+  // The PoIs of each class, for the priority rule: bit k may join only once every
+  // candidate of a higher class is in.
+  std::uint32_t needed_before[3] = {0, 0, 0};
+  if (priority_first) {
+    std::uint32_t high = 0, moderate = 0;
+    for (int k = 0; k < n; ++k) {
+      if (problem.risk(k + 1) == Risk::High) high |= 1u << k;
+      if (problem.risk(k + 1) == Risk::Moderate) moderate |= 1u << k;
+    }
+    needed_before[1] = high;
+    needed_before[2] = high | moderate;
+  }
+  const auto allowed = [&](std::uint32_t mask, int k) {
+    const std::uint32_t need = needed_before[static_cast<int>(problem.risk(k + 1))];
+    return (mask & need) == need;
+  };
+
+  // best[mask * n + last]: fewest steps from the base visiting exactly `mask`, ending at `last`.
+  std::vector<std::uint16_t> best(static_cast<std::size_t>(full + 1) * n, kUnreached);
+  for (int k = 0; k < n; ++k)
+    if (allowed(0, k)) best[(std::size_t{1} << k) * n + k] = static_cast<std::uint16_t>(d[0][k + 1]);
+
+  Route route;  // the empty route: land at once
+  int best_count = 0, best_length = 0;
+  std::uint32_t best_mask = 0;
+  int best_last = -1;
+  for (std::uint32_t mask = 1; mask <= full; ++mask) {
+    const int count = std::popcount(mask);
+    for (int last = 0; last < n; ++last) {
+      const std::uint16_t here = best[static_cast<std::size_t>(mask) * n + last];
+      if (here == kUnreached) continue;
+      const int home = here + d[last + 1][0];
+      // Adding PoIs only lengthens the flight and adds visits: a state that cannot get home
+      // now never will.
+      if (!problem.lands(home, count)) continue;
+      if (count > best_count || (count == best_count && home < best_length)) {
+        best_count = count;
+        best_length = home;
+        best_mask = mask;
+        best_last = last;
+      }
+      for (int next = 0; next < n; ++next) {
+        const std::uint32_t bit = std::uint32_t{1} << next;
+        if ((mask & bit) || !allowed(mask, next)) continue;
+        const int length = here + d[last + 1][next + 1];
+        std::uint16_t& slot = best[static_cast<std::size_t>(mask | bit) * n + next];
+        if (length < slot) slot = static_cast<std::uint16_t>(length);
+      }
+    }
+  }
+
+  // Walk back through the table: a predecessor whose steps plus the leg give the entry.
+  std::uint32_t mask = best_mask;
+  int last = best_last;
+  while (last >= 0) {
+    route.order.insert(route.order.begin(), last + 1);
+    const int here = best[static_cast<std::size_t>(mask) * n + last];
+    const std::uint32_t rest = mask & ~(std::uint32_t{1} << last);
+    int previous = -1;
+    for (int p = 0; p < n && rest; ++p)
+      if ((rest >> p & 1) && best[static_cast<std::size_t>(rest) * n + p] != kUnreached &&
+          best[static_cast<std::size_t>(rest) * n + p] + d[p + 1][last + 1] == here && allowed(rest, last)) {
+        previous = p;
+        break;
+      }
+    mask = rest;
+    last = previous;
+  }
+  route.length = best_last < 0 ? 0 : best_length;
+  return route;
+}
+
+}  // namespace farlab

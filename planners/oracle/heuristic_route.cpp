@@ -1,0 +1,158 @@
+#include "planners/oracle/heuristic_route.h"
+
+#include <algorithm>
+
+namespace farlab {
+
+namespace {
+
+// A route being improved: the tour is base, order..., base.
+class LocalSearch {
+ public:
+  LocalSearch(const RouteProblem& problem, bool priority_first) : p_(problem), priority_(priority_first) {}
+
+  bool valid(const std::vector<int>& order) const {
+    return p_.lands(p_.length(order), static_cast<int>(order.size())) && (!priority_ || respects_priority(p_, order));
+  }
+
+  // Adds the cheapest feasible insertion until none is left.
+  void insert_greedily(std::vector<int>& order) const {
+    for (;;) {
+      std::vector<bool> in(p_.node_count(), false);
+      for (int node : order) in[node] = true;
+      int best_node = -1, best_at = 0, best_added = 0;
+      const int base_length = p_.length(order);
+      for (int node = 1; node < p_.node_count(); ++node) {
+        if (in[node]) continue;
+        for (int at = 0; at <= static_cast<int>(order.size()); ++at) {
+          const int before = at == 0 ? 0 : order[at - 1];
+          const int after = at == static_cast<int>(order.size()) ? 0 : order[at];
+          const int added = dist(before, node) + dist(node, after) - dist(before, after);
+          if (best_node >= 0 && added >= best_added) continue;
+          if (!p_.lands(base_length + added, static_cast<int>(order.size()) + 1)) continue;
+          if (priority_) {
+            std::vector<int> trial = order;
+            trial.insert(trial.begin() + at, node);
+            if (!respects_priority(p_, trial)) continue;
+          }
+          best_node = node;
+          best_at = at;
+          best_added = added;
+        }
+      }
+      if (best_node < 0) return;
+      order.insert(order.begin() + best_at, best_node);
+    }
+  }
+
+  // 2-opt and Or-opt moves until the tour is locally shortest.
+  void shorten(std::vector<int>& order) const {
+    for (bool improved = true; improved;) {
+      improved = false;
+      const int n = static_cast<int>(order.size());
+      const auto node = [&](int i) { return i < 0 || i >= n ? 0 : order[i]; };
+      // 2-opt: reverse order[i..j].
+      for (int i = 0; i < n && !improved; ++i)
+        for (int j = i + 1; j < n && !improved; ++j) {
+          const int delta = dist(node(i - 1), node(j)) + dist(node(i), node(j + 1)) - dist(node(i - 1), node(i)) -
+                            dist(node(j), node(j + 1));
+          if (delta >= 0) continue;
+          std::vector<int> trial = order;
+          std::reverse(trial.begin() + i, trial.begin() + j + 1);
+          if (priority_ && !respects_priority(p_, trial)) continue;
+          order = std::move(trial);
+          improved = true;
+        }
+      // Or-opt: move a segment of 1 to 3 PoIs elsewhere, either way round.
+      for (int len = 1; len <= 3 && !improved; ++len)
+        for (int i = 0; i + len <= n && !improved; ++i) {
+          std::vector<int> segment(order.begin() + i, order.begin() + i + len);
+          std::vector<int> rest = order;
+          rest.erase(rest.begin() + i, rest.begin() + i + len);
+          const int current = p_.length(order);
+          for (int at = 0; at <= static_cast<int>(rest.size()) && !improved; ++at)
+            for (bool reversed : {false, true}) {
+              if (at == i && !reversed) continue;
+              std::vector<int> trial = rest;
+              if (reversed)
+                trial.insert(trial.begin() + at, segment.rbegin(), segment.rend());
+              else
+                trial.insert(trial.begin() + at, segment.begin(), segment.end());
+              if (p_.length(trial) >= current || (priority_ && !respects_priority(p_, trial))) continue;
+              order = std::move(trial);
+              improved = true;
+              break;
+            }
+        }
+    }
+  }
+
+  // Replaces one routed PoI by one left out when that shortens the tour, which may make room
+  // for further insertions.
+  bool exchange(std::vector<int>& order) const {
+    std::vector<bool> in(p_.node_count(), false);
+    for (int node : order) in[node] = true;
+    const int current = p_.length(order);
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (int node = 1; node < p_.node_count(); ++node) {
+        if (in[node]) continue;
+        std::vector<int> trial = order;
+        trial[i] = node;
+        if (p_.length(trial) < current && valid(trial)) {
+          order = std::move(trial);
+          return true;
+        }
+      }
+    return false;
+  }
+
+  void improve(std::vector<int>& order) const {
+    do {
+      shorten(order);
+      insert_greedily(order);
+    } while (exchange(order));
+  }
+
+ private:
+  int dist(int a, int b) const { return p_.distance[a][b]; }
+  const RouteProblem& p_;
+  bool priority_;
+};
+
+Route as_route(const RouteProblem& p, std::vector<int> order) {
+  Route r;
+  r.length = p.length(order);
+  r.order = std::move(order);
+  return r;
+}
+
+}  // namespace
+
+Route heuristic_route(const RouteProblem& problem, bool priority_first, int restarts, Rng& rng) {
+  LocalSearch search(problem, priority_first);
+  std::vector<int> order;
+  search.improve(order);
+  Route best = as_route(problem, order);
+  for (int restart = 0; restart < restarts && !best.order.empty(); ++restart) {
+    // Perturb: drop a random stretch of the best route and rebuild around the gap.
+    std::vector<int> trial = best.order;
+    const int n = static_cast<int>(trial.size());
+    const int drop = 1 + static_cast<int>(rng.below(std::max(1, n / 4)));
+    const int from = static_cast<int>(rng.below(n));
+    for (int k = 0; k < drop && !trial.empty(); ++k)
+      trial.erase(trial.begin() + (from % static_cast<int>(trial.size())));
+    if (n >= 8 && rng.below(2) == 0) {  // double bridge: reconnect three pieces in another order
+      const int m = static_cast<int>(trial.size());
+      int a = 1 + static_cast<int>(rng.below(m - 2)), b = 1 + static_cast<int>(rng.below(m - 2));
+      if (a > b) std::swap(a, b);
+      std::rotate(trial.begin() + a, trial.begin() + b, trial.end());
+    }
+    if (!search.valid(trial)) continue;
+    search.improve(trial);
+    Route candidate = as_route(problem, std::move(trial));
+    if (search.valid(candidate.order) && candidate.better_than(best)) best = std::move(candidate);
+  }
+  return best;
+}
+
+}  // namespace farlab

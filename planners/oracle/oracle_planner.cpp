@@ -1,0 +1,109 @@
+#include "planners/oracle/oracle_planner.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "planners/oracle/exact_route.h"
+#include "planners/oracle/heuristic_route.h"
+#include "sim/trajectory.h"
+
+namespace farlab {
+
+OraclePlanner::OraclePlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset)
+    : Planner(std::move(field), seed), paths_(*field_) {
+  params_.priority_first = preset == "priority";
+  parameters_.add("priority_first", "every HR before any MR before any LR", params_.priority_first);
+  parameters_.add("exact_limit", "exact search up to this many PoIs, heuristic beyond", params_.exact_limit, 0,
+                  kMaxExactPois);
+  parameters_.add("restarts", "perturbations the heuristic tries beyond exact_limit", params_.restarts, 0, 1000000);
+}
+
+void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) {
+  const auto start = std::chrono::steady_clock::now();
+  const RouteProblem problem(field());
+  const bool exact = static_cast<int>(problem.candidates.size()) <= params_.exact_limit;
+  Rng rng(seed_);
+  const Route route = exact ? exact_route(problem, params_.priority_first)
+                            : heuristic_route(problem, params_.priority_first, params_.restarts, rng);
+  std::vector<int> order;
+  for (int node : route.order) order.push_back(problem.candidates[node - 1]);
+  adopt(std::move(order), exact);
+
+  const Replay flown = replay(field(), actions_);
+  TrainingRecord r;
+  r.episode = static_cast<int>(records_.size()) + 1;
+  r.steps = flown.metrics.steps;
+  r.collisions = flown.metrics.collisions;
+  r.reward = flown.metrics.reward;
+  r.reward_parts = flown.metrics.reward_parts;
+  r.visited = flown.final_state.visited_count;
+  records_.push_back(r);
+  if (progress)
+    progress({r.episode, r.episode, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              &records_.back()});
+}
+
+void OraclePlanner::adopt(std::vector<int> poi_order, bool exact) {
+  for (int poi : poi_order)
+    if (poi < 0 || poi >= field().poi_count() || paths_.steps(field().base_index(), poi) < 0)
+      throw std::invalid_argument("oracle: the saved route does not fit this field");
+  poi_order_ = std::move(poi_order);
+  exact_ = exact;
+  actions_ = route_actions(field(), paths_, poi_order_);
+  planned_states_.clear();
+  EpisodeState s = start_episode(field());
+  for (Action a : actions_) {
+    planned_states_.push_back(s);
+    if (s.done()) break;
+    step(field(), s, a);
+  }
+}
+
+Action OraclePlanner::act(const EpisodeState& state) const {
+  const auto at = static_cast<std::size_t>(state.steps);
+  if (at < actions_.size() && planned_states_[at] == state) return actions_[at];
+  return fallback(state);
+}
+
+Action OraclePlanner::fallback(const EpisodeState& state) const {
+  const Field& f = field();
+  const Params& p = f.params();
+  std::vector<bool> avoid(f.poi_count(), false);
+  for (int poi : poi_order_) {
+    if (state.visited.contains(poi)) continue;
+    const int there = paths_.steps(state.cell, poi), back = paths_.steps(f.index(f.pois()[poi].cell), -1);
+    if (there < 0 || back < 0) continue;
+    const double needed = (there + back) * p.E_base + p.alpha;
+    const bool in_steps = !p.max_steps || state.steps + there + back + 1 <= *p.max_steps;
+    if (state.battery - needed > kEmptyBattery && in_steps) return paths_.toward(state.cell, poi, avoid);
+  }
+  if (state.cell == f.base_index() || paths_.steps(state.cell, -1) < 0) return Action::Land;
+  return paths_.toward(state.cell, -1, avoid);
+}
+
+Inspection OraclePlanner::inspect(const EpisodeState& state) const {
+  Inspection out;
+  const Field& f = field();
+  out.greedy.resize(f.cell_count());
+  out.value.assign(f.cell_count(), std::numeric_limits<double>::quiet_NaN());
+  for (int cell = 0; cell < f.cell_count(); ++cell) {
+    if (f.blocked(cell)) continue;
+    EpisodeState there = state;
+    there.cell = cell;
+    out.greedy[cell] = fallback(there);
+  }
+  return out;
+}
+
+nlohmann::json OraclePlanner::save() const {
+  return {{"planner", "oracle"}, {"parameters", parameters_.to_json()}, {"poi_order", poi_order_}, {"exact", exact_}};
+}
+
+void OraclePlanner::load(const nlohmann::json& saved) {
+  if (!saved.is_object() || saved.value("planner", "") != "oracle")
+    throw std::invalid_argument("oracle: not a saved oracle");
+  parameters_.from_json(saved.at("parameters"));
+  adopt(saved.at("poi_order").get<std::vector<int>>(), saved.at("exact").get<bool>());
+}
+
+}  // namespace farlab

@@ -1,0 +1,58 @@
+#include "planners/oracle/route_problem.h"
+
+#include <array>
+
+#include "sim/episode.h"
+#include "sim/grid_distances.h"
+
+namespace farlab {
+
+RouteProblem::RouteProblem(const Field& f) : field(&f) {
+  const int n = f.cell_count();
+  std::vector<std::uint8_t> blocked(n);
+  for (int i = 0; i < n; ++i) blocked[i] = f.blocked(i);
+  std::vector<int> from_base;
+  grid_distances(f.width(), f.height(), blocked, f.base_index(), from_base);
+
+  for (int k = 0; k < f.poi_count(); ++k) {
+    const int d = from_base[f.index(f.pois()[k].cell)];
+    if (d >= 0 && lands(2 * d, 1)) candidates.push_back(k);
+  }
+  std::vector<int> cells = {f.base_index()};
+  for (int k : candidates) cells.push_back(f.index(f.pois()[k].cell));
+  distance.assign(cells.size(), std::vector<int>(cells.size()));
+  std::vector<int> d;
+  for (std::size_t a = 0; a < cells.size(); ++a) {
+    grid_distances(f.width(), f.height(), blocked, cells[a], d);
+    for (std::size_t b = 0; b < cells.size(); ++b) distance[a][b] = d[cells[b]];
+  }
+}
+
+bool RouteProblem::lands(int length, int visits) const {
+  const Params& p = field->params();
+  if (p.max_steps && length + 1 > *p.max_steps) return false;
+  return p.CE - (length * p.E_base + visits * p.alpha) > kEmptyBattery;
+}
+
+int RouteProblem::length(const std::vector<int>& order) const {
+  int total = 0, at = 0;
+  for (int node : order) {
+    total += distance[at][node];
+    at = node;
+  }
+  return total + distance[at][0];
+}
+
+bool respects_priority(const RouteProblem& problem, const std::vector<int>& order) {
+  std::array<int, kRiskCount> left{};
+  for (int node = 1; node < problem.node_count(); ++node) ++left[static_cast<int>(problem.risk(node))];
+  for (int node : order) {
+    const int risk = static_cast<int>(problem.risk(node));
+    for (int higher = 0; higher < risk; ++higher)
+      if (left[higher] > 0) return false;
+    --left[risk];
+  }
+  return true;
+}
+
+}  // namespace farlab

@@ -1,0 +1,100 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planners/parameter_table.h"
+#include "sim/metrics.h"
+
+namespace farlab {
+
+// How much a planner may train; zero means "the planner's own default" for episodes and
+// "no limit" for seconds. Whichever runs out first ends training.
+struct TrainingBudget {
+  int episodes = 0;
+  double seconds = 0;
+};
+
+// One training episode, the data of the paper's Figures 2-5 (and epsilon, and what a
+// planner adds: a loss, a generation's best fitness).
+struct TrainingRecord {
+  int episode = 0;  // from 1
+  int steps = 0;
+  int collisions = 0;
+  double reward = 0;
+  RewardParts reward_parts;
+  int visited = 0;  // PoIs visited
+  double epsilon = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> extra;  // one value per Planner::extra_columns()
+};
+
+// Where training stands, handed to the progress callback after each episode.
+struct TrainingProgress {
+  int episode = 0;
+  int total_episodes = 0;
+  double seconds = 0;
+  const TrainingRecord* last = nullptr;
+};
+using ProgressCallback = std::function<void(const TrainingProgress&)>;
+
+// What a learner offers to draw for one visited set: per cell, the greedy action and its
+// value (NaN and nothing where the planner knows no value).
+struct Inspection {
+  std::vector<std::optional<Action>> greedy;
+  std::vector<double> value;
+};
+
+// One planner of one field: trains, then flies greedily. Planners own their random
+// generators, seeded at construction; the same seed gives the same results exactly.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  // The parameter table points into the planner: it never moves.
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  virtual std::string_view name() const = 0;
+  const Field& field() const { return *field_; }
+  // The planner's knobs by name (SPEC-style names, documented defaults).
+  ParameterTable& parameters() { return parameters_; }
+  const ParameterTable& parameters() const { return parameters_; }
+
+  // Learns the field until the budget is spent or `stop` is requested; results so far are kept
+  // and training may be resumed by calling again.
+  virtual void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) = 0;
+  // The greedy (no exploration) action in a state of this field.
+  virtual Action act(const EpisodeState& state) const = 0;
+  // Values and greedy actions for drawing; empty vectors when the planner has none.
+  virtual Inspection inspect(const EpisodeState& state) const = 0;
+
+  // Everything needed to act as trained, and to continue training, as JSON.
+  virtual nlohmann::json save() const = 0;
+  // Restores what save() wrote; throws std::invalid_argument on data of another planner or field.
+  virtual void load(const nlohmann::json& saved) = 0;
+
+  // Names of the planner's own columns in TrainingRecord::extra.
+  virtual std::vector<std::string> extra_columns() const { return {}; }
+  const std::vector<TrainingRecord>& records() const { return records_; }
+
+ protected:
+  Planner(std::shared_ptr<const Field> field, std::uint64_t seed) : field_(std::move(field)), seed_(seed) {}
+
+  std::shared_ptr<const Field> field_;
+  std::uint64_t seed_;
+  ParameterTable parameters_;
+  std::vector<TrainingRecord> records_;
+};
+
+// The actions of the planner's greedy episode from the start; the battery bounds its length.
+std::vector<Action> greedy_actions(const Planner& planner);
+
+}  // namespace farlab
