@@ -20,5 +20,6 @@ void add_generate_command(CLI::App& app, CommandRun& run);
 void add_evaluate_command(CLI::App& app, CommandRun& run);
 void add_bench_command(CLI::App& app, CommandRun& run);
 void add_demo_command(CLI::App& app, CommandRun& run);
+void add_train_command(CLI::App& app, CommandRun& run);
 
 }  // namespace farlab::headless

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_evaluate_command(app, run);
   add_bench_command(app, run);
   add_demo_command(app, run);
+  add_train_command(app, run);
   try {
     app.parse(argc, argv);
     return run();
