@@ -1,10 +1,154 @@
+#include <fmt/format.h>
+
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
 #include "headless/command.h"
+#include "headless/progress_bar.h"
+#include "planners/registry.h"
+#include "planners/training_curves.h"
+#include "sim/atomic_write.h"
+#include "sim/json_writer.h"
+#include "sim/scenario_file.h"
+#include "sim/trajectory_file.h"
 
 namespace farlab::headless {
 
+namespace {
+
+struct TrainOptions {
+  std::string scenario;
+  std::string planner = "qlearning";
+  std::string preset;
+  int episodes = 0;
+  double seconds = 0;
+  std::uint64_t seed = 0;
+  std::vector<std::string> settings;
+  std::string out;
+  bool save_planner = false;
+  bool list = false;
+};
+
+volatile std::sig_atomic_t interrupted = 0;
+
+void on_interrupt(int) {
+  interrupted = 1;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+int list_planners(const PlannerRegistry& registry) {
+  for (const PlannerInfo& p : registry.all()) {
+    std::string presets;
+    for (const std::string& name : p.presets) presets += (presets.empty() ? "" : ", ") + name;
+    fmt::print("{:<10} {}\n{:<10} presets: {} (default {})\n", p.name, p.description, "", presets, p.presets.front());
+  }
+  return 0;
+}
+
+int run_train(const TrainOptions& o) {
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
+  if (o.list) return list_planners(registry);
+  if (o.scenario.empty() || o.out.empty()) throw UsageError("train needs --scenario FILE and --out DIR (or --list)");
+  namespace fs = std::filesystem;
+  const fs::path out = o.out;
+  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent))
+    throw UsageError(fmt::format("--out {}: folder {} does not exist", o.out, parent.string()));
+  if (fs::exists(out) && !fs::is_directory(out)) throw UsageError(fmt::format("--out {}: is not a folder", o.out));
+
+  const auto field = std::make_shared<const Field>(read_scenario_file(o.scenario));
+  std::unique_ptr<Planner> planner;
+  try {
+    planner = registry.make(o.planner, field, o.seed, o.preset);
+    for (const std::string& s : o.settings) planner->parameters().set_assignment(s);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const std::string preset = o.preset.empty() ? registry.find(o.planner)->presets.front() : o.preset;
+
+  interrupted = 0;
+  std::signal(SIGINT, on_interrupt);
+  std::stop_source stop;
+  ProgressBar bar("episodes");
+  const auto start = std::chrono::steady_clock::now();
+  planner->train(
+      {o.episodes, o.seconds},
+      [&](const TrainingProgress& p) {
+        if (interrupted) stop.request_stop();
+        bar.update(p.episode, p.total_episodes,
+                   p.last ? fmt::format("reward {:.3f}  PoIs {}", p.last->reward, p.last->visited) : "");
+      },
+      stop.get_token());
+  bar.finish();
+  std::signal(SIGINT, SIG_DFL);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const Trajectory trajectory = make_trajectory(*field, std::string(planner->name()), greedy_actions(*planner));
+  fs::create_directories(out);
+  write_trajectory_file(out / "trajectory.json", trajectory);
+  write_file_atomically(out / "curves.csv", training_curves_csv(planner->records(), planner->extra_columns()));
+  nlohmann::ordered_json metrics = metrics_to_json(trajectory.metrics, true);
+  const nlohmann::json summary = planner->summary();
+  for (const auto& [key, value] : summary.items()) metrics[key] = value;
+  write_file_atomically(out / "metrics.json", to_file_text(metrics));
+  if (o.save_planner) write_file_atomically(out / "planner.json", planner->save().dump());
+
+  nlohmann::ordered_json run;
+  run["format"] = "farlab-run/1";
+  run["program"] = fmt::format("farlab-headless {}", FARLAB_VERSION);
+  run["planner"] = planner->name();
+  run["preset"] = preset;
+  run["parameters"] = planner->parameters().to_json();
+  run["seed"] = o.seed;
+  run["scenario"] = {{"file", o.scenario}, {"name", field->scenario().name}};
+  run["budget"] = {{"episodes", o.episodes}, {"seconds", o.seconds}};
+  run["episodes_trained"] = planner->records().size();
+  run["stopped_early"] = stop.stop_requested();
+  run["started_at"] = utc_now();
+  run["wall_seconds"] = wall;
+  write_file_atomically(out / "run.json", to_file_text(run));
+
+  const Metrics& m = trajectory.metrics;
+  fmt::print(
+      "{} ({}) on {}: CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {}  returned {}  reward {:.4f}  [{:.2f} s, {} "
+      "episodes{}]\n",
+      planner->name(), preset, field->scenario().name, m.coverage, m.safety, m.energy, m.steps,
+      m.returned ? "yes" : "no", m.reward, wall, planner->records().size(),
+      stop.stop_requested() ? ", stopped early" : "");
+  return 0;
+}
+
+}  // namespace
+
 void add_train_command(CLI::App& app, CommandRun& run) {
-  CLI::App* sub = app.add_subcommand("train", "Train a planner on a scenario and write a run folder");
-  sub->callback([&run] { run = [] { return 1; }; });
+  auto o = std::make_shared<TrainOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "train",
+      "Train a planner on a scenario and write a run folder: trajectory.json, curves.csv, metrics.json, "
+      "run.json; Ctrl-C stops early and keeps what was learned");
+  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1)");
+  sub->add_option("--planner", o->planner, "planner name (see --list; default qlearning)");
+  sub->add_option("--preset", o->preset, "the planner's preset (default: its first)");
+  sub->add_option("--episodes", o->episodes, "training episodes (default: the preset's)");
+  sub->add_option("--seconds", o->seconds, "stop after this much training time (default: no limit)");
+  sub->add_option("--seed", o->seed, "random seed of the planner (default 0)");
+  sub->add_option("--set", o->settings, "set a parameter, NAME=VALUE (repeatable)");
+  sub->add_option("--out", o->out, "run folder to write (created if missing)");
+  sub->add_flag("--save-planner", o->save_planner, "also write planner.json, the trained planner (may be large)");
+  sub->add_flag("--list", o->list, "list the planners and their presets");
+  sub->callback([o, &run] { run = [o] { return run_train(*o); }; });
 }
 
 }  // namespace farlab::headless

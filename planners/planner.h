@@ -81,6 +81,9 @@ class Planner {
   // Restores what save() wrote; throws std::invalid_argument on data of another planner or field.
   virtual void load(const nlohmann::json& saved) = 0;
 
+  // Facts about the trained planner worth reporting beside its metrics (the oracle: "exact").
+  virtual nlohmann::json summary() const { return nlohmann::json::object(); }
+
   // Names of the planner's own columns in TrainingRecord::extra.
   virtual std::vector<std::string> extra_columns() const { return {}; }
   const std::vector<TrainingRecord>& records() const { return records_; }

@@ -26,6 +26,7 @@ class OraclePlanner final : public Planner {
   Inspection inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
+  nlohmann::json summary() const override { return {{"exact", exact_}}; }
 
   // Whether the planned route is proven best (false: the heuristic's, or not planned yet).
   bool exact() const { return exact_; }

@@ -1,34 +1,6 @@
 #include "planners/oracle/route_flight.h"
 
-#include "sim/grid_distances.h"
-
 namespace farlab {
-
-FlightPaths::FlightPaths(const Field& field) : field_(&field) {
-  const int n = field.cell_count();
-  std::vector<std::uint8_t> blocked(n);
-  for (int i = 0; i < n; ++i) blocked[i] = field.blocked(i);
-  to_.resize(field.poi_count() + 1);
-  grid_distances(field.width(), field.height(), blocked, field.base_index(), to_[0]);
-  for (int k = 0; k < field.poi_count(); ++k)
-    grid_distances(field.width(), field.height(), blocked, field.index(field.pois()[k].cell), to_[k + 1]);
-}
-
-Action FlightPaths::toward(int cell, int poi, const std::vector<bool>& avoid) const {
-  const std::vector<int>& d = to_[poi + 1];
-  std::optional<Action> fallback;
-  for (int a = 0; a < 4; ++a) {
-    const int next = field_->target(cell, static_cast<Action>(a));
-    if (next < 0 || d[next] != d[cell] - 1) continue;
-    const int there = field_->poi_at(next);
-    if (there >= 0 && there != poi && avoid[there]) {
-      if (!fallback) fallback = static_cast<Action>(a);
-      continue;
-    }
-    return static_cast<Action>(a);
-  }
-  return *fallback;
-}
 
 std::vector<Action> route_actions(const Field& field, const FlightPaths& paths, const std::vector<int>& poi_order) {
   std::vector<bool> avoid(field.poi_count(), true);

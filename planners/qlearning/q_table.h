@@ -1,0 +1,62 @@
+#pragma once
+
+#include <absl/container/flat_hash_map.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/episode.h"
+
+namespace farlab {
+
+// The tabular learner's state (SPEC section 4): the UAV's cell and the set of visited PoIs.
+struct QState {
+  PoiSet visited;
+  std::int32_t cell = 0;
+
+  friend bool operator==(const QState&, const QState&) = default;
+  template <typename H>
+  friend H AbslHashValue(H h, const QState& s) {
+    return H::combine(std::move(h), s.cell, s.visited.words());
+  }
+};
+
+using QRow = std::array<double, kActionCount>;
+
+// Q(s, a) for the states met so far: an open-addressing hash map from state to a row index,
+// rows in one flat array so a row stays put while the map grows.
+class QTable {
+ public:
+  // The row of a state, added with the values `initial(state)` gives if new.
+  template <typename Initial>
+  int row(const QState& state, Initial&& initial) {
+    auto [it, fresh] = index_.try_emplace(state, static_cast<int>(rows_.size()));
+    if (fresh) {
+      rows_.push_back(initial(state));
+      states_.push_back(state);
+    }
+    return it->second;
+  }
+  // The row of a known state, or -1.
+  int find(const QState& state) const {
+    auto it = index_.find(state);
+    return it == index_.end() ? -1 : it->second;
+  }
+  QRow& values(int row) { return rows_[row]; }
+  const QRow& values(int row) const { return rows_[row]; }
+  const QState& state(int row) const { return states_[row]; }
+  int size() const { return static_cast<int>(rows_.size()); }
+  void clear() {
+    index_.clear();
+    rows_.clear();
+    states_.clear();
+  }
+
+ private:
+  absl::flat_hash_map<QState, int> index_;
+  std::vector<QRow> rows_;
+  std::vector<QState> states_;
+};
+
+}  // namespace farlab

@@ -1,0 +1,249 @@
+#include "planners/qlearning/qlearning_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace farlab {
+
+namespace {
+
+// Which actions may be taken at each cell: with `mask`, none that can never help.
+std::vector<std::array<bool, kActionCount>> allowed_actions(const Field& f, bool mask) {
+  std::vector<std::array<bool, kActionCount>> allowed(f.cell_count());
+  for (int cell = 0; cell < f.cell_count(); ++cell)
+    for (Action a : kAllActions) {
+      bool ok = true;
+      if (mask && a == Action::Land) ok = cell == f.base_index();
+      if (mask && a != Action::Land) ok = f.target(cell, a) >= 0 && !f.blocked(f.target(cell, a));
+      allowed[cell][static_cast<int>(a)] = ok;
+    }
+  return allowed;
+}
+
+}  // namespace
+
+QLearningParams QLearningPlanner::preset(std::string_view name) {
+  QLearningParams p;  // the defaults are Table III: the `paper` preset
+  if (name == "tuned") {
+    // Measured on the Table IV rows against the oracle (see docs/qlearning.md): a deterministic
+    // field wants alpha = 1; gamma near 1 values coverage over the discount; the rest steers
+    // exploration, which Q-learning, being off-policy, may do any way it likes.
+    p.learning_rate = 1.0;
+    p.discount = 0.999;
+    p.epsilon_min = 0.01;
+    p.epsilon_decay = 0.99997;
+    p.episodes = 500000;
+    p.optimism = 1;
+    p.guide = 0.1;
+    p.mask_useless = true;
+    p.backward_replay = true;
+    p.homing = 0.01;
+    p.replay_best = true;
+  }
+  return p;
+}
+
+QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset_name)
+    : Planner(std::move(field), seed),
+      params_(preset(preset_name)),
+      paths_(*field_),
+      rng_(seed),
+      epsilon_(params_.epsilon_start) {
+  allowed_ = allowed_actions(this->field(), params_.mask_useless);
+  ParameterTable& t = parameters_;
+  t.add("learning_rate", "alpha of Eq. 15", params_.learning_rate, 0, 1);
+  t.add("discount", "gamma of Eq. 15", params_.discount, 0, 1);
+  t.add("epsilon_start", "exploration rate of the first episode (Eq. 1)", params_.epsilon_start, 0, 1);
+  t.add("epsilon_min", "exploration rate floor (Eq. 1)", params_.epsilon_min, 0, 1);
+  t.add("epsilon_decay", "exploration rate factor per episode (Eq. 1)", params_.epsilon_decay, 0, 1);
+  t.add("episodes", "training episodes when no budget is given", params_.episodes, 1, 100000000);
+  t.add("optimism", "a new state's Q starts at optimism * 2 (k + 1), landing with one PoI more than the k visited",
+        params_.optimism, 0, 1e6);
+  t.add("guide", "minus guide * steps to the nearest unvisited PoI (or home) where a new state's action leads",
+        params_.guide, 0, 1e6);
+  t.add("mask_useless", "never fly out of the field, into fire or obstacles, or L off the base", params_.mask_useless);
+  t.add("backward_replay", "after each episode, apply Eq. 15 again from its last step to its first",
+        params_.backward_replay);
+  t.add("replay_best", "after each episode, also replay the best episode so far backwards", params_.replay_best);
+  t.add("homing", "per training step, the chance to fly straight home and land for the rest of the episode",
+        params_.homing, 0, 1);
+  avoid_none_.assign(this->field().poi_count(), false);
+}
+
+QRow QLearningPlanner::initial_row(const QState& s) const {
+  const Field& f = field();
+  // Steps from `cell` to the nearest PoI not in `visited`, or to landing when none is left:
+  // a map-informed start (Q-value initialisation, Wiewiora 2003) that Eq. 15 then corrects.
+  const auto to_go = [&](int cell, const PoiSet& visited) {
+    int nearest = -1;
+    for (int k = 0; k < f.poi_count() && params_.guide != 0; ++k) {
+      const int d = visited.contains(k) ? -1 : paths_.steps(cell, k);
+      if (d >= 0 && (nearest < 0 || d < nearest)) nearest = d;
+    }
+    return nearest >= 0 ? nearest : paths_.steps(cell, -1) + 1;
+  };
+  // Optimism: every action looks as if it led to landing with one PoI more (Eq. 11), so what
+  // has not been tried looks better than what has; landing itself is worth what it gives.
+  const int k = s.visited.size();
+  QRow q;
+  for (Action a : kAllActions) {
+    int visits = std::min(k + 1, f.poi_count()), steps;
+    if (a == Action::Land) {
+      const bool landing = s.cell == f.base_index();
+      if (landing) visits = k;
+      steps = landing && k == f.poi_count() ? 0 : to_go(s.cell, s.visited) + 1;
+    } else if (const int to = f.target(s.cell, a); to < 0 || f.blocked(to)) {
+      steps = to_go(s.cell, s.visited) + 1;
+    } else {
+      PoiSet after = s.visited;
+      if (f.poi_at(to) >= 0) after.insert(f.poi_at(to));
+      steps = 1 + to_go(to, after);
+    }
+    q[static_cast<int>(a)] = params_.optimism * 2.0 * visits - params_.guide * steps;
+  }
+  return q;
+}
+
+std::pair<Action, double> QLearningPlanner::best(const QRow& q, int cell) const {
+  int best_action = -1;
+  for (int a = 0; a < kActionCount; ++a)
+    if (allowed_[cell][a] && (best_action < 0 || q[a] > q[best_action])) best_action = a;
+  return {static_cast<Action>(best_action), q[best_action]};
+}
+
+void QLearningPlanner::update(int row, Action a, double reward, int next_row, int cell_after) {
+  // Eq. 15; a last step has no successor to bootstrap from.
+  const double future = next_row < 0 ? 0.0 : params_.discount * best(table_.values(next_row), cell_after).second;
+  double& q = table_.values(row)[static_cast<int>(a)];
+  q += params_.learning_rate * (reward + future - q);
+}
+
+void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
+  const Field& f = field();
+  allowed_ = allowed_actions(f, params_.mask_useless);
+  const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::vector<Action> choices;
+  for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
+    if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
+    EpisodeState s = start_episode(f);
+    const auto initial = [this](const QState& q) { return initial_row(q); };
+    int row = table_.row({s.visited, s.cell}, initial);
+    TrainingRecord record;
+    record.episode = static_cast<int>(records_.size()) + 1;
+    record.epsilon = epsilon_;
+    episode_.clear();
+    bool homing = false;
+    while (!s.done()) {
+      Action a;
+      // Q-learning is off-policy: flights home that the greedy policy would not take yet teach
+      // it where turning back pays, which the battery (not part of the state) makes hard to find.
+      if (!homing && params_.homing > 0 && rng_.uniform() < params_.homing) homing = true;
+      if (homing) {
+        a = s.cell == f.base_index() || paths_.steps(s.cell, -1) < 0 ? Action::Land
+                                                                     : paths_.toward(s.cell, -1, avoid_none_);
+      } else if (rng_.uniform() < epsilon_) {
+        choices.clear();
+        for (Action c : kAllActions)
+          if (allowed_[s.cell][static_cast<int>(c)]) choices.push_back(c);
+        a = choices[rng_.below(choices.size())];
+      } else {
+        a = best(table_.values(row), s.cell).first;
+      }
+      const StepResult r = step(f, s, a);
+      const int next_row = r.done() ? -1 : table_.row({s.visited, s.cell}, initial);
+      update(row, a, r.reward, next_row, s.cell);
+      if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row});
+      record.reward += r.reward;
+      switch (r.part) {
+        case RewardPart::End: record.reward_parts.end += r.reward; break;
+        case RewardPart::Poi: record.reward_parts.poi += r.reward; break;
+        case RewardPart::Col: record.reward_parts.col += r.reward; break;
+        case RewardPart::Pow: record.reward_parts.pow += r.reward; break;
+      }
+      row = next_row;
+    }
+    // Replaying the episode backwards carries a late reward to the first step in one sweep
+    // instead of one step per episode.
+    if (params_.backward_replay) replay_backwards(episode_);
+    // The battery is not part of the state, so a state met later in another flight can
+    // overwrite what the best flight taught; replaying the best flight keeps it (self-imitation).
+    if (params_.replay_best) {
+      if (record.reward > best_return_) {
+        best_return_ = record.reward;
+        best_episode_ = episode_;
+      }
+      replay_backwards(best_episode_);
+    }
+    record.steps = s.steps;
+    record.collisions = s.collisions;
+    record.visited = s.visited_count;
+    record.extra = {static_cast<double>(table_.size())};
+    records_.push_back(record);
+    epsilon_ = std::max(params_.epsilon_min, epsilon_ * params_.epsilon_decay);  // Eq. 1
+    if (progress) progress({e + 1, episodes, elapsed(), &records_.back()});
+  }
+}
+
+void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitions) {
+  for (auto t = transitions.rbegin(); t != transitions.rend(); ++t)
+    update(t->row, t->action, t->reward, t->next_row, t->next_row < 0 ? 0 : table_.state(t->next_row).cell);
+}
+
+Action QLearningPlanner::act(const EpisodeState& state) const {
+  const QState key{state.visited, state.cell};
+  const int row = table_.find(key);
+  return best(row < 0 ? initial_row(key) : table_.values(row), state.cell).first;
+}
+
+Inspection QLearningPlanner::inspect(const EpisodeState& state) const {
+  const Field& f = field();
+  Inspection out;
+  out.greedy.resize(f.cell_count());
+  out.value.assign(f.cell_count(), std::numeric_limits<double>::quiet_NaN());
+  for (int cell = 0; cell < f.cell_count(); ++cell) {
+    const int row = table_.find({state.visited, cell});
+    if (row < 0) continue;
+    const auto [a, v] = best(table_.values(row), cell);
+    out.greedy[cell] = a;
+    out.value[cell] = v;
+  }
+  return out;
+}
+
+nlohmann::json QLearningPlanner::save() const {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < table_.size(); ++r) {
+    const QState& s = table_.state(r);
+    rows.push_back({s.cell, s.visited.words(), table_.values(r)});
+  }
+  return {{"planner", "qlearning"},
+          {"parameters", parameters_.to_json()},
+          {"epsilon", epsilon_},
+          {"episodes_trained", records_.size()},
+          {"q", std::move(rows)}};
+}
+
+void QLearningPlanner::load(const nlohmann::json& saved) {
+  if (!saved.is_object() || saved.value("planner", "") != "qlearning")
+    throw std::invalid_argument("qlearning: not a saved Q-learning planner");
+  parameters_.from_json(saved.at("parameters"));
+  allowed_ = allowed_actions(field(), params_.mask_useless);
+  epsilon_ = saved.at("epsilon").get<double>();
+  table_.clear();
+  for (const auto& r : saved.at("q")) {
+    QState s;
+    s.cell = r.at(0).get<int>();
+    if (s.cell < 0 || s.cell >= field().cell_count())
+      throw std::invalid_argument("qlearning: a saved cell is outside the field");
+    const auto words = r.at(1).get<std::array<std::uint64_t, PoiSet::kWords>>();
+    for (int w = 0; w < PoiSet::kWords; ++w)
+      for (int b = 0; b < 64; ++b)
+        if (words[w] >> b & 1) s.visited.insert(w * 64 + b);
+    table_.values(table_.row(s, [](const QState&) { return QRow{}; })) = r.at(2).get<QRow>();
+  }
+}
+
+}  // namespace farlab

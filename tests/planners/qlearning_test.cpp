@@ -1,0 +1,79 @@
+#include "planners/qlearning/qlearning_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/generation.h"
+#include "sim/trajectory.h"
+#include "tests/planners/brute_force.h"
+#include "tests/sim/ascii_field.h"
+
+namespace farlab {
+namespace {
+
+std::string letters(const std::vector<Action>& actions) {
+  std::string out;
+  for (Action a : actions) out += action_letter(a);
+  return out;
+}
+
+TEST(QLearning, PaperPresetIsTableIII) {
+  const QLearningParams p = QLearningPlanner::preset("paper");
+  EXPECT_EQ(p.learning_rate, 0.001);
+  EXPECT_EQ(p.discount, 0.97);
+  EXPECT_EQ(p.epsilon_start, 1.0);
+  EXPECT_EQ(p.epsilon_min, 0.001);
+  EXPECT_EQ(p.epsilon_decay, 0.9996);
+  EXPECT_FALSE(p.mask_useless);
+  EXPECT_EQ(p.guide, 0.0);
+}
+
+TEST(QLearning, EpsilonDecaysPerEpisodeByEq1) {
+  QLearningPlanner q(std::make_shared<const Field>(testing::ascii_field({"B.P", "..."})), 1, "paper");
+  q.train({10, 0}, {}, {});
+  EXPECT_DOUBLE_EQ(q.records()[0].epsilon, 1.0);
+  EXPECT_DOUBLE_EQ(q.records()[9].epsilon, std::pow(0.9996, 9));
+}
+
+// On fields without fire every PoI is LR and worth the same, so the reward is best for the
+// route brute force finds: the most PoIs that still land, in the fewest steps.
+TEST(QLearning, TunedReachesTheOptimalRouteOnTinyFields) {
+  const std::vector<std::vector<std::string>> fields = {
+      {"B.P", ".O.", "P.P"},
+      {"B..P", ".OO.", "P..P", "...O"},
+      {"BP...", "O.OO.", "P...P", ".O.P."},
+      {"B.O.P", "..O..", "P...P"},
+  };
+  for (const auto& rows : fields) {
+    {
+      const auto field = std::make_shared<const Field>(testing::ascii_field(rows));
+      SCOPED_TRACE(rows.front());
+      QLearningPlanner q(field, 3, "tuned");
+      q.parameters().set("epsilon_decay", "0.999");
+      q.train({6000, 0}, {}, {});
+      const Metrics m = replay(*field, greedy_actions(q)).metrics;
+      const testing::BruteForceBest best = testing::brute_force_best(*field);
+      EXPECT_TRUE(m.returned);
+      EXPECT_EQ(static_cast<int>(std::lround(m.coverage * field->poi_count())), best.visited);
+      EXPECT_EQ(m.steps, best.steps);
+    }
+  }
+}
+
+TEST(QLearning, GoldenTrajectory) {
+  // Pinned once: any change to exploration, updates or the generator shows here.
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3));
+  QLearningPlanner q(field, 1, "tuned");
+  q.train({20000, 0}, {}, {});
+  EXPECT_EQ(letters(greedy_actions(q)), "SEEESESWSWSWSWSNNEENNNEEEEENNWWWWWWWL");
+  EXPECT_EQ(q.table().size(), 6418);
+}
+
+TEST(QLearning, MaskedPlannerNeverCollides) {
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 2));
+  QLearningPlanner q(field, 1, "tuned");
+  q.train({2000, 0}, {}, {});
+  for (const TrainingRecord& r : q.records()) EXPECT_EQ(r.collisions, 0);
+}
+
+}  // namespace
+}  // namespace farlab
