@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "headless/bench_qlearning.h"
 #include "headless/command.h"
 #include "sim/episode.h"
 #include "sim/generation.h"
@@ -45,6 +46,7 @@ void environment_steps(benchmark::State& bench, const Preset* preset) {
 void register_benchmarks() {
   for (const Preset& p : presets())
     benchmark::RegisterBenchmark(fmt::format("environment_steps/{}", p.name).c_str(), environment_steps, &p);
+  register_qlearning_and_oracle_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {

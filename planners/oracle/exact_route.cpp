@@ -57,11 +57,13 @@ Route exact_route(const RouteProblem& problem, bool priority_first) {
         best_mask = mask;
         best_last = last;
       }
-      for (int next = 0; next < n; ++next) {
-        const std::uint32_t bit = std::uint32_t{1} << next;
-        if ((mask & bit) || !allowed(mask, next)) continue;
-        const int length = here + d[last + 1][next + 1];
-        std::uint16_t& slot = best[static_cast<std::size_t>(mask | bit) * n + next];
+      const int* leg = d[last + 1].data() + 1;  // leg[next]: steps from `last` to `next`
+      std::uint16_t* row = best.data();
+      for (std::uint32_t open = full & ~mask; open; open &= open - 1) {
+        const int next = std::countr_zero(open);
+        if (priority_first && !allowed(mask, next)) continue;
+        const int length = here + leg[next];
+        std::uint16_t& slot = row[static_cast<std::size_t>(mask | (std::uint32_t{1} << next)) * n + next];
         if (length < slot) slot = static_cast<std::uint16_t>(length);
       }
     }

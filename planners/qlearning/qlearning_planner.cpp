@@ -115,6 +115,7 @@ std::pair<Action, double> QLearningPlanner::best(const QRow& q, int cell) const 
 void QLearningPlanner::update(int row, Action a, double reward, int next_row, int cell_after) {
   // Eq. 15; a last step has no successor to bootstrap from.
   const double future = next_row < 0 ? 0.0 : params_.discount * best(table_.values(next_row), cell_after).second;
+  ++updates_;
   double& q = table_.values(row)[static_cast<int>(a)];
   q += params_.learning_rate * (reward + future - q);
 }

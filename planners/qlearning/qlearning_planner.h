@@ -40,6 +40,8 @@ class QLearningPlanner final : public Planner {
   std::vector<std::string> extra_columns() const override { return {"states"}; }
 
   const QTable& table() const { return table_; }
+  // Bellman updates (Eq. 15) made so far, replays included.
+  long updates() const { return updates_; }
   double epsilon() const { return epsilon_; }
 
   static std::vector<std::string> presets() { return {"tuned", "paper"}; }
@@ -71,6 +73,7 @@ class QLearningPlanner final : public Planner {
   std::vector<Transition> episode_;
   std::vector<Transition> best_episode_;
   double best_return_ = -std::numeric_limits<double>::infinity();
+  long updates_ = 0;
   std::vector<bool> avoid_none_;
 };
 

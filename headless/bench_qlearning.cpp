@@ -1,0 +1,74 @@
+#include <benchmark/benchmark.h>
+
+#include "headless/bench_qlearning.h"
+#include "planners/oracle/oracle_planner.h"
+#include "planners/qlearning/qlearning_planner.h"
+#include "sim/generation.h"
+
+namespace farlab::headless {
+
+namespace {
+
+std::shared_ptr<const Field> forest8_field() {
+  const Preset& p = *find_preset("forest8");
+  return std::make_shared<const Field>(generate_preset_scenario(p, p.configurations.front(), 1));
+}
+
+// Bellman updates (Eq. 15) per second of the tuned preset, exploration and replays included.
+void qlearning_updates(benchmark::State& bench) {
+  const auto field = forest8_field();
+  long updates = 0;
+  for (auto _ : bench) {
+    QLearningPlanner q(field, 1, "tuned");
+    q.train({20000, 0}, {}, {});
+    updates += q.updates();
+  }
+  bench.counters["updates/s"] = benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
+}
+
+// One whole training of the tuned preset on forest8 with 16 PoIs, as `train` runs it.
+void qlearning_train_forest8(benchmark::State& bench) {
+  const auto field = forest8_field();
+  for (auto _ : bench) {
+    QLearningPlanner q(field, 1, "tuned");
+    q.train({}, {}, {});
+    bench.counters["states"] = q.table().size();
+  }
+}
+
+// The exact oracle (Held-Karp over subsets) at its default limit of 20 PoIs on a 10x10 field.
+void oracle_exact_20_pois(benchmark::State& bench) {
+  GenerationRequest r;
+  r.width = r.height = 10;
+  r.counts = {20, 8, 4};
+  r.seed = 1;
+  const auto field = std::make_shared<const Field>(generate_scenario(r));
+  for (auto _ : bench) {
+    OraclePlanner oracle(field, 1, "best");
+    oracle.train({}, {}, {});
+    bench.counters["exact"] = oracle.exact();
+  }
+}
+
+// The heuristic oracle on the densest Table IV row.
+void oracle_heuristic_forest12_64(benchmark::State& bench) {
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest12"), {64, 32, 16}, 1));
+  for (auto _ : bench) {
+    OraclePlanner oracle(field, 1, "best");
+    oracle.train({}, {}, {});
+  }
+}
+
+}  // namespace
+
+void register_qlearning_and_oracle_benchmarks() {
+  benchmark::RegisterBenchmark("oracle_exact/10x10-20-pois", oracle_exact_20_pois)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("oracle_heuristic/forest12-64-32-16", oracle_heuristic_forest12_64)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("qlearning_updates/forest8", qlearning_updates)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("qlearning_train/forest8-16-8-4", qlearning_train_forest8)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
+}
+
+}  // namespace farlab::headless
