@@ -4,12 +4,7 @@ namespace farlab {
 
 void MetricsTracker::record(const EpisodeState& after, const StepResult& r) {
   reward_ += r.reward;
-  switch (r.part) {
-    case RewardPart::End: parts_.end += r.reward; break;
-    case RewardPart::Poi: parts_.poi += r.reward; break;
-    case RewardPart::Col: parts_.col += r.reward; break;
-    case RewardPart::Pow: parts_.pow += r.reward; break;
-  }
+  parts_.add(r);
   if (r.event == StepEvent::Visit) {
     const int risk = static_cast<int>(field_->pois()[r.poi].risk);
     rescue_step_sum_[risk] += after.steps;

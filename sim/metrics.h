@@ -10,6 +10,16 @@ namespace farlab {
 // The sum of each reward component of Eq. 10 over an episode.
 struct RewardParts {
   double end = 0, poi = 0, col = 0, pow = 0;
+
+  // Adds a step's reward to the component it belongs to.
+  void add(const StepResult& step) {
+    switch (step.part) {
+      case RewardPart::End: end += step.reward; break;
+      case RewardPart::Poi: poi += step.reward; break;
+      case RewardPart::Col: col += step.reward; break;
+      case RewardPart::Pow: pow += step.reward; break;
+    }
+  }
   friend bool operator==(const RewardParts&, const RewardParts&) = default;
 };
 

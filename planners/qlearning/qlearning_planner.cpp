@@ -158,12 +158,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
       update(row, a, r.reward, next_row, s.cell);
       if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row});
       record.reward += r.reward;
-      switch (r.part) {
-        case RewardPart::End: record.reward_parts.end += r.reward; break;
-        case RewardPart::Poi: record.reward_parts.poi += r.reward; break;
-        case RewardPart::Col: record.reward_parts.col += r.reward; break;
-        case RewardPart::Pow: record.reward_parts.pow += r.reward; break;
-      }
+      record.reward_parts.add(r);
       row = next_row;
     }
     // Replaying the episode backwards carries a late reward to the first step in one sweep
