@@ -17,45 +17,21 @@
 #include "sim/atomic_write.h"
 #include "sim/file_error.h"
 #include "sim/json_writer.h"
+#include "tests/sim/temp_dir.h"
 
 namespace farlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder per test, removed afterwards, so a test can check that nothing else appeared in it.
-class TempDir {
+using testing::read_text;
+using testing::write_text;
+
+// A fresh folder per test, removed afterwards.
+class TempDir : public testing::TempDir {
  public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "farlab-scenario-file-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::system_error(errno, std::generic_category(), "mkdtemp");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  std::vector<std::string> names() const {
-    std::vector<std::string> out;
-    for (const auto& entry : fs::directory_iterator(path_)) out.push_back(entry.path().filename().string());
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-
- private:
-  fs::path path_;
+  TempDir() : testing::TempDir("farlab-scenario-file") {}
 };
-
-void write_text(const fs::path& path, std::string_view text) {
-  std::ofstream(path, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
-}
-
-std::string read_text(const fs::path& path) {
-  std::ostringstream out;
-  out << std::ifstream(path, std::ios::binary).rdbuf();
-  return out.str();
-}
 
 // SPEC section 5, verbatim.
 constexpr const char* kSpecScenario = R"({ "format": "farlab-scenario/1",
@@ -398,7 +374,7 @@ const BadInput kBadScenarios[] = {
 };
 // clang-format on
 
-class ScenarioRejection : public testing::TestWithParam<BadInput> {};
+class ScenarioRejection : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(ScenarioRejection, NamesFileFieldAndProblem) {
   const BadInput& c = GetParam();
@@ -421,8 +397,8 @@ TEST_P(ScenarioRejection, NamesFileFieldAndProblem) {
   EXPECT_EQ(dir.names(), std::vector<std::string>{"bad.json"});
 }
 
-INSTANTIATE_TEST_SUITE_P(Malformed, ScenarioRejection, testing::ValuesIn(kBadScenarios),
-                         [](const testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Malformed, ScenarioRejection, ::testing::ValuesIn(kBadScenarios),
+                         [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
 
 // write_file_atomically
 
