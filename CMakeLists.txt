@@ -26,6 +26,8 @@ include(cmake/imgui_backends.cmake)
 
 add_subdirectory(sim)
 add_subdirectory(planners)
+add_subdirectory(render)
+add_subdirectory(experiment)
 add_subdirectory(headless)
 if(FARLAB_BUILD_APP AND EXISTS ${PROJECT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)

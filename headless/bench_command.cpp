@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
 #include "headless/command.h"
 #include "sim/episode.h"
@@ -47,6 +48,7 @@ void register_benchmarks() {
   for (const Preset& p : presets())
     benchmark::RegisterBenchmark(fmt::format("environment_steps/{}", p.name).c_str(), environment_steps, &p);
   register_qlearning_and_oracle_benchmarks();
+  register_ddqn_a2c_ga_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {

@@ -21,5 +21,9 @@ void add_evaluate_command(CLI::App& app, CommandRun& run);
 void add_bench_command(CLI::App& app, CommandRun& run);
 void add_demo_command(CLI::App& app, CommandRun& run);
 void add_train_command(CLI::App& app, CommandRun& run);
+void add_render_command(CLI::App& app, CommandRun& run);
+void add_video_command(CLI::App& app, CommandRun& run);
+void add_plot_command(CLI::App& app, CommandRun& run);
+void add_experiment_command(CLI::App& app, CommandRun& run);
 
 }  // namespace farlab::headless

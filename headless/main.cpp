@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   add_bench_command(app, run);
   add_demo_command(app, run);
   add_train_command(app, run);
+  add_render_command(app, run);
+  add_video_command(app, run);
+  add_plot_command(app, run);
+  add_experiment_command(app, run);
   try {
     app.parse(argc, argv);
     return run();

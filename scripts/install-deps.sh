@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev libabsl-dev
   # window and rendering
   libimgui-dev libstb-dev libglfw3-dev libosmesa6-dev libgl-dev
+  # figure text (DejaVu Sans, read by render/fonts.cpp)
+  fonts-dejavu-core
   # video, virtual display and screenshots (tests, recordings)
   ffmpeg xvfb xdotool x11-apps imagemagick
   # experiments over MPI

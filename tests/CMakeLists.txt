@@ -25,3 +25,31 @@ if(TARGET farlab)
   add_test(NAME app.window_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_smoke.sh $<TARGET_FILE:farlab>)
   set_tests_properties(app.window_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# render: pixel checks on PNGs read back with stb_image, charts, videos, and the render, video and
+# plot commands. render_bench times them (not a test: run it by hand).
+file(GLOB FARLAB_RENDER_TESTS CONFIGURE_DEPENDS render/*_test.cpp)
+add_executable(render_tests ${FARLAB_RENDER_TESTS})
+farlab_defaults(render_tests)
+target_link_libraries(render_tests PRIVATE render render_offscreen planners GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>")
+add_dependencies(render_tests farlab-headless)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(render_bench render/render_bench.cpp)
+farlab_defaults(render_bench)
+target_link_libraries(render_bench PRIVATE render render_offscreen planners benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>")
+add_dependencies(render_bench farlab-headless)
+
+# experiment: the runner's parts (budgets, plans, results.jsonl, Table IV) and the whole of it
+# through farlab-headless: a tiny run, one worker against two, a kill -9 and a resume, a line cut
+# short, and two MPI processes (skipped in a build without MPI).
+file(GLOB FARLAB_EXPERIMENT_TESTS CONFIGURE_DEPENDS experiment/*_test.cpp)
+add_executable(experiment_tests ${FARLAB_EXPERIMENT_TESTS})
+farlab_defaults(experiment_tests)
+target_link_libraries(experiment_tests PRIVATE experiment GTest::gtest_main)
+target_compile_definitions(experiment_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>"
+  FARLAB_MPIEXEC="$<$<BOOL:${FARLAB_MPI}>:${MPIEXEC_EXECUTABLE}>")
+add_dependencies(experiment_tests farlab-headless)
+gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)

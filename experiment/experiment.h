@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+#include "experiment/report.h"
+
+namespace farlab::experiment {
+
+// An experiment as the command line gives it (farlab-headless experiment --help).
+struct ExperimentOptions {
+  bool table4 = false;                 // the paper's grid: forest8, forest10, forest12, every configuration
+  std::vector<std::string> presets;    // --presets: these presets only (implies the grid)
+  std::vector<int> pois;               // --pois: the configurations with these many PoIs only
+  std::string scenarios;               // --scenarios DIR: the *.json scenario files there, by name
+  std::vector<std::string> planners;   // --planners; empty: every planner of the registry
+  std::vector<std::string> preset_of;  // --preset-of PLANNER=PRESET, repeatable
+  std::vector<std::string> budgets;    // --budget PLANNER[:PRESET]=EPISODES or =SECONDSs
+  std::string seeds = "50";            // --seeds N (1..N) or A-B
+  int jobs = 0;                        // worker threads per process; 0: every core
+  std::string out;                     // --out DIR
+  bool resume = false;
+  std::string program = "farlab-headless";  // with its version: written into every line and the manifest
+  std::string command_line;
+};
+
+// How the caller follows an experiment.
+struct ExperimentHooks {
+  std::stop_token stop;  // a stop (Ctrl-C) ends it: running jobs are dropped, finished lines kept
+  // A job finished: `done` of `total` this session (called under a lock, one at a time).
+  std::function<void(std::size_t done, std::size_t total)> progress;
+  std::function<void(const std::string&)> warn;
+};
+
+struct ExperimentOutcome {
+  bool worker = false;  // an MPI rank other than 0: it ran jobs, rank 0 reports
+  std::size_t planned = 0;
+  std::size_t already_done = 0;  // found in results.jsonl (--resume)
+  std::size_t run = 0;           // finished this session
+  bool interrupted = false;
+  double wall_seconds = 0;
+  std::optional<ReportOutcome> report;  // none when no job has finished yet
+};
+
+// Runs an experiment: plans its jobs, skips those results.jsonl already holds (--resume), runs
+// the rest on `jobs` worker threads (and on the other processes of an MPI job), appends each
+// finished job's line to DIR/results.jsonl, then writes the report and DIR/manifest.json.
+// Throws std::invalid_argument for bad options (naming the flag), FileError for a bad
+// results.jsonl, std::runtime_error when a job fails (after the report of what finished).
+ExperimentOutcome run_experiment(const ExperimentOptions& options, const ExperimentHooks& hooks);
+
+}  // namespace farlab::experiment

@@ -1,0 +1,30 @@
+#include "experiment/report.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "experiment/figures.h"
+#include "experiment/results_log.h"
+#include "sim/atomic_write.h"
+
+namespace farlab::experiment {
+
+ReportOutcome write_report(const std::filesystem::path& folder, const PlannerRegistry& registry) {
+  const std::filesystem::path results = folder / "results.jsonl";
+  if (!std::filesystem::is_regular_file(results))
+    throw std::invalid_argument(fmt::format("{}: no results.jsonl (not an experiment folder?)", folder.string()));
+  const ResultsLog log = read_results_log(results);
+  ReportOutcome out;
+  out.warnings = log.warnings;
+  if (log.records.empty()) throw std::invalid_argument(fmt::format("{}: no finished job yet", results.string()));
+  out.table = make_table4(log.records, registry);
+  write_file_atomically(folder / "table4.md", table4_markdown(out.table));
+  out.files.push_back(folder / "table4.md");
+  write_file_atomically(folder / "table4.csv", table4_csv(out.table));
+  out.files.push_back(folder / "table4.csv");
+  for (auto& f : write_figures(folder, out.table, out.warnings)) out.files.push_back(std::move(f));
+  return out;
+}
+
+}  // namespace farlab::experiment

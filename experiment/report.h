@@ -1,0 +1,25 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment/table4.h"
+#include "planners/registry.h"
+
+namespace farlab::experiment {
+
+// What a report wrote.
+struct ReportOutcome {
+  Table4 table;
+  std::vector<std::filesystem::path> files;  // table4.md, table4.csv, the figures
+  std::vector<std::string> warnings;         // a damaged last line, a repeated job, missing fonts
+};
+
+// Reads FOLDER/results.jsonl, without changing it (an experiment may be appending to it), and
+// writes FOLDER/table4.md, table4.csv and the figures (fig7.png, fig8.png, fig9.png for the presets
+// present; scenarios.png for scenario files), each atomically. Throws std::invalid_argument when
+// there is no results.jsonl or no finished job in it, FileError for a bad line.
+ReportOutcome write_report(const std::filesystem::path& folder, const PlannerRegistry& registry);
+
+}  // namespace farlab::experiment

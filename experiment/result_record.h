@@ -1,0 +1,45 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+
+#include "experiment/job.h"
+#include "sim/metrics.h"
+
+namespace farlab::experiment {
+
+inline constexpr std::string_view kResultFormat = "farlab-result/1";
+
+// One finished job, as a line of results.jsonl holds it.
+struct ResultRecord {
+  JobIdentity id;
+  std::string program;   // "farlab-headless 0.1.0"
+  std::string scenario;  // the field's name, e.g. "forest8-16-8-4-s3"
+  TrainingBudget budget;
+  Metrics metrics;  // of the greedy episode after training (SPEC section 3)
+  long episodes_trained = 0;
+  double train_seconds = 0;
+  std::string host;  // the machine that ran it, and its MPI rank (0 alone): for reading timings
+  int rank = 0;
+  // What the planner reports beside its metrics (Planner::summary), e.g. {"exact": true} for the oracle.
+  nlohmann::json summary = nlohmann::json::object();
+};
+
+// The record as one line of results.jsonl: a JSON object on one line, then '\n'. Keys: format,
+// program, preset and configuration (or scenario_file), scenario, seed, planner, planner_preset,
+// budget, SPEC's metrics under their names (coverage, safety, energy, steps, collisions, returned,
+// reward, reward_parts, rescue_step {HR, MR, LR}), episodes_trained, train_seconds, host, rank,
+// and the planner's summary members (exact).
+std::string result_line(const ResultRecord& record);
+
+// Reads a line's object back; throws FileError naming `source` and the field.
+// The metrics read are those a report needs (coverage, safety, energy, steps, collisions,
+// returned, reward); the summary holds every member this reader does not know.
+ResultRecord record_from_json(const nlohmann::json& line, std::string_view source);
+
+// Whether the oracle (or another planner reporting it) proved its route the best; none if not said.
+std::optional<bool> exact_of(const ResultRecord& record);
+
+}  // namespace farlab::experiment

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "experiment/paper_table4.h"
+#include "experiment/result_record.h"
+#include "planners/registry.h"
+
+namespace farlab::experiment {
+
+// A metric over the seeds of one row: the mean and the sample standard deviation (n - 1; 0 for one seed).
+struct MeanStd {
+  double mean = 0;
+  double std = 0;
+};
+
+// One row of Table IV: a planner (with one preset) on one configuration, over its seeds.
+struct Table4Row {
+  std::string preset;                          // the scenario preset; empty for a scenario file
+  std::optional<Configuration> configuration;  // preset rows
+  std::string scenario_file;                   // scenario-file rows
+  std::string planner;
+  std::string planner_preset;
+  int seeds = 0;
+  MeanStd energy, safety, coverage;  // EC, SR, CR
+  int returned = 0;                  // seeds whose UAV landed back on the base
+  std::optional<int> exact;          // seeds whose route was proven best, for a planner that says (the oracle)
+  std::optional<PaperRow> paper;     // the paper's Table IV, beside the qlearning rows
+
+  // The row's field: "forest8" or the scenario file.
+  const std::string& group() const { return preset.empty() ? scenario_file : preset; }
+};
+
+// Table IV's rows from finished jobs, whatever the order of the lines: presets by size, then
+// scenario files by name; configurations hardest first; planners and their presets in the
+// registry's order (the paper's: qlearning, ddqn, a2c, ga, then the oracle), others by name.
+// Means are summed in seed order, so the table is the same bit for bit whatever order the jobs
+// finished in.
+struct Table4 {
+  std::vector<Table4Row> rows;
+  std::vector<std::string> programs;  // the programs that wrote the lines, e.g. "farlab-headless 0.1.0"
+  std::size_t jobs = 0;
+};
+Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry& registry);
+
+// Table IV in Markdown, in the paper's layout (Environment, PoI / fires / obstacles, EC, SR, CR)
+// with a row per planner and preset, the paper's numbers beside the qlearning rows and the
+// oracle's rows marked as the ceiling. Nothing in it depends on timing.
+std::string table4_markdown(const Table4& table);
+// The same rows as CSV, numbers in full precision, one header line.
+std::string table4_csv(const Table4& table);
+
+// Whether the table shows several presets of this planner (then rows and bars name the preset).
+bool several_presets(const Table4& table, const std::string& planner);
+
+}  // namespace farlab::experiment

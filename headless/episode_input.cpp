@@ -1,0 +1,44 @@
+#include "headless/episode_input.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "headless/command.h"
+#include "headless/output_path.h"
+#include "sim/field.h"
+#include "sim/scenario_file.h"
+#include "sim/trajectory_file.h"
+
+namespace farlab::headless {
+
+EpisodeInput read_episode_input(const std::string& scenario_path, const std::string& trajectory_path) {
+  if (scenario_path.empty() && trajectory_path.empty()) throw UsageError("give --scenario FILE or --trajectory FILE");
+  EpisodeInput in;
+  if (!scenario_path.empty()) in.scenario = read_scenario_file(scenario_path);
+  if (trajectory_path.empty()) return in;
+  Trajectory t = read_trajectory_file(trajectory_path);
+  if (!scenario_path.empty() && !(t.scenario == in.scenario))
+    throw UsageError(fmt::format("--trajectory {}: flown on scenario \"{}\", which differs from --scenario {}",
+                                 trajectory_path, t.scenario.name, scenario_path));
+  const Field field(t.scenario);
+  const auto disagreements = trajectory_disagreements(t, replay(field, t.actions));
+  if (!disagreements.empty())
+    throw UsageError(
+        fmt::format("{}: disagrees with the replay of its actions ({})", trajectory_path, disagreements.front()));
+  in.scenario = std::move(t.scenario);
+  in.planner = std::move(t.planner);
+  in.actions = std::move(t.actions);
+  return in;
+}
+
+void check_png_output(std::string_view flag, const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".png")
+    throw UsageError(fmt::format("{} {}: the image is written as PNG: name it *.png", flag, path.string()));
+  check_output_path(flag, path);
+}
+
+}  // namespace farlab::headless

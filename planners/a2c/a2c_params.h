@@ -1,0 +1,23 @@
+#pragma once
+
+namespace farlab {
+
+// The A2C planner's knobs. Defaults are the `tuned` preset; `paper` follows Eqs. 20-21 literally
+// (docs/ddqn_a2c_ga.md).
+struct A2cParams {
+  int episodes = 5000;                 // training episodes when the budget names none
+  int hidden_layers = 2;               // ReLU layers of each network
+  int hidden_units = 64;               // width of each hidden layer
+  double actor_learning_rate = 1e-3;   // beta of Eq. 20 (Adam step size)
+  double critic_learning_rate = 1e-3;  // alpha of Eq. 21 (Adam step size)
+  double gamma = 1.0;                  // discount of the returns (episodes end: the battery bounds them)
+  int environments = 16;               // episodes stepped in lockstep, one batch per update
+  int n_steps = 5;                     // steps per environment per update: n-step returns
+  double entropy_coef = 0.2;           // weight of the policy's entropy bonus
+  double gradient_clip = 0.5;          // cap on each network's gradient norm; 0: none
+  bool mask_actions = true;            // choose only moves that stay in the field off fire and obstacles, L on the base
+  int eval_interval = 10;              // episodes between greedy evaluations for keep_best
+  bool keep_best = true;               // act with the policy whose greedy episode earned the most so far
+};
+
+}  // namespace farlab

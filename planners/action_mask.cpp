@@ -1,0 +1,43 @@
+#include "planners/action_mask.h"
+
+#include <bit>
+
+namespace farlab {
+
+ActionMask::ActionMask(const Field& field, bool enabled) : bits_(field.cell_count(), 0) {
+  for (int cell = 0; cell < field.cell_count(); ++cell) {
+    for (Action a : kAllActions) {
+      bool helps = true;
+      if (enabled) {
+        if (a == Action::Land) {
+          helps = cell == field.base_index();
+        } else {
+          const int to = field.target(cell, a);
+          helps = to >= 0 && !field.blocked(to);
+        }
+      }
+      if (helps) bits_[cell] |= static_cast<std::uint8_t>(1u << static_cast<int>(a));
+    }
+    // A free cell walled in by fire, obstacles and the edge is never reached, but inspect() and
+    // callers asking about any state still need an action there: L (a hover).
+    if (bits_[cell] == 0) bits_[cell] = static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
+  }
+}
+
+int ActionMask::count(int cell) const { return std::popcount(static_cast<unsigned>(bits_[cell])); }
+
+Action best_allowed(const float* values, std::uint8_t allowed) {
+  int best = -1;
+  for (int a = 0; a < kActionCount; ++a)
+    if (((allowed >> a) & 1u) && (best < 0 || values[a] > values[best])) best = a;
+  return static_cast<Action>(best);
+}
+
+Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng) {
+  auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(mask.count(cell))));
+  for (int a = 0; a < kActionCount; ++a)
+    if (mask.allows(cell, static_cast<Action>(a)) && k-- == 0) return static_cast<Action>(a);
+  return Action::Land;  // unreachable: count() bits are set
+}
+
+}  // namespace farlab

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <cstdint>
+
+#include "sim/field.h"
+#include "sim/random.h"
+
+namespace farlab {
+
+// The actions that can help in each cell of a known field (Eq. 9: the map is part of the
+// state): a move that would leave the field or hit fire or an obstacle only costs energy
+// (and safety), and L off the base only hovers. Learners that mask choose among the rest.
+// Every cell keeps at least one action: L on the base, off the base the move back to where the
+// UAV came from, and L in a free cell walled in so that it can never be reached.
+class ActionMask {
+ public:
+  // `enabled` false allows every action everywhere (the unmasked learner).
+  ActionMask(const Field& field, bool enabled);
+
+  bool allows(int cell, Action a) const { return (bits_[cell] >> static_cast<int>(a)) & 1u; }
+  // Bit a set where action a is allowed.
+  std::uint8_t bits(int cell) const { return bits_[cell]; }
+  int count(int cell) const;
+
+ private:
+  std::vector<std::uint8_t> bits_;
+};
+
+// The allowed action with the largest value (the first on ties): greedy Q or policy.
+Action best_allowed(const float* values, std::uint8_t allowed);
+
+// One of the allowed actions of a cell, uniformly (one Rng draw).
+Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng);
+
+}  // namespace farlab

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "planners/action_mask.h"
+#include "planners/ddqn/ddqn_params.h"
+#include "planners/nn/adam.h"
+#include "planners/nn/mlp.h"
+#include "planners/replay/prioritized_replay.h"
+#include "sim/episode.h"
+
+namespace farlab {
+
+// One stored step (Algorithm 2 line 12). States, not observations, are kept: an EpisodeState
+// is a few dozen bytes and its observation planes are rewritten into the batch when drawn,
+// so a memory of 100000 costs megabytes, not gigabytes.
+struct Transition {
+  EpisodeState state;
+  EpisodeState next;
+  Action action = Action::Land;
+  float reward = 0;
+  bool terminal = false;
+};
+
+// The learning half of DDQN: the online network Q(.; theta), the target network Q'(.; theta'),
+// the prioritized replay memory and the Double-DQN gradient step (Eqs. 16-19).
+class DoubleQLearner {
+ public:
+  DoubleQLearner(const Field& field, const ActionMask& mask, const DdqnParams& params, Rng& rng);
+
+  // Stores a transition at the largest priority so far (Algorithm 2 line 12).
+  void remember(const Transition& t);
+  int memory_size() const { return replay_.size(); }
+
+  // One gradient step on a prioritized batch (lines 13-17); returns the batch's mean weighted
+  // loss. Precondition: memory_size() > 0.
+  float update(double beta, Rng& rng);
+  // Q' = Q (line 21).
+  void sync_target() { target_.parameters() = online_.parameters(); }
+
+  // The online network's Q-values of one state, into `q` (kActionCount values).
+  void q_values(const EpisodeState& state, std::span<float> q);
+  // Argmax over the allowed actions of a row of Q-values.
+  Action best_action(int cell, const float* q) const;
+
+  nn::Mlp& online() { return online_; }
+  const nn::Mlp& online() const { return online_; }
+  nn::Mlp& target() { return target_; }
+  const nn::Mlp& target() const { return target_; }
+  nn::Adam& optimizer() { return adam_; }
+  const nn::Adam& optimizer() const { return adam_; }
+
+ private:
+  void write_row(nn::Matrix& m, int row, const EpisodeState& s) const;
+
+  const Field* field_;
+  const ActionMask* mask_;
+  float gamma_, huber_delta_, gradient_clip_;
+  nn::Mlp online_, target_;
+  nn::Adam adam_;
+  PrioritizedReplay replay_;
+  std::vector<Transition> memory_;
+
+  // Reused every step: nothing is allocated per sample.
+  std::vector<int> slots_;
+  std::vector<float> weights_;
+  nn::Matrix obs_, next_obs_, q_gradient_, one_obs_;
+  nn::MlpWorkspace ws_q_, ws_next_online_, ws_next_target_, ws_one_;
+  nn::Vector gradient_;
+};
+
+// Layer widths of a Q-network for a field: observation, hidden layers, one Q-value per action.
+std::vector<int> q_network_sizes(const Field& field, int hidden_layers, int hidden_units);
+
+}  // namespace farlab

@@ -1,0 +1,29 @@
+#include "planners/ga/home_policy.h"
+
+#include "sim/grid_distances.h"
+
+namespace farlab {
+
+HomePolicy::HomePolicy(const Field& field) : field_(&field) {
+  std::vector<std::uint8_t> blocked(field.cell_count());
+  for (int i = 0; i < field.cell_count(); ++i) blocked[i] = field.blocked(i);
+  grid_distances(field.width(), field.height(), blocked, field.base_index(), home_);
+}
+
+Action HomePolicy::act(const EpisodeState& state) const {
+  const Field& f = *field_;
+  for (Action a : {Action::North, Action::East, Action::South, Action::West}) {
+    const int to = f.target(state.cell, a);
+    if (to < 0 || f.blocked(to)) continue;
+    const int poi = f.poi_at(to);
+    if (poi >= 0 && !state.visited.contains(poi)) return a;
+  }
+  if (state.cell == f.base_index() || home_[state.cell] < 0) return Action::Land;
+  for (Action a : {Action::North, Action::East, Action::South, Action::West}) {
+    const int to = f.target(state.cell, a);
+    if (to >= 0 && !f.blocked(to) && home_[to] == home_[state.cell] - 1) return a;
+  }
+  return Action::Land;  // unreachable: a cell at distance d > 0 has a neighbour at d - 1
+}
+
+}  // namespace farlab

@@ -1,0 +1,47 @@
+#include "planners/replay/prioritized_replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace farlab {
+
+PrioritizedReplay::PrioritizedReplay(int capacity, double alpha, double priority_epsilon)
+    : tree_(capacity), alpha_(alpha), priority_epsilon_(priority_epsilon) {
+  if (!(alpha >= 0) || !(priority_epsilon > 0))
+    throw std::invalid_argument("PrioritizedReplay: alpha must be >= 0 and epsilon > 0");
+}
+
+int PrioritizedReplay::add() {
+  const int slot = next_;
+  next_ = (next_ + 1) % capacity();
+  size_ = std::min(size_ + 1, capacity());
+  tree_.set(slot, max_priority_);
+  return slot;
+}
+
+void PrioritizedReplay::update(int slot, double td_error) {
+  // A diverged network's error (inf, NaN) keeps the slot at the largest priority instead.
+  const double p =
+      std::isfinite(td_error) ? std::pow(std::abs(td_error) + priority_epsilon_, alpha_) : max_priority_;  // Eq. 16
+  if (!std::isfinite(p)) return;
+  tree_.set(slot, p);
+  max_priority_ = std::max(max_priority_, p);
+}
+
+double PrioritizedReplay::weight(int slot, double beta) const {
+  // w_i / max_j w_j = (N Pb(i))^-beta / (N Pb_min)^-beta = (p_min / p_i)^beta.
+  return std::pow(tree_.min() / tree_.get(slot), beta);
+}
+
+void PrioritizedReplay::sample(double beta, Rng& rng, std::span<int> slots, std::span<float> weights) const {
+  const auto count = slots.size();
+  const double slice = tree_.total() / static_cast<double>(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const int slot = tree_.find(slice * (static_cast<double>(i) + rng.uniform()));  // Eq. 17
+    slots[i] = slot;
+    weights[i] = static_cast<float>(weight(slot, beta));
+  }
+}
+
+}  // namespace farlab

@@ -1,0 +1,22 @@
+# render: scenes, trajectories and charts drawn into Dear ImGui draw lists (sim + imgui, no
+# window, no GL context), and the PNG and video writers.
+# render_offscreen: the OSMesa offscreen target and the frame helper that draws one ImGui frame
+# into it with the OpenGL3 backend. It links libOSMesa, which exports the GL functions the
+# backend calls: only executables without a window link it, never together with libGL.
+set(FARLAB_RENDER_OFFSCREEN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/offscreen_target.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/offscreen_renderer.cpp)
+file(GLOB FARLAB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM FARLAB_RENDER_SOURCES ${FARLAB_RENDER_OFFSCREEN_SOURCES})
+
+set(FARLAB_FONT_DIR /usr/share/fonts/truetype/dejavu
+  CACHE PATH "Folder holding DejaVuSans.ttf and DejaVuSans-Bold.ttf (Debian fonts-dejavu-core)")
+
+add_library(render STATIC ${FARLAB_RENDER_SOURCES})
+farlab_defaults(render)
+target_link_libraries(render PUBLIC sim imgui)
+target_compile_definitions(render PRIVATE FARLAB_FONT_DIR="${FARLAB_FONT_DIR}")
+
+pkg_check_modules(FARLAB_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(render_offscreen STATIC ${FARLAB_RENDER_OFFSCREEN_SOURCES})
+farlab_defaults(render_offscreen)
+target_link_libraries(render_offscreen PUBLIC render PRIVATE imgui_opengl3_backend PkgConfig::FARLAB_OSMESA)

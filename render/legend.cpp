@@ -1,0 +1,196 @@
+#include "render/legend.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "render/marks.h"
+#include "render/text.h"
+
+namespace farlab::render {
+
+namespace {
+
+struct LegendMetrics {
+  float px, swatch, gap, spacing, pad, row;
+};
+
+LegendMetrics metrics_of(const Fonts& fonts) {
+  const float px = fonts.px(TextRole::Label);
+  return {px,
+          std::round(1.35f * px),
+          std::round(0.45f * px),
+          std::round(1.1f * px),
+          std::round(0.6f * px),
+          std::round(1.6f * px)};
+}
+
+float swatch_width(LegendSymbol s, const LegendMetrics& m) {
+  switch (s) {
+    case LegendSymbol::Path:
+    case LegendSymbol::Line:
+    case LegendSymbol::FaintLine:
+    case LegendSymbol::ValueHeat: return std::round(2.2f * m.swatch);
+    default: return m.swatch;
+  }
+}
+
+float item_width(const LegendItem& item, const LegendMetrics& m, const Fonts& fonts) {
+  return swatch_width(item.symbol, m) + m.gap + text_size(fonts, TextRole::Label, item.label).x;
+}
+
+// Entries per row, filled greedily to the width.
+std::vector<std::vector<std::size_t>> wrap(std::span<const LegendItem> items, float room, const LegendMetrics& m,
+                                           const Fonts& fonts) {
+  std::vector<std::vector<std::size_t>> rows;
+  float x = 0;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const float w = item_width(items[i], m, fonts);
+    if (rows.empty() || (x + m.spacing + w > room && !rows.back().empty())) {
+      rows.emplace_back();
+      x = -m.spacing;
+    }
+    rows.back().push_back(i);
+    x += m.spacing + w;
+  }
+  return rows;
+}
+
+// As few rows as fit the width, then as narrow as those rows allow: rows of even length
+// rather than a full one and a stub.
+std::vector<std::vector<std::size_t>> rows_of(std::span<const LegendItem> items, float max_width,
+                                              const LegendMetrics& m, const Fonts& fonts) {
+  const float room = max_width - 2 * m.pad;
+  const std::size_t count = wrap(items, room, m, fonts).size();
+  float lo = 0, hi = room;
+  for (const LegendItem& item : items) lo = std::max(lo, item_width(item, m, fonts));
+  if (lo >= hi) return wrap(items, room, m, fonts);
+  for (int i = 0; i < 24; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (wrap(items, mid, m, fonts).size() <= count ? hi : lo) = mid;
+  }
+  return wrap(items, hi, m, fonts);
+}
+
+void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, const LegendMetrics& m,
+                 const Fonts& fonts) {
+  const float s = m.swatch;
+  const ImVec2 mid(min.x + 0.5f * w, min.y + 0.5f * s);
+  switch (item.symbol) {
+    case LegendSymbol::Fire: draw_fire(dl, min, s); break;
+    case LegendSymbol::Obstacle: draw_obstacle(dl, min, s); break;
+    case LegendSymbol::Base: draw_base(dl, min, s); break;
+    case LegendSymbol::HighRiskPoi: draw_poi(dl, min, s, Risk::High, false, {}, fonts); break;
+    case LegendSymbol::ModerateRiskPoi: draw_poi(dl, min, s, Risk::Moderate, false, {}, fonts); break;
+    case LegendSymbol::LowRiskPoi: draw_poi(dl, min, s, Risk::Low, false, {}, fonts); break;
+    case LegendSymbol::Rescued: {
+      // A neutral disc: the ring and the number say "rescued at this step", whatever the class.
+      const ImVec2 c(min.x + 0.5f * s, min.y + 0.5f * s);
+      dl->AddCircle(c, 0.41f * s, im(palette::kRescuedRing), 32, std::max(1.5f, 0.065f * s));
+      dl->AddCircleFilled(c, 0.30f * s, im(palette::kMutedInk), 32);
+      Fonts small = fonts;
+      small.size[static_cast<int>(TextRole::Strong)] = 0.36f * s;
+      draw_text(dl, small, TextRole::Strong, c, im(0xFFFFFF), "n", Align::Centre, Align::Centre);
+      break;
+    }
+    case LegendSymbol::Path: {
+      const float t = std::max(2.0f, 0.12f * s);
+      const int pieces = 12;
+      for (int i = 0; i < pieces; ++i) {
+        const float x0 = min.x + w * i / pieces, x1 = min.x + w * (i + 1) / pieces;
+        dl->AddLine(ImVec2(x0, mid.y), ImVec2(x1 + 0.5f, mid.y), im(path_color((i + 0.5f) / pieces)), t);
+      }
+      draw_arrowhead(dl, ImVec2(min.x + 0.62f * w, mid.y), ImVec2(1, 0), 0.42f * s, 0.38f * s, im(path_color(0.6f)));
+      break;
+    }
+    case LegendSymbol::Collision: draw_collision(dl, ImVec2(min.x + 0.5f * s, mid.y), 1.6f * s); break;
+    case LegendSymbol::Uav: draw_uav(dl, min, s); break;
+    case LegendSymbol::GreedyArrow: {
+      const ImU32 c = im(palette::kArrow);
+      dl->AddLine(ImVec2(min.x + 0.1f * s, mid.y), ImVec2(min.x + 0.6f * s, mid.y), c, std::max(1.5f, 0.08f * s));
+      draw_arrowhead(dl, ImVec2(min.x + 0.92f * s, mid.y), ImVec2(1, 0), 0.38f * s, 0.4f * s, c);
+      break;
+    }
+    case LegendSymbol::ValueHeat:
+      dl->AddRectFilledMultiColor(min, ImVec2(min.x + w, min.y + s), im(palette::kValueLow), im(palette::kValueHigh),
+                                  im(palette::kValueHigh), im(palette::kValueLow));
+      dl->AddRect(min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
+      break;
+    case LegendSymbol::Bar:
+      dl->AddRectFilled(ImVec2(min.x, min.y + 0.1f * s), ImVec2(min.x + s, min.y + 0.9f * s), im(item.color));
+      break;
+    case LegendSymbol::Line:
+      dl->AddLine(ImVec2(min.x, mid.y), ImVec2(min.x + w, mid.y), im(item.color), std::max(2.0f, 0.16f * s));
+      break;
+    case LegendSymbol::FaintLine:
+      dl->AddLine(ImVec2(min.x, mid.y), ImVec2(min.x + w, mid.y), im(item.color, 90), std::max(1.0f, 0.07f * s));
+      break;
+  }
+}
+
+}  // namespace
+
+std::vector<LegendItem> scene_legend(const Scene& scene) {
+  const Field& field = *scene.field;
+  std::vector<LegendItem> items;
+  if (!field.scenario().fires.empty()) items.push_back({LegendSymbol::Fire, "Fire"});
+  if (!field.scenario().obstacles.empty()) items.push_back({LegendSymbol::Obstacle, "Obstacle"});
+  items.push_back({LegendSymbol::Base, "Base station"});
+  constexpr std::array<LegendSymbol, kRiskCount> symbol = {LegendSymbol::HighRiskPoi, LegendSymbol::ModerateRiskPoi,
+                                                           LegendSymbol::LowRiskPoi};
+  for (Risk r : kAllRisks)
+    if (field.count(r) > 0)
+      items.push_back(
+          {symbol[static_cast<int>(r)], std::string(risk_name(r)) + " PoI (" + std::to_string(field.count(r)) + ")"});
+  if (std::any_of(scene.rescue_step.begin(), scene.rescue_step.end(), [](int s) { return s >= 0; }))
+    items.push_back({LegendSymbol::Rescued, scene.number_rescues ? "Rescued (step n)" : "Rescued"});
+  if (scene.path.size() > 1)
+    items.push_back({LegendSymbol::Path, "Path, step 0 \u2192 " + std::to_string(scene.path_steps)});
+  if (!scene.collisions.empty()) items.push_back({LegendSymbol::Collision, "Collision"});
+  if (scene.uav) items.push_back({LegendSymbol::Uav, "UAV"});
+  if (scene.overlay && !scene.overlay->arrows.empty()) items.push_back({LegendSymbol::GreedyArrow, "Greedy action"});
+  if (scene.overlay)
+    if (const auto range = value_range(*scene.overlay)) {
+      char text[96];
+      std::snprintf(text, sizeof text, "Value %.3g \u2013 %.3g", range->first, range->second);
+      items.push_back({LegendSymbol::ValueHeat, text});
+    }
+  return items;
+}
+
+ImVec2 legend_size(std::span<const LegendItem> items, float max_width, const Fonts& fonts) {
+  if (items.empty()) return {0, 0};
+  const LegendMetrics m = metrics_of(fonts);
+  float widest = 0;
+  const auto rows = rows_of(items, max_width, m, fonts);
+  for (const auto& row : rows) {
+    float w = -m.spacing;
+    for (std::size_t i : row) w += m.spacing + item_width(items[i], m, fonts);
+    widest = std::max(widest, w);
+  }
+  return {std::ceil(widest + 2 * m.pad), std::ceil(rows.size() * m.row - (m.row - m.swatch) + 2 * m.pad)};
+}
+
+void draw_legend(ImDrawList* dl, ImVec2 min, float max_width, std::span<const LegendItem> items, const Fonts& fonts) {
+  if (items.empty()) return;
+  const LegendMetrics m = metrics_of(fonts);
+  const ImVec2 size = legend_size(items, max_width, fonts);
+  dl->AddRect(ImVec2(min.x + 0.5f, min.y + 0.5f), ImVec2(min.x + size.x - 0.5f, min.y + size.y - 0.5f),
+              im(palette::kLegendBox), 0, 0, 1.0f);
+  float y = min.y + m.pad;
+  for (const auto& row : rows_of(items, max_width, m, fonts)) {
+    float x = min.x + m.pad;
+    for (std::size_t i : row) {
+      const float w = swatch_width(items[i].symbol, m);
+      draw_swatch(dl, items[i], ImVec2(x, y), w, m, fonts);
+      x += w + m.gap;
+      draw_text(dl, fonts, TextRole::Label, ImVec2(x, y + 0.5f * m.swatch), im(palette::kInk), items[i].label,
+                Align::Start, Align::Centre);
+      x += text_size(fonts, TextRole::Label, items[i].label).x + m.spacing;
+    }
+    y += m.row;
+  }
+}
+
+}  // namespace farlab::render

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <imgui.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/fonts.h"
+#include "render/palette.h"
+#include "render/scene.h"
+
+namespace farlab::render {
+
+// The symbol a legend entry shows: a scene mark, or a chart's line or bar colour.
+enum class LegendSymbol {
+  Fire,
+  Obstacle,
+  Base,
+  HighRiskPoi,
+  ModerateRiskPoi,
+  LowRiskPoi,
+  Rescued,
+  Path,
+  Collision,
+  Uav,
+  GreedyArrow,
+  ValueHeat,
+  Bar,        // a filled block of `color`
+  Line,       // a bold line of `color`
+  FaintLine,  // a thin, pale line of `color`
+};
+
+struct LegendItem {
+  LegendSymbol symbol;
+  std::string label;
+  Rgb color = 0;
+};
+
+// The entries for what a scene shows: each kind of cell and PoI present, rescues, the path
+// and collisions if there are any, the UAV, the overlay.
+std::vector<LegendItem> scene_legend(const Scene& scene);
+
+// The size of the boxed legend, its entries flowing into rows no wider than `max_width`.
+ImVec2 legend_size(std::span<const LegendItem> items, float max_width, const Fonts& fonts);
+// Draws the boxed legend with its top-left corner at `min`, on the figure's paper (the box is
+// not filled).
+void draw_legend(ImDrawList* dl, ImVec2 min, float max_width, std::span<const LegendItem> items, const Fonts& fonts);
+
+}  // namespace farlab::render

@@ -1,0 +1,109 @@
+#include "render/marks.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "render/palette.h"
+#include "render/text.h"
+
+namespace farlab::render {
+
+namespace {
+
+ImVec2 point(ImVec2 min, float size, float fx, float fy) { return {min.x + fx * size, min.y + fy * size}; }
+
+// A teardrop: a circle of radius r at (cx, cy) (fractions of the square) drawn up to a tip
+// at height tip_y. Points run clockwise on screen, as ImGui's anti-aliased fill wants.
+void add_teardrop(ImDrawList* dl, ImVec2 min, float size, float cx, float cy, float r, float tip_y, ImU32 color) {
+  const float d = cy - tip_y;
+  const float a = std::asin(r / d);  // tangent points from the tip
+  dl->PathLineTo(point(min, size, cx, tip_y));
+  dl->PathArcTo(point(min, size, cx, cy), r * size, -a, std::numbers::pi_v<float> + a, 24);
+  dl->PathFillConvex(color);
+}
+
+}  // namespace
+
+void draw_fire(ImDrawList* dl, ImVec2 min, float size) {
+  dl->AddRectFilled(min, point(min, size, 1, 1), im(palette::kFire));
+  add_teardrop(dl, min, size, 0.5f, 0.60f, 0.25f, 0.10f, im(palette::kFlame));
+  // The core covers the cell's centre, the colour a test finds there.
+  add_teardrop(dl, min, size, 0.5f, 0.66f, 0.13f, 0.33f, im(palette::kFlameCore));
+}
+
+void draw_obstacle(ImDrawList* dl, ImVec2 min, float size) {
+  dl->AddRectFilled(min, point(min, size, 1, 1), im(palette::kObstacle));
+}
+
+void draw_base(ImDrawList* dl, ImVec2 min, float size) {
+  dl->AddRectFilled(min, point(min, size, 1, 1), im(palette::kBase));
+  const ImU32 ink = im(palette::kBaseMark);
+  // A helipad: a ring and an H, drawn as shapes so no font is needed.
+  dl->AddCircle(point(min, size, 0.5f, 0.5f), 0.36f * size, ink, 48, std::max(1.5f, 0.055f * size));
+  dl->AddRectFilled(point(min, size, 0.36f, 0.32f), point(min, size, 0.43f, 0.68f), ink);
+  dl->AddRectFilled(point(min, size, 0.57f, 0.32f), point(min, size, 0.64f, 0.68f), ink);
+  dl->AddRectFilled(point(min, size, 0.43f, 0.465f), point(min, size, 0.57f, 0.535f), ink);
+}
+
+void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, std::string_view label,
+              const Fonts& fonts) {
+  const ImVec2 c = point(min, size, 0.5f, 0.5f);
+  const Rgb color = risk_color(risk);
+  if (rescued) dl->AddCircle(c, 0.405f * size, im(palette::kRescuedRing), 48, std::max(1.5f, 0.05f * size));
+  dl->AddCircleFilled(c, 0.30f * size, im(color), 48);
+  // A darker rim keeps the disc's edge crisp in print against any neighbour.
+  dl->AddCircle(c, 0.30f * size, im(mix(color, 0x000000, 0.35f)), 48, std::max(1.0f, 0.025f * size));
+  if (!rescued) return;
+  const ImU32 white = im(0xFFFFFF);
+  if (label.empty()) {
+    const std::array<ImVec2, 3> check = {point(min, size, 0.37f, 0.51f), point(min, size, 0.46f, 0.60f),
+                                         point(min, size, 0.64f, 0.40f)};
+    dl->AddPolyline(check.data(), 3, white, 0, std::max(1.5f, 0.07f * size));
+    return;
+  }
+  // The number fits the disc: shrink the strong font for long labels or small cells.
+  Fonts fit = fonts;
+  const float room = 0.50f * size;
+  float px = std::min(fonts.px(TextRole::Strong), 0.36f * size);
+  fit.size[static_cast<int>(TextRole::Strong)] = px;
+  const float width = text_size(fit, TextRole::Strong, label).x;
+  if (width > room) fit.size[static_cast<int>(TextRole::Strong)] = px * room / width;
+  draw_text(dl, fit, TextRole::Strong, c, white, label, Align::Centre, Align::Centre);
+}
+
+void draw_uav(ImDrawList* dl, ImVec2 min, float size) {
+  const ImU32 body = im(palette::kUav);
+  const float arm = std::max(1.5f, 0.07f * size);
+  const std::array<ImVec2, 4> rotors = {point(min, size, 0.22f, 0.22f), point(min, size, 0.78f, 0.22f),
+                                        point(min, size, 0.78f, 0.78f), point(min, size, 0.22f, 0.78f)};
+  dl->AddLine(rotors[0], rotors[2], body, arm);
+  dl->AddLine(rotors[1], rotors[3], body, arm);
+  for (const ImVec2& r : rotors) {
+    dl->AddCircleFilled(r, 0.16f * size, im(palette::kUavRotor, 230), 32);
+    dl->AddCircle(r, 0.16f * size, body, 32, std::max(1.0f, 0.035f * size));
+  }
+  dl->AddRectFilled(point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), body, 0.05f * size);
+}
+
+void draw_collision(ImDrawList* dl, ImVec2 centre, float size) {
+  const float h = 0.14f * size;
+  const float t = std::max(2.0f, 0.075f * size);
+  for (const auto& [color, thickness] :
+       {std::pair{im(0xFFFFFF), t + std::max(2.0f, 0.05f * size)}, std::pair{im(palette::kCollision), t}}) {
+    dl->AddLine(ImVec2(centre.x - h, centre.y - h), ImVec2(centre.x + h, centre.y + h), color, thickness);
+    dl->AddLine(ImVec2(centre.x - h, centre.y + h), ImVec2(centre.x + h, centre.y - h), color, thickness);
+  }
+}
+
+void draw_arrowhead(ImDrawList* dl, ImVec2 tip, ImVec2 d, float length, float width, ImU32 color) {
+  const ImVec2 back(tip.x - d.x * length, tip.y - d.y * length);
+  const ImVec2 side(-d.y * 0.5f * width, d.x * 0.5f * width);
+  // Clockwise on screen for the anti-aliased fill: tip, then the side to the right of travel.
+  const ImVec2 right(back.x + side.x, back.y + side.y), left(back.x - side.x, back.y - side.y);
+  const ImVec2 pts[3] = {tip, right, left};
+  dl->AddConvexPolyFilled(pts, 3, color);
+}
+
+}  // namespace farlab::render

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <imgui.h>
+
+#include <string_view>
+
+#include "render/fonts.h"
+#include "sim/risk.h"
+
+namespace farlab::render {
+
+// The symbols of a scene, each drawn into a square of side `size` with top-left corner `min`,
+// so that the legend draws the very marks the field shows.
+
+void draw_fire(ImDrawList* dl, ImVec2 min, float size);
+void draw_obstacle(ImDrawList* dl, ImVec2 min, float size);
+void draw_base(ImDrawList* dl, ImVec2 min, float size);
+// A PoI of a risk class; a rescued one gets a ring and, inside, `label` (the step it was
+// reached at) or a check mark when `label` is empty.
+void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, std::string_view label,
+              const Fonts& fonts);
+void draw_uav(ImDrawList* dl, ImVec2 min, float size);
+// A cross centred on `centre` (a cell's side): where the UAV hit fire or an obstacle.
+void draw_collision(ImDrawList* dl, ImVec2 centre, float size);
+// A filled arrowhead with its tip at `tip`, pointing along the unit vector `direction`.
+void draw_arrowhead(ImDrawList* dl, ImVec2 tip, ImVec2 direction, float length, float width, ImU32 color);
+
+}  // namespace farlab::render

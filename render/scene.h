@@ -1,0 +1,56 @@
+#pragma once
+
+#include <imgui.h>
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "render/field_view.h"
+#include "render/fonts.h"
+#include "sim/field.h"
+#include "sim/trajectory.h"
+
+namespace farlab::render {
+
+// What a learner offers to draw, per cell (Field::index): the greedy action, none where it has
+// none, and its value, NaN where unknown. Either may be empty. Plain data so that render does
+// not depend on planners: the caller converts Planner::inspect's result.
+struct CellOverlay {
+  std::vector<std::optional<Action>> arrows;
+  std::vector<double> value;
+};
+
+// The UAV, on `from`, tried to fly into the fire or obstacle cell `into` at `step`.
+struct CollisionMark {
+  Cell from;
+  Cell into;
+  int step = 0;
+};
+
+// Everything a scene picture shows, as plain data: the window and the headless renderer
+// both build one from their state and draw it with draw_scene.
+struct Scene {
+  const Field* field = nullptr;
+  std::vector<Cell> path;  // cells flown in step order, the start first; none: no path drawn
+  int path_steps = 0;      // steps the colour ramp spans: the whole episode, so a partial path keeps its colours
+  std::vector<CollisionMark> collisions;
+  std::vector<int> rescue_step;  // per PoI: the step it was visited at, or -1; empty: none visited
+  std::optional<Cell> uav;       // where the UAV is drawn; none: not drawn
+  std::optional<CellOverlay> overlay;
+  bool number_rescues = true;  // the step inside each visited PoI; false: a check mark
+};
+
+// The scene of the episode `actions` fly from the base, after `step` steps (all of them for
+// step < 0), with the UAV where it is then. No actions: the field alone, the UAV on the base.
+Scene episode_scene(const Field& field, std::span<const Action> actions, int step = -1);
+
+// Draws the scene's field into `view`: free cells paper white (unless `background` is false:
+// drawn on paper already), the other cells, value heat, grid, greedy arrows, path and
+// collisions, PoIs, UAV, in that order.
+void draw_scene(ImDrawList* dl, const FieldView& view, const Scene& scene, const Fonts& fonts, bool background = true);
+
+// The lowest and highest finite value of an overlay, if it has any.
+std::optional<std::pair<double, double>> value_range(const CellOverlay& overlay);
+
+}  // namespace farlab::render

@@ -1,0 +1,112 @@
+#include "planners/ga/ga_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "planners/ga/parallel_for.h"
+#include "tests/planners/planner_checks.h"
+#include "tests/planners/small_field.h"
+#include "tests/sim/ascii_field.h"
+
+namespace farlab {
+namespace {
+
+testing::MakePlanner make_ga() {
+  return [](std::uint64_t seed) { return std::make_unique<GaPlanner>(testing::small_learning_field(), seed, "tuned"); };
+}
+
+TEST(Ga, LearnsTheSmallFieldToFullCoverageAndReturns) {
+  GaPlanner p(testing::small_learning_field(), 1, "tuned");
+  p.train({}, {}, {});
+  EXPECT_TRUE(p.converged());  // stopped by the patience rule, not the generation cap
+  const Metrics m = testing::greedy_metrics(p);
+  EXPECT_EQ(m.coverage, 1.0);
+  EXPECT_EQ(m.safety, 1.0);
+  EXPECT_TRUE(m.returned);
+  // One record per generation, the fittest genome's episode: its reward is the best fitness.
+  ASSERT_FALSE(p.records().empty());
+  EXPECT_EQ(p.records().back().reward, p.records().back().extra[0]);
+  EXPECT_EQ(p.records().back().reward, m.reward);
+}
+
+TEST(Ga, ResultsDoNotDependOnTheThreadCount) {
+  GaPlanner one(testing::small_learning_field(), 4, "tuned"), many(testing::small_learning_field(), 4, "tuned");
+  one.parameters().set("threads", "1");
+  many.parameters().set("threads", "3");
+  one.train({60, 0}, {}, {});
+  many.train({60, 0}, {}, {});
+  nlohmann::json a = one.save(), b = many.save();
+  a["parameters"].erase("threads");
+  b["parameters"].erase("threads");
+  EXPECT_EQ(a, b);
+}
+
+TEST(Ga, DeterministicForASeedAndRoundTripsThroughJson) { testing::expect_deterministic_and_round_trip(make_ga(), 30); }
+
+TEST(Ga, HonoursBudgetsProgressAndStop) {
+  testing::expect_budget_progress_and_stop([](std::uint64_t seed) {
+    auto p = std::make_unique<GaPlanner>(testing::small_learning_field(), seed, "tuned");
+    p->parameters().set("patience", "100000000");  // so that only the budgets end training
+    return p;
+  });
+}
+
+TEST(Ga, MaskedDecodingSkipsUselessGenesAndRawDecodingFliesThem) {
+  // B P F over a free row: east visits the PoI, east again hits the fire; L off the base hovers.
+  const Field f(testing::ascii_field({"BPF", "..."}));
+  const HomePolicy home(f);
+  const ActionMask masked(f, true), raw(f, false);
+  const std::vector<Gene> genes = {1, 1, 4, 3, 4};  // E E L W L
+  const GenomeFlight skip = genome_flight({&f, &masked, &home}, genes);
+  EXPECT_EQ(skip.actions, (std::vector<Action>{Action::East, Action::West, Action::Land}));
+  const GenomeFlight all = genome_flight({&f, &raw, &home}, genes);
+  EXPECT_EQ(all.actions, (std::vector<Action>{Action::East, Action::East, Action::Land, Action::West, Action::Land}));
+  EXPECT_DOUBLE_EQ(genome_fitness({&f, &masked, &home}, genes), skip.reward);
+  // Out of genes in the air: the home policy lands it.
+  const GenomeFlight cut = genome_flight({&f, &masked, &home}, std::vector<Gene>{1});
+  EXPECT_EQ(cut.actions, (std::vector<Action>{Action::East, Action::West, Action::Land}));
+}
+
+TEST(Ga, OffTheEvolvedFlightItGoesHomeAndLands) {
+  GaPlanner p(testing::small_learning_field(), 1, "tuned");
+  p.train({5, 0}, {}, {});
+  EpisodeState s = start_episode(p.field());
+  s.steps = 3;  // a state the best flight never had
+  s.cell = p.field().index({4, 0});
+  for (int k = 0; k < 30 && !s.done(); ++k) step(p.field(), s, p.act(s));
+  EXPECT_TRUE(s.done());
+  EXPECT_EQ(s.end, EpisodeEnd::Landed);
+  EXPECT_EQ(s.collisions, 0);
+}
+
+TEST(ActionMask, AllowsOnlyHelpfulActionsAndNeverNone) {
+  // (0,2) is walled in by the obstacle above, the fire beside it and the edges.
+  const Field f(testing::ascii_field({"B.F", "O..", ".F."}));
+  const ActionMask mask(f, true), all(f, false);
+  EXPECT_EQ(mask.bits(f.index({0, 0})), 0b10010);  // E and L on the base
+  EXPECT_EQ(mask.bits(f.index({1, 0})), 0b01100);  // S, W: not into the fire, not off the field, no L
+  EXPECT_EQ(mask.bits(f.index({0, 2})), 0b10000);  // unreachable: L only
+  for (int cell = 0; cell < f.cell_count(); ++cell) {
+    EXPECT_GE(mask.count(cell), 1);
+    EXPECT_EQ(all.count(cell), kActionCount);
+  }
+  Rng rng(1);
+  for (int k = 0; k < 100; ++k) EXPECT_TRUE(mask.allows(1, random_allowed_action(mask, 1, rng)));
+}
+
+TEST(ParallelFor, RunsEveryIndexOnceOverManyRounds) {
+  ParallelFor pool(3);
+  EXPECT_EQ(pool.threads(), 3);
+  std::vector<int> hits(1000);
+  for (int round = 0; round < 50; ++round) {
+    std::vector<std::atomic<int>> count(1000);
+    pool.run(1000, [&](int i) { count[i].fetch_add(1); });
+    for (int i = 0; i < 1000; ++i) hits[i] += count[i].load();
+  }
+  for (int h : hits) EXPECT_EQ(h, 50);
+  pool.run(0, [](int) { FAIL(); });
+}
+
+}  // namespace
+}  // namespace farlab

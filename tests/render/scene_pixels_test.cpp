@@ -1,0 +1,178 @@
+#include <gtest/gtest.h>
+
+#include "render/offscreen_renderer.h"
+#include "render/palette.h"
+#include "render/png_file.h"
+#include "render/scene_figure.h"
+#include "sim/field.h"
+#include "tests/render/render_test_support.h"
+
+namespace farlab {
+namespace {
+
+using namespace render;
+
+// A 6x5 field: base (0, 0), fire (3, 1), obstacle (5, 4); PoIs HR (3, 2), MR (1, 1), LR (0, 4).
+Scenario small_scenario() {
+  Scenario s;
+  s.name = "pixels";
+  s.width = 6;
+  s.height = 5;
+  s.fires = {{3, 1}};
+  s.obstacles = {{5, 4}};
+  s.pois = {{3, 2}, {1, 1}, {0, 4}};
+  return s;
+}
+
+// East along the top row into the fire (a collision), back, down the left column to the LR PoI,
+// back up and land: 16 steps.
+std::vector<Action> small_flight() {
+  using A = Action;
+  return {A::East,  A::East,  A::East,  A::South, A::West,  A::West,  A::West,  A::South,
+          A::South, A::South, A::South, A::North, A::North, A::North, A::North, A::Land};
+}
+
+class ScenePixels : public testing::TempFolderTest {
+ protected:
+  // Renders a figure to a PNG, reads it back and returns it with the field's place in it.
+  std::pair<Image, FieldView> render_figure(const SceneFigure& figure, int w = 900, int h = 900) {
+    OffscreenRenderer renderer(w, h);
+    EXPECT_TRUE(renderer.fonts().true_type) << renderer.font_warning();
+    const FieldView view = layout_scene_figure(ImVec2(0, 0), ImVec2(w, h), figure, renderer.fonts()).field;
+    write_png_file(path("figure.png"), renderer.render([&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
+      draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts);
+    }));
+    return {testing::load_png(path("figure.png")), view};
+  }
+
+  static std::uint32_t at(const Image& image, const FieldView& v, Cell c, float fx, float fy) {
+    const ImVec2 p = v.at(c, fx, fy);
+    return image.rgb(static_cast<int>(p.x), static_cast<int>(p.y));
+  }
+};
+
+TEST_F(ScenePixels, CellsArePaintedAsTheSceneSays) {
+  const Field field(small_scenario());
+  ASSERT_EQ(field.pois()[0].risk, Risk::High);
+  ASSERT_EQ(field.pois()[1].risk, Risk::Moderate);
+  ASSERT_EQ(field.pois()[2].risk, Risk::Low);
+  const auto [image, v] = render_figure(episode_figure(field, {}, ""));
+  ASSERT_EQ(image.width, 900);
+  ASSERT_GE(v.cell, 60);
+  EXPECT_TRUE(testing::near_color(at(image, v, {3, 1}, 0.5f, 0.5f), palette::kFlameCore));
+  EXPECT_TRUE(testing::near_color(at(image, v, {3, 1}, 0.1f, 0.1f), palette::kFire));
+  EXPECT_TRUE(testing::near_color(at(image, v, {5, 4}, 0.5f, 0.5f), palette::kObstacle));
+  EXPECT_TRUE(testing::near_color(at(image, v, {3, 2}, 0.5f, 0.5f), palette::kHighRisk));
+  EXPECT_TRUE(testing::near_color(at(image, v, {1, 1}, 0.5f, 0.5f), palette::kModerateRisk));
+  EXPECT_TRUE(testing::near_color(at(image, v, {0, 4}, 0.5f, 0.5f), palette::kLowRisk));
+  EXPECT_TRUE(testing::near_color(at(image, v, {2, 3}, 0.5f, 0.5f), palette::kPaper));
+  // The base's pad between the ring and the H (the UAV stands on the base before a flight,
+  // at its centre: look beside the UAV's arms, inside the pad's corner).
+  EXPECT_TRUE(testing::near_color(at(image, v, {0, 0}, 0.5f, 0.06f), palette::kBase));
+}
+
+TEST_F(ScenePixels, TrajectoryMarksThePathCollisionsAndRescues) {
+  const Field field(small_scenario());
+  const auto [image, v] = render_figure(episode_figure(field, small_flight(), "hand"));
+  // The base after landing: no UAV on it; its pad shows between the ring and the H.
+  EXPECT_TRUE(testing::near_color(at(image, v, {0, 0}, 0.5f, 0.22f), palette::kBase));
+  // The LR PoI was rescued: its colour beside the step number, and the black ring around it.
+  EXPECT_TRUE(testing::near_color(at(image, v, {0, 4}, 0.25f, 0.5f), palette::kLowRisk));
+  EXPECT_TRUE(testing::near_color(at(image, v, {0, 4}, 0.5f, 0.5f - 0.405f), palette::kRescuedRing, 12));
+  // Unvisited PoIs keep a plain disc.
+  EXPECT_TRUE(testing::near_color(at(image, v, {3, 2}, 0.5f, 0.5f), palette::kHighRisk));
+  // The collision's cross on the border between (3, 0) and the fire at (3, 1).
+  EXPECT_TRUE(testing::near_color(at(image, v, {3, 0}, 0.5f, 1.0f), palette::kCollision, 12));
+
+  // Path-coloured (violet) pixels in cells the UAV crossed, none in a cell it never entered.
+  const auto violet_pixels = [&](Cell c) {
+    int n = 0;
+    for (int y = static_cast<int>(v.corner(c).y); y < static_cast<int>(v.corner(c).y + v.cell); ++y)
+      for (int x = static_cast<int>(v.corner(c).x); x < static_cast<int>(v.corner(c).x + v.cell); ++x) {
+        const std::uint32_t p = image.rgb(x, y);
+        const int r = p >> 16, g = (p >> 8) & 0xFF, b = p & 0xFF;
+        n += b - g > 60 && r - g > 20;
+      }
+    return n;
+  };
+  for (Cell c : {Cell{1, 0}, Cell{2, 0}, Cell{0, 2}, Cell{0, 3}}) EXPECT_GT(violet_pixels(c), 50) << to_string(c);
+  for (Cell c : {Cell{2, 3}, Cell{4, 3}, Cell{4, 1}}) EXPECT_EQ(violet_pixels(c), 0) << to_string(c);
+}
+
+TEST_F(ScenePixels, EmptyAndPaintedFieldsDifferExactlyInThePaintedCells) {
+  Scenario empty = small_scenario();
+  empty.fires.clear();
+  empty.obstacles.clear();
+  empty.pois.clear();
+  const Scenario painted = small_scenario();
+  const Field empty_field(empty), painted_field(painted);
+  // The same field rectangle for both: the scene alone, without title or legend.
+  const int w = 700, h = 600;
+  const FieldView view = fit_field(ImVec2(20, 20), ImVec2(w - 20, h - 20), 6, 5);
+  const auto draw = [&](const Field& f, const std::string& name) {
+    OffscreenRenderer renderer(w, h);
+    const Scene scene = episode_scene(f, {});
+    write_png_file(path(name), renderer.render([&](ImDrawList* dl, ImVec2, const Fonts& fonts) {
+      draw_scene(dl, view, scene, fonts);
+    }));
+    return testing::load_png(path(name));
+  };
+  const Image a = draw(empty_field, "empty.png"), b = draw(painted_field, "painted.png");
+  ASSERT_EQ(a.width, w);
+  ASSERT_EQ(b.width, w);
+  std::vector<Cell> painted_cells = painted.fires;
+  painted_cells.insert(painted_cells.end(), painted.obstacles.begin(), painted.obstacles.end());
+  painted_cells.insert(painted_cells.end(), painted.pois.begin(), painted.pois.end());
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 6; ++x) {
+      const Cell c{x, y};
+      int differing = 0;
+      for (int py = static_cast<int>(view.corner(c).y); py < static_cast<int>(view.corner(c).y + view.cell); ++py)
+        for (int px = static_cast<int>(view.corner(c).x); px < static_cast<int>(view.corner(c).x + view.cell); ++px)
+          differing += a.rgb(px, py) != b.rgb(px, py);
+      const bool expected = std::find(painted_cells.begin(), painted_cells.end(), c) != painted_cells.end();
+      if (expected)
+        EXPECT_GT(differing, 0.1 * view.cell * view.cell) << to_string(c);
+      else
+        EXPECT_EQ(differing, 0) << to_string(c);
+    }
+  // Outside the field nothing differs either.
+  for (int py = 0; py < h; ++py)
+    for (int px = 0; px < w; ++px) {
+      const bool inside =
+          px >= view.origin.x - 2 && py >= view.origin.y - 2 && px < view.max().x + 2 && py < view.max().y + 2;
+      if (!inside) {
+        ASSERT_EQ(a.rgb(px, py), b.rgb(px, py)) << px << "," << py;
+      }
+    }
+}
+
+TEST_F(ScenePixels, OverlayShowsValueHeatAndGreedyArrows) {
+  const Field field(small_scenario());
+  Scene scene = episode_scene(field, {});
+  CellOverlay overlay;
+  overlay.arrows.assign(field.cell_count(), Action::East);
+  overlay.value.assign(field.cell_count(), 0.0);
+  overlay.value[field.index({4, 3})] = 10.0;  // the highest value
+  scene.overlay = overlay;
+  const int w = 700, h = 600;
+  const FieldView view = fit_field(ImVec2(20, 20), ImVec2(w - 20, h - 20), 6, 5);
+  OffscreenRenderer renderer(w, h);
+  write_png_file(path("overlay.png"), renderer.render([&](ImDrawList* dl, ImVec2, const Fonts& fonts) {
+    draw_scene(dl, view, scene, fonts);
+  }));
+  const Image image = testing::load_png(path("overlay.png"));
+  const auto at = [&](Cell c, float fx, float fy) {
+    const ImVec2 p = view.at(c, fx, fy);
+    return image.rgb(static_cast<int>(p.x), static_cast<int>(p.y));
+  };
+  EXPECT_TRUE(testing::near_color(at({4, 3}, 0.1f, 0.1f), palette::kValueHigh));
+  EXPECT_TRUE(testing::near_color(at({2, 3}, 0.1f, 0.1f), palette::kValueLow));
+  // The arrow's shaft through the centre of a free cell, pointing east: its head right of the centre.
+  EXPECT_TRUE(testing::near_color(at({2, 3}, 0.5f, 0.5f), palette::kArrow, 10));
+  EXPECT_TRUE(testing::near_color(at({2, 3}, 0.72f, 0.5f), palette::kArrow, 10));
+  EXPECT_TRUE(testing::near_color(at({2, 3}, 0.5f, 0.35f), palette::kValueLow));
+}
+
+}  // namespace
+}  // namespace farlab
