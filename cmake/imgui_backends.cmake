@@ -32,7 +32,7 @@ add_library(imgui INTERFACE)
 target_link_libraries(imgui INTERFACE PkgConfig::FARLAB_IMGUI)
 target_include_directories(imgui SYSTEM INTERFACE ${FARLAB_IMGUI_BACKEND_HEADERS_DIR})
 
-# The OpenGL3 backend with IMGUI_IMPL_OPENGL_LOADER_CUSTOM: imgui_gl_prototypes.h is force-included
+# The OpenGL3 backend with IMGUI_IMPL_OPENGL_LOADER_CUSTOM: gl_prototypes.h is force-included
 # into this one source to declare the GL functions (see that header for why).
 add_library(imgui_opengl3_backend STATIC EXCLUDE_FROM_ALL
   ${FARLAB_IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
@@ -40,7 +40,7 @@ target_link_libraries(imgui_opengl3_backend PUBLIC imgui)
 target_include_directories(imgui_opengl3_backend SYSTEM PRIVATE ${OPENGL_INCLUDE_DIR})
 target_compile_definitions(imgui_opengl3_backend PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
 target_compile_options(imgui_opengl3_backend PRIVATE
-  -include ${CMAKE_CURRENT_LIST_DIR}/imgui_gl_prototypes.h)
+  -include ${CMAKE_CURRENT_LIST_DIR}/gl_prototypes.h)
 
 if(FARLAB_BUILD_APP)
   find_package(glfw3 3.3 REQUIRED)

@@ -4,8 +4,8 @@
 // prototypes to be declared already. We declare them from the system headers and resolve them at
 // link time, against libGL for the window or libOSMesa for offscreen rendering, instead of the
 // bundled imgl3w loader, which dlopen()s libGL.so.1 at run time and cannot reach an OSMesa context.
-#ifndef FARLAB_CMAKE_IMGUI_GL_PROTOTYPES_H_
-#define FARLAB_CMAKE_IMGUI_GL_PROTOTYPES_H_
+#ifndef FARLAB_CMAKE_GL_PROTOTYPES_H_
+#define FARLAB_CMAKE_GL_PROTOTYPES_H_
 
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
@@ -13,4 +13,4 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#endif  // FARLAB_CMAKE_IMGUI_GL_PROTOTYPES_H_
+#endif  // FARLAB_CMAKE_GL_PROTOTYPES_H_
