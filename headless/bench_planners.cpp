@@ -122,11 +122,11 @@ PrioritizedReplay full_replay(int capacity, Rng& rng) {
   return replay;
 }
 
-void sum_tree_sample(benchmark::State& bench, int capacity) {
+void sum_tree_sample(benchmark::State& bench, int capacity, int count) {
   Rng rng(5);
   const PrioritizedReplay replay = full_replay(capacity, rng);
-  std::vector<int> slots(512);
-  std::vector<float> weights(512);
+  std::vector<int> slots(static_cast<std::size_t>(count));
+  std::vector<float> weights(static_cast<std::size_t>(count));
   for (auto _ : bench) {
     replay.sample(0.5, rng, slots, weights);
     benchmark::DoNotOptimize(slots.data());
@@ -154,7 +154,9 @@ void register_ddqn_a2c_ga_benchmarks() {
   benchmark::RegisterBenchmark("a2c_training_steps/forest8", a2c_steps)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("ga_fitness/forest8", ga_fitness);
   for (int capacity : {5000, 100000}) {
-    benchmark::RegisterBenchmark(fmt::format("sum_tree_sample512/{}", capacity).c_str(), sum_tree_sample, capacity);
+    for (int count : {32, 512})
+      benchmark::RegisterBenchmark(fmt::format("sum_tree_sample{}/{}", count, capacity).c_str(), sum_tree_sample,
+                                   capacity, count);
     benchmark::RegisterBenchmark(fmt::format("sum_tree_update512/{}", capacity).c_str(), sum_tree_update, capacity);
   }
 }

@@ -123,8 +123,8 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
       ->delimiter(',');
   sub->add_option("--pois", o.pois, "only the configurations with these many PoIs, e.g. 16 or 16,8")->delimiter(',');
   sub->add_option("--scenarios", o.scenarios,
-                  "also run over the *.json scenario files in this folder (sorted by name); the seeds then seed "
-                  "the planners only");
+                  "run over the *.json scenario files in this folder, sorted by name (with or without the "
+                  "grid); on them the seeds seed the planners only");
   sub->add_option("--planners", o.planners,
                   "planners to run, e.g. qlearning,ddqn,a2c,ga,oracle (default: every planner)")
       ->delimiter(',');

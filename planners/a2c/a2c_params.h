@@ -5,7 +5,7 @@ namespace farlab {
 // The A2C planner's knobs. Defaults are the `tuned` preset; `paper` follows Eqs. 20-21 literally
 // (docs/ddqn_a2c_ga.md).
 struct A2cParams {
-  int episodes = 5000;                 // training episodes when the budget names none
+  int episodes = 15000;                // training episodes when the budget names none
   int hidden_layers = 2;               // ReLU layers of each network
   int hidden_units = 64;               // width of each hidden layer
   double actor_learning_rate = 1e-3;   // beta of Eq. 20 (Adam step size)

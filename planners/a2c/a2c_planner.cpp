@@ -49,6 +49,7 @@ A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, s
   if (preset == "paper") {
     // Eqs. 20-21 as written: the one-step TD error as the advantage, one episode at a time, no
     // entropy bonus or clipping; Table V's learning rate for both networks, Table III's discount.
+    params_.episodes = 5000;  // the paper gives none; one update per step makes these slow
     params_.actor_learning_rate = 0.6;
     params_.critic_learning_rate = 0.6;
     params_.gamma = 0.97;
@@ -68,8 +69,8 @@ A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, s
   parameters_.add("critic_learning_rate", "alpha of Eq. 21: the value network's Adam step", p.critic_learning_rate, 0,
                   10);
   parameters_.add("gamma", "discount factor", p.gamma, 0, 1);
-  parameters_.add("environments", "episodes flown in lockstep", p.environments, 1, 4096);
-  parameters_.add("n_steps", "steps per environment per update (n-step returns)", p.n_steps, 1, 100000);
+  parameters_.add("environments", "episodes flown in lockstep", p.environments, 1, 1024);
+  parameters_.add("n_steps", "steps per environment per update (n-step returns)", p.n_steps, 1, 1000);
   parameters_.add("entropy_coef", "weight of the entropy bonus", p.entropy_coef, 0, 100);
   parameters_.add("gradient_clip", "cap on each network's gradient norm; 0: none", p.gradient_clip, 0, 1e9);
   parameters_.add("mask_actions", "choose only moves that stay in the field off fire and obstacles, L on the base",

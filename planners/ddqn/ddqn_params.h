@@ -5,7 +5,7 @@ namespace farlab {
 // The DDQN planner's knobs. Defaults are the `tuned` preset; `paper` is Table V where it
 // speaks (docs/ddqn_a2c_ga.md).
 struct DdqnParams {
-  int episodes = 300;           // training episodes when the budget names none
+  int episodes = 900;           // training episodes when the budget names none
   int hidden_layers = 2;        // ReLU layers between the observation and the five Q-values
   int hidden_units = 64;        // width of each hidden layer
   double learning_rate = 1e-3;  // Adam step size (Table V's 0.6 diverges; kept in `paper`)

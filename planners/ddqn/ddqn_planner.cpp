@@ -22,6 +22,7 @@ DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, std::uint64_t seed,
   if (preset == "paper") {
     // Table V; what it does not give: Table III's discount, the squared loss of Eq. 18,
     // no masking, no clipping, and the final network (no snapshot selection).
+    params_.episodes = 300;  // the paper gives none; at batch 512 every step, 300 already take minutes
     params_.learning_rate = 0.6;
     params_.batch_size = 512;
     params_.learn_start = 512;
@@ -38,9 +39,9 @@ DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, std::uint64_t seed,
   parameters_.add("hidden_units", "width of each hidden layer", p.hidden_units, 1, 4096);
   parameters_.add("learning_rate", "Adam step size (Table V: 0.6, which diverges)", p.learning_rate, 0, 10);
   parameters_.add("gamma", "discount factor of Eq. 19", p.gamma, 0, 1);
-  parameters_.add("memory_capacity", "replay memory size (Table V: 5000)", p.memory_capacity, 1, 10000000);
+  parameters_.add("memory_capacity", "replay memory size (Table V: 5000)", p.memory_capacity, 1, 2000000);
   parameters_.add("batch_size", "transitions per gradient step (Table V: 512)", p.batch_size, 1, 65536);
-  parameters_.add("learn_start", "transitions stored before the first gradient step", p.learn_start, 1, 10000000);
+  parameters_.add("learn_start", "transitions stored before the first gradient step", p.learn_start, 1, 2000000);
   parameters_.add("train_every", "environment steps per gradient step", p.train_every, 1, 1000000);
   parameters_.add("target_update_steps", "0: copy Q to Q' after every episode (Table V); K: every K steps",
                   p.target_update_steps, 0, 100000000);
