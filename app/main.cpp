@@ -1,5 +1,5 @@
-// farlab: the interactive lab window. For now a placeholder in the standard Dear ImGui GLFW +
-// OpenGL3 frame loop; --quit-after-frames and --screenshot let tests run it unattended.
+// farlab: the interactive lab window, in the standard Dear ImGui GLFW + OpenGL3 frame loop.
+// --quit-after-frames and --screenshot let tests run it unattended.
 
 #include <GLFW/glfw3.h>  // also declares the GL 1.x functions used here
 #include <imgui.h>
@@ -10,15 +10,20 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "app/settings.h"
+#include "app/window/lab.h"
+#include "render/fonts.h"
+
 namespace {
 
-constexpr int kWindowWidth = 1280;
-constexpr int kWindowHeight = 720;
+// The UI's text size; the field view's labels are drawn at the same size.
+constexpr float kLabelPx = 15;
 
 std::string last_glfw_error = "unknown error";
 bool window_open = false;  // before that, a GLFW error ends up in the one line main() prints
@@ -43,18 +48,9 @@ bool WriteScreenshot(const std::string& path, int width, int height) {
   return stbi_write_png(path.c_str(), width, height, 3, pixels.data(), static_cast<int>(stride)) != 0;
 }
 
-void DrawPlaceholder(const char* renderer) {
-  const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + 40, viewport->WorkPos.y + 40), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(520, 160), ImGuiCond_FirstUseEver);
-  ImGui::Begin("farlab");
-  ImGui::Text("farlab %s", FARLAB_VERSION);
-  ImGui::Separator();
-  ImGui::TextWrapped("The lab window arrives with a later issue.");
-  ImGui::TextWrapped("Meanwhile farlab-headless generates and evaluates fields from the command line.");
-  ImGui::Spacing();
-  ImGui::TextDisabled("OpenGL renderer: %s", renderer);
-  ImGui::End();
+// The field the lab opens on: the Forest8 preset's hardest configuration.
+std::filesystem::path default_scenario() {
+  return std::filesystem::path(FARLAB_ASSET_DIR) / "scenarios" / "forest8-16-8-4-s1.json";
 }
 
 }  // namespace
@@ -62,19 +58,36 @@ void DrawPlaceholder(const char* renderer) {
 int main(int argc, char** argv) {
   CLI::App cli{"farlab: fire-and-rescue UAV path planning lab (window)"};
   cli.set_version_flag("--version", FARLAB_VERSION);
+  std::string scenario_path;
   int quit_after_frames = 0;
   std::string screenshot_path;
+  int width = 0;
+  int height = 0;
+  cli.add_option("--scenario", scenario_path, "Open this scenario or trajectory file (default: a Forest8 field)");
   CLI::Option* quit_option =
       cli.add_option("--quit-after-frames", quit_after_frames, "Close the window after drawing N frames")
           ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   cli.add_option("--screenshot", screenshot_path, "Write the last frame drawn to this PNG file")
       ->needs(quit_option);
+  cli.add_option("--width", width, "Window width (default: as last time, else 1280)")->check(CLI::Range(640, 8192));
+  cli.add_option("--height", height, "Window height (default: as last time, else 800)")->check(CLI::Range(480, 8192));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // Help and version exit 0; bad usage exits 2 (SPEC section 6).
     return cli.exit(e) == 0 ? 0 : 2;
   }
+  if (!scenario_path.empty() && !std::filesystem::is_regular_file(scenario_path)) {
+    std::fprintf(stderr, "farlab: --scenario %s: no such file\n", scenario_path.c_str());
+    return 2;
+  }
+
+  const std::filesystem::path settings_file = farlab::app::settings_path();
+  std::string settings_warning;
+  farlab::app::Settings settings = farlab::app::load_settings(settings_file, &settings_warning);
+  if (!settings_warning.empty()) std::fprintf(stderr, "farlab: warning: %s\n", settings_warning.c_str());
+  if (width == 0) width = settings.window_width;
+  if (height == 0) height = settings.window_height;
 
   glfwSetErrorCallback(OnGlfwError);
   if (!glfwInit()) {
@@ -85,7 +98,7 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  GLFWwindow* window = glfwCreateWindow(kWindowWidth, kWindowHeight, "farlab", nullptr, nullptr);
+  GLFWwindow* window = glfwCreateWindow(width, height, "farlab", nullptr, nullptr);
   if (window == nullptr) {
     std::fprintf(stderr, "farlab: cannot create a window with an OpenGL 3.3 core context (%s)\n",
                  last_glfw_error.c_str());
@@ -98,10 +111,19 @@ int main(int argc, char** argv) {
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  // Settings will live in one file at a known path (a later issue), never imgui.ini in the
+  ImGuiIO& io = ImGui::GetIO();
+  // Settings live in one file at a known path (app/settings.h), never imgui.ini in the
   // working directory.
-  ImGui::GetIO().IniFilename = nullptr;
+  io.IniFilename = nullptr;
+  if (!settings.layout.empty()) ImGui::LoadIniSettingsFromMemory(settings.layout.c_str(), settings.layout.size());
+  std::string font_warning;
+  const farlab::render::Fonts fonts = farlab::render::add_figure_fonts(*io.Fonts, kLabelPx, &font_warning);
+  if (!font_warning.empty()) std::fprintf(stderr, "farlab: warning: %s\n", font_warning.c_str());
   ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0;
+  style.FrameRounding = 3;
+  style.GrabRounding = 3;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   if (!ImGui_ImplOpenGL3_Init("#version 330")) {
     std::fprintf(stderr, "farlab: cannot initialise the ImGui OpenGL3 renderer\n");
@@ -111,34 +133,48 @@ int main(int argc, char** argv) {
     glfwTerminate();
     return 1;
   }
-  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  if (renderer == nullptr) renderer = "unknown";
 
   int exit_code = 0;
-  const ImVec4 clear_color(0.10f, 0.11f, 0.13f, 1.00f);
-  for (int frame = 1; !glfwWindowShouldClose(window); ++frame) {
-    glfwPollEvents();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    DrawPlaceholder(renderer);
-    ImGui::Render();
-
-    int width = 0;
-    int height = 0;
-    glfwGetFramebufferSize(window, &width, &height);
-    glViewport(0, 0, width, height);
-    glClearColor(clear_color.x, clear_color.y, clear_color.z, clear_color.w);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
-    const bool last_frame = quit_after_frames > 0 && frame >= quit_after_frames;
-    if (last_frame && !screenshot_path.empty() && !WriteScreenshot(screenshot_path, width, height)) {
-      std::fprintf(stderr, "farlab: cannot write the screenshot %s\n", screenshot_path.c_str());
-      exit_code = 1;
+  {
+    farlab::app::Lab lab(std::move(settings), settings_file, fonts);
+    if (!scenario_path.empty()) {
+      lab.open_file(scenario_path);
+    } else if (std::filesystem::is_regular_file(default_scenario())) {
+      lab.open_file(default_scenario());
     }
-    glfwSwapBuffers(window);
-    if (last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    const ImVec4 clear_color(0.10f, 0.11f, 0.13f, 1.00f);
+    for (int frame = 1; !glfwWindowShouldClose(window); ++frame) {
+      // Nothing moving: wait for input (or a tenth of a second, for the training thread's news).
+      if (lab.animating() || quit_after_frames > 0 || frame < 3) {
+        glfwPollEvents();
+      } else {
+        glfwWaitEventsTimeout(0.1);
+      }
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      lab.frame();
+      ImGui::Render();
+
+      int fb_width = 0;
+      int fb_height = 0;
+      glfwGetFramebufferSize(window, &fb_width, &fb_height);
+      glViewport(0, 0, fb_width, fb_height);
+      glClearColor(clear_color.x, clear_color.y, clear_color.z, clear_color.w);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+      const bool last_frame = quit_after_frames > 0 && frame >= quit_after_frames;
+      if (last_frame && !screenshot_path.empty() && !WriteScreenshot(screenshot_path, fb_width, fb_height)) {
+        std::fprintf(stderr, "farlab: cannot write the screenshot %s\n", screenshot_path.c_str());
+        exit_code = 1;
+      }
+      glfwSwapBuffers(window);
+      if (last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
+    }
+    glfwGetWindowSize(window, &lab.settings().window_width, &lab.settings().window_height);
+    lab.settings().layout = ImGui::SaveIniSettingsToMemory();
+    lab.save_settings_now();
   }
 
   ImGui_ImplOpenGL3_Shutdown();

@@ -50,15 +50,17 @@ display=$(tr -dc '0-9' <"$work/display")
 # the GL driver, unloaded at exit) never frees; with the library unloaded it can be neither
 # attributed nor suppressed. Leaks in our own code are for the unit tests to find.
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+# The lab keeps its settings in the test's folder, not the user's.
+export FARLAB_SETTINGS="$work/settings.json"
 
 shot="$work/shot.png"
 status=0
-DISPLAY=":$display" timeout 60 "$farlab" --quit-after-frames "$frames" --screenshot "$shot" || status=$?
+DISPLAY=":$display" timeout 60 "$farlab" --width 1280 --height 720 --quit-after-frames "$frames" --screenshot "$shot" || status=$?
 [[ $status -eq 0 ]] || fail "farlab --quit-after-frames $frames exited with status $status (display :$display)"
 [[ -s $shot ]] || fail "farlab wrote no screenshot"
 
 read -r size colours < <(identify -format '%wx%h %k\n' "$shot")
 [[ $size == "$expected_size" ]] || fail "screenshot is $size, expected $expected_size"
-# The clear colour alone is one colour; the placeholder ImGui window adds a dozen more.
+# The clear colour alone is one colour; the lab's panels and field add hundreds more.
 ((colours > 1)) || fail "screenshot is blank: $colours unique colour(s)"
 echo "PASS: farlab drew $frames frames on :$display; screenshot $size with $colours unique colours"

@@ -1,0 +1,171 @@
+// The left-hand panels: painting tools, new and random fields, the field check, and the
+// environment's parameters (SPEC section 2).
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <string>
+
+#include "app/window/lab.h"
+#include "sim/presets.h"
+
+namespace farlab::app {
+
+namespace {
+
+constexpr const char* kToolLabels[] = {"Fire", "Obstacle", "PoI", "Base", "Erase"};
+constexpr const char* kToolKeys[] = {"F", "O", "P", "B", "E"};
+
+void help_marker(const char* text) {
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
+}  // namespace
+
+void Lab::draw_edit_panel() {
+  ImGui::TextDisabled("Paint with the left button, drag for strokes");
+  for (std::size_t i = 0; i < std::size(kTools); ++i) {
+    if (i > 0 && i != 3) ImGui::SameLine();
+    const bool active = tool_ == kTools[i];
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(fmt::format("{} ({})", kToolLabels[i], kToolKeys[i]).c_str())) tool_ = kTools[i];
+    if (active) ImGui::PopStyleColor();
+  }
+  ImGui::Separator();
+
+  const Scenario& s = editor_.scenario();
+  // ImGui edits its own copy while the field is active; the name changes on Enter.
+  std::string name = s.name;
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && name != s.name && may_edit()) {
+    editor_.set_name(name);
+  }
+  ImGui::Text("%d x %d cells, base (%d, %d)", s.width, s.height, s.base.x, s.base.y);
+  if (field_) {
+    ImGui::Text("%zu fires, %zu obstacles, %d PoIs", s.fires.size(), s.obstacles.size(), field_->poi_count());
+    ImGui::Text("HR %d   MR %d   LR %d", field_->count(Risk::High), field_->count(Risk::Moderate),
+                field_->count(Risk::Low));
+  }
+
+  if (ImGui::CollapsingHeader("New field", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+    ImGui::InputInt("width", &new_width_);
+    ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+    ImGui::InputInt("height", &new_height_);
+    new_width_ = std::clamp(new_width_, kMinFieldSide, kMaxFieldSide);
+    new_height_ = std::clamp(new_height_, kMinFieldSide, kMaxFieldSide);
+    if (ImGui::Button("Empty field")) new_field(new_width_, new_height_);
+    ImGui::Spacing();
+    const std::span<const Preset> all = presets();
+    const Preset& preset = all[random_preset_];
+    ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+    if (ImGui::BeginCombo("preset", std::string(preset.name).c_str())) {
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        if (ImGui::Selectable(std::string(all[i].name).c_str(), static_cast<int>(i) == random_preset_)) {
+          random_preset_ = static_cast<int>(i);
+          random_configuration_ = 0;
+        }
+      }
+      ImGui::EndCombo();
+    }
+    const auto configuration_label = [](const Configuration& c) {
+      return fmt::format("{} PoIs, {} fires, {} obstacles", c.pois, c.fires, c.obstacles);
+    };
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::BeginCombo("##configuration",
+                          configuration_label(all[random_preset_].configurations[random_configuration_]).c_str())) {
+      const std::span<const Configuration> configurations = all[random_preset_].configurations;
+      for (std::size_t i = 0; i < configurations.size(); ++i) {
+        if (ImGui::Selectable(configuration_label(configurations[i]).c_str(),
+                              static_cast<int>(i) == random_configuration_)) {
+          random_configuration_ = static_cast<int>(i);
+        }
+      }
+      ImGui::EndCombo();
+    }
+    ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+    ImGui::InputInt("seed##field", &random_seed_);
+    random_seed_ = std::max(random_seed_, 0);
+    if (ImGui::Button("Random field")) random_field(random_preset_, random_configuration_, random_seed_);
+    help_marker("Draws the preset's configuration as farlab-headless generate --preset P --pois N --seed S does.");
+  }
+
+  if (ImGui::CollapsingHeader("Field check", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!field_problem_.empty()) {
+      ImGui::PushTextWrapPos(0);
+      ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", field_problem_.c_str());
+      ImGui::PopTextWrapPos();
+    } else if (editor_.issues().empty()) {
+      ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.45f, 1), "Every PoI can be reached and brought home.");
+    } else {
+      ImGui::PushTextWrapPos(0);
+      for (const FieldIssue& issue : editor_.issues()) {
+        ImGui::TextColored(ImVec4(0.95f, 0.6f, 0.25f, 1), "%s", issue.message.c_str());
+      }
+      ImGui::PopTextWrapPos();
+      ImGui::TextDisabled("The cells are outlined in the field.");
+    }
+  }
+}
+
+void Lab::draw_parameters_panel() {
+  Params p = editor_.scenario().params;
+  bool changed = false;
+  const auto real = [&](const char* label, double& value, double step, const char* help) {
+    ImGui::SetNextItemWidth(9 * ImGui::GetFontSize());
+    if (ImGui::InputDouble(label, &value, step, step * 10, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue)) {
+      changed = true;
+    }
+    help_marker(help);
+  };
+  ImGui::TextDisabled("Risk classes (Eq. 3)");
+  real("d_high", p.d_high, 0.5, "HR: distance to the nearest fire at most this");
+  real("d_mod", p.d_mod, 0.5, "MR: distance above d_high and at most this; LR beyond");
+  ImGui::TextDisabled("Energy (Eqs. 6, 7)");
+  real("CE", p.CE, 0.5, "Initial battery");
+  real("E_base", p.E_base, 0.005, "Energy of one flight step");
+  real("alpha", p.alpha, 0.001, "Extra energy of a PoI visit");
+  real("beta", p.beta, 0.005, "Extra energy of a collision");
+  ImGui::TextDisabled("Rewards (Eqs. 12, 13)");
+  real("G", p.G, 0.5, "Collision penalty constant");
+  ImGui::SetNextItemWidth(9 * ImGui::GetFontSize());
+  if (ImGui::InputInt("nlr_floor", &p.nlr_floor, 1, 1, ImGuiInputTextFlags_EnterReturnsTrue)) changed = true;
+  help_marker("N_LR in Eq. 13 is raised to at least this");
+  if (ImGui::Checkbox("terminate_on_collision", &p.terminate_on_collision)) changed = true;
+  bool capped = p.max_steps.has_value();
+  if (ImGui::Checkbox("step cap", &capped)) {
+    p.max_steps = capped ? std::optional<int>(100) : std::nullopt;
+    changed = true;
+  }
+  if (p.max_steps) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(6 * ImGui::GetFontSize());
+    int steps = *p.max_steps;
+    if (ImGui::InputInt("##max_steps", &steps, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      p.max_steps = std::max(1, steps);
+      changed = true;
+    }
+  }
+  if (changed) {
+    if (const std::optional<ParamProblem> problem = find_param_problem(p)) {
+      message(fmt::format("{} {}", problem->field, problem->message), true);
+    } else if (may_edit()) {
+      editor_.set_params(p);
+    }
+  }
+  ImGui::Spacing();
+  if (ImGui::Button("Defaults")) {
+    if (may_edit()) editor_.set_params(Params{});
+  }
+}
+
+}  // namespace farlab::app

@@ -1,0 +1,268 @@
+// The right-hand panels: choosing and training a planner, the episode player, and the
+// comparison of planners on the field.
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <string>
+
+#include "app/window/lab.h"
+
+namespace farlab::app {
+
+namespace {
+
+bool running(TrainingState state) { return state == TrainingState::Training || state == TrainingState::Paused; }
+
+std::string duration_text(double seconds) {
+  if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+  return fmt::format("{}:{:02}", static_cast<int>(seconds) / 60, static_cast<int>(seconds) % 60);
+}
+
+constexpr const char* kActionNames[] = {"north", "east", "south", "west", "land"};
+
+const char* event_name(StepEvent event) {
+  switch (event) {
+    case StepEvent::Blind: return "blind (r_pow)";
+    case StepEvent::OutOfField: return "out of field (r_pow)";
+    case StepEvent::Collision: return "collision (r_col)";
+    case StepEvent::Visit: return "PoI visited (r_poi)";
+    case StepEvent::Landed: return "landed (r_end)";
+    case StepEvent::Hover: return "hover (r_pow)";
+  }
+  return "";
+}
+
+}  // namespace
+
+void Lab::draw_training_panel() {
+  if (!ImGui::CollapsingHeader("Train", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const TrainingState state = session_.state();
+  const bool busy = running(state);
+  const std::span<const PlannerInfo> planners = registry_.all();
+
+  ImGui::BeginDisabled(busy);
+  ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
+  if (ImGui::BeginCombo("planner", planners[choice_.planner].name.c_str())) {
+    for (std::size_t i = 0; i < planners.size(); ++i) {
+      if (ImGui::Selectable(planners[i].name.c_str(), static_cast<int>(i) == choice_.planner)) {
+        choose_planner(static_cast<int>(i), 0);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", planners[i].description.c_str());
+    }
+    ImGui::EndCombo();
+  }
+  const std::vector<std::string>& presets = planners[choice_.planner].presets;
+  ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
+  if (ImGui::BeginCombo("preset", presets[choice_.preset].c_str())) {
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+      if (ImGui::Selectable(presets[i].c_str(), static_cast<int>(i) == choice_.preset)) {
+        choose_planner(choice_.planner, static_cast<int>(i));
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::SetNextItemWidth(7 * ImGui::GetFontSize());
+  ImGui::InputInt("seed", &choice_.seed);
+  choice_.seed = std::max(choice_.seed, 0);
+  ImGui::SetNextItemWidth(7 * ImGui::GetFontSize());
+  ImGui::InputInt("episodes", &choice_.episodes, 1000, 10000);
+  choice_.episodes = std::max(choice_.episodes, 0);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the preset's own budget (GA: generations)");
+  ImGui::SetNextItemWidth(7 * ImGui::GetFontSize());
+  ImGui::InputFloat("seconds", &choice_.seconds, 5, 30, "%.0f");
+  choice_.seconds = std::max(choice_.seconds, 0.0f);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: no time limit; whichever budget runs out first ends training");
+  if (ImGui::TreeNode("Parameters")) {
+    for (ParameterText& p : choice_.parameters) {
+      ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+      if (p.boolean) {
+        bool on = p.text == "true";
+        if (ImGui::Checkbox(p.name.c_str(), &on)) p.text = on ? "true" : "false";
+      } else {
+        ImGui::InputText(p.name.c_str(), &p.text);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\npreset: %s", p.doc.c_str(), p.preset_text.c_str());
+    }
+    if (ImGui::Button("Preset values")) choose_planner(choice_.planner, choice_.preset);
+    ImGui::TreePop();
+  }
+  ImGui::EndDisabled();
+
+  const ImVec2 button(5.5f * ImGui::GetFontSize(), 0);
+  if (!busy) {
+    ImGui::BeginDisabled(!field_);
+    if (ImGui::Button("Train (T)", button)) start_training();
+    ImGui::SameLine();
+    if (ImGui::Button("Oracle", button)) run_oracle();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The best route any planner could fly (exact up to 20 PoIs)");
+    ImGui::SameLine();
+    if (ImGui::Button("Compare all", button)) {
+      queue_.clear();
+      for (const PlannerInfo& info : planners) {
+        TrainingRequest request;
+        request.planner = info.name;
+        request.seed = static_cast<std::uint64_t>(choice_.seed);
+        // The deep planners' own budgets take minutes on a large field; a common cap keeps
+        // the comparison interactive (the time is shown beside each result).
+        request.budget.seconds = choice_.seconds > 0 ? choice_.seconds : 30;
+        queue_.push(std::move(request));
+      }
+      start_next_queued();
+    }
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("Train every planner on this field in turn (its default preset, at most 30 s each\n"
+                        "unless seconds is set) and list the results in Compare");
+    }
+    ImGui::EndDisabled();
+  } else {
+    if (state == TrainingState::Paused) {
+      if (ImGui::Button("Resume", button)) session_.resume();
+    } else if (ImGui::Button("Pause", button)) {
+      session_.pause();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Stop", button)) {
+      queue_.clear();
+      session_.stop();
+    }
+  }
+
+  const TrainingSnapshot& s = last_snapshot_;
+  if (state != TrainingState::Idle) {
+    const float fraction = s.total_episodes > 0 ? static_cast<float>(s.episode) / s.total_episodes : 0.0f;
+    const std::string overlay_text = fmt::format("{} / {}", s.episode, s.total_episodes);
+    ImGui::ProgressBar(std::clamp(fraction, 0.0f, 1.0f), ImVec2(-1, 0), overlay_text.c_str());
+    ImGui::Text("%s %s (%s): %s, %.0f episodes/s", std::string(to_string(state)).c_str(),
+                session_.request().planner.c_str(), session_.request().preset.empty() ? "default" : session_.request().preset.c_str(),
+                duration_text(s.seconds).c_str(), s.episodes_per_second);
+    if (!queue_.empty()) ImGui::TextDisabled("%zu more planners queued", queue_.size());
+    if (state == TrainingState::Failed) ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", s.error.c_str());
+  }
+}
+
+void Lab::draw_player_panel() {
+  if (!ImGui::CollapsingHeader("Episode", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (player_.empty()) {
+    ImGui::TextDisabled("Train a planner, run the oracle or open a trajectory file.");
+    return;
+  }
+  ImGui::TextWrapped("%s", player_.source().c_str());
+  const ImVec2 small(2.6f * ImGui::GetFontSize(), 0);
+  if (ImGui::Button("|<", small)) player_.to_start();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("To the start (Home)");
+  ImGui::SameLine();
+  if (ImGui::Button("<", small)) player_.step_back();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Step back (Left)");
+  ImGui::SameLine();
+  if (ImGui::Button(player_.playing() ? "Pause" : "Play", ImVec2(4.5f * ImGui::GetFontSize(), 0))) {
+    player_.toggle_play();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Play or pause (Space)");
+  ImGui::SameLine();
+  if (ImGui::Button(">", small)) player_.step_forward();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Step forward (Right)");
+  ImGui::SameLine();
+  if (ImGui::Button(">|", small)) player_.to_end();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("To the end (End)");
+
+  int step = player_.step();
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::SliderInt("##scrub", &step, 0, player_.steps(), "step %d")) player_.seek(step);
+  float speed = static_cast<float>(player_.speed());
+  ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
+  if (ImGui::SliderFloat("speed", &speed, 0.25f, 240.0f, "%.2g steps/s", ImGuiSliderFlags_Logarithmic)) {
+    player_.set_speed(speed);
+  }
+
+  ImGui::Separator();
+  const Metrics m = player_.metrics_so_far();
+  const Cell cell = player_.cell();
+  ImGui::Text("step %d of %d   UAV (%d, %d)", player_.step(), player_.steps(), cell.x, cell.y);
+  const double ce = player_.field().params().CE;
+  ImGui::Text("battery %.3f of %.3g", player_.battery(), ce);
+  ImGui::ProgressBar(static_cast<float>(std::clamp(player_.battery() / ce, 0.0, 1.0)), ImVec2(-1, 0), "");
+  if (const StepResult* r = player_.last_result()) {
+    const std::optional<Action> a = player_.last_action();
+    ImGui::Text("action %s   reward %+.4f", a ? kActionNames[static_cast<int>(*a)] : "-", r->reward);
+    ImGui::TextDisabled("%s, energy %.3f", event_name(r->event), r->energy);
+  } else {
+    ImGui::TextDisabled("at the start, on the base");
+  }
+  if (ImGui::BeginTable("##metrics", 4, ImGuiTableFlags_SizingStretchSame)) {
+    const auto cell_text = [](const char* label, std::string value) {
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", label);
+      ImGui::TextUnformatted(value.c_str());
+    };
+    cell_text("CR", fmt::format("{:.3f}", m.coverage));
+    cell_text("SR", fmt::format("{:.3f}", m.safety));
+    cell_text("EC", fmt::format("{:.3f}", m.energy));
+    cell_text("reward", fmt::format("{:.2f}", m.reward));
+    cell_text("r_end", fmt::format("{:.2f}", m.reward_parts.end));
+    cell_text("r_poi", fmt::format("{:.2f}", m.reward_parts.poi));
+    cell_text("r_col", fmt::format("{:.2f}", m.reward_parts.col));
+    cell_text("r_pow", fmt::format("{:.3f}", m.reward_parts.pow));
+    ImGui::EndTable();
+  }
+  ImGui::Text("collisions %d   %s", m.collisions, m.returned ? "landed on the base" : "not home");
+
+  const char* overlays[] = {"no overlay", "greedy actions", "value heat"};
+  int mode = static_cast<int>(overlay_mode_);
+  ImGui::SetNextItemWidth(-1);
+  if (ImGui::Combo("##overlay", &mode, overlays, 3)) {
+    overlay_mode_ = static_cast<OverlayMode>(mode);
+    overlay_step_ = -1;
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("What the trained planner would do, or how it values each cell, with the PoIs visited so far");
+  }
+}
+
+void Lab::draw_compare_panel() {
+  if (!ImGui::CollapsingHeader("Compare", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const std::span<const RunResult> runs = comparison_.results();
+  if (runs.empty()) {
+    ImGui::TextDisabled("Each finished training on this field adds a row.");
+    return;
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit;
+  if (ImGui::BeginTable("##compare", 6, flags)) {
+    ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("CR");
+    ImGui::TableSetupColumn("SR");
+    ImGui::TableSetupColumn("EC");
+    ImGui::TableSetupColumn("steps");
+    ImGui::TableSetupColumn("time");
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const RunResult& r = runs[i];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const std::string label = fmt::format("{} ({})##run{}", r.planner, r.preset, i);
+      if (ImGui::Selectable(label.c_str(), player_.source() == fmt::format("{} ({})", r.planner, r.preset),
+                            ImGuiSelectableFlags_SpanAllColumns)) {
+        show_run(i);
+      }
+      if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%d episodes, seed %llu; click to play its episode", r.episodes,
+                          static_cast<unsigned long long>(r.seed));
+      }
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", r.metrics.coverage);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", r.metrics.safety);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", r.metrics.energy);
+      ImGui::TableNextColumn();
+      ImGui::Text("%d", r.metrics.steps);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(duration_text(r.train_seconds).c_str());
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::SmallButton("Clear")) comparison_.clear();
+}
+
+}  // namespace farlab::app

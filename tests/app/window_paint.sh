@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# The window driven as a user would: under a private Xvfb, xdotool drags the fire tool across the
+# field, saves with Ctrl+S and quits with Ctrl+Q; the saved scenario must hold the painted fires.
+#
+# Usage: window_paint.sh PATH/TO/farlab
+# Exit status: 0 pass, 1 fail, 77 skipped (no Xvfb or xdotool; ctest's SKIP_RETURN_CODE).
+set -euo pipefail
+
+farlab=${1:?usage: window_paint.sh PATH/TO/farlab}
+
+skip() {
+  echo "SKIP: $*" >&2
+  exit 77
+}
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+command -v Xvfb >/dev/null || skip "Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)"
+command -v xdotool >/dev/null || skip "xdotool not found (Debian package xdotool; scripts/install-deps.sh installs it)"
+[[ -x $farlab ]] || fail "$farlab is not an executable"
+
+work=$(mktemp -d)
+xvfb_pid=""
+farlab_pid=""
+cleanup() {
+  [[ -n $farlab_pid ]] && kill "$farlab_pid" 2>/dev/null || true
+  if [[ -n $xvfb_pid ]]; then
+    kill "$xvfb_pid" 2>/dev/null || true
+    wait "$xvfb_pid" 2>/dev/null || true
+  fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 100); do
+  [[ -s $work/display ]] && break
+  kill -0 "$xvfb_pid" 2>/dev/null || { cat "$work/xvfb.log" >&2; fail "Xvfb exited before accepting clients"; }
+  sleep 0.1
+done
+display=$(tr -dc '0-9' <"$work/display")
+[[ -n $display ]] || fail "Xvfb did not report a display within 10 s"
+export DISPLAY=":$display"
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+export FARLAB_SETTINGS="$work/settings.json"
+
+# An 8 x 8 field with the base in a corner, one PoI and nothing else.
+scenario="$work/field.json"
+cat >"$scenario" <<'JSON'
+{"format": "farlab-scenario/1", "name": "paint-test", "width": 8, "height": 8, "base": [0, 0],
+ "fires": [], "obstacles": [], "pois": [[7, 7]]}
+JSON
+
+"$farlab" --scenario "$scenario" --width 1280 --height 720 >"$work/farlab.log" 2>&1 &
+farlab_pid=$!
+window=""
+for _ in $(seq 200); do
+  window=$(xdotool search --name '^farlab$' 2>/dev/null | head -n 1) && [[ -n $window ]] && break
+  kill -0 "$farlab_pid" 2>/dev/null || { cat "$work/farlab.log" >&2; fail "farlab exited before its window appeared"; }
+  sleep 0.1
+done
+[[ -n $window ]] || fail "no farlab window within 20 s"
+xdotool windowmove "$window" 0 0
+sleep 1  # the first frames, and the layout
+
+# The field view fills the middle of the window: drag across its centre with the fire tool (F).
+read -r x y < <(xdotool getwindowgeometry --shell "$window" | awk -F= '/^X=/{x=$2} /^Y=/{y=$2} END{print x, y}')
+cx=$((x + 610))
+cy=$((y + 360))
+xdotool mousemove "$cx" "$cy"
+sleep 0.3
+xdotool key f
+xdotool mousedown 1
+for dx in 10 20 30 40 50 60; do
+  xdotool mousemove $((cx + dx)) "$cy"
+  sleep 0.05
+done
+xdotool mouseup 1
+sleep 0.3
+xdotool key ctrl+s
+sleep 0.5
+xdotool key ctrl+q
+for _ in $(seq 100); do
+  kill -0 "$farlab_pid" 2>/dev/null || break
+  sleep 0.1
+done
+kill -0 "$farlab_pid" 2>/dev/null && fail "farlab did not quit on Ctrl+Q"
+status=0
+wait "$farlab_pid" || status=$?
+farlab_pid=""
+[[ $status -eq 0 ]] || { cat "$work/farlab.log" >&2; fail "farlab exited with status $status"; }
+
+fires=$(tr -d ' \n' <"$scenario" | sed -n 's/.*"fires":\[\(.*\)\],"obstacles".*/\1/p' | { grep -o "\[" || true; } | wc -l)
+((fires >= 1)) || { cat "$scenario" >&2; fail "the saved scenario holds no fire"; }
+grep -q '"format": "farlab-scenario/1"' "$scenario" || fail "the saved file is not a scenario file"
+echo "PASS: painted and saved $fires fire cell(s) through the window on $DISPLAY"
