@@ -95,6 +95,14 @@ void FieldEditor::replace(Scenario scenario) {
   changed();
 }
 
+void FieldEditor::reset(Scenario scenario) {
+  end_stroke();
+  scenario_ = std::move(scenario);
+  undo_.clear();
+  redo_.clear();
+  changed();
+}
+
 void FieldEditor::set_params(const Params& params) {
   Scenario next = scenario_;
   next.params = params;

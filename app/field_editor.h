@@ -37,8 +37,10 @@ class FieldEditor {
   // Closes the current stroke: the next paint() begins a new undo step.
   void end_stroke();
 
-  // Replaces the scenario as one undo step (a new field, a random one, a file, new parameters).
+  // Replaces the scenario as one undo step (a new field, a random one, new parameters).
   void replace(Scenario scenario);
+  // Starts over on a scenario with no history (a file opened).
+  void reset(Scenario scenario);
   void set_params(const Params& params);
   void set_name(std::string name);
 

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -23,7 +24,7 @@
 namespace {
 
 // The UI's text size; the field view's labels are drawn at the same size.
-constexpr float kLabelPx = 15;
+constexpr float kLabelPx = 14;
 
 std::string last_glfw_error = "unknown error";
 bool window_open = false;  // before that, a GLFW error ends up in the one line main() prints
@@ -119,6 +120,8 @@ int main(int argc, char** argv) {
   std::string font_warning;
   const farlab::render::Fonts fonts = farlab::render::add_figure_fonts(*io.Fonts, kLabelPx, &font_warning);
   if (!font_warning.empty()) std::fprintf(stderr, "farlab: warning: %s\n", font_warning.c_str());
+  // The panels read in the field view's label face (the atlas's first font is its title face).
+  if (ImFont* label = fonts.get(farlab::render::TextRole::Label)) io.FontDefault = label;
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 0;
@@ -150,6 +153,7 @@ int main(int argc, char** argv) {
       } else {
         glfwWaitEventsTimeout(0.1);
       }
+      const auto frame_start = std::chrono::steady_clock::now();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -170,6 +174,7 @@ int main(int argc, char** argv) {
         exit_code = 1;
       }
       glfwSwapBuffers(window);
+      lab.record_frame_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count());
       if (last_frame) glfwSetWindowShouldClose(window, GLFW_TRUE);
     }
     glfwGetWindowSize(window, &lab.settings().window_width, &lab.settings().window_height);

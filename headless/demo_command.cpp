@@ -1,15 +1,21 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <iostream>
+#include <algorithm>
+#include <filesystem>
 #include <memory>
+#include <utility>
 
 #include "headless/command.h"
 #include "headless/field_text.h"
+#include "headless/figure_png.h"
+#include "headless/progress_bar.h"
+#include "planners/registry.h"
 #include "sim/field_check.h"
 #include "sim/generation.h"
-#include "sim/random.h"
+#include "sim/scenario_file.h"
 #include "sim/trajectory.h"
+#include "sim/trajectory_file.h"
 
 namespace farlab::headless {
 
@@ -18,44 +24,87 @@ namespace {
 struct DemoOptions {
   int pois = 16;
   std::uint64_t seed = 1;
+  std::string out = "farlab-demo";
 };
 
 std::string rescue_text(const std::optional<double>& step) { return step ? fmt::format("{:.1f}", *step) : "-"; }
 
-// Until the planners exist, the demo shows a generated Forest8 field and what a seeded
-// random flight over it scores, so the numbers of a learner have something to beat.
+void print_metrics(std::string_view who, const Metrics& m) {
+  fmt::print("{:<18} CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {:>3}  collisions {}  returned {:<3}  reward {:.4f}\n", who,
+             m.coverage, m.safety, m.energy, m.steps, m.collisions, m.returned ? "yes" : "no", m.reward);
+}
+
+// Checked before any work, as train checks its --out: a bad folder is found before training, not after.
+std::filesystem::path demo_folder(const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path folder = out;
+  const fs::path parent = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec))
+    throw UsageError(fmt::format("--out {}: folder {} does not exist", out, parent.string()));
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
+    throw UsageError(fmt::format("--out {}: is not a folder", out));
+  return folder;
+}
+
+// What a user without a display gets from scripts/lab: the paper's method trained on a Table IV
+// field in a few seconds, its greedy flight against the oracle's, and the episode as Figure 6.
 int run_demo(const DemoOptions& o) {
   const Preset& forest8 = *find_preset("forest8");
   const auto row = find_configuration(forest8, o.pois);
   if (!row) throw UsageError(fmt::format("--pois {}: forest8 has configurations with 16, 8 or 4 PoIs", o.pois));
-  const Field field(generate_preset_scenario(forest8, *row, o.seed));
+  const std::filesystem::path out = demo_folder(o.out);
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(forest8, *row, o.seed));
 
-  Rng rng(o.seed);
-  std::vector<Action> actions;
-  EpisodeState s = start_episode(field);
-  while (!s.done()) {
-    actions.push_back(static_cast<Action>(rng.below(kActionCount)));
-    step(field, s, actions.back());
-  }
-  const Replay r = replay(field, actions);
-  const bool color = isatty(STDOUT_FILENO) != 0;
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
+  const std::unique_ptr<Planner> qlearning = registry.make("qlearning", field, o.seed, "tuned");
+  fmt::print("{}: {}x{}, {} PoIs ({} HR, {} MR, {} LR), {} fires, {} obstacles\n", field->scenario().name,
+             field->width(), field->height(), field->poi_count(), field->count(Risk::High),
+             field->count(Risk::Moderate), field->count(Risk::Low), field->scenario().fires.size(),
+             field->scenario().obstacles.size());
+  fmt::print("training Q-learning (tuned preset, seed {})...\n", o.seed);
+  ProgressBar bar("episodes");
+  qlearning->train({},
+                   [&](const TrainingProgress& p) {
+                     bar.update(p.episode, p.total_episodes, p.last ? fmt::format("PoIs {}", p.last->visited) : "");
+                   },
+                   {});
+  bar.finish();
+  const Trajectory flown = make_trajectory(*field, "qlearning", greedy_actions(*qlearning));
+  const std::unique_ptr<Planner> oracle = registry.make("oracle", field, o.seed);
+  oracle->train({}, {}, {});
+  const Metrics oracle_metrics = replay(*field, greedy_actions(*oracle)).metrics;
 
-  fmt::print("{}: {}x{}, {} PoIs ({} HR, {} MR, {} LR), {} fires, {} obstacles\n\n", field.scenario().name,
-             field.width(), field.height(), field.poi_count(), field.count(Risk::High), field.count(Risk::Moderate),
-             field.count(Risk::Low), field.scenario().fires.size(), field.scenario().obstacles.size());
-  fmt::print("{}\n", field_text(field, r.cells, color));
-  fmt::print("B base  F fire  # obstacle  H/M/L PoI at high/moderate/low risk  * flown by a random policy\n\n");
-  const auto issues = check_field(field.scenario());
+  fmt::print("\n{}\n", field_text(*field, flown.cells, isatty(STDOUT_FILENO) != 0));
+  fmt::print("B base  F fire  # obstacle  H/M/L PoI at high/moderate/low risk  * flown by Q-learning\n\n");
+  const auto issues = check_field(field->scenario());
   fmt::print("field check: {}\n", issues.empty() ? "every PoI can be reached and brought home" : "");
   for (const FieldIssue& i : issues) fmt::print("  {}\n", i.message);
-  const Metrics& m = r.metrics;
-  fmt::print(
-      "random policy (seed {}): CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {}  collisions {}  returned {}  "
-      "reward {:.4f}\n",
-      o.seed, m.coverage, m.safety, m.energy, m.steps, m.collisions, m.returned ? "yes" : "no", m.reward);
+  print_metrics("qlearning (tuned)", flown.metrics);
+  print_metrics(oracle->summary().value("exact", false) ? "oracle (exact)" : "oracle", oracle_metrics);
+  const Metrics& m = flown.metrics;
   fmt::print("mean rescue step: HR {}  MR {}  LR {}\n\n", rescue_text(m.rescue_step[0]), rescue_text(m.rescue_step[1]),
              rescue_text(m.rescue_step[2]));
-  fmt::print("next: farlab-headless generate --preset forest8 --pois 16 --seed 7 -o field.json\n");
+
+  std::filesystem::create_directories(out);
+  const std::string scenario = (out / "field.json").string(), trajectory = (out / "trajectory.json").string(),
+                    figure = (out / "figure6.png").string(), run = (out / "run").string();
+  write_scenario_file(scenario, field->scenario());
+  write_trajectory_file(trajectory, flown);
+  write_figure_png(figure, render::episode_figure(*field, flown.actions, "qlearning"), 1024, 1024);
+  const std::pair<const std::string*, const char*> wrote[] = {
+      {&scenario, "the field"}, {&trajectory, "Q-learning's greedy episode"}, {&figure, "the episode as in Figure 6"}};
+  const std::size_t width = std::max({scenario.size(), trajectory.size(), figure.size()});
+  for (const auto& [file, what] : wrote) fmt::print("wrote {:<{}}  {}\n", *file, width, what);
+  fmt::print("\nlook further:\n");
+  fmt::print("  farlab-headless video --trajectory {} -o {}\n", trajectory, (out / "episode.mp4").string());
+  fmt::print("  farlab-headless train --scenario {} --save-planner --out {}\n", scenario, run);
+  fmt::print("  farlab-headless plot --curves {}/curves.csv -o {}\n", run, (out / "curves.png").string());
+  fmt::print(
+      "  farlab-headless render --trajectory {0}/trajectory.json --planner-state {0}/planner.json "
+      "--overlay policy -o {1}\n",
+      run, (out / "policy.png").string());
   return 0;
 }
 
@@ -63,9 +112,13 @@ int run_demo(const DemoOptions& o) {
 
 void add_demo_command(CLI::App& app, CommandRun& run) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* sub = app.add_subcommand("demo", "Show a generated Forest8 field and a random flight's metrics");
-  sub->add_option("--pois", o->pois, "16, 8 or 4 (the Forest8 rows)");
-  sub->add_option("--seed", o->seed, "random seed for the field and the flight");
+  CLI::App* sub = app.add_subcommand(
+      "demo",
+      "Train Q-learning on a generated Forest8 field, compare its flight with the oracle's, and write the field, "
+      "the flight and its Figure 6-style picture into a folder");
+  sub->add_option("--pois", o->pois, "16, 8 or 4 (the Forest8 rows; default 16)");
+  sub->add_option("--seed", o->seed, "random seed for the field and the planners (default 1)");
+  sub->add_option("--out", o->out, "folder to write into (created if missing; default farlab-demo)");
   sub->callback([o, &run] { run = [o] { return run_demo(*o); }; });
 }
 

@@ -1,8 +1,10 @@
 # render: scenes, trajectories and charts drawn into Dear ImGui draw lists (sim + imgui, no
-# window, no GL context), and the PNG and video writers.
-# render_offscreen: the OSMesa offscreen target and the frame helper that draws one ImGui frame
-# into it with the OpenGL3 backend. It links libOSMesa, which exports the GL functions the
-# backend calls: only executables without a window link it, never together with libGL.
+# window, no GL context), the PNG and video writers, and FrameRenderer, which draws ImGui frames
+# into a FrameTarget with the OpenGL3 backend. render declares GL functions but links no GL: each
+# executable resolves them against the GL it links (libGL for the window, libOSMesa headless).
+# render_offscreen: the OSMesa offscreen target, and OffscreenRenderer over it. It links
+# libOSMesa, which exports the GL functions: only executables without a window link it, never
+# together with libGL.
 set(FARLAB_RENDER_OFFSCREEN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/offscreen_target.cpp
                                     ${CMAKE_CURRENT_SOURCE_DIR}/offscreen_renderer.cpp)
 file(GLOB FARLAB_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -13,10 +15,10 @@ set(FARLAB_FONT_DIR /usr/share/fonts/truetype/dejavu
 
 add_library(render STATIC ${FARLAB_RENDER_SOURCES})
 farlab_defaults(render)
-target_link_libraries(render PUBLIC sim imgui)
+target_link_libraries(render PUBLIC sim imgui PRIVATE imgui_opengl3_backend)
 target_compile_definitions(render PRIVATE FARLAB_FONT_DIR="${FARLAB_FONT_DIR}")
 
 pkg_check_modules(FARLAB_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(render_offscreen STATIC ${FARLAB_RENDER_OFFSCREEN_SOURCES})
 farlab_defaults(render_offscreen)
-target_link_libraries(render_offscreen PUBLIC render PRIVATE imgui_opengl3_backend PkgConfig::FARLAB_OSMESA)
+target_link_libraries(render_offscreen PUBLIC render PRIVATE PkgConfig::FARLAB_OSMESA)

@@ -21,9 +21,20 @@ farlab_defaults(planner_tests)
 target_link_libraries(planner_tests PRIVATE planners GTest::gtest_main)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
+# app: the lab's plain classes (editor, player, training session, settings), without a window.
+if(TARGET app)
+  file(GLOB FARLAB_APP_TESTS CONFIGURE_DEPENDS app/*_test.cpp)
+  add_executable(app_tests ${FARLAB_APP_TESTS})
+  farlab_defaults(app_tests)
+  target_link_libraries(app_tests PRIVATE app GTest::gtest_main)
+  gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+endif()
+
 if(TARGET farlab)
   add_test(NAME app.window_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_smoke.sh $<TARGET_FILE:farlab>)
   set_tests_properties(app.window_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME app.window_paint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_paint.sh $<TARGET_FILE:farlab>)
+  set_tests_properties(app.window_paint PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # render: pixel checks on PNGs read back with stb_image, charts, videos, and the render, video and

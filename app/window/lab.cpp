@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -68,7 +70,7 @@ bool Lab::open_file(const std::filesystem::path& path) {
     if (is_trajectory_file(path)) {
       Trajectory trajectory = read_trajectory_file(path);
       if (!may_edit()) return false;
-      editor_.replace(trajectory.scenario);
+      editor_.reset(trajectory.scenario);
       sync_field();
       load_episode(std::move(trajectory.actions),
                    fmt::format("{} ({})", trajectory.planner, path.filename().string()));
@@ -76,7 +78,7 @@ bool Lab::open_file(const std::filesystem::path& path) {
     } else {
       Scenario scenario = read_scenario_file(path);
       if (!may_edit()) return false;
-      editor_.replace(std::move(scenario));
+      editor_.reset(std::move(scenario));
       scenario_path_ = path;
       sync_field();
     }
@@ -278,6 +280,8 @@ void Lab::run_oracle() {
 void Lab::load_episode(std::vector<Action> actions, std::string source) {
   if (!field_) return;
   player_.load(field_, std::move(actions), std::move(source));
+  // The whole flight first; Home (or |<) replays it from the take-off.
+  player_.to_end();
   overlay_.reset();
   overlay_step_ = -1;
 }
@@ -305,9 +309,8 @@ void Lab::sync_training() {
     live_greedy_ = std::move(*snapshot.greedy);
     // While training, the player shows the newest greedy flight from its start.
     if (running && field_ && session_.field() == field_) {
-      player_.load(field_, live_greedy_,
-                   fmt::format("{} ({}) after {} episodes", session_.request().planner, session_.request().preset,
-                               snapshot.episode));
+      load_episode(live_greedy_, fmt::format("{} ({}) after {} episodes", session_.request().planner,
+                                             session_.request().preset, snapshot.episode));
     }
   }
   snapshot.new_records.clear();
@@ -375,6 +378,14 @@ render::SceneFigure Lab::current_figure() const {
   return figure;
 }
 
+void Lab::record_frame_time(double seconds) {
+  const auto now = std::chrono::steady_clock::now();
+  std::erase_if(recent_frames_, [&](const auto& f) { return now - f.first > std::chrono::seconds(2); });
+  recent_frames_.emplace_back(now, seconds);
+  worst_frame_seconds_ = 0;
+  for (const auto& f : recent_frames_) worst_frame_seconds_ = std::max(worst_frame_seconds_, f.second);
+}
+
 bool Lab::animating() const {
   const TrainingState state = session_.state();
   return state == TrainingState::Training || player_.playing() || video_.has_value();
@@ -408,8 +419,8 @@ void Lab::frame() {
 
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   const float em = ImGui::GetFontSize();
-  const float left = std::round(21 * em);
-  const float right = std::round(25 * em);
+  const float left = std::round(19 * em);
+  const float right = std::round(24 * em);
   const float status = ImGui::GetFrameHeight() + 6;
   const ImVec2 origin = viewport->WorkPos;
   const ImVec2 size(viewport->WorkSize.x, viewport->WorkSize.y - status);
@@ -441,8 +452,8 @@ void Lab::frame() {
   ImGui::End();
 
   const float centre_width = size.x - left - right;
-  const bool curves = curves_.rows() > 0;
-  const float curves_height = curves ? std::round(size.y * 0.36f) : 0;
+  const bool curves = show_curves_ && curves_.rows() > 0;
+  const float curves_height = curves ? std::round(size.y * 0.45f) : 0;
   ImGui::SetNextWindowPos(ImVec2(origin.x + left, origin.y));
   ImGui::SetNextWindowSize(ImVec2(centre_width, size.y - curves_height));
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));

@@ -59,6 +59,8 @@ class Lab {
   // Whether something moves on its own (training, playback, a video being written), so the
   // window must keep drawing rather than wait for input.
   bool animating() const;
+  // How long the last frame took to build, draw and present (not the wait for input before it).
+  void record_frame_time(double seconds);
   // Settings to persist: window size and layout are filled in by the caller.
   Settings& settings() { return settings_; }
   void save_settings_now();
@@ -148,6 +150,11 @@ class Lab {
   bool message_error_ = false;
   std::chrono::steady_clock::time_point message_time_{};
   std::chrono::steady_clock::time_point last_frame_{};
+  // The longest frame of the last two seconds, shown in the status bar: training must never
+  // make the window stutter.
+  std::vector<std::pair<std::chrono::steady_clock::time_point, double>> recent_frames_;
+  double worst_frame_seconds_ = 0;
+  bool show_curves_ = true;
 };
 
 }  // namespace farlab::app

@@ -32,7 +32,9 @@ void help_marker(const char* text) {
 }  // namespace
 
 void Lab::draw_edit_panel() {
-  ImGui::TextDisabled("Paint with the left button, drag for strokes");
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextDisabled("Click or drag on the field to paint");
+  ImGui::PopTextWrapPos();
   for (std::size_t i = 0; i < std::size(kTools); ++i) {
     if (i > 0 && i != 3) ImGui::SameLine();
     const bool active = tool_ == kTools[i];
@@ -100,20 +102,18 @@ void Lab::draw_edit_panel() {
   }
 
   if (ImGui::CollapsingHeader("Field check", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::PushTextWrapPos(0);
     if (!field_problem_.empty()) {
-      ImGui::PushTextWrapPos(0);
       ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", field_problem_.c_str());
-      ImGui::PopTextWrapPos();
     } else if (editor_.issues().empty()) {
       ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.45f, 1), "Every PoI can be reached and brought home.");
     } else {
-      ImGui::PushTextWrapPos(0);
       for (const FieldIssue& issue : editor_.issues()) {
         ImGui::TextColored(ImVec4(0.95f, 0.6f, 0.25f, 1), "%s", issue.message.c_str());
       }
-      ImGui::PopTextWrapPos();
-      ImGui::TextDisabled("The cells are outlined in the field.");
+      ImGui::TextDisabled("Their cells are outlined in magenta in the field.");
     }
+    ImGui::PopTextWrapPos();
   }
 }
 

@@ -137,6 +137,8 @@ void Lab::draw_menu_bar() {
     }
     if (ImGui::MenuItem("Value heat", nullptr, overlay_mode_ == OverlayMode::Value)) overlay_mode_ = OverlayMode::Value;
     overlay_step_ = -1;
+    ImGui::Separator();
+    ImGui::MenuItem("Training curves", nullptr, &show_curves_);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {

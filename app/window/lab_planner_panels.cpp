@@ -5,6 +5,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "app/window/lab.h"
@@ -90,7 +91,8 @@ void Lab::draw_training_panel() {
   }
   ImGui::EndDisabled();
 
-  const ImVec2 button(5.5f * ImGui::GetFontSize(), 0);
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const ImVec2 button(std::floor((ImGui::GetContentRegionAvail().x - 2 * spacing) / 3), 0);
   if (!busy) {
     ImGui::BeginDisabled(!field_);
     if (ImGui::Button("Train (T)", button)) start_training();

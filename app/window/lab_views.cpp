@@ -128,7 +128,8 @@ void Lab::draw_status_bar() {
   ImGui::TextDisabled("%s%s", scenario_path_.empty() ? "(not saved)" : scenario_path_.string().c_str(),
                       unsaved ? " *" : "");
   ImGui::SameLine();
-  ImGui::TextDisabled("| tool: %s", std::string(to_string(tool_)).c_str());
+  ImGui::TextDisabled("| tool: %s | longest frame of the last 2 s: %.0f ms", std::string(to_string(tool_)).c_str(),
+                      worst_frame_seconds_ * 1000);
   if (video_) {
     ImGui::SameLine();
     ImGui::ProgressBar(static_cast<float>(video_->progress()), ImVec2(12 * ImGui::GetFontSize(), 0), "video");

@@ -96,6 +96,18 @@ TEST(FieldEditor, ReplacingAndParametersAreUndoable) {
   EXPECT_EQ(editor.scenario(), original);
 }
 
+TEST(FieldEditor, ResetStartsANewHistory) {
+  FieldEditor editor = small_editor();
+  editor.paint({1, 0}, Tool::Fire);
+  editor.end_stroke();
+  const std::uint64_t revision = editor.revision();
+  editor.reset(ascii_field({"B.", ".P"}));
+  EXPECT_GT(editor.revision(), revision) << "the window must rebuild its field";
+  EXPECT_FALSE(editor.can_undo());
+  EXPECT_FALSE(editor.can_redo());
+  EXPECT_EQ(editor.scenario().width, 2);
+}
+
 TEST(FieldEditor, EveryChangeBumpsTheRevision) {
   FieldEditor editor = small_editor();
   std::uint64_t last = editor.revision();

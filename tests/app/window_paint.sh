@@ -70,9 +70,16 @@ sleep 1  # the first frames, and the layout
 read -r x y < <(xdotool getwindowgeometry --shell "$window" | awk -F= '/^X=/{x=$2} /^Y=/{y=$2} END{print x, y}')
 cx=$((x + 610))
 cy=$((y + 360))
+# ImGui 1.86 samples key states once a frame: hold each key down across frames, as a hand does.
+press() {
+  xdotool keydown "$@"
+  sleep 0.2
+  xdotool keyup "$@"
+  sleep 0.2
+}
 xdotool mousemove "$cx" "$cy"
 sleep 0.3
-xdotool key f
+press f
 xdotool mousedown 1
 for dx in 10 20 30 40 50 60; do
   xdotool mousemove $((cx + dx)) "$cy"
@@ -80,9 +87,8 @@ for dx in 10 20 30 40 50 60; do
 done
 xdotool mouseup 1
 sleep 0.3
-xdotool key ctrl+s
-sleep 0.5
-xdotool key ctrl+q
+press ctrl+s
+press ctrl+q
 for _ in $(seq 100); do
   kill -0 "$farlab_pid" 2>/dev/null || break
   sleep 0.1

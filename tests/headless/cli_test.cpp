@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
 
 #include "sim/generation.h"
 #include "sim/scenario_file.h"
@@ -148,11 +152,41 @@ TEST_F(Cli, HelpForEverySubcommand) {
   EXPECT_EQ(run("frobnicate").status, 2);
 }
 
-TEST_F(Cli, DemoPrintsAFieldAndMetrics) {
-  const auto r = run("demo --seed 2");
+// A PNG's width and height, from its IHDR chunk; zeros if the file is not a PNG.
+std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[24] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  if (!in || std::string(reinterpret_cast<char*>(head + 1), 3) != "PNG") return {0, 0};
+  const auto be32 = [&](int at) {
+    return std::uint32_t{head[at]} << 24 | std::uint32_t{head[at + 1]} << 16 | std::uint32_t{head[at + 2]} << 8 |
+           head[at + 3];
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST_F(Cli, DemoTrainsAndWritesTheFlightAndItsFigure) {
+  const auto r = run("demo --seed 2 --out " + path("demo"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("forest8-16-8-4-s2"), std::string::npos);
-  EXPECT_NE(r.out.find("CR "), std::string::npos);
+  EXPECT_NE(r.out.find("qlearning (tuned)  CR "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("oracle (exact)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wrote " + path("demo/figure6.png")), std::string::npos) << r.out;
+  EXPECT_EQ(png_size(path("demo/figure6.png")), std::make_pair(1024u, 1024u));
+  EXPECT_EQ(read_scenario_file(path("demo/field.json")),
+            generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 2));
+  EXPECT_EQ(read_trajectory_file(path("demo/trajectory.json")).planner, "qlearning");
+}
+
+TEST_F(Cli, DemoRefusesABadFolderAndWritesNothing) {
+  std::ofstream(path("file")) << "x";
+  for (const std::string& out : {path("no/such/demo"), path("file")}) {
+    const auto r = run("demo --out " + out);
+    EXPECT_EQ(r.status, 2) << out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--out " + out), std::string::npos) << r.err;
+    EXPECT_EQ(files_besides_stderr(), 1u) << out;
+  }
 }
 
 }  // namespace

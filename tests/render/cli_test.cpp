@@ -1,8 +1,16 @@
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
+#include "planners/registry.h"
+#include "render/legend.h"
+#include "render/offscreen_renderer.h"
+#include "render/palette.h"
+#include "render/scene_figure.h"
 #include "render/video_file.h"
 #include "sim/generation.h"
 #include "sim/scenario_file.h"
@@ -84,8 +92,6 @@ TEST_F(RenderCli, RenderFallsBackToImGuisFontWithAWarning) {
 }
 
 TEST_F(RenderCli, RenderRefusesBadUsageAndInput) {
-  expect_refused("render --scenario " + path("f.json") + " --overlay policy -o " + path("o.png"),
-                 "needs a trained planner (see train)");
   expect_refused("render --scenario " + path("f.json") + " --overlay heat -o " + path("o.png"), "--overlay");
   expect_refused("render -o " + path("o.png"), "give --scenario FILE or --trajectory FILE");
   expect_refused("render --scenario " + path("f.json") + " -o " + path("o.jpg"), "*.png");
@@ -100,6 +106,160 @@ TEST_F(RenderCli, RenderRefusesBadUsageAndInput) {
   ++inputs_;
   expect_refused("render --scenario " + path("g.json") + " --trajectory " + path("t.json") + " -o " + path("o.png"),
                  "differs from --scenario");
+}
+
+// A 5x4 field with room to fly before the one PoI: base (0, 0), fire (2, 1), PoI (4, 3).
+Scenario tiny_scenario() {
+  Scenario s;
+  s.name = "tiny";
+  s.width = 5;
+  s.height = 4;
+  s.fires = {{2, 1}};
+  s.pois = {{4, 3}};
+  return s;
+}
+
+// render --overlay with a planner that train --save-planner wrote.
+class RenderOverlayCli : public RenderCli {
+ protected:
+  void SetUp() override {
+    RenderCli::SetUp();
+    write_scenario_file(path("tiny.json"), tiny_scenario());
+    const testing::Run r = run("train --scenario " + path("tiny.json") +
+                               " --planner qlearning --episodes 300 --seed 1 --save-planner --out " + path("run"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    inputs_ = count_files();
+  }
+
+  // The saved planner, loaded here as render loads it, and what it offers at the start.
+  Inspection start_inspection(const Field& field) const {
+    PlannerRegistry registry;
+    register_builtin_planners(registry);
+    std::ifstream in(path("run/planner.json"));
+    const nlohmann::json saved = nlohmann::json::parse(in);
+    auto planner = registry.make("qlearning", std::make_shared<const Field>(field), 0);
+    planner->load(saved);
+    return planner->inspect(start_episode(field));
+  }
+
+  // Where the field is in a w x h picture of `figure`.
+  static render::FieldView field_view(const render::SceneFigure& figure, int w, int h) {
+    render::OffscreenRenderer renderer(w, h);
+    return render::layout_scene_figure(ImVec2(0, 0), ImVec2(w, h), figure, renderer.fonts()).field;
+  }
+
+  static std::uint32_t at(const render::Image& image, const render::FieldView& v, Cell c, float fx, float fy) {
+    const ImVec2 p = v.at(c, fx, fy);
+    return image.rgb(static_cast<int>(p.x), static_cast<int>(p.y));
+  }
+
+  // The figure render draws for the scenario alone with an overlay.
+  static render::SceneFigure overlay_figure(const Field& field, render::CellOverlay overlay) {
+    render::SceneFigure figure = render::episode_figure(field, {}, "");
+    figure.scene.overlay = std::move(overlay);
+    figure.legend = render::scene_legend(figure.scene);
+    return figure;
+  }
+
+  // A free cell without a PoI where `pick` is true, its centre clear of everything but the overlay.
+  template <typename Pick>
+  static std::optional<Cell> plain_cell(const Field& field, Pick pick) {
+    for (int i = 0; i < field.cell_count(); ++i)
+      if (field.kind(i) == CellKind::Free && field.poi_at(i) < 0 && pick(i)) return field.cell(i);
+    return std::nullopt;
+  }
+};
+
+TEST_F(RenderOverlayCli, PolicyOverlayDrawsTheGreedyArrows) {
+  const Field field(tiny_scenario());
+  const Inspection seen = start_inspection(field);
+  const std::optional<Cell> cell = plain_cell(field, [&](int i) {
+    return seen.greedy[i] && *seen.greedy[i] != Action::Land;  // an arrow runs through the centre
+  });
+  ASSERT_TRUE(cell) << "the planner has no greedy move on a free cell at the start";
+
+  auto r = run("render --scenario " + path("tiny.json") + " --width 600 --height 600 -o " + path("plain.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run("render --scenario " + path("tiny.json") + " --overlay policy --planner-state " + path("run/planner.json") +
+          " --width 600 --height 600 -o " + path("policy.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  const render::Image plain = testing::load_png(path("plain.png")), policy = testing::load_png(path("policy.png"));
+  ASSERT_EQ(policy.width, 600);
+  const render::FieldView plain_view = field_view(render::episode_figure(field, {}, ""), 600, 600);
+  const render::FieldView policy_view = field_view(overlay_figure(field, {seen.greedy, {}}), 600, 600);
+  EXPECT_TRUE(testing::near_color(at(plain, plain_view, *cell, 0.5f, 0.5f), render::palette::kPaper));
+  EXPECT_TRUE(testing::near_color(at(policy, policy_view, *cell, 0.5f, 0.5f), render::palette::kArrow, 8))
+      << std::hex << at(policy, policy_view, *cell, 0.5f, 0.5f);
+}
+
+TEST_F(RenderOverlayCli, ValueOverlayDrawsTheValueHeat) {
+  const Field field(tiny_scenario());
+  const Inspection seen = start_inspection(field);
+  const auto range = render::value_range({{}, seen.value});
+  ASSERT_TRUE(range);
+  int best = -1;
+  for (int i = 0; i < field.cell_count(); ++i)
+    if (field.kind(i) == CellKind::Free && field.poi_at(i) < 0 && std::isfinite(seen.value[i]) &&
+        (best < 0 || seen.value[i] > seen.value[best]))
+      best = i;
+  ASSERT_GE(best, 0);
+  const float t = static_cast<float>((seen.value[best] - range->first) / (range->second - range->first));
+  ASSERT_GT(t, 0.3f) << "too pale to tell from paper";
+
+  const auto r = run("render --scenario " + path("tiny.json") + " --overlay value --planner-state " +
+                     path("run/planner.json") + " --width 600 --height 600 -o " + path("value.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const render::Image value = testing::load_png(path("value.png"));
+  const render::FieldView view = field_view(overlay_figure(field, {{}, seen.value}), 600, 600);
+  EXPECT_TRUE(testing::near_color(at(value, view, field.cell(best), 0.2f, 0.2f),
+                                  render::mix(render::palette::kValueLow, render::palette::kValueHigh, t), 3));
+}
+
+TEST_F(RenderOverlayCli, StepPicksTheStateOfATrajectory) {
+  const std::string args = "render --trajectory " + path("run/trajectory.json") + " --overlay policy --planner-state " +
+                           path("run/planner.json");
+  const auto r = run(args + " --step 1 -o " + path("step.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(testing::load_png(path("step.png")).width, 1024);
+  fs::remove(path("step.png"));
+  expect_refused(args + " --step 100000 -o " + path("o.png"), "steps");
+  expect_refused("render --scenario " + path("tiny.json") + " --overlay policy --planner-state " +
+                     path("run/planner.json") + " --step 1 -o " + path("o.png"),
+                 "give --trajectory FILE");
+  expect_refused("render --trajectory " + path("run/trajectory.json") + " --step 1 -o " + path("o.png"),
+                 "give --overlay");
+}
+
+TEST_F(RenderOverlayCli, OverlayRefusesAMissingOrUnfitPlanner) {
+  const std::string tiny = "render --scenario " + path("tiny.json");
+  expect_refused(tiny + " --overlay policy -o " + path("o.png"), "needs --planner-state FILE");
+  expect_refused(tiny + " --planner-state " + path("run/planner.json") + " -o " + path("o.png"), "give --overlay");
+  expect_refused(tiny + " --overlay policy --planner-state " + path("none.json") + " -o " + path("o.png"), "none.json");
+  // A planner of the 8x8 field flies cells the 5x4 one does not have.
+  auto r = run("train --scenario " + path("f.json") + " --episodes 50 --save-planner --out " + path("run8"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  ++inputs_;
+  expect_refused(tiny + " --overlay value --planner-state " + path("run8/planner.json") + " -o " + path("o.png"),
+                 path("run8/planner.json") + ": qlearning: a saved cell is outside the field");
+  // The oracle knows routes, not values.
+  r = run("train --scenario " + path("tiny.json") + " --planner oracle --save-planner --out " + path("oracle"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  ++inputs_;
+  expect_refused(tiny + " --overlay value --planner-state " + path("oracle/planner.json") + " -o " + path("o.png"),
+                 "the oracle planner of " + path("oracle/planner.json") + " has nothing to draw");
+  const std::pair<std::string, std::string> malformed[] = {
+      {"{", "p0.json"},
+      {R"({"planner": 3})", "p1.json: planner: "},
+      {R"({"planner": "qlearning"})", "p2.json: not a saved qlearning planner"},
+      {R"({"planner": "nope"})", "unknown planner 'nope'"},
+  };
+  for (std::size_t i = 0; i < std::size(malformed); ++i) {
+    const std::string file = path("p" + std::to_string(i) + ".json");
+    std::ofstream(file) << malformed[i].first;
+    ++inputs_;
+    expect_refused(tiny + " --overlay policy --planner-state " + file + " -o " + path("o.png"), malformed[i].second);
+  }
 }
 
 TEST_F(RenderCli, VideoWritesOneFramePerStep) {

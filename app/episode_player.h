@@ -1,0 +1,94 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sim/cell.h"
+#include "sim/episode.h"
+#include "sim/field.h"
+#include "sim/metrics.h"
+#include "sim/trajectory.h"
+
+namespace farlab::app {
+
+// The step controller of the episode player (Box2D's pause/single step, MuJoCo's StepControl):
+// play, pause, step, scrub and speed over one episode replayed once on load.
+class EpisodePlayer {
+ public:
+  static constexpr double kMinSpeed = 0.25;  // steps per second
+  static constexpr double kMaxSpeed = 240;
+  static constexpr double kDefaultSpeed = 4;
+
+  // Loads an episode; `source` says where it came from ("qlearning (tuned)", a file name). Starts at step 0,
+  // paused; the speed is kept. Throws std::invalid_argument if `field` is null.
+  void load(std::shared_ptr<const Field> field, std::vector<Action> actions, std::string source);
+  // Unloads the episode; the speed is kept.
+  void clear();
+  // Nothing loaded.
+  bool empty() const { return field_ == nullptr; }
+
+  // The field the episode runs on. Precondition: !empty().
+  const Field& field() const { return *field_; }
+  std::shared_ptr<const Field> field_ptr() const { return field_; }
+  // The actions actually flown: those after the episode ended are dropped on load.
+  std::span<const Action> actions() const { return actions_; }
+  const std::string& source() const { return source_; }
+
+  // Steps in the episode.
+  int steps() const { return static_cast<int>(actions_.size()); }
+  // Steps shown so far, 0..steps().
+  int step() const { return step_; }
+  // Shows the first `step` steps, clamped to 0..steps(); keeps playing if playing.
+  void seek(int step);
+
+  // Each of these pauses playback.
+  void step_forward();
+  void step_back();
+  void to_start();
+  void to_end();
+
+  // Starts playback, from step 0 when at the end; an episode of no steps stays paused.
+  void play();
+  void pause() { playing_ = false; }
+  void toggle_play();
+  bool playing() const { return playing_; }
+
+  // Clamped to [kMinSpeed, kMaxSpeed]; NaN is ignored.
+  void set_speed(double steps_per_second);
+  double speed() const { return speed_; }
+
+  // Advances playback by wall time, carrying fractions of a step over to the next call; returns true if the
+  // step changed. Pauses at the end.
+  bool advance(double seconds);
+
+  // The UAV cell after step() steps; {0, 0} when empty.
+  Cell cell() const;
+  // The battery En_T (Eq. 6) after step() steps; 0 when empty.
+  double battery() const;
+  // The step that led to step(); null at step 0.
+  const StepResult* last_result() const;
+  // The action of that step; none at step 0.
+  std::optional<Action> last_action() const;
+  // The metrics of the first step() steps: the full replay's metrics at the end; default metrics when empty.
+  Metrics metrics_so_far() const;
+  // The whole episode as sim replayed it; an empty replay when nothing is loaded.
+  const Replay& replay() const { return replay_; }
+
+ private:
+  std::shared_ptr<const Field> field_;
+  std::vector<Action> actions_;
+  std::string source_;
+  Replay replay_;
+  // Per step shown, 0..steps(): the battery and the metrics so far, so scrubbing costs nothing.
+  std::vector<double> battery_;
+  std::vector<Metrics> metrics_;
+  int step_ = 0;
+  bool playing_ = false;
+  double speed_ = kDefaultSpeed;
+  double pending_steps_ = 0;  // the fraction of a step advance() has not shown yet
+};
+
+}  // namespace farlab::app

@@ -1,0 +1,299 @@
+#include "app/episode_player.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "sim/trajectory.h"
+#include "tests/sim/ascii_field.h"
+
+namespace farlab::app {
+namespace {
+
+using enum Action;
+
+// A PoI east of the base and a fire south-east of it.
+std::shared_ptr<const Field> small_field(Params params = {}) {
+  return std::make_shared<const Field>(testing::ascii_field({"BP..", "..F.", "...."}, params));
+}
+
+// Visit the PoI, fly on, hit the fire, fly back and land: six steps, then two the episode never gets to.
+const std::vector<Action> kFlight = {East, East, South, West, West, Land, East, East};
+constexpr int kFlown = 6;
+
+EpisodePlayer loaded(std::vector<Action> actions = kFlight) {
+  EpisodePlayer player;
+  player.load(small_field(), std::move(actions), "test flight");
+  return player;
+}
+
+TEST(EpisodePlayer, StartsEmpty) {
+  EpisodePlayer player;
+  EXPECT_TRUE(player.empty());
+  EXPECT_EQ(player.field_ptr(), nullptr);
+  EXPECT_EQ(player.steps(), 0);
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_EQ(player.cell(), Cell{});
+  EXPECT_EQ(player.battery(), 0.0);
+  EXPECT_EQ(player.last_result(), nullptr);
+  EXPECT_FALSE(player.last_action());
+  EXPECT_EQ(player.metrics_so_far(), Metrics{});
+  EXPECT_EQ(player.replay().steps_taken(), 0u);
+  EXPECT_EQ(player.speed(), 4.0);
+  player.play();
+  EXPECT_FALSE(player.playing());
+  EXPECT_FALSE(player.advance(10));
+}
+
+TEST(EpisodePlayer, LoadStartsPausedAtStepZeroAndKeepsTheActionsFlown) {
+  const auto field = small_field();
+  EpisodePlayer player;
+  player.load(field, kFlight, "qlearning (tuned)");
+  EXPECT_FALSE(player.empty());
+  EXPECT_EQ(player.field_ptr(), field);
+  EXPECT_EQ(&player.field(), field.get());
+  EXPECT_EQ(player.source(), "qlearning (tuned)");
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_FALSE(player.playing());
+  ASSERT_EQ(player.steps(), kFlown);
+  EXPECT_EQ(std::vector<Action>(player.actions().begin(), player.actions().end()),
+            std::vector<Action>(kFlight.begin(), kFlight.begin() + kFlown));
+  EXPECT_EQ(player.replay().steps_taken(), static_cast<std::size_t>(kFlown));
+  EXPECT_EQ(player.replay().final_state.end, EpisodeEnd::Landed);
+}
+
+TEST(EpisodePlayer, DropsTheActionsAfterTheBatteryRunsOut) {
+  Params params;
+  params.CE = 3 * params.E_base;
+  EpisodePlayer player;
+  player.load(small_field(params), {South, South, East, East, North}, "battery");
+  EXPECT_EQ(player.steps(), 3);
+  EXPECT_EQ(player.replay().final_state.end, EpisodeEnd::BatteryExhausted);
+  player.to_end();
+  EXPECT_LE(player.battery(), kEmptyBattery);
+}
+
+TEST(EpisodePlayer, LoadWithoutFieldThrows) {
+  EpisodePlayer player;
+  EXPECT_THROW(player.load(nullptr, kFlight, "none"), std::invalid_argument);
+  EXPECT_TRUE(player.empty());
+}
+
+TEST(EpisodePlayer, SeekIsClamped) {
+  EpisodePlayer player = loaded();
+  player.seek(3);
+  EXPECT_EQ(player.step(), 3);
+  player.seek(-5);
+  EXPECT_EQ(player.step(), 0);
+  player.seek(kFlown + 10);
+  EXPECT_EQ(player.step(), kFlown);
+}
+
+TEST(EpisodePlayer, StepsStayInBoundsAndPause) {
+  EpisodePlayer player = loaded();
+  player.step_back();
+  EXPECT_EQ(player.step(), 0);
+  player.play();
+  player.step_forward();
+  EXPECT_EQ(player.step(), 1);
+  EXPECT_FALSE(player.playing());
+  player.play();
+  player.to_end();
+  EXPECT_EQ(player.step(), kFlown);
+  EXPECT_FALSE(player.playing());
+  player.step_forward();
+  EXPECT_EQ(player.step(), kFlown);
+  player.seek(3);
+  player.play();
+  player.step_back();
+  EXPECT_EQ(player.step(), 2);
+  EXPECT_FALSE(player.playing());
+  player.play();
+  player.to_start();
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_FALSE(player.playing());
+}
+
+TEST(EpisodePlayer, SpeedIsClamped) {
+  EpisodePlayer player;
+  player.set_speed(10);
+  EXPECT_EQ(player.speed(), 10.0);
+  player.set_speed(0);
+  EXPECT_EQ(player.speed(), 0.25);
+  player.set_speed(-3);
+  EXPECT_EQ(player.speed(), 0.25);
+  player.set_speed(1000);
+  EXPECT_EQ(player.speed(), 240.0);
+  player.set_speed(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(player.speed(), 240.0);
+  player.set_speed(std::nan(""));
+  EXPECT_EQ(player.speed(), 240.0);
+}
+
+TEST(EpisodePlayer, AdvanceAccumulatesFractionsOfAStep) {
+  EpisodePlayer player = loaded();
+  player.play();
+  // 4 steps/s for 0.1 s: 0.4, 0.8, then 1.2 steps.
+  EXPECT_FALSE(player.advance(0.1));
+  EXPECT_FALSE(player.advance(0.1));
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_TRUE(player.advance(0.1));
+  EXPECT_EQ(player.step(), 1);
+  // Binary fractions, so the carried half step is exact: 1.5 more steps, then 0.5 + 0.5.
+  player.seek(1);
+  EXPECT_TRUE(player.advance(0.375));
+  EXPECT_EQ(player.step(), 2);
+  EXPECT_TRUE(player.advance(0.125));
+  EXPECT_EQ(player.step(), 3);
+  EXPECT_TRUE(player.playing());
+}
+
+TEST(EpisodePlayer, AdvanceUsesTheSpeed) {
+  EpisodePlayer player = loaded();
+  player.set_speed(240);
+  player.play();
+  EXPECT_TRUE(player.advance(1.0 / 60));  // 4 steps in a 60 Hz frame
+  EXPECT_EQ(player.step(), 4);
+}
+
+TEST(EpisodePlayer, AdvanceDoesNothingWhilePausedOrForNoTime) {
+  EpisodePlayer player = loaded();
+  EXPECT_FALSE(player.advance(10));
+  EXPECT_EQ(player.step(), 0);
+  player.play();
+  EXPECT_FALSE(player.advance(0));
+  EXPECT_FALSE(player.advance(-1));
+  EXPECT_FALSE(player.advance(std::nan("")));
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_TRUE(player.playing());
+}
+
+TEST(EpisodePlayer, PlaybackStopsAtTheEnd) {
+  EpisodePlayer player = loaded();
+  player.play();
+  EXPECT_TRUE(player.advance(100));
+  EXPECT_EQ(player.step(), kFlown);
+  EXPECT_FALSE(player.playing());
+  EXPECT_FALSE(player.advance(1));
+  EXPECT_EQ(player.step(), kFlown);
+}
+
+TEST(EpisodePlayer, SeekWhilePlayingKeepsPlaying) {
+  EpisodePlayer player = loaded();
+  player.play();
+  player.seek(2);
+  EXPECT_TRUE(player.playing());
+  player.seek(kFlown);
+  EXPECT_FALSE(player.advance(1));
+  EXPECT_FALSE(player.playing());
+}
+
+TEST(EpisodePlayer, PlayAtTheEndRestarts) {
+  EpisodePlayer player = loaded();
+  player.to_end();
+  player.play();
+  EXPECT_TRUE(player.playing());
+  EXPECT_EQ(player.step(), 0);
+  player.seek(3);
+  player.pause();
+  player.play();
+  EXPECT_EQ(player.step(), 3);
+}
+
+TEST(EpisodePlayer, TogglePlay) {
+  EpisodePlayer player = loaded();
+  player.toggle_play();
+  EXPECT_TRUE(player.playing());
+  player.toggle_play();
+  EXPECT_FALSE(player.playing());
+}
+
+TEST(EpisodePlayer, AnEpisodeOfNoStepsStaysPaused) {
+  EpisodePlayer player = loaded({});
+  EXPECT_FALSE(player.empty());
+  EXPECT_EQ(player.steps(), 0);
+  player.play();
+  EXPECT_FALSE(player.playing());
+  player.to_end();
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_EQ(player.cell(), (Cell{0, 0}));
+}
+
+TEST(EpisodePlayer, LoadAndClearKeepTheSpeed) {
+  EpisodePlayer player = loaded();
+  player.set_speed(30);
+  player.play();
+  player.seek(4);
+  player.load(small_field(), {East}, "again");
+  EXPECT_EQ(player.step(), 0);
+  EXPECT_FALSE(player.playing());
+  EXPECT_EQ(player.steps(), 1);
+  EXPECT_EQ(player.source(), "again");
+  EXPECT_EQ(player.speed(), 30.0);
+  player.clear();
+  EXPECT_TRUE(player.empty());
+  EXPECT_EQ(player.steps(), 0);
+  EXPECT_EQ(player.source(), "");
+  EXPECT_EQ(player.replay().steps_taken(), 0u);
+  EXPECT_EQ(player.speed(), 30.0);
+}
+
+TEST(EpisodePlayer, EachStepShowsWhatTheReplayDid) {
+  const EpisodePlayer reference = loaded();
+  const Replay& r = reference.replay();
+  EpisodePlayer player = loaded();
+  const std::vector<Cell> cells = {{0, 0}, {1, 0}, {2, 0}, {2, 0}, {1, 0}, {0, 0}, {0, 0}};
+  const std::vector<StepEvent> events = {StepEvent::Visit, StepEvent::Blind, StepEvent::Collision,
+                                         StepEvent::Blind, StepEvent::Blind, StepEvent::Landed};
+  for (int k = 0; k <= kFlown; ++k) {
+    player.seek(k);
+    EXPECT_EQ(player.cell(), cells[k]) << "step " << k;
+    if (k == 0) {
+      EXPECT_EQ(player.last_result(), nullptr);
+      EXPECT_FALSE(player.last_action());
+      continue;
+    }
+    ASSERT_NE(player.last_result(), nullptr);
+    EXPECT_EQ(player.last_result()->event, events[k - 1]) << "step " << k;
+    EXPECT_EQ(player.last_result()->reward, r.results[k - 1].reward) << "step " << k;
+    EXPECT_EQ(player.last_action(), kFlight[k - 1]) << "step " << k;
+  }
+}
+
+TEST(EpisodePlayer, BatteryDropsByEachStepsEnergy) {
+  EpisodePlayer player = loaded();
+  const Params p;
+  // Eq. 7 per step: a visit, two blind steps around a collision, two blind steps home and the landing.
+  const std::vector<double> energy = {p.E_base + p.alpha, p.E_base, p.E_base + p.beta, p.E_base, p.E_base, p.E_base};
+  double battery = p.CE;
+  EXPECT_EQ(player.battery(), battery);
+  for (int k = 1; k <= kFlown; ++k) {
+    player.step_forward();
+    battery -= energy[k - 1];  // Eq. 6, in sim's order of operations: equal to the last bit
+    EXPECT_EQ(player.last_result()->energy, energy[k - 1]) << "step " << k;
+    EXPECT_EQ(player.battery(), battery) << "step " << k;
+  }
+  EXPECT_EQ(player.battery(), player.replay().final_state.battery);
+}
+
+TEST(EpisodePlayer, MetricsSoFarMatchAReplayOfTheStepsShown) {
+  const auto field = small_field();
+  EpisodePlayer player;
+  player.load(field, kFlight, "test flight");
+  EXPECT_EQ(player.metrics_so_far(), MetricsTracker(*field).metrics(start_episode(*field)));
+  EXPECT_EQ(player.metrics_so_far(), replay(*field, {}).metrics);
+  for (int k = 1; k <= kFlown; ++k) {
+    player.seek(k);
+    EXPECT_EQ(player.metrics_so_far(), replay(*field, std::span(kFlight).first(k)).metrics) << "step " << k;
+  }
+  EXPECT_EQ(player.metrics_so_far(), replay(*field, kFlight).metrics);
+  EXPECT_EQ(player.metrics_so_far(), player.replay().metrics);
+  EXPECT_TRUE(player.metrics_so_far().returned);
+  EXPECT_EQ(player.metrics_so_far().collisions, 1);
+}
+
+}  // namespace
+}  // namespace farlab::app

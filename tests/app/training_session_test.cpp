@@ -1,0 +1,389 @@
+#include "app/training_session.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace farlab::app {
+namespace {
+
+using namespace std::chrono_literals;
+
+// 5x5: base top left, three PoIs, one fire (one PoI beside it at high risk).
+std::shared_ptr<const Field> small_field() {
+  Scenario s;
+  s.name = "session";
+  s.width = s.height = 5;
+  s.base = {0, 0};
+  s.pois = {{2, 2}, {4, 1}, {1, 4}};
+  s.fires = {{3, 2}};
+  return std::make_shared<const Field>(s);
+}
+
+// Polls until pred holds; false after a deadline generous enough for a loaded sanitizer build.
+template <typename Pred>
+bool eventually(Pred pred) {
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+// What the UI would have drawn: every snapshot's records and the greedy flights handed over.
+struct Taken {
+  std::vector<TrainingRecord> records;
+  std::optional<std::vector<Action>> greedy;
+  int greedy_count = 0;
+  TrainingSnapshot last;
+
+  void take(TrainingSession& session) {
+    last = session.take_snapshot();
+    for (TrainingRecord& r : last.new_records) records.push_back(std::move(r));
+    if (last.greedy) {
+      greedy = last.greedy;
+      ++greedy_count;
+    }
+  }
+  // Takes snapshots until the session is in `state`.
+  bool until(TrainingSession& session, TrainingState state) {
+    return eventually([&] {
+      take(session);
+      return last.state == state;
+    });
+  }
+};
+
+void expect_numbered_from_one(const std::vector<TrainingRecord>& records, int count) {
+  ASSERT_EQ(static_cast<int>(records.size()), count);
+  for (int i = 0; i < count; ++i) ASSERT_EQ(records[i].episode, i + 1) << "record " << i;
+}
+
+TrainingRequest qlearning(int episodes, std::string preset = "paper") {
+  TrainingRequest r;
+  r.planner = "qlearning";
+  r.preset = std::move(preset);
+  r.seed = 3;
+  r.budget.episodes = episodes;
+  return r;
+}
+
+// Far more episodes than any test waits for: such runs end by stop().
+constexpr int kEndless = 100000000;
+
+// A door the test opens for a planner's training thread.
+struct Gate {
+  std::mutex mutex;
+  std::condition_variable opened;
+  bool open = false;
+
+  void let_through() {
+    {
+      std::lock_guard lock(mutex);
+      open = true;
+    }
+    opened.notify_all();
+  }
+  void wait() {
+    std::unique_lock lock(mutex);
+    opened.wait(lock, [this] { return open; });
+  }
+};
+
+// Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them.
+class ScriptedPlanner final : public Planner {
+ public:
+  ScriptedPlanner(std::shared_ptr<const Field> field, std::shared_ptr<Gate> gate, int fail_after)
+      : Planner(std::move(field), 0), gate_(std::move(gate)), fail_after_(fail_after) {}
+
+  std::string_view name() const override { return "scripted"; }
+  void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override {
+    if (gate_) gate_->wait();
+    const int episodes = budget.episodes > 0 ? budget.episodes : 10;
+    for (int e = 1; e <= episodes && !stop.stop_requested(); ++e) {
+      if (e > fail_after_) throw std::runtime_error("scripted failure");
+      TrainingRecord r;
+      r.episode = static_cast<int>(records_.size()) + 1;
+      records_.push_back(r);
+      progress({e, episodes, 0, &records_.back()});
+    }
+  }
+  Action act(const EpisodeState&) const override { return Action::Land; }
+  Inspection inspect(const EpisodeState&) const override { return {}; }
+  nlohmann::json save() const override { return {}; }
+  void load(const nlohmann::json&) override {}
+
+ private:
+  std::shared_ptr<Gate> gate_;
+  int fail_after_;
+};
+
+// The builtin planners, and "gated" (waits at gate) and "failing" (throws after 2 episodes) scripted ones.
+struct Registry {
+  std::shared_ptr<Gate> gate = std::make_shared<Gate>();
+  PlannerRegistry planners;
+
+  Registry() {
+    register_builtin_planners(planners);
+    planners.add({"gated", "waits for the test", {"only"}, [g = gate](std::shared_ptr<const Field> f, auto, auto) {
+                    return std::make_unique<ScriptedPlanner>(std::move(f), g, kEndless);
+                  }});
+    planners.add({"failing", "throws", {"only"}, [](std::shared_ptr<const Field> f, auto, auto) {
+                    return std::make_unique<ScriptedPlanner>(std::move(f), nullptr, 2);
+                  }});
+  }
+};
+
+TrainingRequest scripted(std::string planner, int episodes) {
+  TrainingRequest r;
+  r.planner = std::move(planner);
+  r.budget.episodes = episodes;
+  return r;
+}
+
+TEST(TrainingState, HasNames) {
+  EXPECT_EQ(to_string(TrainingState::Idle), "idle");
+  EXPECT_EQ(to_string(TrainingState::Paused), "paused");
+  EXPECT_EQ(to_string(TrainingState::Failed), "failed");
+}
+
+TEST(TrainingSession, IsIdleWithoutAPlannerBeforeStart) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  EXPECT_EQ(session.state(), TrainingState::Idle);
+  EXPECT_EQ(session.field(), nullptr);
+  EXPECT_FALSE(session.with_planner([](const Planner&) { FAIL() << "no planner to run on"; }));
+  session.pause();
+  session.resume();
+  session.stop();
+  const TrainingSnapshot s = session.take_snapshot();
+  EXPECT_EQ(s.state, TrainingState::Idle);
+  EXPECT_TRUE(s.new_records.empty());
+  EXPECT_FALSE(s.greedy);
+}
+
+TEST(TrainingSession, TrainsToTheBudgetAndHandsOverEveryRecordAndTheGreedyFlight) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  session.start(field, qlearning(300));
+  EXPECT_EQ(session.field(), field);
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  taken.take(session);
+
+  expect_numbered_from_one(taken.records, 300);
+  EXPECT_EQ(taken.last.episode, 300);
+  EXPECT_EQ(taken.last.total_episodes, 300);
+  EXPECT_EQ(taken.last.extra_columns, std::vector<std::string>{"states"});
+  EXPECT_GT(taken.last.seconds, 0);
+  EXPECT_GT(taken.last.episodes_per_second, 0);
+  EXPECT_TRUE(taken.last.error.empty());
+  EXPECT_FALSE(taken.last.greedy) << "nothing newer since the last taken";
+  ASSERT_TRUE(taken.greedy);
+  EXPECT_EQ(session.wall_seconds(), session.wall_seconds()) << "the clock stops with training";
+
+  bool ran = false;
+  EXPECT_TRUE(session.with_planner([&](const Planner& p) {
+    ran = true;
+    EXPECT_EQ(p.records().size(), 300u);
+    EXPECT_EQ(greedy_actions(p), *taken.greedy) << "the last flight handed over is the trained planner's";
+  }));
+  EXPECT_TRUE(ran);
+  session.pause();
+  session.stop();
+  EXPECT_EQ(session.state(), TrainingState::Finished) << "pause and stop after the end change nothing";
+}
+
+TEST(TrainingSession, SetsParametersAfterThePresetAndResolvesTheDefaultPreset) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  TrainingRequest request = qlearning(0, "");
+  request.parameters = {{"episodes", "7"}};  // the planner's own budget, as the budget gives none
+  session.start(small_field(), request);
+  EXPECT_EQ(session.request().preset, "tuned");
+  EXPECT_EQ(session.request().parameters, request.parameters);
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  expect_numbered_from_one(taken.records, 7);
+}
+
+TEST(TrainingSession, PausesAtAnEpisodeBoundaryUntilResumed) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), scripted("gated", 500));
+  session.pause();
+  session.pause();
+  registry.gate->let_through();  // so the pause meets the first episode boundary
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Paused));
+  const int episode = taken.last.episode;
+  EXPECT_EQ(episode, 1);
+  const double seconds = session.wall_seconds();
+  std::this_thread::sleep_for(20ms);
+  taken.take(session);
+  EXPECT_EQ(taken.last.state, TrainingState::Paused);
+  EXPECT_EQ(taken.last.episode, episode);
+  EXPECT_TRUE(taken.last.new_records.empty());
+  EXPECT_EQ(session.wall_seconds(), seconds) << "paused time is not training time";
+
+  bool ran = false;
+  EXPECT_TRUE(session.with_planner([&](const Planner& p) { ran = p.records().size() == 1; })) << "at once";
+  EXPECT_TRUE(ran);
+  session.resume();
+  session.resume();
+  EXPECT_NE(session.state(), TrainingState::Paused);
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  expect_numbered_from_one(taken.records, 500);
+}
+
+TEST(TrainingSession, StopWhileTrainingKeepsWhatWasLearned) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), qlearning(kEndless));
+  Taken taken;
+  ASSERT_TRUE(eventually([&] {
+    taken.take(session);
+    return taken.records.size() >= 20 && taken.greedy;
+  }));
+  EXPECT_EQ(taken.last.state, TrainingState::Training) << "greedy flights come during training too";
+  session.stop();
+  session.stop();
+  ASSERT_TRUE(taken.until(session, TrainingState::Stopped));
+  taken.take(session);
+  ASSERT_TRUE(taken.greedy);
+  std::size_t learned = 0;
+  EXPECT_TRUE(session.with_planner([&](const Planner& p) {
+    learned = p.records().size();
+    EXPECT_EQ(greedy_actions(p), *taken.greedy);
+  }));
+  expect_numbered_from_one(taken.records, static_cast<int>(learned));
+  EXPECT_LT(taken.last.episode, kEndless);
+  session.resume();
+  EXPECT_EQ(session.state(), TrainingState::Stopped);
+}
+
+TEST(TrainingSession, StopWhilePaused) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), scripted("gated", 500));
+  session.pause();
+  registry.gate->let_through();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
+  session.stop();
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Stopped));
+  expect_numbered_from_one(taken.records, 1);
+}
+
+TEST(TrainingSession, ABadRequestThrowsAndLeavesTheSessionAsItWas) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  EXPECT_THROW(session.start(field, qlearning(5, "no-such-preset")), std::invalid_argument);
+  EXPECT_EQ(session.state(), TrainingState::Idle);
+
+  session.start(field, qlearning(5));
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  const auto expect_rejected = [&](const TrainingRequest& request, const std::string& named) {
+    try {
+      session.start(small_field(), request);
+      ADD_FAILURE() << "accepted a request naming " << named;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(session.state(), TrainingState::Finished);
+    EXPECT_EQ(session.field(), field);
+    EXPECT_EQ(session.request().budget.episodes, 5);
+    EXPECT_TRUE(session.with_planner([](const Planner& p) { EXPECT_EQ(p.records().size(), 5u); }));
+  };
+  expect_rejected(scripted("no-such-planner", 5), "no-such-planner");
+  expect_rejected(qlearning(5, "no-such-preset"), "no-such-preset");
+  TrainingRequest unknown = qlearning(5);
+  unknown.parameters = {{"no_such_parameter", "1"}};
+  expect_rejected(unknown, "no_such_parameter");
+  TrainingRequest out_of_range = qlearning(5);
+  out_of_range.parameters = {{"learning_rate", "2"}};
+  expect_rejected(out_of_range, "learning_rate");
+  EXPECT_THROW(session.start(nullptr, qlearning(5)), std::invalid_argument);
+  EXPECT_EQ(session.state(), TrainingState::Finished);
+}
+
+TEST(TrainingSession, RestartingDiscardsTheOldRun) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), qlearning(kEndless));
+  ASSERT_TRUE(eventually([&] { return session.take_snapshot().episode >= 10; }));
+  const auto field = small_field();
+  session.start(field, qlearning(50));
+  EXPECT_EQ(session.field(), field);
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  expect_numbered_from_one(taken.records, 50);
+  EXPECT_TRUE(session.with_planner([](const Planner& p) { EXPECT_EQ(p.records().size(), 50u); }));
+}
+
+TEST(TrainingSession, APlannerThrowingReportsFailedWithItsMessage) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), scripted("failing", 10));
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Failed));
+  EXPECT_EQ(taken.last.error, "scripted failure");
+  expect_numbered_from_one(taken.records, 2);
+  EXPECT_TRUE(session.with_planner([](const Planner& p) { EXPECT_EQ(p.records().size(), 2u); }));
+
+  session.start(small_field(), scripted("gated", 3));  // a new run forgets the failure
+  registry.gate->let_through();
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  EXPECT_TRUE(taken.last.error.empty());
+}
+
+TEST(TrainingSession, WithPlannerDuringTrainingRunsAtAnEpisodeBoundary) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), qlearning(kEndless));
+  ASSERT_TRUE(eventually([&] { return session.take_snapshot().episode >= 5; }));
+  for (int i = 0; i < 3; ++i) {
+    bool ran = false;
+    EXPECT_TRUE(session.with_planner([&](const Planner& p) {
+      ran = true;
+      // The training thread waits where it published its last episode, and goes no further meanwhile.
+      const int episode = session.take_snapshot().episode;
+      EXPECT_EQ(static_cast<int>(p.records().size()), episode);
+      std::this_thread::sleep_for(5ms);
+      EXPECT_EQ(session.take_snapshot().episode, episode);
+      EXPECT_FALSE(greedy_actions(p).empty());
+    }));
+    EXPECT_TRUE(ran);
+  }
+  EXPECT_EQ(session.state(), TrainingState::Training);
+  const int before = session.take_snapshot().episode;
+  EXPECT_TRUE(eventually([&] { return session.take_snapshot().episode > before; })) << "training goes on";
+}
+
+TEST(TrainingSession, DestructionWhileTrainingOrPausedStopsTheThread) {
+  Registry registry;
+  {
+    TrainingSession session(registry.planners);
+    session.start(small_field(), qlearning(kEndless));
+    ASSERT_TRUE(eventually([&] { return session.take_snapshot().episode >= 5; }));
+  }
+  {
+    TrainingSession session(registry.planners);
+    session.start(small_field(), scripted("gated", 500));
+    session.pause();
+    registry.gate->let_through();
+    ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
+  }
+}
+
+}  // namespace
+}  // namespace farlab::app
