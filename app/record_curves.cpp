@@ -41,4 +41,19 @@ void RecordCurves::append(std::span<const TrainingRecord> records) {
   }
 }
 
+render::CurveTable RecordCurves::preview(std::size_t max_rows) const {
+  const std::size_t n = rows();
+  if (n <= max_rows || max_rows < 2) return table_;
+  const std::size_t stride = (n - 1 + max_rows - 2) / (max_rows - 1);
+  render::CurveTable out;
+  out.names = table_.names;
+  out.columns.resize(table_.columns.size());
+  for (std::size_t c = 0; c < table_.columns.size(); ++c) {
+    std::vector<double>& column = out.columns[c];
+    for (std::size_t i = 0; i < n; i += stride) column.push_back(table_.columns[c][i]);
+    if ((n - 1) % stride != 0) column.push_back(table_.columns[c][n - 1]);
+  }
+  return out;
+}
+
 }  // namespace farlab::app

@@ -17,6 +17,9 @@ class RecordCurves {
   void append(std::span<const TrainingRecord> records);
   const render::CurveTable& table() const { return table_; }
   std::size_t rows() const { return table_.rows(); }
+  // At most `max_rows` evenly spaced rows (every k-th, the last always kept): the live view of a
+  // training that grows by 300000 episodes a second, cheap enough to redraw while it runs.
+  render::CurveTable preview(std::size_t max_rows) const;
 
  private:
   render::CurveTable table_;

@@ -1,9 +1,21 @@
 #include "app/training_session.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <exception>
 #include <stdexcept>
 
 namespace farlab::app {
+
+namespace {
+
+// Training takes a whole core for as long as it runs; at a lower priority than the window's
+// thread (and a software GL driver's), the window keeps drawing on time on a machine with few
+// cores. Only this thread is lowered; where that fails nothing else changes.
+void yield_to_the_window() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
+
+}  // namespace
 
 std::string_view to_string(TrainingState state) {
   switch (state) {
@@ -149,6 +161,7 @@ double TrainingSession::wall_seconds() const {
 }
 
 void TrainingSession::train(std::stop_token stop, TrainingBudget budget) {
+  yield_to_the_window();
   TrainingState end = TrainingState::Finished;
   std::string error;
   try {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "render/legend.h"
 #include "render/palette.h"
@@ -36,12 +37,22 @@ void draw_series(ImDrawList* dl, const PlotArea& a, const std::vector<double>& x
   const std::size_t n = std::min(xs.size(), ys.size());
   const int columns = std::max(1, static_cast<int>(a.max.x - a.min.x));
   if (band) {
-    std::vector<std::vector<double>> values(columns);
+    // The values bucketed by pixel column into one array (a counting sort): a training of
+    // 500000 episodes is drawn live in the window, where a vector per column would cost more
+    // than the frame.
+    const auto column_of = [&](std::size_t i) {
+      return std::clamp(static_cast<int>(a.x_pixel(xs[i]) - a.min.x), 0, columns - 1);
+    };
+    std::vector<std::size_t> start(columns + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(ys[i]))
-        values[std::clamp(static_cast<int>(a.x_pixel(xs[i]) - a.min.x), 0, columns - 1)].push_back(ys[i]);
+      if (std::isfinite(ys[i])) ++start[column_of(i) + 1];
+    for (int c = 0; c < columns; ++c) start[c + 1] += start[c];
+    std::vector<double> bucketed(start[columns]);
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(ys[i])) bucketed[fill[column_of(i)]++] = ys[i];
     for (int c = 0; c < columns; ++c) {
-      std::vector<double>& v = values[c];
+      const std::span<double> v(bucketed.data() + start[c], start[c + 1] - start[c]);
       if (v.empty()) continue;
       const auto quantile = [&](double q) {
         auto at = v.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1) + 0.5);

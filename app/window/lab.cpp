@@ -223,8 +223,27 @@ void Lab::choose_planner(int planner, int preset) {
   }
 }
 
+bool Lab::launch(const TrainingRequest& request) {
+  if (!field_) {
+    message("the field is not valid: " + field_problem_, true);
+    return false;
+  }
+  try {
+    session_.start(field_, request);
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+    return false;
+  }
+  session_reported_ = false;
+  live_greedy_.clear();
+  curves_.reset({});
+  curves_drawing_.mark_stale();
+  last_snapshot_ = {};
+  message(fmt::format("training {} ({})", request.planner, session_.request().preset));
+  return true;
+}
+
 void Lab::start_training() {
-  if (!field_) return message("the field is not valid: " + field_problem_, true);
   const PlannerInfo& info = registry_.all()[choice_.planner];
   TrainingRequest request;
   request.planner = info.name;
@@ -235,46 +254,19 @@ void Lab::start_training() {
   request.seed = static_cast<std::uint64_t>(choice_.seed);
   request.budget.episodes = choice_.episodes;
   request.budget.seconds = choice_.seconds;
-  try {
-    session_.start(field_, request);
-    session_reported_ = false;
-    live_greedy_.clear();
-    curves_.reset({});
-    last_snapshot_ = {};
-    message(fmt::format("training {} ({})", request.planner, request.preset));
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  launch(request);
 }
 
 void Lab::start_next_queued() {
-  if (!field_) return;
   while (std::optional<TrainingRequest> request = queue_.next()) {
-    try {
-      session_.start(field_, *request);
-      session_reported_ = false;
-      live_greedy_.clear();
-      curves_.reset({});
-      last_snapshot_ = {};
-      return;
-    } catch (const std::exception& e) {
-      message(e.what(), true);
-    }
+    if (launch(*request)) return;
   }
 }
 
 void Lab::run_oracle() {
-  if (!field_) return message("the field is not valid: " + field_problem_, true);
   TrainingRequest request;
   request.planner = "oracle";
-  try {
-    session_.start(field_, request);
-    session_reported_ = false;
-    curves_.reset({});
-    last_snapshot_ = {};
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  launch(request);
 }
 
 void Lab::load_episode(std::vector<Action> actions, std::string source) {
@@ -292,18 +284,14 @@ void Lab::show_run(std::size_t index) {
   load_episode(runs[index].actions, fmt::format("{} ({})", runs[index].planner, runs[index].preset));
 }
 
-std::string Lab::planner_label() const {
-  if (player_.empty()) return {};
-  return player_.source();
-}
-
 void Lab::sync_training() {
   TrainingSnapshot snapshot = session_.take_snapshot();
-  if (curves_.table().names.empty() || (!snapshot.extra_columns.empty() && curves_.rows() == 0 &&
-                                        curves_.table().names.size() == 10)) {
-    curves_.reset(snapshot.extra_columns);
+  if (!snapshot.new_records.empty()) {
+    // The planner's own columns are known once it runs: the table takes them with its first rows.
+    if (curves_.rows() == 0) curves_.reset(snapshot.extra_columns);
+    curves_.append(snapshot.new_records);
+    curves_drawing_.mark_stale();
   }
-  curves_.append(snapshot.new_records);
   const bool running = snapshot.state == TrainingState::Training || snapshot.state == TrainingState::Paused;
   if (snapshot.greedy) {
     live_greedy_ = std::move(*snapshot.greedy);

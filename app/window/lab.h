@@ -16,6 +16,7 @@
 #include "app/record_curves.h"
 #include "app/settings.h"
 #include "app/training_session.h"
+#include "app/window/cached_drawing.h"
 #include "app/window/file_dialog.h"
 #include "app/window/figure_export.h"
 #include "planners/registry.h"
@@ -86,6 +87,8 @@ class Lab {
   void save_trajectory(const std::filesystem::path& path);
   void export_png(const std::filesystem::path& path);
   void start_video(const std::filesystem::path& path);
+  // Starts the session on the field; false (and a message) when it cannot.
+  bool launch(const TrainingRequest& request);
   void start_training();
   void start_next_queued();
   void run_oracle();
@@ -102,7 +105,6 @@ class Lab {
   void sync_training();
   void refresh_overlay();
   render::SceneFigure current_figure() const;
-  std::string planner_label() const;
   void message(std::string text, bool error = false);
 
   Settings settings_;
@@ -122,6 +124,7 @@ class Lab {
   TrainingSession session_;
   TrainingChoice choice_;
   RecordCurves curves_;
+  CachedDrawing curves_drawing_;
   std::vector<Action> live_greedy_;
   TrainingSnapshot last_snapshot_;
   bool session_reported_ = true;  // the finished session's result is in the comparison

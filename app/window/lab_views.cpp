@@ -37,6 +37,11 @@ const char* content_name(CellContent content) {
 
 constexpr const char* kActionNames[] = {"north", "east", "south", "west", "land"};
 
+// The window draws the curves from at most this many evenly spaced episodes: some 60 per pixel
+// column of a panel, plenty for the band and the mean, and a redraw of a few milliseconds
+// however long the training (farlab-headless plot draws every episode).
+constexpr std::size_t kPreviewRows = 20000;
+
 }  // namespace
 
 void Lab::draw_field_view() {
@@ -118,8 +123,10 @@ void Lab::draw_curves_view() {
   const std::string title =
       fmt::format("Training of {} ({}) on {}", session_.request().planner,
                   session_.request().preset.empty() ? "default" : session_.request().preset, field_ ? field_->scenario().name : "");
-  render::draw_curves_figure(ImGui::GetWindowDrawList(), min, ImVec2(min.x + avail.x, min.y + avail.y),
-                             curves_.table(), title, fonts_);
+  const ImVec2 max(min.x + avail.x, min.y + avail.y);
+  curves_drawing_.draw(ImGui::GetWindowDrawList(), min, max, [&](ImDrawList* dl) {
+    render::draw_curves_figure(dl, min, max, curves_.preview(kPreviewRows), title, fonts_);
+  });
 }
 
 void Lab::draw_status_bar() {

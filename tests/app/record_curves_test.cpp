@@ -44,5 +44,17 @@ TEST(RecordCurves, ResetStartsOver) {
   EXPECT_EQ(curves.rows(), 0u);
 }
 
+TEST(RecordCurves, PreviewKeepsEvenlySpacedRowsAndTheLast) {
+  RecordCurves curves;
+  std::vector<TrainingRecord> records;
+  for (int e = 1; e <= 1001; ++e) records.push_back(record(e, e, 0));
+  curves.append(records);
+  const render::CurveTable small = curves.preview(11);
+  EXPECT_EQ(*small.find("episode"), (std::vector<double>{1, 101, 201, 301, 401, 501, 601, 701, 801, 901, 1001}));
+  EXPECT_LE(curves.preview(10).rows(), 10u);
+  EXPECT_EQ(curves.preview(10).find("episode")->back(), 1001) << "the newest episode is always shown";
+  EXPECT_EQ(curves.preview(5000).rows(), 1001u) << "a small table is drawn whole";
+}
+
 }  // namespace
 }  // namespace farlab::app
