@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     if (!scenario_path.empty()) {
       lab.open_file(scenario_path);
     } else if (std::filesystem::is_regular_file(default_scenario())) {
-      lab.open_file(default_scenario());
+      lab.open_file(default_scenario(), farlab::app::Lab::OpenAs::Template);
     }
     const ImVec4 clear_color(0.10f, 0.11f, 0.13f, 1.00f);
     for (int frame = 1; !glfwWindowShouldClose(window); ++frame) {

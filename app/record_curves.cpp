@@ -47,6 +47,7 @@ render::CurveTable RecordCurves::preview(std::size_t max_rows) const {
   const std::size_t stride = (n - 1 + max_rows - 2) / (max_rows - 1);
   render::CurveTable out;
   out.names = table_.names;
+  out.episodes_per_row = static_cast<int>(stride);
   out.columns.resize(table_.columns.size());
   for (std::size_t c = 0; c < table_.columns.size(); ++c) {
     std::vector<double>& column = out.columns[c];

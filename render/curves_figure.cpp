@@ -139,7 +139,7 @@ CurvesLayout layout_curves_figure(ImVec2 min, ImVec2 max, const CurveTable& tabl
   float y = min.y + margin;
   l.title_y = y;
   if (!title.empty()) y += std::round(1.3f * fonts.px(TextRole::Title));
-  const auto legend = curve_legend(l.window, l.banded);
+  const auto legend = curve_legend(l.window * table.episodes_per_row, l.banded);
   l.legend_size = legend_size(legend, max.x - min.x - 2 * margin, fonts);
   l.legend_min = ImVec2(std::round(0.5f * (min.x + max.x - l.legend_size.x)), y);
   y += l.legend_size.y + gap;
@@ -174,7 +174,7 @@ void draw_curves_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const CurveTable
   if (!title.empty())
     draw_text(dl, fonts, TextRole::Title, ImVec2(0.5f * (min.x + max.x), l.title_y), im(palette::kInk), title,
               Align::Centre);
-  const auto legend = curve_legend(l.window, l.banded);
+  const auto legend = curve_legend(l.window * table.episodes_per_row, l.banded);
   draw_legend(dl, l.legend_min, l.legend_size.x + 1, legend, fonts);
   const std::vector<double>& episodes = *table.find("episode");
   const float bold = std::max(2.0f, std::round(0.13f * fonts.px(TextRole::Label)));

@@ -65,7 +65,7 @@ void Lab::message(std::string text, bool error) {
   message_time_ = std::chrono::steady_clock::now();
 }
 
-bool Lab::open_file(const std::filesystem::path& path) {
+bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
   try {
     if (is_trajectory_file(path)) {
       Trajectory trajectory = read_trajectory_file(path);
@@ -83,8 +83,12 @@ bool Lab::open_file(const std::filesystem::path& path) {
       sync_field();
     }
     saved_revision_ = editor_.revision();
-    settings_.add_recent(std::filesystem::absolute(path).string());
-    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    if (as == OpenAs::Template) {
+      scenario_path_.clear();
+    } else {
+      settings_.add_recent(std::filesystem::absolute(path).string());
+      settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    }
     message(fmt::format("opened {}", path.string()));
     return true;
   } catch (const std::exception& e) {

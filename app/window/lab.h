@@ -53,8 +53,11 @@ class Lab {
   Lab(Settings settings, std::filesystem::path settings_file, const render::Fonts& fonts);
   ~Lab();
 
-  // Opens a scenario or trajectory file at start-up; false (and a message shown) on failure.
-  bool open_file(const std::filesystem::path& path);
+  // Opens a scenario or trajectory file; false (and a message shown) on failure. A preset
+  // (assets/scenarios) opens as a template: not among the recent files, and Save asks for a
+  // file of the user's own rather than overwrite it.
+  enum class OpenAs { Document, Template };
+  bool open_file(const std::filesystem::path& path, OpenAs as = OpenAs::Document);
   // Builds and draws one frame of the UI.
   void frame();
   // Whether something moves on its own (training, playback, a video being written), so the

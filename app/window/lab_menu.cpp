@@ -73,7 +73,7 @@ void Lab::draw_menu_bar() {
       std::string error;
       const std::vector<std::string> json = {".json"};
       for (const DirectoryEntry& e : list_directory(asset_dir(), json, &error)) {
-        if (!e.directory && ImGui::MenuItem(e.name.c_str())) open_file(asset_dir() / e.name);
+        if (!e.directory && ImGui::MenuItem(e.name.c_str())) open_file(asset_dir() / e.name, OpenAs::Template);
       }
       if (!error.empty()) ImGui::TextDisabled("%s", error.c_str());
       ImGui::EndMenu();

@@ -51,6 +51,7 @@ TEST(RecordCurves, PreviewKeepsEvenlySpacedRowsAndTheLast) {
   curves.append(records);
   const render::CurveTable small = curves.preview(11);
   EXPECT_EQ(*small.find("episode"), (std::vector<double>{1, 101, 201, 301, 401, 501, 601, 701, 801, 901, 1001}));
+  EXPECT_EQ(small.episodes_per_row, 100) << "the figure's moving mean spans that many more episodes";
   EXPECT_LE(curves.preview(10).rows(), 10u);
   EXPECT_EQ(curves.preview(10).find("episode")->back(), 1001) << "the newest episode is always shown";
   EXPECT_EQ(curves.preview(5000).rows(), 1001u) << "a small table is drawn whole";
