@@ -444,7 +444,8 @@ void Lab::frame() {
   ImGui::End();
 
   const float centre_width = size.x - left - right;
-  const bool curves = show_curves_ && curves_.rows() > 0;
+  // A planner that does not learn by episodes (the oracle: one record) has no curves to show.
+  const bool curves = show_curves_ && curves_.rows() > 1;
   const float curves_height = curves ? std::round(size.y * 0.45f) : 0;
   ImGui::SetNextWindowPos(ImVec2(origin.x + left, origin.y));
   ImGui::SetNextWindowSize(ImVec2(centre_width, size.y - curves_height));

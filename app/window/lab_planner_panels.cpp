@@ -108,14 +108,14 @@ void Lab::draw_training_panel() {
         request.seed = static_cast<std::uint64_t>(choice_.seed);
         // The deep planners' own budgets take minutes on a large field; a common cap keeps
         // the comparison interactive (the time is shown beside each result).
-        request.budget.seconds = choice_.seconds > 0 ? choice_.seconds : 30;
+        request.budget.seconds = choice_.seconds > 0 ? choice_.seconds : 120;
         queue_.push(std::move(request));
       }
       start_next_queued();
     }
     if (ImGui::IsItemHovered()) {
-      ImGui::SetTooltip("Train every planner on this field in turn (its default preset, at most 30 s each\n"
-                        "unless seconds is set) and list the results in Compare");
+      ImGui::SetTooltip("Train every planner on this field in turn (its default preset, at most 2 minutes\n"
+                        "each unless seconds is set) and list the results in Compare");
     }
     ImGui::EndDisabled();
   } else {
