@@ -2,7 +2,10 @@
 
 #include <iostream>
 #include <memory>
-#include <regex>
+#include <algorithm>
+#include <charconv>
+#include <optional>
+#include <string_view>
 
 #include "headless/command.h"
 #include "headless/output_path.h"
@@ -49,13 +52,25 @@ GenerationRequest preset_request(const GenerateOptions& o) {
   return r;
 }
 
+// A side of --size: one to three digits and nothing else.
+std::optional<int> parse_side(std::string_view text) {
+  int side = 0;
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (text.empty() || text.size() > 3 || !std::all_of(text.begin(), text.end(), digit)) return std::nullopt;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), side);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return side;
+}
+
 GenerationRequest sized_request(const GenerateOptions& o) {
-  std::smatch m;
-  if (!std::regex_match(o.size, m, std::regex(R"((\d{1,3})x(\d{1,3}))")))
-    throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", o.size));
+  const std::string_view size = o.size;
+  const std::size_t x = size.find('x');
+  const std::optional<int> width = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(0, x));
+  const std::optional<int> height = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(x + 1));
+  if (!width || !height) throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", o.size));
   GenerationRequest r;
-  r.width = std::stoi(m[1]);
-  r.height = std::stoi(m[2]);
+  r.width = *width;
+  r.height = *height;
   if (!o.pois) throw UsageError("--size needs --pois");
   r.counts = {*o.pois, o.fires.value_or(0), o.obstacles.value_or(0)};
   r.seed = o.seed;
