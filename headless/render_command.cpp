@@ -7,6 +7,7 @@
 #include "headless/command.h"
 #include "headless/episode_input.h"
 #include "headless/figure_png.h"
+#include "headless/planner_file.h"
 #include "planners/registry.h"
 #include "render/legend.h"
 #include "render/scene_figure.h"
@@ -43,28 +44,6 @@ void check_overlay_flags(const RenderOptions& o) {
     throw UsageError(fmt::format("--step {}: counts steps of a trajectory: give --trajectory FILE", o.step));
 }
 
-// The planner that train --save-planner wrote to `path`, restored for `field`.
-std::unique_ptr<Planner> read_planner_state(const std::string& path, std::shared_ptr<const Field> field) {
-  const nlohmann::json saved = parse_json_text(read_file_bytes(path), path);
-  const std::string name = JsonField(saved, path).member("planner").as_string();
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
-  std::unique_ptr<Planner> planner;
-  try {
-    planner = registry.make(name, std::move(field), 0);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("--planner-state {}: {}", path, e.what()));
-  }
-  try {
-    planner->load(saved);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("--planner-state {}: {} (trained on another scenario?)", path, e.what()));
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(path, "", fmt::format("not a saved {} planner ({})", name, e.what()));
-  }
-  return planner;
-}
-
 // What the planner offers to draw for the visited set after `step` steps of the episode.
 render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in,
                                     std::shared_ptr<const Field> field) {
@@ -73,7 +52,7 @@ render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& 
   const EpisodeState state =
       replay(*field, std::span<const Action>(in.actions).first(static_cast<std::size_t>(std::max(o.step, 0))))
           .final_state;
-  const std::unique_ptr<Planner> planner = read_planner_state(o.planner_state, field);
+  const std::unique_ptr<Planner> planner = read_planner_file(o.planner_state, field);
   Inspection seen = planner->inspect(state);
   render::CellOverlay overlay;
   bool any = false;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "headless/command.h"
+#include "headless/planner_file.h"
 #include "headless/progress_bar.h"
 #include "planners/registry.h"
 #include "planners/training_curves.h"
@@ -103,7 +104,7 @@ int run_train(const TrainOptions& o) {
   const nlohmann::json summary = planner->summary();
   for (const auto& [key, value] : summary.items()) metrics[key] = value;
   write_file_atomically(out / "metrics.json", to_file_text(metrics));
-  if (o.save_planner) write_file_atomically(out / "planner.json", planner->save().dump());
+  if (o.save_planner) write_file_atomically(out / "planner.json", planner_file_text(*planner, preset));
 
   nlohmann::ordered_json run;
   run["format"] = "farlab-run/1";

@@ -138,7 +138,7 @@ class RenderOverlayCli : public RenderCli {
     std::ifstream in(path("run/planner.json"));
     const nlohmann::json saved = nlohmann::json::parse(in);
     auto planner = registry.make("qlearning", std::make_shared<const Field>(field), 0);
-    planner->load(saved);
+    planner->load(saved.at("state"));
     return planner->inspect(start_episode(field));
   }
 
@@ -241,18 +241,36 @@ TEST_F(RenderOverlayCli, OverlayRefusesAMissingOrUnfitPlanner) {
   ASSERT_EQ(r.status, 0) << r.err;
   ++inputs_;
   expect_refused(tiny + " --overlay value --planner-state " + path("run8/planner.json") + " -o " + path("o.png"),
-                 path("run8/planner.json") + ": qlearning: a saved cell is outside the field");
+                 path("run8/planner.json") + ": trained on scenario forest8-8-4-2-s3, not on tiny");
   // The oracle knows routes, not values.
   r = run("train --scenario " + path("tiny.json") + " --planner oracle --save-planner --out " + path("oracle"));
   ASSERT_EQ(r.status, 0) << r.err;
   ++inputs_;
   expect_refused(tiny + " --overlay value --planner-state " + path("oracle/planner.json") + " -o " + path("o.png"),
                  "the oracle planner of " + path("oracle/planner.json") + " has nothing to draw");
+  // The same scenario name with a cell changed since the planner was trained.
+  {
+    std::ifstream in(path("tiny.json"));
+    nlohmann::json changed = nlohmann::json::parse(in);
+    changed["obstacles"].push_back({4, 0});
+    std::ofstream(path("tiny-changed.json")) << changed.dump();
+    ++inputs_;
+  }
+  expect_refused("render --scenario " + path("tiny-changed.json") + " --overlay policy --planner-state " +
+                     path("run/planner.json") + " -o " + path("o.png"),
+                 "trained on another version of scenario tiny");
+  std::ifstream trained(path("run/planner.json"));
+  const nlohmann::json scenario = nlohmann::json::parse(trained).at("scenario");
+  const auto planner_file = [&](const std::string& planner, const std::string& state) {
+    return R"({"format": "farlab-planner/1", "planner": )" + planner + R"(, "preset": "tuned", "scenario": )" +
+           scenario.dump() + R"(, "state": )" + state + "}";
+  };
   const std::pair<std::string, std::string> malformed[] = {
       {"{", "p0.json"},
-      {R"({"planner": 3})", "p1.json: planner: "},
-      {R"({"planner": "qlearning"})", "p2.json: not a saved qlearning planner"},
-      {R"({"planner": "nope"})", "unknown planner 'nope'"},
+      {R"({"planner": "qlearning"})", "p1.json: format: is missing"},
+      {planner_file("3", "{}"), "p2.json: planner: "},
+      {planner_file(R"("qlearning")", "{}"), "p3.json: qlearning: not a saved Q-learning planner"},
+      {planner_file(R"("nope")", "{}"), "unknown planner 'nope'"},
   };
   for (std::size_t i = 0; i < std::size(malformed); ++i) {
     const std::string file = path("p" + std::to_string(i) + ".json");

@@ -1,0 +1,65 @@
+#include "headless/planner_file.h"
+
+#include <fmt/format.h>
+
+#include "headless/command.h"
+#include "planners/registry.h"
+#include "sim/file_error.h"
+#include "sim/json_reader.h"
+#include "sim/scenario_file.h"
+
+namespace farlab::headless {
+
+namespace {
+
+constexpr std::string_view kFormat = "farlab-planner/1";
+
+}  // namespace
+
+std::string planner_file_text(const Planner& planner, std::string_view preset) {
+  nlohmann::ordered_json file;
+  file["format"] = kFormat;
+  file["planner"] = planner.name();
+  file["preset"] = preset;
+  file["scenario"] = scenario_to_json(planner.field().scenario());
+  file["state"] = planner.save();
+  return file.dump();
+}
+
+std::unique_ptr<Planner> read_planner_file(const std::filesystem::path& path, std::shared_ptr<const Field> field) {
+  const std::string source = path.string();
+  const nlohmann::json saved = parse_json_text(read_file_bytes(path), source);
+  const JsonField root(saved, source);
+  root.require_format(kFormat);
+  root.reject_unknown_members({"format", "planner", "preset", "scenario", "state"}, "is not part of a planner file");
+  const std::string name = root.member("planner").as_string();
+  const std::string preset = root.member("preset").as_string();
+  const Scenario trained_on = read_scenario_field(root.member("scenario"));
+  if (trained_on != field->scenario()) {
+    const std::string& drawn = field->scenario().name;
+    throw UsageError(trained_on.name == drawn
+                         ? fmt::format("--planner-state {}: trained on another version of scenario {} (its cells or "
+                                       "parameters differ)",
+                                       source, drawn)
+                         : fmt::format("--planner-state {}: trained on scenario {}, not on {}", source,
+                                       trained_on.name, drawn));
+  }
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
+  std::unique_ptr<Planner> planner;
+  try {
+    planner = registry.make(name, std::move(field), 0, preset);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--planner-state {}: {}", source, e.what()));
+  }
+  try {
+    planner->load(root.member("state").json());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--planner-state {}: {}", source, e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    throw FileError(source, "state", fmt::format("not a saved {} planner ({})", name, e.what()));
+  }
+  return planner;
+}
+
+}  // namespace farlab::headless
