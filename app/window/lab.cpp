@@ -239,6 +239,7 @@ bool Lab::launch(const TrainingRequest& request) {
     return false;
   }
   session_reported_ = false;
+  follow_live_ = true;
   live_greedy_.clear();
   curves_.reset({});
   curves_drawing_.mark_stale();
@@ -299,8 +300,9 @@ void Lab::sync_training() {
   const bool running = snapshot.state == TrainingState::Training || snapshot.state == TrainingState::Paused;
   if (snapshot.greedy) {
     live_greedy_ = std::move(*snapshot.greedy);
-    // While training, the player shows the newest greedy flight from its start.
-    if (running && field_ && session_.field() == field_) {
+    // While training, the player shows the newest greedy flight, unless the user is stepping
+    // through one.
+    if (running && follow_live_ && field_ && session_.field() == field_) {
       load_episode(live_greedy_, fmt::format("{} ({}) after {} episodes", session_.request().planner,
                                              session_.request().preset, snapshot.episode));
     }

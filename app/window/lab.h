@@ -100,6 +100,12 @@ class Lab {
   void show_run(std::size_t index);
   void undo();
   void redo();
+  // The player as the user's controls drive it: from then on it no longer follows the live
+  // greedy flight of a training, so that stepping through one is not undone a moment later.
+  EpisodePlayer& drive_player() {
+    follow_live_ = false;
+    return player_;
+  }
   // Editing while a planner trains on the field asks first; true when editing may go on.
   bool may_edit();
 
@@ -133,6 +139,7 @@ class Lab {
   bool session_reported_ = true;  // the finished session's result is in the comparison
 
   EpisodePlayer player_;
+  bool follow_live_ = true;
   OverlayMode overlay_mode_ = OverlayMode::None;
   std::optional<render::CellOverlay> overlay_;
   std::chrono::steady_clock::time_point overlay_time_{};

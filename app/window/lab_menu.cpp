@@ -43,11 +43,11 @@ void Lab::handle_shortcuts() {
     return;
   }
   if (!player_.empty()) {
-    if (pressed(GLFW_KEY_SPACE)) player_.toggle_play();
-    if (pressed_repeat(GLFW_KEY_RIGHT)) player_.step_forward();
-    if (pressed_repeat(GLFW_KEY_LEFT)) player_.step_back();
-    if (pressed(GLFW_KEY_HOME)) player_.to_start();
-    if (pressed(GLFW_KEY_END)) player_.to_end();
+    if (pressed(GLFW_KEY_SPACE)) drive_player().toggle_play();
+    if (pressed_repeat(GLFW_KEY_RIGHT)) drive_player().step_forward();
+    if (pressed_repeat(GLFW_KEY_LEFT)) drive_player().step_back();
+    if (pressed(GLFW_KEY_HOME)) drive_player().to_start();
+    if (pressed(GLFW_KEY_END)) drive_player().to_end();
   }
   if (pressed(GLFW_KEY_F)) tool_ = Tool::Fire;
   if (pressed(GLFW_KEY_O)) tool_ = Tool::Obstacle;

@@ -152,30 +152,30 @@ void Lab::draw_player_panel() {
   }
   ImGui::TextWrapped("%s", player_.source().c_str());
   const ImVec2 small(2.6f * ImGui::GetFontSize(), 0);
-  if (ImGui::Button("|<", small)) player_.to_start();
+  if (ImGui::Button("|<", small)) drive_player().to_start();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("To the start (Home)");
   ImGui::SameLine();
-  if (ImGui::Button("<", small)) player_.step_back();
+  if (ImGui::Button("<", small)) drive_player().step_back();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Step back (Left)");
   ImGui::SameLine();
   if (ImGui::Button(player_.playing() ? "Pause" : "Play", ImVec2(4.5f * ImGui::GetFontSize(), 0))) {
-    player_.toggle_play();
+    drive_player().toggle_play();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Play or pause (Space)");
   ImGui::SameLine();
-  if (ImGui::Button(">", small)) player_.step_forward();
+  if (ImGui::Button(">", small)) drive_player().step_forward();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Step forward (Right)");
   ImGui::SameLine();
-  if (ImGui::Button(">|", small)) player_.to_end();
+  if (ImGui::Button(">|", small)) drive_player().to_end();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("To the end (End)");
 
   int step = player_.step();
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::SliderInt("##scrub", &step, 0, player_.steps(), "step %d")) player_.seek(step);
+  if (ImGui::SliderInt("##scrub", &step, 0, player_.steps(), "step %d")) drive_player().seek(step);
   float speed = static_cast<float>(player_.speed());
   ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
   if (ImGui::SliderFloat("speed", &speed, 0.25f, 240.0f, "%.2g steps/s", ImGuiSliderFlags_Logarithmic)) {
-    player_.set_speed(speed);
+    drive_player().set_speed(speed);
   }
 
   ImGui::Separator();
