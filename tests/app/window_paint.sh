@@ -19,6 +19,8 @@ fail() {
 
 command -v Xvfb >/dev/null || skip "Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)"
 command -v xdotool >/dev/null || skip "xdotool not found (Debian package xdotool; scripts/install-deps.sh installs it)"
+command -v xwd >/dev/null || skip "xwd not found (Debian package x11-apps; scripts/install-deps.sh installs it)"
+command -v convert >/dev/null || skip "ImageMagick's convert not found (Debian package imagemagick)"
 [[ -x $farlab ]] || fail "$farlab is not an executable"
 
 work=$(mktemp -d)
@@ -64,7 +66,16 @@ for _ in $(seq 200); do
 done
 [[ -n $window ]] || fail "no farlab window within 20 s"
 xdotool windowmove "$window" 0 0
-sleep 1  # the first frames, and the layout
+# Drawn at last: the panels and the field give the window hundreds of colours (a slow start, as
+# under the sanitizers on a busy machine, must not lose the first clicks to an undrawn window).
+colours=0
+for _ in $(seq 120); do
+  colours=$(xwd -silent -id "$window" 2>/dev/null | convert xwd:- -format '%k' info: 2>/dev/null || echo 0)
+  ((colours > 50)) && break
+  sleep 0.25
+done
+((colours > 50)) || fail "the window drew nothing within 30 s ($colours colours)"
+sleep 0.5
 
 # The field view fills the middle of the window: drag across its centre with the fire tool (F).
 read -r x y < <(xdotool getwindowgeometry --shell "$window" | awk -F= '/^X=/{x=$2} /^Y=/{y=$2} END{print x, y}')
@@ -83,7 +94,7 @@ press f
 xdotool mousedown 1
 for dx in 10 20 30 40 50 60; do
   xdotool mousemove $((cx + dx)) "$cy"
-  sleep 0.05
+  sleep 0.1
 done
 xdotool mouseup 1
 sleep 0.3
