@@ -7,12 +7,9 @@
 #include "headless/command.h"
 #include "headless/episode_input.h"
 #include "headless/figure_png.h"
-#include "headless/planner_file.h"
-#include "planners/registry.h"
+#include "planners/planner_file.h"
 #include "render/legend.h"
 #include "render/scene_figure.h"
-#include "sim/file_error.h"
-#include "sim/json_reader.h"
 #include "sim/trajectory.h"
 
 namespace farlab::headless {
@@ -52,7 +49,12 @@ render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& 
   const EpisodeState state =
       replay(*field, std::span<const Action>(in.actions).first(static_cast<std::size_t>(std::max(o.step, 0))))
           .final_state;
-  const std::unique_ptr<Planner> planner = read_planner_file(o.planner_state, field);
+  std::unique_ptr<Planner> planner;
+  try {
+    planner = read_planner_file(o.planner_state, field);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(fmt::format("--planner-state {}: {}", o.planner_state, e.what()));
+  }
   Inspection seen = planner->inspect(state);
   render::CellOverlay overlay;
   bool any = false;

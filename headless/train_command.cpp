@@ -8,8 +8,8 @@
 #include <memory>
 
 #include "headless/command.h"
-#include "headless/planner_file.h"
 #include "headless/progress_bar.h"
+#include "planners/planner_file.h"
 #include "planners/registry.h"
 #include "planners/training_curves.h"
 #include "sim/atomic_write.h"

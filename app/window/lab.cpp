@@ -7,7 +7,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "planners/planner_file.h"
 #include "render/png_file.h"
+#include "sim/atomic_write.h"
 #include "render/scene_figure.h"
 #include "sim/file_error.h"
 #include "sim/generation.h"
@@ -182,6 +184,25 @@ void Lab::save_trajectory(const std::filesystem::path& path) {
     write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.actions()));
     settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
     message(fmt::format("saved {}", path.string()));
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+  }
+}
+
+bool Lab::planner_to_save() const {
+  const TrainingState state = session_.state();
+  return session_.field() == field_ && field_ &&
+         (state == TrainingState::Finished || state == TrainingState::Stopped || state == TrainingState::Paused);
+}
+
+void Lab::save_planner(const std::filesystem::path& path) {
+  if (!planner_to_save()) return message("no trained planner of this field to save", true);
+  try {
+    std::string text;
+    session_.with_planner([&](const Planner& planner) { text = planner_file_text(planner, session_.request().preset); });
+    write_file_atomically(path, text);
+    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    message(fmt::format("saved {} (farlab-headless render --planner-state draws its overlay)", path.string()));
   } catch (const std::exception& e) {
     message(e.what(), true);
   }

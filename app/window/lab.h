@@ -88,6 +88,9 @@ class Lab {
   void random_field(int preset, int configuration, int seed);
   void save_scenario(const std::filesystem::path& path);
   void save_trajectory(const std::filesystem::path& path);
+  void save_planner(const std::filesystem::path& path);
+  // A trained planner of this field to save (training ended, stopped or paused).
+  bool planner_to_save() const;
   void export_png(const std::filesystem::path& path);
   void start_video(const std::filesystem::path& path);
   // Starts the session on the field; false (and a message) when it cannot.
@@ -150,7 +153,7 @@ class Lab {
   std::optional<VideoExport> video_;
 
   FileDialog dialog_;
-  enum class DialogPurpose { OpenScenario, SaveScenario, SaveTrajectory, ExportPng, ExportVideo };
+  enum class DialogPurpose { OpenScenario, SaveScenario, SaveTrajectory, SavePlanner, ExportPng, ExportVideo };
   DialogPurpose dialog_purpose_ = DialogPurpose::OpenScenario;
 
   bool ask_stop_training_ = false;

@@ -105,6 +105,11 @@ void Lab::draw_menu_bar() {
       dialog_.open(FileDialog::Mode::Save, "Save trajectory", settings_.last_directory,
                    editor_.scenario().name + "-trajectory.json", {".json"});
     }
+    if (ImGui::MenuItem("Save trained planner...", nullptr, false, planner_to_save())) {
+      dialog_purpose_ = DialogPurpose::SavePlanner;
+      dialog_.open(FileDialog::Mode::Save, "Save trained planner", settings_.last_directory,
+                   editor_.scenario().name + "-" + session_.request().planner + ".json", {".json"});
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Export picture (PNG)...", nullptr, false, field_ != nullptr)) {
       dialog_purpose_ = DialogPurpose::ExportPng;
@@ -154,6 +159,7 @@ void Lab::draw_popups() {
       case DialogPurpose::OpenScenario: open_file(*path); break;
       case DialogPurpose::SaveScenario: save_scenario(*path); break;
       case DialogPurpose::SaveTrajectory: save_trajectory(*path); break;
+      case DialogPurpose::SavePlanner: save_planner(*path); break;
       case DialogPurpose::ExportPng: export_png(*path); break;
       case DialogPurpose::ExportVideo: start_video(*path); break;
     }

@@ -1,14 +1,15 @@
-#include "headless/planner_file.h"
+#include "planners/planner_file.h"
 
 #include <fmt/format.h>
 
-#include "headless/command.h"
+#include <stdexcept>
+
 #include "planners/registry.h"
 #include "sim/file_error.h"
 #include "sim/json_reader.h"
 #include "sim/scenario_file.h"
 
-namespace farlab::headless {
+namespace farlab {
 
 namespace {
 
@@ -37,29 +38,20 @@ std::unique_ptr<Planner> read_planner_file(const std::filesystem::path& path, st
   const Scenario trained_on = read_scenario_field(root.member("scenario"));
   if (trained_on != field->scenario()) {
     const std::string& drawn = field->scenario().name;
-    throw UsageError(trained_on.name == drawn
-                         ? fmt::format("--planner-state {}: trained on another version of scenario {} (its cells or "
-                                       "parameters differ)",
-                                       source, drawn)
-                         : fmt::format("--planner-state {}: trained on scenario {}, not on {}", source,
-                                       trained_on.name, drawn));
+    throw std::invalid_argument(
+        trained_on.name == drawn
+            ? fmt::format("trained on another version of scenario {} (its cells or parameters differ)", drawn)
+            : fmt::format("trained on scenario {}, not on {}", trained_on.name, drawn));
   }
   PlannerRegistry registry;
   register_builtin_planners(registry);
-  std::unique_ptr<Planner> planner;
-  try {
-    planner = registry.make(name, std::move(field), 0, preset);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("--planner-state {}: {}", source, e.what()));
-  }
+  std::unique_ptr<Planner> planner = registry.make(name, std::move(field), 0, preset);
   try {
     planner->load(root.member("state").json());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(fmt::format("--planner-state {}: {}", source, e.what()));
   } catch (const nlohmann::json::exception& e) {
     throw FileError(source, "state", fmt::format("not a saved {} planner ({})", name, e.what()));
   }
   return planner;
 }
 
-}  // namespace farlab::headless
+}  // namespace farlab
