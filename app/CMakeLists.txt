@@ -1,5 +1,6 @@
 # app: the lab's editing, training control, playback and settings as plain classes (no ImGui
-# widgets, no GL; render only for its plain curve table), unit-tested; farlab: the Dear ImGui + GLFW window over them (app/window).
+# widgets, no GL; render only for its plain curve table), unit-tested.
+# farlab: the Dear ImGui + GLFW window over them (app/window).
 file(GLOB FARLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM FARLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(app STATIC ${FARLAB_APP_SOURCES})

@@ -60,8 +60,7 @@ bool FieldEditor::paint(Cell cell, Tool tool) {
                              : tool == Tool::Base     ? CellContent::Base
                                                       : CellContent::Free;
   if (before == wanted) return false;
-  if (wanted == CellContent::Poi && before != CellContent::Poi &&
-      static_cast<int>(scenario_.pois.size()) >= kMaxPois) {
+  if (wanted == CellContent::Poi && before != CellContent::Poi && static_cast<int>(scenario_.pois.size()) >= kMaxPois) {
     return false;
   }
   Scenario next = scenario_;

@@ -68,8 +68,7 @@ int main(int argc, char** argv) {
   CLI::Option* quit_option =
       cli.add_option("--quit-after-frames", quit_after_frames, "Close the window after drawing N frames")
           ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  cli.add_option("--screenshot", screenshot_path, "Write the last frame drawn to this PNG file")
-      ->needs(quit_option);
+  cli.add_option("--screenshot", screenshot_path, "Write the last frame drawn to this PNG file")->needs(quit_option);
   cli.add_option("--width", width, "Window width (default: as last time, else 1280)")->check(CLI::Range(640, 8192));
   cli.add_option("--height", height, "Window height (default: as last time, else 800)")->check(CLI::Range(480, 8192));
   try {

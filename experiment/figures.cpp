@@ -14,8 +14,6 @@ namespace farlab::experiment {
 
 namespace {
 
-render::MeanStd to_render(const MeanStd& m) { return {m.mean, m.std}; }
-
 // The x-axis label of a configuration, as `plot --results` writes it.
 std::string configuration_label(const Table4Row& r) {
   if (!r.configuration) return r.scenario_file;
@@ -44,9 +42,9 @@ std::vector<std::filesystem::path> write_figures(const std::filesystem::path& fo
     row.group = r.preset.empty() ? "scenarios" : r.preset;
     row.configuration = configuration_label(r);
     row.planner = several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.planner_preset) : r.planner;
-    row.coverage = to_render(r.coverage);
-    row.safety = to_render(r.safety);
-    row.energy = to_render(r.energy);
+    row.coverage = r.coverage;
+    row.safety = r.safety;
+    row.energy = r.energy;
     row.runs = r.seeds;
     rows[file].push_back(std::move(row));
   }

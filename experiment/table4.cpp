@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <set>
 #include <tuple>
@@ -50,18 +49,6 @@ RowKey row_key(const ResultRecord& r, const PlannerRegistry& registry) {
     if (p != presets.end()) k.preset_rank = static_cast<int>(p - presets.begin());
   }
   return k;
-}
-
-MeanStd mean_std(const std::vector<double>& v) {
-  MeanStd m;
-  for (double x : v) m.mean += x;
-  m.mean /= static_cast<double>(v.size());
-  if (v.size() > 1) {
-    double squares = 0;
-    for (double x : v) squares += (x - m.mean) * (x - m.mean);
-    m.std = std::sqrt(squares / static_cast<double>(v.size() - 1));
-  }
-  return m;
 }
 
 std::string display_preset(const std::string& preset) {

@@ -8,14 +8,9 @@
 #include "experiment/paper_table4.h"
 #include "experiment/result_record.h"
 #include "planners/registry.h"
+#include "sim/mean_std.h"
 
 namespace farlab::experiment {
-
-// A metric over the seeds of one row: the mean and the sample standard deviation (n - 1; 0 for one seed).
-struct MeanStd {
-  double mean = 0;
-  double std = 0;
-};
 
 // One row of Table IV: a planner (with one preset) on one configuration, over its seeds.
 struct Table4Row {

@@ -1,9 +1,9 @@
 #include <fmt/format.h>
 
-#include <iostream>
-#include <memory>
 #include <algorithm>
 #include <charconv>
+#include <iostream>
+#include <memory>
 #include <optional>
 #include <string_view>
 

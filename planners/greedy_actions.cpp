@@ -1,5 +1,7 @@
 #include "planners/planner.h"
 
+#include <limits>
+
 namespace farlab {
 
 std::vector<Action> greedy_actions(const Planner& planner) {
@@ -12,6 +14,20 @@ std::vector<Action> greedy_actions(const Planner& planner) {
     step(field, state, actions.back());
   }
   return actions;
+}
+
+Inspection inspect_actions(const Field& field, const EpisodeState& state,
+                           const std::function<Action(const EpisodeState&)>& act) {
+  Inspection out;
+  out.greedy.resize(field.cell_count());
+  out.value.assign(field.cell_count(), std::numeric_limits<double>::quiet_NaN());
+  for (int cell = 0; cell < field.cell_count(); ++cell) {
+    if (field.blocked(cell)) continue;
+    EpisodeState there = state;
+    there.cell = cell;
+    out.greedy[cell] = act(there);
+  }
+  return out;
 }
 
 }  // namespace farlab

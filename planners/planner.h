@@ -100,4 +100,9 @@ class Planner {
 // The actions of the planner's greedy episode from the start; the battery bounds its length.
 std::vector<Action> greedy_actions(const Planner& planner);
 
+// The inspection of a planner that knows actions but no values (routes, flights): per free cell
+// the action `act` takes with the UAV moved there and the same PoIs visited; values all NaN.
+Inspection inspect_actions(const Field& field, const EpisodeState& state,
+                           const std::function<Action(const EpisodeState&)>& act);
+
 }  // namespace farlab

@@ -12,7 +12,7 @@ namespace farlab::render {
 struct CurveTable {
   std::vector<std::string> names;            // column names, in file order
   std::vector<std::vector<double>> columns;  // one vector per name; NaN for an empty or "nan" cell
-  int episodes_per_row = 1;  // a thinned table (the window's preview) holds every n-th episode
+  int episodes_per_row = 1;                  // a thinned table (the window's preview) holds every n-th episode
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
   // The column of that name, or null.

@@ -101,18 +101,6 @@ ConfigurationKey configuration_of(const json& line) {
   return k;
 }
 
-MeanStd mean_std(const std::vector<double>& v) {
-  MeanStd m;
-  for (double x : v) m.mean += x;
-  m.mean /= static_cast<double>(v.size());
-  if (v.size() > 1) {
-    double ss = 0;
-    for (double x : v) ss += (x - m.mean) * (x - m.mean);
-    m.std = std::sqrt(ss / static_cast<double>(v.size() - 1));
-  }
-  return m;
-}
-
 int planner_rank(const std::string& planner) {
   // The paper's order: the proposal, then the benchmarks, then the reference ceiling.
   constexpr const char* order[] = {"qlearning", "ddqn", "a2c", "ga", "oracle"};

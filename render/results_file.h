@@ -5,14 +5,9 @@
 #include <string_view>
 #include <vector>
 
-namespace farlab::render {
+#include "sim/mean_std.h"
 
-// A metric over the runs (seeds) of one configuration and planner: the mean and the sample
-// standard deviation (n - 1; 0 for a single run).
-struct MeanStd {
-  double mean = 0;
-  double std = 0;
-};
+namespace farlab::render {
 
 // One bar of each metric in Figures 7-9: a planner on a configuration.
 struct ResultRow {

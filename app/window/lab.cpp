@@ -9,8 +9,8 @@
 
 #include "planners/planner_file.h"
 #include "render/png_file.h"
-#include "sim/atomic_write.h"
 #include "render/scene_figure.h"
+#include "sim/atomic_write.h"
 #include "sim/file_error.h"
 #include "sim/generation.h"
 #include "sim/presets.h"
@@ -61,6 +61,10 @@ Lab::Lab(Settings settings, std::filesystem::path settings_file, const render::F
 
 Lab::~Lab() = default;
 
+void Lab::remember_folder(const std::filesystem::path& file) {
+  settings_.last_directory = std::filesystem::absolute(file).parent_path().string();
+}
+
 void Lab::message(std::string text, bool error) {
   message_ = std::move(text);
   message_error_ = error;
@@ -74,8 +78,7 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
       if (!may_edit()) return false;
       editor_.reset(trajectory.scenario);
       sync_field();
-      load_episode(std::move(trajectory.actions),
-                   fmt::format("{} ({})", trajectory.planner, path.filename().string()));
+      load_episode(std::move(trajectory.actions), fmt::format("{} ({})", trajectory.planner, path.filename().string()));
       scenario_path_.clear();
     } else {
       Scenario scenario = read_scenario_file(path);
@@ -89,7 +92,7 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
       scenario_path_.clear();
     } else {
       settings_.add_recent(std::filesystem::absolute(path).string());
-      settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+      remember_folder(path);
     }
     message(fmt::format("opened {}", path.string()));
     return true;
@@ -101,7 +104,7 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
 
 void Lab::save_settings_now() {
   settings_.tool = std::string(to_string(tool_));
-  settings_.overlay = overlay_mode_ == OverlayMode::Policy ? "policy"
+  settings_.overlay = overlay_mode_ == OverlayMode::Policy  ? "policy"
                       : overlay_mode_ == OverlayMode::Value ? "value"
                                                             : "none";
   settings_.playback_speed = player_.speed();
@@ -171,7 +174,7 @@ void Lab::save_scenario(const std::filesystem::path& path) {
     scenario_path_ = path;
     saved_revision_ = editor_.revision();
     settings_.add_recent(std::filesystem::absolute(path).string());
-    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    remember_folder(path);
     message(fmt::format("saved {}", path.string()));
   } catch (const std::exception& e) {
     message(e.what(), true);
@@ -182,7 +185,7 @@ void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
   try {
     write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.actions()));
-    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    remember_folder(path);
     message(fmt::format("saved {}", path.string()));
   } catch (const std::exception& e) {
     message(e.what(), true);
@@ -199,9 +202,10 @@ void Lab::save_planner(const std::filesystem::path& path) {
   if (!planner_to_save()) return message("no trained planner of this field to save", true);
   try {
     std::string text;
-    session_.with_planner([&](const Planner& planner) { text = planner_file_text(planner, session_.request().preset); });
+    session_.with_planner(
+        [&](const Planner& planner) { text = planner_file_text(planner, session_.request().preset); });
     write_file_atomically(path, text);
-    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    remember_folder(path);
     message(fmt::format("saved {} (farlab-headless render --planner-state draws its overlay)", path.string()));
   } catch (const std::exception& e) {
     message(e.what(), true);
@@ -212,7 +216,7 @@ void Lab::export_png(const std::filesystem::path& path) {
   if (!field_) return message("the field is not valid: nothing to export", true);
   try {
     export_figure_png(path, current_figure(), 1024, 1024);
-    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    remember_folder(path);
     message(fmt::format("wrote {}", path.string()));
   } catch (const std::exception& e) {
     message(e.what(), true);
@@ -224,7 +228,7 @@ void Lab::start_video(const std::filesystem::path& path) {
   try {
     video_.emplace(path, player_.field_ptr(), std::vector<Action>(player_.actions().begin(), player_.actions().end()),
                    player_.source(), 720, 720, 10.0);
-    settings_.last_directory = std::filesystem::absolute(path).parent_path().string();
+    remember_folder(path);
   } catch (const std::exception& e) {
     message(e.what(), true);
   }
@@ -374,18 +378,11 @@ void Lab::refresh_overlay() {
 }
 
 render::SceneFigure Lab::current_figure() const {
-  if (player_.empty()) {
-    render::SceneFigure figure = render::episode_figure(*field_, {}, "");
-    if (overlay_) {
-      figure.scene.overlay = overlay_;
-      if (overlay_mode_ == OverlayMode::Policy) figure.scene.overlay->value.clear();
-      if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->arrows.clear();
-    }
-    return figure;
-  }
   render::SceneFigure figure =
-      render::episode_frame(player_.field(), player_.actions(), player_.source(), player_.step());
+      player_.empty() ? render::episode_figure(*field_, {}, "")
+                      : render::episode_frame(player_.field(), player_.actions(), player_.source(), player_.step());
   if (overlay_) {
+    // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
     figure.scene.overlay = overlay_;
     if (overlay_mode_ == OverlayMode::Policy) figure.scene.overlay->value.clear();
     if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->arrows.clear();

@@ -17,8 +17,8 @@
 #include "app/settings.h"
 #include "app/training_session.h"
 #include "app/window/cached_drawing.h"
-#include "app/window/file_dialog.h"
 #include "app/window/figure_export.h"
+#include "app/window/file_dialog.h"
 #include "planners/registry.h"
 #include "render/fonts.h"
 #include "render/scene.h"
@@ -42,8 +42,8 @@ struct TrainingChoice {
   int preset = 0;   // index into the planner's presets
   std::vector<ParameterText> parameters;
   int seed = 1;
-  int episodes = 0;    // 0: the preset's own
-  float seconds = 0;   // 0: no limit
+  int episodes = 0;   // 0: the preset's own
+  float seconds = 0;  // 0: no limit
 };
 
 // The whole lab window: the field editor, the training session, the episode player and the
@@ -118,6 +118,8 @@ class Lab {
   void refresh_overlay();
   render::SceneFigure current_figure() const;
   void message(std::string text, bool error = false);
+  // The file dialogs open next in the folder of this file.
+  void remember_folder(const std::filesystem::path& file);
 
   Settings settings_;
   std::filesystem::path settings_file_;

@@ -97,8 +97,8 @@ void Lab::draw_menu_bar() {
     }
     if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) {
       dialog_purpose_ = DialogPurpose::SaveScenario;
-      dialog_.open(FileDialog::Mode::Save, "Save scenario", settings_.last_directory,
-                   editor_.scenario().name + ".json", {".json"});
+      dialog_.open(FileDialog::Mode::Save, "Save scenario", settings_.last_directory, editor_.scenario().name + ".json",
+                   {".json"});
     }
     if (ImGui::MenuItem("Save trajectory...", nullptr, false, !player_.empty())) {
       dialog_purpose_ = DialogPurpose::SaveTrajectory;
@@ -113,13 +113,13 @@ void Lab::draw_menu_bar() {
     ImGui::Separator();
     if (ImGui::MenuItem("Export picture (PNG)...", nullptr, false, field_ != nullptr)) {
       dialog_purpose_ = DialogPurpose::ExportPng;
-      dialog_.open(FileDialog::Mode::Save, "Export picture", settings_.last_directory,
-                   editor_.scenario().name + ".png", {".png"});
+      dialog_.open(FileDialog::Mode::Save, "Export picture", settings_.last_directory, editor_.scenario().name + ".png",
+                   {".png"});
     }
     if (ImGui::MenuItem("Export video (MP4, GIF)...", nullptr, false, !player_.empty() && !video_)) {
       dialog_purpose_ = DialogPurpose::ExportVideo;
-      dialog_.open(FileDialog::Mode::Save, "Export video", settings_.last_directory,
-                   editor_.scenario().name + ".mp4", {".mp4", ".gif"});
+      dialog_.open(FileDialog::Mode::Save, "Export video", settings_.last_directory, editor_.scenario().name + ".mp4",
+                   {".mp4", ".gif"});
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) glfwSetWindowShouldClose(glfwGetCurrentContext(), GLFW_TRUE);

@@ -114,8 +114,9 @@ void Lab::draw_training_panel() {
       start_next_queued();
     }
     if (ImGui::IsItemHovered()) {
-      ImGui::SetTooltip("Train every planner on this field in turn (its default preset, at most 2 minutes\n"
-                        "each unless seconds is set) and list the results in Compare");
+      ImGui::SetTooltip(
+          "Train every planner on this field in turn (its default preset, at most 2 minutes\n"
+          "each unless seconds is set) and list the results in Compare");
     }
     ImGui::EndDisabled();
   } else {
@@ -137,7 +138,8 @@ void Lab::draw_training_panel() {
     const std::string overlay_text = fmt::format("{} / {}", s.episode, s.total_episodes);
     ImGui::ProgressBar(std::clamp(fraction, 0.0f, 1.0f), ImVec2(-1, 0), overlay_text.c_str());
     ImGui::Text("%s %s (%s): %s, %.0f episodes/s", std::string(to_string(state)).c_str(),
-                session_.request().planner.c_str(), session_.request().preset.empty() ? "default" : session_.request().preset.c_str(),
+                session_.request().planner.c_str(),
+                session_.request().preset.empty() ? "default" : session_.request().preset.c_str(),
                 duration_text(s.seconds).c_str(), s.episodes_per_second);
     if (!queue_.empty()) ImGui::TextDisabled("%zu more planners queued", queue_.size());
     if (state == TrainingState::Failed) ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", s.error.c_str());

@@ -67,8 +67,9 @@ void Lab::draw_field_view() {
   for (const FieldIssue& issue : editor_.issues()) {
     for (const Cell c : issue.cells) {
       const ImVec2 a = view.corner(c);
-      dl->AddRect(ImVec2(a.x + thick / 2, a.y + thick / 2), ImVec2(a.x + view.cell - thick / 2, a.y + view.cell - thick / 2),
-                  IM_COL32(255, 0, 200, 255), 0, 0, thick);
+      dl->AddRect(ImVec2(a.x + thick / 2, a.y + thick / 2),
+                  ImVec2(a.x + view.cell - thick / 2, a.y + view.cell - thick / 2), IM_COL32(255, 0, 200, 255), 0, 0,
+                  thick);
     }
   }
 
@@ -120,9 +121,9 @@ void Lab::draw_field_view() {
 void Lab::draw_curves_view() {
   const ImVec2 min = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const std::string title =
-      fmt::format("Training of {} ({}) on {}", session_.request().planner,
-                  session_.request().preset.empty() ? "default" : session_.request().preset, field_ ? field_->scenario().name : "");
+  const std::string title = fmt::format("Training of {} ({}) on {}", session_.request().planner,
+                                        session_.request().preset.empty() ? "default" : session_.request().preset,
+                                        field_ ? field_->scenario().name : "");
   const ImVec2 max(min.x + avail.x, min.y + avail.y);
   curves_drawing_.draw(ImGui::GetWindowDrawList(), min, max, [&](ImDrawList* dl) {
     render::draw_curves_figure(dl, min, max, curves_.preview(kPreviewRows), title, fonts_);

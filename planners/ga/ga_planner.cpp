@@ -194,17 +194,7 @@ Action GaPlanner::act(const EpisodeState& state) const {
 }
 
 Inspection GaPlanner::inspect(const EpisodeState& state) const {
-  Inspection out;
-  const Field& f = field();
-  out.greedy.resize(f.cell_count());
-  out.value.assign(f.cell_count(), std::numeric_limits<double>::quiet_NaN());
-  for (int cell = 0; cell < f.cell_count(); ++cell) {
-    if (f.blocked(cell)) continue;
-    EpisodeState there = state;
-    there.cell = cell;
-    out.greedy[cell] = act(there);
-  }
-  return out;
+  return inspect_actions(field(), state, [this](const EpisodeState& there) { return act(there); });
 }
 
 nlohmann::json GaPlanner::save() const {

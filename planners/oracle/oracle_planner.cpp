@@ -82,17 +82,7 @@ Action OraclePlanner::fallback(const EpisodeState& state) const {
 }
 
 Inspection OraclePlanner::inspect(const EpisodeState& state) const {
-  Inspection out;
-  const Field& f = field();
-  out.greedy.resize(f.cell_count());
-  out.value.assign(f.cell_count(), std::numeric_limits<double>::quiet_NaN());
-  for (int cell = 0; cell < f.cell_count(); ++cell) {
-    if (f.blocked(cell)) continue;
-    EpisodeState there = state;
-    there.cell = cell;
-    out.greedy[cell] = fallback(there);
-  }
-  return out;
+  return inspect_actions(field(), state, [this](const EpisodeState& there) { return fallback(there); });
 }
 
 nlohmann::json OraclePlanner::save() const {

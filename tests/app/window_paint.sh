@@ -8,44 +8,22 @@ set -euo pipefail
 
 farlab=${1:?usage: window_paint.sh PATH/TO/farlab}
 
-skip() {
-  echo "SKIP: $*" >&2
-  exit 77
-}
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 
-command -v Xvfb >/dev/null || skip "Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)"
 command -v xdotool >/dev/null || skip "xdotool not found (Debian package xdotool; scripts/install-deps.sh installs it)"
 command -v xwd >/dev/null || skip "xwd not found (Debian package x11-apps; scripts/install-deps.sh installs it)"
 command -v convert >/dev/null || skip "ImageMagick's convert not found (Debian package imagemagick)"
 [[ -x $farlab ]] || fail "$farlab is not an executable"
 
 work=$(mktemp -d)
-xvfb_pid=""
 farlab_pid=""
 cleanup() {
   [[ -n $farlab_pid ]] && kill "$farlab_pid" 2>/dev/null || true
-  if [[ -n $xvfb_pid ]]; then
-    kill "$xvfb_pid" 2>/dev/null || true
-    wait "$xvfb_pid" 2>/dev/null || true
-  fi
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do
-  [[ -s $work/display ]] && break
-  kill -0 "$xvfb_pid" 2>/dev/null || { cat "$work/xvfb.log" >&2; fail "Xvfb exited before accepting clients"; }
-  sleep 0.1
-done
-display=$(tr -dc '0-9' <"$work/display")
-[[ -n $display ]] || fail "Xvfb did not report a display within 10 s"
-export DISPLAY=":$display"
+start_xvfb "$work"
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 export FARLAB_SETTINGS="$work/settings.json"
 

@@ -10,41 +10,18 @@ farlab=${1:?usage: window_smoke.sh PATH/TO/farlab}
 frames=5
 expected_size="1280x720"
 
-skip() {
-  echo "SKIP: $*" >&2
-  exit 77
-}
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 
-command -v Xvfb >/dev/null || skip "Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)"
 command -v identify >/dev/null || skip "ImageMagick's identify not found (Debian package imagemagick)"
 [[ -x $farlab ]] || fail "$farlab is not an executable"
 
 work=$(mktemp -d)
-xvfb_pid=""
 cleanup() {
-  if [[ -n $xvfb_pid ]]; then
-    kill "$xvfb_pid" 2>/dev/null || true
-    wait "$xvfb_pid" 2>/dev/null || true
-  fi
+  stop_xvfb
   rm -rf "$work"
 }
 trap cleanup EXIT
-
-# -displayfd: Xvfb picks a free display number itself and writes it once it accepts clients, so
-# parallel tests and a developer's own X server never collide.
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do
-  [[ -s $work/display ]] && break
-  kill -0 "$xvfb_pid" 2>/dev/null || { cat "$work/xvfb.log" >&2; fail "Xvfb exited before accepting clients"; }
-  sleep 0.1
-done
-display=$(tr -dc '0-9' <"$work/display")
-[[ -n $display ]] || { cat "$work/xvfb.log" >&2; fail "Xvfb did not report a display within 10 s"; }
+start_xvfb "$work"
 
 # In a sanitizer build, LeakSanitizer reports ~100 bytes that a system library (loaded by GLFW and
 # the GL driver, unloaded at exit) never frees; with the library unloaded it can be neither
@@ -55,12 +32,12 @@ export FARLAB_SETTINGS="$work/settings.json"
 
 shot="$work/shot.png"
 status=0
-DISPLAY=":$display" timeout 60 "$farlab" --width 1280 --height 720 --quit-after-frames "$frames" --screenshot "$shot" || status=$?
-[[ $status -eq 0 ]] || fail "farlab --quit-after-frames $frames exited with status $status (display :$display)"
+timeout 60 "$farlab" --width 1280 --height 720 --quit-after-frames "$frames" --screenshot "$shot" || status=$?
+[[ $status -eq 0 ]] || fail "farlab --quit-after-frames $frames exited with status $status (display $DISPLAY)"
 [[ -s $shot ]] || fail "farlab wrote no screenshot"
 
 read -r size colours < <(identify -format '%wx%h %k\n' "$shot")
 [[ $size == "$expected_size" ]] || fail "screenshot is $size, expected $expected_size"
 # The clear colour alone is one colour; the lab's panels and field add hundreds more.
 ((colours > 1)) || fail "screenshot is blank: $colours unique colour(s)"
-echo "PASS: farlab drew $frames frames on :$display; screenshot $size with $colours unique colours"
+echo "PASS: farlab drew $frames frames on $DISPLAY; screenshot $size with $colours unique colours"

@@ -1,0 +1,39 @@
+# Sourced by the window tests: skip/fail in ctest's terms, and a private Xvfb for the test.
+#   start_xvfb WORK   starts it (its display number in WORK/display), exports DISPLAY
+#   stop_xvfb         ends it (call from the test's EXIT trap)
+
+skip() {
+  echo "SKIP: $*" >&2
+  exit 77
+}
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+xvfb_pid=""
+
+start_xvfb() {
+  local work=$1
+  command -v Xvfb >/dev/null || skip "Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)"
+  # -displayfd: Xvfb picks a free display number itself and writes it once it accepts clients, so
+  # parallel tests and a developer's own X server never collide.
+  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  for _ in $(seq 100); do
+    [[ -s $work/display ]] && break
+    kill -0 "$xvfb_pid" 2>/dev/null || { cat "$work/xvfb.log" >&2; fail "Xvfb exited before accepting clients"; }
+    sleep 0.1
+  done
+  local display
+  display=$(tr -dc '0-9' <"$work/display")
+  [[ -n $display ]] || { cat "$work/xvfb.log" >&2; fail "Xvfb did not report a display within 10 s"; }
+  export DISPLAY=":$display"
+}
+
+stop_xvfb() {
+  if [[ -n $xvfb_pid ]]; then
+    kill "$xvfb_pid" 2>/dev/null || true
+    wait "$xvfb_pid" 2>/dev/null || true
+  fi
+}
