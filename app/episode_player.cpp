@@ -12,18 +12,18 @@ void EpisodePlayer::load(std::shared_ptr<const Field> field, std::vector<Action>
   Replay replayed = farlab::replay(*field, actions);
   actions.resize(replayed.steps_taken());
 
-  // The replay keeps only the final state; scrubbing needs the battery and metrics after every step.
-  std::vector<double> battery;
+  // The replay keeps only the final state; scrubbing needs the state and metrics after every step.
+  std::vector<EpisodeState> states;
   std::vector<Metrics> metrics;
-  battery.reserve(actions.size() + 1);
+  states.reserve(actions.size() + 1);
   metrics.reserve(actions.size() + 1);
   EpisodeState state = start_episode(*field);
   MetricsTracker tracker(*field);
-  battery.push_back(state.battery);
+  states.push_back(state);
   metrics.push_back(tracker.metrics(state));
   for (Action a : actions) {
     tracker.record(state, farlab::step(*field, state, a));
-    battery.push_back(state.battery);
+    states.push_back(state);
     metrics.push_back(tracker.metrics(state));
   }
 
@@ -31,7 +31,7 @@ void EpisodePlayer::load(std::shared_ptr<const Field> field, std::vector<Action>
   actions_ = std::move(actions);
   source_ = std::move(source);
   replay_ = std::move(replayed);
-  battery_ = std::move(battery);
+  states_ = std::move(states);
   metrics_ = std::move(metrics);
   step_ = 0;
   playing_ = false;
@@ -113,7 +113,7 @@ bool EpisodePlayer::advance(double seconds) {
 
 Cell EpisodePlayer::cell() const { return empty() ? Cell{} : replay_.cells[step_]; }
 
-double EpisodePlayer::battery() const { return empty() ? 0.0 : battery_[step_]; }
+double EpisodePlayer::battery() const { return empty() ? 0.0 : states_[step_].battery; }
 
 const StepResult* EpisodePlayer::last_result() const { return step_ > 0 ? &replay_.results[step_ - 1] : nullptr; }
 

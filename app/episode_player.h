@@ -68,6 +68,8 @@ class EpisodePlayer {
   Cell cell() const;
   // The battery En_T (Eq. 6) after step() steps; 0 when empty.
   double battery() const;
+  // The episode's state after step() steps (the PoIs visited so far). Precondition: !empty().
+  const EpisodeState& state() const { return states_[step_]; }
   // The step that led to step(); null at step 0.
   const StepResult* last_result() const;
   // The action of that step; none at step 0.
@@ -82,8 +84,8 @@ class EpisodePlayer {
   std::vector<Action> actions_;
   std::string source_;
   Replay replay_;
-  // Per step shown, 0..steps(): the battery and the metrics so far, so scrubbing costs nothing.
-  std::vector<double> battery_;
+  // Per step shown, 0..steps(): the state and the metrics so far, so scrubbing costs nothing.
+  std::vector<EpisodeState> states_;
   std::vector<Metrics> metrics_;
   int step_ = 0;
   bool playing_ = false;

@@ -132,7 +132,6 @@ void Lab::sync_field() {
   overlay_.reset();
   comparison_.clear();
   queue_.clear();
-  live_greedy_.clear();
 }
 
 bool Lab::may_edit() {
@@ -265,7 +264,6 @@ bool Lab::launch(const TrainingRequest& request) {
   }
   session_reported_ = false;
   follow_live_ = true;
-  live_greedy_.clear();
   curves_.reset({});
   curves_drawing_.mark_stale();
   last_snapshot_ = {};
@@ -323,14 +321,11 @@ void Lab::sync_training() {
     curves_drawing_.mark_stale();
   }
   const bool running = snapshot.state == TrainingState::Training || snapshot.state == TrainingState::Paused;
-  if (snapshot.greedy) {
-    live_greedy_ = std::move(*snapshot.greedy);
-    // While training, the player shows the newest greedy flight, unless the user is stepping
-    // through one.
-    if (running && follow_live_ && field_ && session_.field() == field_) {
-      load_episode(live_greedy_, fmt::format("{} ({}) after {} episodes", session_.request().planner,
-                                             session_.request().preset, snapshot.episode));
-    }
+  // While training, the player shows the newest greedy flight, unless the user is stepping
+  // through one.
+  if (snapshot.greedy && running && follow_live_ && field_ && session_.field() == field_) {
+    load_episode(std::move(*snapshot.greedy), fmt::format("{} ({}) after {} episodes", session_.request().planner,
+                                                          session_.request().preset, snapshot.episode));
   }
   snapshot.new_records.clear();
   last_snapshot_ = std::move(snapshot);
@@ -367,8 +362,7 @@ void Lab::refresh_overlay() {
   const int step = player_.empty() ? 0 : player_.step();
   if (step == overlay_step_ && overlay_ && (!live || now - overlay_time_ < kOverlayRefresh)) return;
   // The planner is asked about the PoIs visited by the step shown.
-  EpisodeState at = start_episode(*field_);
-  for (int i = 0; i < step; ++i) farlab::step(*field_, at, player_.actions()[i]);
+  const EpisodeState at = player_.empty() ? start_episode(*field_) : player_.state();
   session_.with_planner([&](const Planner& planner) {
     const Inspection inspection = planner.inspect(at);
     overlay_ = render::CellOverlay{inspection.greedy, inspection.value};

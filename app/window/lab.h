@@ -139,7 +139,6 @@ class Lab {
   TrainingChoice choice_;
   RecordCurves curves_;
   CachedDrawing curves_drawing_;
-  std::vector<Action> live_greedy_;
   TrainingSnapshot last_snapshot_;
   bool session_reported_ = true;  // the finished session's result is in the comparison
 

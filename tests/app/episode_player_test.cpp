@@ -48,6 +48,17 @@ TEST(EpisodePlayer, StartsEmpty) {
   EXPECT_FALSE(player.advance(10));
 }
 
+TEST(EpisodePlayer, StateIsTheEpisodeAfterTheStepsShown) {
+  EpisodePlayer player = loaded();
+  const Field& field = player.field();
+  EpisodeState expected = start_episode(field);
+  for (int k = 0; k <= kFlown; ++k) {
+    player.seek(k);
+    EXPECT_EQ(player.state(), expected) << "step " << k;
+    if (k < kFlown) step(field, expected, kFlight[k]);
+  }
+}
+
 TEST(EpisodePlayer, LoadStartsPausedAtStepZeroAndKeepsTheActionsFlown) {
   const auto field = small_field();
   EpisodePlayer player;
