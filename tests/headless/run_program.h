@@ -14,11 +14,10 @@ struct ProgramResult {
   std::string err;  // standard error
 };
 
-// Runs farlab-headless with `args` (a shell word list) and captures both streams.
-inline ProgramResult run_headless(const std::string& args, const std::string& err_file) {
+// Runs a shell command line, capturing standard output and, through `err_file`, standard error.
+inline ProgramResult run_command(const std::string& command, const std::string& err_file) {
   ProgramResult r;
-  const std::string command = std::string(FARLAB_HEADLESS) + " " + args + " 2>" + err_file;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command + " 2>" + err_file).c_str(), "r");
   if (!pipe) return r;
   std::array<char, 4096> buffer;
   while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
@@ -29,6 +28,11 @@ inline ProgramResult run_headless(const std::string& args, const std::string& er
     fclose(e);
   }
   return r;
+}
+
+// Runs farlab-headless with `args` (a shell word list) and captures both streams.
+inline ProgramResult run_headless(const std::string& args, const std::string& err_file) {
+  return run_command(std::string(FARLAB_HEADLESS) + " " + args, err_file);
 }
 
 }  // namespace farlab::testing

@@ -40,7 +40,7 @@ class RenderCli : public testing::TempFolderTest {
     inputs_ = count_files();
   }
 
-  testing::Run run(const std::string& args, const std::string& env = "") {
+  testing::ProgramResult run(const std::string& args, const std::string& env = "") {
     return testing::run_command(env + std::string(FARLAB_HEADLESS) + " " + args, path("stderr"));
   }
   std::size_t count_files() const {
@@ -57,7 +57,7 @@ class RenderCli : public testing::TempFolderTest {
   }
   // Bad usage or input: exit 2, one line on stderr, nothing written.
   void expect_refused(const std::string& args, const std::string& says) {
-    const testing::Run r = run(args);
+    const testing::ProgramResult r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(program_lines(r.err), 1) << args << ": " << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
@@ -125,8 +125,9 @@ class RenderOverlayCli : public RenderCli {
   void SetUp() override {
     RenderCli::SetUp();
     write_scenario_file(path("tiny.json"), tiny_scenario());
-    const testing::Run r = run("train --scenario " + path("tiny.json") +
-                               " --planner qlearning --episodes 300 --seed 1 --save-planner --out " + path("run"));
+    const testing::ProgramResult r =
+        run("train --scenario " + path("tiny.json") +
+            " --planner qlearning --episodes 300 --seed 1 --save-planner --out " + path("run"));
     ASSERT_EQ(r.status, 0) << r.err;
     inputs_ = count_files();
   }
@@ -302,7 +303,7 @@ TEST_F(RenderCli, VideoRefusesBadUsageAndSaysWhenFfmpegIsMissing) {
   expect_refused("video -o " + path("v.mp4"), "--trajectory");
   fs::create_directories(path("empty-bin"));
   ++inputs_;
-  const testing::Run r =
+  const testing::ProgramResult r =
       run("video --trajectory " + path("t.json") + " -o " + path("v.mp4"), "env PATH=" + path("empty-bin") + " ");
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("ffmpeg not found"), std::string::npos) << r.err;

@@ -2,10 +2,8 @@
 
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +14,7 @@
 #include "planners/oracle/oracle_planner.h"
 #include "render/image.h"
 #include "sim/trajectory.h"
+#include "tests/headless/run_program.h"
 
 namespace farlab::testing {
 
@@ -67,32 +66,10 @@ inline std::vector<Action> oracle_actions(const Scenario& scenario) {
   return greedy_actions(planner);
 }
 
-struct Run {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs a shell command line, capturing standard output and, through a file, standard error.
-inline Run run_command(const std::string& command, const std::string& err_file) {
-  Run r;
-  FILE* pipe = popen((command + " 2>" + err_file).c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) r.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (FILE* e = fopen(err_file.c_str(), "r")) {
-    while (std::size_t n = fread(buffer.data(), 1, buffer.size(), e)) r.err.append(buffer.data(), n);
-    fclose(e);
-  }
-  return r;
-}
-
 // The frames ffprobe counts in a video's first stream, or -1 without ffprobe.
 inline int count_frames(const std::string& video, const std::string& err_file) {
   if (std::system("command -v ffprobe >/dev/null 2>&1") != 0) return -1;
-  const Run r = run_command(
+  const ProgramResult r = run_command(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
       "-of default=noprint_wrappers=1:nokey=1 '" +
           video + "'",
