@@ -10,9 +10,9 @@ endif()
 
 add_library(experiment STATIC ${FARLAB_EXPERIMENT_SOURCES})
 farlab_defaults(experiment)
-# The figures draw with render and rasterise offscreen (OSMesa): only executables without a
-# window link this library.
-target_link_libraries(experiment PUBLIC sim planners render PRIVATE render_offscreen)
+# The figures are data for render's results figure; the program that runs an experiment draws
+# them (FigurePainter), so this library makes no OpenGL context and links no OSMesa.
+target_link_libraries(experiment PUBLIC sim planners render)
 if(FARLAB_MPI)
   # Only the C API is used (the C++ bindings are gone from MPI 3).
   find_package(MPI REQUIRED COMPONENTS C)

@@ -250,7 +250,7 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o, const ExperimentHoo
   outcome.run = p.manifest.session.jobs_run;
   outcome.interrupted = p.manifest.session.interrupted;
   const std::optional<std::string> failure = queue.failure();
-  if (p.already_done + outcome.run > 0) outcome.report = write_report(p.folder, registry);
+  if (p.already_done + outcome.run > 0) outcome.report = write_report(p.folder, registry, hooks.paint_figure);
   outcome.wall_seconds = elapsed();
   p.manifest.session.wall_seconds = outcome.wall_seconds;
   write_manifest(p);

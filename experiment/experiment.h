@@ -34,6 +34,7 @@ struct ExperimentHooks {
   // A job finished: `done` of `total` this session (called under a lock, one at a time).
   std::function<void(std::size_t done, std::size_t total)> progress;
   std::function<void(const std::string&)> warn;
+  FigurePainter paint_figure;  // draws the report's figures; none: the report has no figures
 };
 
 struct ExperimentOutcome {

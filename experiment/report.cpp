@@ -4,13 +4,13 @@
 
 #include <stdexcept>
 
-#include "experiment/figures.h"
 #include "experiment/results_log.h"
 #include "sim/atomic_write.h"
 
 namespace farlab::experiment {
 
-ReportOutcome write_report(const std::filesystem::path& folder, const PlannerRegistry& registry) {
+ReportOutcome write_report(const std::filesystem::path& folder, const PlannerRegistry& registry,
+                           const FigurePainter& paint) {
   const std::filesystem::path results = folder / "results.jsonl";
   if (!std::filesystem::is_regular_file(results))
     throw std::invalid_argument(fmt::format("{}: no results.jsonl (not an experiment folder?)", folder.string()));
@@ -23,7 +23,11 @@ ReportOutcome write_report(const std::filesystem::path& folder, const PlannerReg
   out.files.push_back(folder / "table4.md");
   write_file_atomically(folder / "table4.csv", table4_csv(out.table));
   out.files.push_back(folder / "table4.csv");
-  for (auto& f : write_figures(folder, out.table, out.warnings)) out.files.push_back(std::move(f));
+  if (paint)
+    for (const ResultFigure& figure : result_figures(out.table)) {
+      paint(folder / figure.file, figure);
+      out.files.push_back(folder / figure.file);
+    }
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "experiment/experiment.h"
 #include "headless/command.h"
 #include "headless/job_progress.h"
+#include "headless/result_figure_png.h"
 
 namespace farlab::headless {
 
@@ -45,7 +46,7 @@ std::string command_line() {
 int run_report(const std::string& folder) {
   PlannerRegistry registry;
   register_builtin_planners(registry);
-  const experiment::ReportOutcome report = experiment::write_report(folder, registry);
+  const experiment::ReportOutcome report = experiment::write_report(folder, registry, result_figure_painter());
   for (const std::string& w : report.warnings) fmt::print(stderr, "farlab-headless: warning: {}\n", w);
   for (const auto& f : report.files) fmt::print("wrote {}\n", f.string());
   return 0;
@@ -78,6 +79,7 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
   hooks.stop = stop.get_token();
   hooks.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   hooks.warn = [&bar](const std::string& w) { bar.message("farlab-headless: warning: " + w); };
+  hooks.paint_figure = result_figure_painter();
   experiment::ExperimentOutcome outcome;
   try {
     outcome = experiment::run_experiment(o, hooks);

@@ -1,0 +1,12 @@
+#pragma once
+
+#include "experiment/figures.h"
+
+namespace farlab::headless {
+
+// Draws an experiment's result figures offscreen into PNGs, atomically, all through one OpenGL
+// context and font atlas made at the first figure; a fallback to ImGui's own font is warned about
+// on stderr.
+experiment::FigurePainter result_figure_painter();
+
+}  // namespace farlab::headless
