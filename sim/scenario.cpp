@@ -25,7 +25,7 @@ std::optional<ScenarioProblem> find_scenario_problem(const Scenario& s) {
   // Every cell holds at most one thing; the first list to claim a cell owns it.
   std::map<Cell, std::string> owner{{s.base, "base"}};
   const std::pair<std::string_view, const std::vector<Cell>*> lists[] = {
-      {"fires", &s.fires}, {"obstacles", &s.obstacles}, {"pois", &s.pois}};
+      {"fires", &s.fires}, {"obstacles", &s.obstacles}, {"pois", &s.pois}, {"no_fly", &s.no_fly}};
   for (const auto& [list, cells] : lists) {
     for (std::size_t i = 0; i < cells->size(); ++i) {
       const Cell c = (*cells)[i];

@@ -24,6 +24,7 @@ struct Scenario {
   std::vector<Cell> fires;
   std::vector<Cell> obstacles;
   std::vector<Cell> pois;
+  std::vector<Cell> no_fly;  // outside the area the UAV may fly (SPEC section 8); nothing stands there
   Params params;
 
   friend bool operator==(const Scenario&, const Scenario&) = default;
@@ -38,7 +39,7 @@ struct ScenarioProblem {
 
 // The first problem that makes the scenario impossible to run (SPEC section 5):
 // sizes outside 2..64, cells outside the field, duplicated or shared by two kinds,
-// too many PoIs, out-of-range parameters.
+// too many PoIs, out-of-range parameters; a no-fly cell that holds anything.
 std::optional<ScenarioProblem> find_scenario_problem(const Scenario& scenario);
 
 }  // namespace farlab
