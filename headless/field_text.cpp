@@ -23,6 +23,7 @@ Glyph glyph(const Field& f, int i, bool on_path) {
     case CellKind::Fire: return {'F', "1;33;41"};
     case CellKind::Obstacle: return {'#', "90"};
     case CellKind::Base: return {'B', "1;97;45"};
+    case CellKind::NoFly: return {'X', "2;90"};
     case CellKind::Free: break;
   }
   return on_path ? Glyph{'*', "36"} : Glyph{'.', "2"};

@@ -5,13 +5,10 @@
 namespace farlab {
 
 FlightPaths::FlightPaths(const Field& field) : field_(&field) {
-  const int n = field.cell_count();
-  std::vector<std::uint8_t> blocked(n);
-  for (int i = 0; i < n; ++i) blocked[i] = field.blocked(i);
   to_.resize(field.poi_count() + 1);
-  grid_distances(field.width(), field.height(), blocked, field.base_index(), to_[0]);
+  grid_distances(field.width(), field.height(), field.closed(), field.base_index(), to_[0]);
   for (int k = 0; k < field.poi_count(); ++k)
-    grid_distances(field.width(), field.height(), blocked, field.index(field.pois()[k].cell), to_[k + 1]);
+    grid_distances(field.width(), field.height(), field.closed(), field.index(field.pois()[k].cell), to_[k + 1]);
 }
 
 Action FlightPaths::toward(int cell, int poi, const std::vector<bool>& avoid) const {

@@ -175,7 +175,8 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
   for (int i = 0; i < field.cell_count(); ++i) {
     const ImVec2 min = v.corner(field.cell(i));
     switch (field.kind(i)) {
-      case CellKind::Free: break;
+      case CellKind::Free:
+      case CellKind::NoFly: break;
       case CellKind::Fire: draw_fire(dl, min, v.cell); break;
       case CellKind::Obstacle: draw_obstacle(dl, min, v.cell); break;
       case CellKind::Base: draw_base(dl, min, v.cell); break;

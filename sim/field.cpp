@@ -12,10 +12,15 @@ Field::Field(Scenario scenario) : scenario_(std::move(scenario)) {
   code_.assign(n, kFreeCode);
   for (Cell c : scenario_.fires) kind_[index(c)] = CellKind::Fire;
   for (Cell c : scenario_.obstacles) kind_[index(c)] = CellKind::Obstacle;
-  for (int i = 0; i < n; ++i)
+  for (Cell c : scenario_.no_fly) kind_[index(c)] = CellKind::NoFly;
+  closed_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
     if (kind_[i] == CellKind::Fire || kind_[i] == CellKind::Obstacle) code_[i] = kBlockedCode;
+    closed_[i] = kind_[i] != CellKind::Free;
+  }
   base_index_ = index(scenario_.base);
   kind_[base_index_] = CellKind::Base;
+  closed_[base_index_] = 0;
 
   for (Cell c : scenario_.pois) {
     const double d = distance_to_nearest_fire(c, scenario_.fires);
@@ -29,12 +34,13 @@ Field::Field(Scenario scenario) : scenario_(std::move(scenario)) {
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < kActionCount; ++a) {
       const Cell from = cell(i), to{from.x + kActionDx[a], from.y + kActionDy[a]};
-      target_[i * kActionCount + a] = inside(to) ? index(to) : -1;
+      target_[i * kActionCount + a] = inside(to) && kind_[index(to)] != CellKind::NoFly ? index(to) : -1;
     }
 
-  const double area = static_cast<double>(n);  // M*M, width*height for non-square fields
-  blind_reward_ = -0.15 / area;
-  collision_reward_ = -scenario_.params.G / area;
+  // M*M: width*height for non-square fields, less the no-fly cells on irregular ones.
+  area_ = n - static_cast<int>(scenario_.no_fly.size());
+  blind_reward_ = -0.15 / area_;
+  collision_reward_ = -scenario_.params.G / area_;
 }
 
 }  // namespace farlab

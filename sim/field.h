@@ -11,7 +11,8 @@
 
 namespace farlab {
 
-enum class CellKind : std::uint8_t { Free, Fire, Obstacle, Base };
+// NoFly: outside the area the UAV may fly (SPEC section 8); flying there is like leaving the field.
+enum class CellKind : std::uint8_t { Free, Fire, Obstacle, Base, NoFly };
 
 // A PoI with its risk class (Eq. 3) for the field's current fires.
 struct Poi {
@@ -40,6 +41,10 @@ class Field {
   CellKind kind(int index) const { return kind_[index]; }
   // Fire and obstacle cells: flying into one is a collision.
   bool blocked(int index) const { return code_[index] == kBlockedCode; }
+  // 1 for every cell a flight never enters (fire, obstacle, no-fly), as grid_distances takes it.
+  std::span<const std::uint8_t> closed() const { return closed_; }
+  // M*M of Eqs. 12 and 14: the cells that are not no-fly.
+  int area() const { return area_; }
   // The PoI standing on a cell, or -1.
   int poi_at(int index) const { return code_[index] >= 0 ? code_[index] : -1; }
   int base_index() const { return base_index_; }
@@ -48,7 +53,7 @@ class Field {
   int poi_count() const { return static_cast<int>(pois_.size()); }
   int count(Risk risk) const { return risk_count_[static_cast<int>(risk)]; }
 
-  // The cell an action flies to, or -1 when it would leave the field. Land stays.
+  // The cell an action flies to, or -1 when it would leave the field or enter a no-fly cell. Land stays.
   int target(int index, Action a) const { return target_[index * kActionCount + static_cast<int>(a)]; }
 
   double blind_reward() const { return blind_reward_; }          // Eq. 14: r_pow
@@ -62,9 +67,11 @@ class Field {
   std::vector<CellKind> kind_;
   std::vector<std::int16_t> code_;  // PoI index, kFreeCode or kBlockedCode: one load per step
   std::vector<std::int32_t> target_;
+  std::vector<std::uint8_t> closed_;
   std::vector<Poi> pois_;
   std::array<int, kRiskCount> risk_count_{};
   int base_index_ = 0;
+  int area_ = 0;
   double blind_reward_ = 0;
   double collision_reward_ = 0;
 };

@@ -25,6 +25,9 @@ std::vector<FieldIssue> check_field(const Scenario& s) {
   std::vector<std::uint8_t> blocked(n, 0);
   for (Cell c : s.fires) blocked[index(c)] = 1;
   for (Cell c : s.obstacles) blocked[index(c)] = 1;
+  for (Cell c : s.no_fly) blocked[index(c)] = 1;
+  const char* wall_kinds = s.no_fly.empty() ? "fire or obstacles" : "fire, obstacles or no-fly cells";
+  const char* free_path = s.no_fly.empty() ? "fire- and obstacle-free" : "fire-, obstacle- and no-fly-free";
   const int base = index(s.base);
   std::vector<FieldIssue> issues;
 
@@ -45,9 +48,8 @@ std::vector<FieldIssue> check_field(const Scenario& s) {
   }
   if (open_neighbours == 0) {
     walls.insert(walls.begin(), s.base);
-    issues.push_back(
-        {FieldIssueKind::BaseWalledIn, walls,
-         fmt::format("the base at {} is walled in by fire or obstacles on every side", to_string(s.base))});
+    issues.push_back({FieldIssueKind::BaseWalledIn, walls,
+                      fmt::format("the base at {} is walled in by {} on every side", to_string(s.base), wall_kinds)});
   }
 
   std::vector<int> distance;
@@ -74,8 +76,8 @@ std::vector<FieldIssue> check_field(const Scenario& s) {
   }
   if (!unreachable.empty())
     issues.push_back({FieldIssueKind::UnreachablePoi, unreachable,
-                      fmt::format("{} no fire- and obstacle-free path from the base: {}",
-                                  plural(unreachable.size(), "PoI has", "PoIs have"), cell_list(unreachable))});
+                      fmt::format("{} no {} path from the base: {}", plural(unreachable.size(), "PoI has", "PoIs have"),
+                                  free_path, cell_list(unreachable))});
   if (!too_far.empty())
     issues.push_back(
         {FieldIssueKind::PoiBeyondBattery, too_far,

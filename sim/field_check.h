@@ -10,8 +10,8 @@ namespace farlab {
 // Why a painted field cannot be flown as intended.
 enum class FieldIssueKind {
   PoiOnBlockedCell,  // a PoI on a fire, an obstacle or the base
-  BaseWalledIn,      // no free neighbour to take off to
-  UnreachablePoi,    // no fire- and obstacle-free path from the base
+  BaseWalledIn,      // no free neighbour to take off to (no-fly cells wall it in too)
+  UnreachablePoi,    // no path from the base that avoids fire, obstacles and no-fly cells
   PoiBeyondBattery,  // even alone, flying there and home takes more than CE (or max_steps)
 };
 

@@ -20,6 +20,7 @@ void check_request(const GenerationRequest& r) {
   probe.width = r.width;
   probe.height = r.height;
   probe.base = r.base;
+  probe.no_fly = r.no_fly;
   probe.params = r.params;
   if (auto problem = find_scenario_problem(probe))
     throw std::invalid_argument(problem->field + ": " + problem->message);
@@ -27,12 +28,12 @@ void check_request(const GenerationRequest& r) {
   if (c.pois < 0 || c.fires < 0 || c.obstacles < 0)
     throw std::invalid_argument("counts of PoIs, fires and obstacles must not be negative");
   if (c.pois > kMaxPois) throw std::invalid_argument(fmt::format("at most {} PoIs are supported", kMaxPois));
-  const long room = static_cast<long>(r.width) * r.height - 1;
+  const long room = static_cast<long>(r.width) * r.height - 1 - static_cast<long>(r.no_fly.size());
   if (static_cast<long>(c.pois) + c.fires + c.obstacles > room)
-    throw std::invalid_argument(
-        fmt::format("{} fires + {} obstacles + {} PoIs do not fit in the {} cells of a {}x{} "
-                    "field besides the base",
-                    c.fires, c.obstacles, c.pois, room, r.width, r.height));
+    throw std::invalid_argument(fmt::format(
+        "{} fires + {} obstacles + {} PoIs do not fit in the {} cells of a {}x{} "
+        "field besides the base{}",
+        c.fires, c.obstacles, c.pois, room, r.width, r.height, r.no_fly.empty() ? "" : " and no-fly cells"));
 }
 
 }  // namespace
@@ -43,13 +44,16 @@ Scenario generate_scenario(const GenerationRequest& r) {
   const int base = r.base.y * r.width + r.base.x;
   Rng rng(r.seed);
   std::vector<int> pool;
+  std::vector<std::uint8_t> outside(n, 0);  // the base and the no-fly cells: never drawn on
+  outside[base] = 1;
+  for (Cell c : r.no_fly) outside[c.y * r.width + c.x] = 1;
   std::vector<std::uint8_t> blocked(n);
   std::vector<int> distance;
   std::vector<int> drawn;
   for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
     pool.clear();
     for (int i = 0; i < n; ++i)
-      if (i != base) pool.push_back(i);
+      if (!outside[i]) pool.push_back(i);
     drawn.clear();
     // Swap-remove keeps each draw uniform over the cells still free.
     for (int k = 0; k < r.counts.fires + r.counts.obstacles + r.counts.pois; ++k) {
@@ -59,7 +63,8 @@ Scenario generate_scenario(const GenerationRequest& r) {
       pool.pop_back();
     }
     const int blockers = r.counts.fires + r.counts.obstacles;
-    std::fill(blocked.begin(), blocked.end(), 0);
+    blocked = outside;
+    blocked[base] = 0;
     for (int k = 0; k < blockers; ++k) blocked[drawn[k]] = 1;
     grid_distances(r.width, r.height, blocked, base, distance);
     bool reachable = true;
@@ -73,6 +78,7 @@ Scenario generate_scenario(const GenerationRequest& r) {
     s.width = r.width;
     s.height = r.height;
     s.base = r.base;
+    s.no_fly = r.no_fly;
     s.params = r.params;
     const auto cell = [&](int i) { return Cell{i % r.width, i / r.width}; };
     for (int k = 0; k < static_cast<int>(drawn.size()); ++k) {

@@ -5,9 +5,7 @@
 namespace farlab {
 
 HomePolicy::HomePolicy(const Field& field) : field_(&field) {
-  std::vector<std::uint8_t> blocked(field.cell_count());
-  for (int i = 0; i < field.cell_count(); ++i) blocked[i] = field.blocked(i);
-  grid_distances(field.width(), field.height(), blocked, field.base_index(), home_);
+  grid_distances(field.width(), field.height(), field.closed(), field.base_index(), home_);
 }
 
 Action HomePolicy::act(const EpisodeState& state) const {

@@ -8,11 +8,8 @@
 namespace farlab {
 
 RouteProblem::RouteProblem(const Field& f) : field(&f) {
-  const int n = f.cell_count();
-  std::vector<std::uint8_t> blocked(n);
-  for (int i = 0; i < n; ++i) blocked[i] = f.blocked(i);
   std::vector<int> from_base;
-  grid_distances(f.width(), f.height(), blocked, f.base_index(), from_base);
+  grid_distances(f.width(), f.height(), f.closed(), f.base_index(), from_base);
 
   for (int k = 0; k < f.poi_count(); ++k) {
     const int d = from_base[f.index(f.pois()[k].cell)];
@@ -23,7 +20,7 @@ RouteProblem::RouteProblem(const Field& f) : field(&f) {
   distance.assign(cells.size(), std::vector<int>(cells.size()));
   std::vector<int> d;
   for (std::size_t a = 0; a < cells.size(); ++a) {
-    grid_distances(f.width(), f.height(), blocked, cells[a], d);
+    grid_distances(f.width(), f.height(), f.closed(), cells[a], d);
     for (std::size_t b = 0; b < cells.size(); ++b) distance[a][b] = d[cells[b]];
   }
 }

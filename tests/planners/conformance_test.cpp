@@ -4,6 +4,7 @@
 
 #include "planners/registry.h"
 #include "sim/generation.h"
+#include "sim/map_text.h"
 #include "sim/random.h"
 #include "sim/trajectory.h"
 
@@ -29,6 +30,19 @@ class Conformance : public ::testing::TestWithParam<std::string> {
     r.seed = 4;
     return std::make_shared<const Field>(generate_scenario(r));
   }
+  // An irregular 7x6 field: the straight way from the base to the PoIs on the right crosses a
+  // no-fly strip, so a planner measuring distances through it flies into the strip and stays.
+  static std::shared_ptr<const Field> irregular_field() {
+    const FieldMap map = parse_map_text(
+        "B..X..P\n"
+        ".P.X...\n"
+        "...X.F.\n"
+        ".F.....\n"
+        "XX..P.X\n"
+        "XXX..XX\n",
+        "irregular");
+    return std::make_shared<const Field>(map_scenario(map, MapFormat::Text, "irregular", "irregular"));
+  }
   static int budget(const std::string& name) {
     if (name == "qlearning") return 3000;
     if (name == "ga") return 40;
@@ -40,6 +54,20 @@ class Conformance : public ::testing::TestWithParam<std::string> {
     return p;
   }
 };
+
+// The mean reward of 200 episodes of uniformly random actions.
+double random_policy_reward(const Field& f) {
+  Rng rng(1);
+  double total = 0;
+  constexpr int kEpisodes = 200;
+  for (int e = 0; e < kEpisodes; ++e) {
+    EpisodeState s = start_episode(f);
+    MetricsTracker t(f);
+    while (!s.done()) t.record(s, step(f, s, static_cast<Action>(rng.below(kActionCount))));
+    total += t.metrics(s).reward;
+  }
+  return total / kEpisodes;
+}
 
 TEST_P(Conformance, FliesLegalActionsToAnEnd) {
   const auto p = trained(1);
@@ -82,16 +110,23 @@ TEST_P(Conformance, BeatsAUniformlyRandomPolicy) {
   const auto p = trained(11);
   const Field& f = p->field();
   const double greedy = replay(f, greedy_actions(*p)).metrics.reward;
-  Rng rng(1);
-  double random_total = 0;
-  constexpr int kEpisodes = 200;
-  for (int e = 0; e < kEpisodes; ++e) {
-    EpisodeState s = start_episode(f);
-    MetricsTracker t(f);
-    while (!s.done()) t.record(s, step(f, s, static_cast<Action>(rng.below(kActionCount))));
-    random_total += t.metrics(s).reward;
+  EXPECT_GT(greedy, random_policy_reward(f));
+}
+
+TEST_P(Conformance, FliesAnIrregularFieldBetterThanChance) {
+  auto p = registry().make(GetParam(), irregular_field(), 13);
+  // A2C's policy gradient lands at once after 300 episodes on this wider field; by 1500 it flies.
+  p->train({GetParam() == "a2c" ? 1500 : budget(GetParam()), 0}, {}, {});
+  const Field& f = p->field();
+  const Replay flight = replay(f, greedy_actions(*p));
+  EXPECT_TRUE(flight.final_state.done());
+  for (Cell c : flight.cells) EXPECT_NE(f.kind(f.index(c)), CellKind::NoFly) << to_string(c);
+  EXPECT_GT(flight.metrics.reward, random_policy_reward(f));
+  // The planners that know the map find the whole route around the strip.
+  if (GetParam() == "oracle" || GetParam() == "ga") {
+    EXPECT_EQ(flight.metrics.coverage, 1.0);
+    EXPECT_TRUE(flight.metrics.returned);
   }
-  EXPECT_GT(greedy, random_total / kEpisodes);
 }
 
 TEST_P(Conformance, StopsWhenAsked) {

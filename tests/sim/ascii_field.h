@@ -8,7 +8,7 @@
 namespace farlab::testing {
 
 // A scenario drawn as rows of text, top row first: 'B' base, 'F' fire, 'O' obstacle,
-// 'P' PoI (numbered in row-major order), '.' free.
+// 'P' PoI (numbered in row-major order), 'X' no-fly, '.' free.
 inline Scenario ascii_field(const std::vector<std::string>& rows, Params params = {}) {
   Scenario s;
   s.name = "ascii";
@@ -21,6 +21,7 @@ inline Scenario ascii_field(const std::vector<std::string>& rows, Params params 
         case 'F': s.fires.push_back({x, y}); break;
         case 'O': s.obstacles.push_back({x, y}); break;
         case 'P': s.pois.push_back({x, y}); break;
+        case 'X': s.no_fly.push_back({x, y}); break;
         default: break;
       }
   return s;
