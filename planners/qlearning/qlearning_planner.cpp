@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planners/qlearning/table_memory.h"
+
 namespace farlab {
 
 namespace {
@@ -124,6 +126,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
   const Field& f = field();
   allowed_ = allowed_actions(f, params_.mask_useless);
   const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
+  check_q_table_fits(f, episodes);
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::vector<Action> choices;

@@ -1,0 +1,21 @@
+#pragma once
+
+#include "sim/field.h"
+
+namespace farlab {
+
+// The most states a Q-table can hold after `episodes` episodes on the field: every step of every
+// episode a new state, but never more than the field's (cell, visited set) pairs.
+double q_table_state_bound(const Field& field, int episodes);
+
+// Bytes one state takes in a QTable: its values, its key twice (map and list) and a hash slot.
+double q_table_bytes_per_state();
+
+// Memory the process may still take: MemAvailable of /proc/meminfo, else all physical memory.
+double available_memory_bytes();
+
+// Throws std::invalid_argument, one line, before any training when the Q-table could grow past
+// the memory available, instead of failing hours later.
+void check_q_table_fits(const Field& field, int episodes);
+
+}  // namespace farlab
