@@ -81,6 +81,7 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
     case LegendSymbol::Fire: draw_fire(dl, min, s); break;
     case LegendSymbol::Obstacle: draw_obstacle(dl, min, s); break;
     case LegendSymbol::Base: draw_base(dl, min, s); break;
+    case LegendSymbol::NoFly: draw_no_fly(dl, min, s); break;
     case LegendSymbol::HighRiskPoi: draw_poi(dl, min, s, Risk::High, false, {}, fonts); break;
     case LegendSymbol::ModerateRiskPoi: draw_poi(dl, min, s, Risk::Moderate, false, {}, fonts); break;
     case LegendSymbol::LowRiskPoi: draw_poi(dl, min, s, Risk::Low, false, {}, fonts); break;
@@ -137,6 +138,7 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
   if (!field.scenario().fires.empty()) items.push_back({LegendSymbol::Fire, "Fire"});
   if (!field.scenario().obstacles.empty()) items.push_back({LegendSymbol::Obstacle, "Obstacle"});
   items.push_back({LegendSymbol::Base, "Base station"});
+  if (!field.scenario().no_fly.empty()) items.push_back({LegendSymbol::NoFly, "No-fly (outside the area)"});
   constexpr std::array<LegendSymbol, kRiskCount> symbol = {LegendSymbol::HighRiskPoi, LegendSymbol::ModerateRiskPoi,
                                                            LegendSymbol::LowRiskPoi};
   for (Risk r : kAllRisks)

@@ -17,6 +17,7 @@ enum class LegendSymbol {
   Fire,
   Obstacle,
   Base,
+  NoFly,
   HighRiskPoi,
   ModerateRiskPoi,
   LowRiskPoi,

@@ -47,6 +47,18 @@ void draw_base(ImDrawList* dl, ImVec2 min, float size) {
   dl->AddRectFilled(point(min, size, 0.43f, 0.465f), point(min, size, 0.57f, 0.535f), ink);
 }
 
+void draw_no_fly(ImDrawList* dl, ImVec2 min, float size) {
+  dl->AddRectFilled(min, point(min, size, 1, 1), im(palette::kNoFly));
+  // Lines x + y = k / 4 of the square, each cut to the square's edges, so neighbours join up.
+  const ImU32 hatch = im(palette::kNoFlyHatch);
+  const float t = std::max(1.0f, 0.05f * size);
+  for (int k = 1; k < 8; ++k) {
+    const float s = 0.25f * k;
+    dl->AddLine(point(min, size, std::max(0.0f, s - 1), std::min(1.0f, s)),
+                point(min, size, std::min(1.0f, s), std::max(0.0f, s - 1)), hatch, t);
+  }
+}
+
 void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, std::string_view label,
               const Fonts& fonts) {
   const ImVec2 c = point(min, size, 0.5f, 0.5f);
@@ -57,19 +69,24 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
   dl->AddCircle(c, 0.30f * size, im(mix(color, 0x000000, 0.35f)), 48, std::max(1.0f, 0.025f * size));
   if (!rescued) return;
   const ImU32 white = im(0xFFFFFF);
-  if (label.empty()) {
+  // The number fits the disc: shrink the strong font for long labels or small cells, and drop
+  // it for the check mark where it would shrink below legibility (large fields).
+  constexpr float kSmallestLabelPx = 7;
+  Fonts fit = fonts;
+  const float room = 0.50f * size;
+  float px = std::min(fonts.px(TextRole::Strong), 0.36f * size);
+  if (!label.empty()) {
+    fit.size[static_cast<int>(TextRole::Strong)] = px;
+    const float width = text_size(fit, TextRole::Strong, label).x;
+    if (width > room) px *= room / width;
+  }
+  if (label.empty() || px < kSmallestLabelPx) {
     const std::array<ImVec2, 3> check = {point(min, size, 0.37f, 0.51f), point(min, size, 0.46f, 0.60f),
                                          point(min, size, 0.64f, 0.40f)};
     dl->AddPolyline(check.data(), 3, white, 0, std::max(1.5f, 0.07f * size));
     return;
   }
-  // The number fits the disc: shrink the strong font for long labels or small cells.
-  Fonts fit = fonts;
-  const float room = 0.50f * size;
-  float px = std::min(fonts.px(TextRole::Strong), 0.36f * size);
   fit.size[static_cast<int>(TextRole::Strong)] = px;
-  const float width = text_size(fit, TextRole::Strong, label).x;
-  if (width > room) fit.size[static_cast<int>(TextRole::Strong)] = px * room / width;
   draw_text(dl, fit, TextRole::Strong, c, white, label, Align::Centre, Align::Centre);
 }
 

@@ -15,6 +15,8 @@ namespace farlab::render {
 void draw_fire(ImDrawList* dl, ImVec2 min, float size);
 void draw_obstacle(ImDrawList* dl, ImVec2 min, float size);
 void draw_base(ImDrawList* dl, ImVec2 min, float size);
+// A no-fly cell: outside the area, pale grey with diagonal hatching.
+void draw_no_fly(ImDrawList* dl, ImVec2 min, float size);
 // A PoI of a risk class; a rescued one gets a ring and, inside, `label` (the step it was
 // reached at) or a check mark when `label` is empty.
 void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, std::string_view label,

@@ -23,17 +23,19 @@ Rgb mix(Rgb a, Rgb b, float t);
 // paper's Figure 6), orange and yellow for fire; the path, the grid and obstacles stay free of
 // those hues so that no mark can be taken for a PoI.
 namespace palette {
-inline constexpr Rgb kPaper = 0xFFFFFF;      // background and free cells
-inline constexpr Rgb kGrid = 0xC8C8C8;       // cell borders
-inline constexpr Rgb kFrame = 0x505050;      // field border, axes
-inline constexpr Rgb kInk = 0x1A1A1A;        // text
-inline constexpr Rgb kMutedInk = 0x5A5A5A;   // secondary text
-inline constexpr Rgb kFire = 0xF26B1D;       // fire cell
-inline constexpr Rgb kFlame = 0xFFB020;      // flame, outer
-inline constexpr Rgb kFlameCore = 0xFFEB7A;  // flame, inner: the colour at a fire cell's centre
-inline constexpr Rgb kObstacle = 0x3C3C3C;   // tree, hill, building
-inline constexpr Rgb kBase = 0xC9D3DD;       // base station pad
-inline constexpr Rgb kBaseMark = 0x1A1A1A;   // the pad's ring and H
+inline constexpr Rgb kPaper = 0xFFFFFF;       // background and free cells
+inline constexpr Rgb kGrid = 0xC8C8C8;        // cell borders
+inline constexpr Rgb kFrame = 0x505050;       // field border, axes
+inline constexpr Rgb kInk = 0x1A1A1A;         // text
+inline constexpr Rgb kMutedInk = 0x5A5A5A;    // secondary text
+inline constexpr Rgb kFire = 0xF26B1D;        // fire cell
+inline constexpr Rgb kFlame = 0xFFB020;       // flame, outer
+inline constexpr Rgb kFlameCore = 0xFFEB7A;   // flame, inner: the colour at a fire cell's centre
+inline constexpr Rgb kObstacle = 0x3C3C3C;    // tree, hill, building
+inline constexpr Rgb kNoFly = 0xE4E4E4;       // outside the area: a pale grey ...
+inline constexpr Rgb kNoFlyHatch = 0xB8B8B8;  // ... hatched, like a map's restricted zone
+inline constexpr Rgb kBase = 0xC9D3DD;        // base station pad
+inline constexpr Rgb kBaseMark = 0x1A1A1A;    // the pad's ring and H
 inline constexpr Rgb kHighRisk = 0xD7191C;
 inline constexpr Rgb kModerateRisk = 0x1F4FD8;
 inline constexpr Rgb kLowRisk = 0x18A040;

@@ -41,6 +41,24 @@ void draw_frame(ImDrawList* dl, const FieldView& v) {
   dl->AddRectFilled(ImVec2(b.x, a.y), ImVec2(b.x + t, b.y), frame);
 }
 
+// The frame of an irregular field: the edges of the cells the UAV may fly over that face the
+// field's edge or a no-fly cell.
+void draw_area_outline(ImDrawList* dl, const FieldView& v, const Field& field) {
+  const float t = std::max(1.0f, std::round(v.cell / 40.0f));
+  const ImU32 frame = im(palette::kFrame);
+  for (int i = 0; i < field.cell_count(); ++i) {
+    if (field.kind(i) == CellKind::NoFly) continue;
+    const Cell c = field.cell(i);
+    const ImVec2 a = v.corner(c), b = v.at(c, 1, 1);
+    for (int d = 0; d < 4; ++d) {
+      const Cell n{c.x + kActionDx[d], c.y + kActionDy[d]};
+      if (field.inside(n) && field.kind(field.index(n)) != CellKind::NoFly) continue;
+      const ImVec2 from(d == 1 ? b.x : a.x, d == 2 ? b.y : a.y), to(d == 3 ? a.x : b.x, d == 0 ? a.y : b.y);
+      dl->AddRectFilled(ImVec2(from.x - 0.5f * t, from.y - 0.5f * t), ImVec2(to.x + 0.5f * t, to.y + 0.5f * t), frame);
+    }
+  }
+}
+
 void draw_value_heat(ImDrawList* dl, const FieldView& v, const Field& field, const CellOverlay& overlay) {
   const auto range = value_range(overlay);
   if (!range) return;
@@ -58,7 +76,7 @@ void draw_greedy_arrows(ImDrawList* dl, const FieldView& v, const Field& field, 
   const ImU32 color = im(palette::kArrow);
   const float t = std::max(1.5f, 0.045f * v.cell);
   for (int i = 0; i < std::min<int>(field.cell_count(), static_cast<int>(overlay.arrows.size())); ++i) {
-    if (!overlay.arrows[i] || field.blocked(i)) continue;
+    if (!overlay.arrows[i] || field.blocked(i) || field.kind(i) == CellKind::NoFly) continue;
     const Cell c = field.cell(i);
     const ImVec2 centre = v.centre(c);
     const int a = static_cast<int>(*overlay.arrows[i]);
@@ -176,7 +194,7 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
     const ImVec2 min = v.corner(field.cell(i));
     switch (field.kind(i)) {
       case CellKind::Free:
-      case CellKind::NoFly: break;
+      case CellKind::NoFly: break;  // drawn over the grid, below
       case CellKind::Fire: draw_fire(dl, min, v.cell); break;
       case CellKind::Obstacle: draw_obstacle(dl, min, v.cell); break;
       case CellKind::Base: draw_base(dl, min, v.cell); break;
@@ -184,7 +202,12 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
   }
   if (scene.overlay) draw_value_heat(dl, v, field, *scene.overlay);
   draw_grid(dl, v);
-  draw_frame(dl, v);
+  if (field.scenario().no_fly.empty()) {
+    draw_frame(dl, v);
+  } else {
+    for (Cell c : field.scenario().no_fly) draw_no_fly(dl, v.corner(c), v.cell);
+    draw_area_outline(dl, v, field);
+  }
   if (scene.overlay) draw_greedy_arrows(dl, v, field, *scene.overlay);
   draw_path(dl, v, scene);
   for (int p = 0; p < field.poi_count(); ++p) {

@@ -27,7 +27,8 @@ std::string field_summary(const Field& field) {
   const auto count = [](std::size_t n, const char* one, const char* many) {
     return fmt::format("{} {}", n, n == 1 ? one : many);
   };
-  return fmt::format("{}\u00d7{} field \u00b7 {} (HR {}, MR {}, LR {}) \u00b7 {} \u00b7 {}", s.width, s.height,
+  return fmt::format("{}\u00d7{} field{} \u00b7 {} (HR {}, MR {}, LR {}) \u00b7 {} \u00b7 {}", s.width, s.height,
+                     s.no_fly.empty() ? "" : fmt::format(" ({} cells to fly)", field.area()),
                      count(field.poi_count(), "PoI", "PoIs"), field.count(Risk::High), field.count(Risk::Moderate),
                      field.count(Risk::Low), count(s.fires.size(), "fire", "fires"),
                      count(s.obstacles.size(), "obstacle", "obstacles"));
