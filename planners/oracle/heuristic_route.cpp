@@ -63,22 +63,28 @@ class LocalSearch {
           order = std::move(trial);
           improved = true;
         }
-      // Or-opt: move a segment of 1 to 3 PoIs elsewhere, either way round.
+      // Or-opt: move a segment of 1 to 3 PoIs elsewhere, either way round. Distances are
+      // symmetric (BFS on the grid), so a segment is as long either way round and each move's
+      // change of length is a sum of four distances.
       for (int len = 1; len <= 3 && !improved; ++len)
         for (int i = 0; i + len <= n && !improved; ++i) {
-          std::vector<int> segment(order.begin() + i, order.begin() + i + len);
-          std::vector<int> rest = order;
-          rest.erase(rest.begin() + i, rest.begin() + i + len);
-          const int current = p_.length(order);
-          for (int at = 0; at <= static_cast<int>(rest.size()) && !improved; ++at)
+          const int first = order[i], last = order[i + len - 1];
+          const int gain = dist(node(i - 1), first) + dist(last, node(i + len)) - dist(node(i - 1), node(i + len));
+          // `at` counts positions in the route without the segment: between rest[at - 1] and rest[at].
+          const auto rest = [&](int k) { return node(k < i ? k : k + len); };
+          for (int at = 0; at <= n - len && !improved; ++at)
             for (bool reversed : {false, true}) {
               if (at == i && !reversed) continue;
-              std::vector<int> trial = rest;
+              const int a = reversed ? last : first, b = reversed ? first : last;
+              const int before = rest(at - 1), after = rest(at);
+              if (dist(before, a) + dist(b, after) - dist(before, after) - gain >= 0) continue;
+              std::vector<int> trial = order;
+              trial.erase(trial.begin() + i, trial.begin() + i + len);
               if (reversed)
-                trial.insert(trial.begin() + at, segment.rbegin(), segment.rend());
+                trial.insert(trial.begin() + at, order.rend() - i - len, order.rend() - i);
               else
-                trial.insert(trial.begin() + at, segment.begin(), segment.end());
-              if (p_.length(trial) >= current || (priority_ && !respects_priority(p_, trial))) continue;
+                trial.insert(trial.begin() + at, order.begin() + i, order.begin() + i + len);
+              if (priority_ && !respects_priority(p_, trial)) continue;
               order = std::move(trial);
               improved = true;
               break;
@@ -92,17 +98,21 @@ class LocalSearch {
   bool exchange(std::vector<int>& order) const {
     std::vector<bool> in(p_.node_count(), false);
     for (int node : order) in[node] = true;
-    const int current = p_.length(order);
-    for (std::size_t i = 0; i < order.size(); ++i)
+    const int n = static_cast<int>(order.size()), current = p_.length(order);
+    for (int i = 0; i < n; ++i) {
+      const int before = i == 0 ? 0 : order[i - 1], after = i + 1 == n ? 0 : order[i + 1];
+      const int out = dist(before, order[i]) + dist(order[i], after);
       for (int node = 1; node < p_.node_count(); ++node) {
-        if (in[node]) continue;
+        if (in[node] || dist(before, node) + dist(node, after) >= out) continue;
         std::vector<int> trial = order;
         trial[i] = node;
-        if (p_.length(trial) < current && valid(trial)) {
-          order = std::move(trial);
-          return true;
-        }
+        if (!p_.lands(current - out + dist(before, node) + dist(node, after), n) ||
+            (priority_ && !respects_priority(p_, trial)))
+          continue;
+        order = std::move(trial);
+        return true;
       }
+    }
     return false;
   }
 
@@ -137,7 +147,7 @@ Route heuristic_route(const RouteProblem& problem, bool priority_first, int rest
     // Perturb: drop a random stretch of the best route and rebuild around the gap.
     std::vector<int> trial = best.order;
     const int n = static_cast<int>(trial.size());
-    const int drop = 1 + static_cast<int>(rng.below(std::max(1, n / 4)));
+    const int drop = 1 + static_cast<int>(rng.below(std::max(1, n / 2)));
     const int from = static_cast<int>(rng.below(n));
     for (int k = 0; k < drop && !trial.empty(); ++k)
       trial.erase(trial.begin() + (from % static_cast<int>(trial.size())));
@@ -150,7 +160,8 @@ Route heuristic_route(const RouteProblem& problem, bool priority_first, int rest
     if (!search.valid(trial)) continue;
     search.improve(trial);
     Route candidate = as_route(problem, std::move(trial));
-    if (search.valid(candidate.order) && candidate.better_than(best)) best = std::move(candidate);
+    // Equal routes are taken too: the search walks a plateau instead of circling one route.
+    if (search.valid(candidate.order) && !best.better_than(candidate)) best = std::move(candidate);
   }
   return best;
 }
