@@ -31,7 +31,7 @@ void add_evaluate_command(CLI::App& app, CommandRun& run) {
       "evaluate",
       "Replay a trajectory file's actions on its scenario and print the metrics as JSON; exit 1 when "
       "the file's cells or metrics disagree with the replay");
-  sub->add_option("--trajectory", *path, "trajectory file (farlab-trajectory/1)")->required();
+  sub->add_option("--trajectory", *path, "trajectory file (farlab-trajectory/1 or /2)")->required();
   sub->callback([path, &run] { run = [path] { return run_evaluate(*path); }; });
 }
 

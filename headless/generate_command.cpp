@@ -9,6 +9,7 @@
 
 #include "headless/command.h"
 #include "headless/output_path.h"
+#include "render/map_file.h"
 #include "sim/field_check.h"
 #include "sim/generation.h"
 #include "sim/json_writer.h"
@@ -24,6 +25,7 @@ struct GenerateOptions {
   std::optional<int> pois, fires, obstacles;
   std::uint64_t seed = 0;
   std::string name;
+  std::string shape;
   std::string output;
 };
 
@@ -33,11 +35,13 @@ std::string preset_rows(const Preset& p) {
   return out;
 }
 
-GenerationRequest preset_request(const GenerateOptions& o) {
+// With `shaped`, the preset gives the counts only.
+GenerationRequest preset_request(const GenerateOptions& o, bool shaped = false) {
   const Preset* preset = find_preset(o.preset);
   if (!preset) throw UsageError(fmt::format("--preset {}: unknown preset (forest8, forest10 or forest12)", o.preset));
   if (!o.size.empty() || o.fires || o.obstacles)
-    throw UsageError("--preset sets the size, fires and obstacles: drop --size, --fires and --obstacles");
+    throw UsageError(shaped ? "--preset sets the fires and obstacles: drop --fires and --obstacles"
+                            : "--preset sets the size, fires and obstacles: drop --size, --fires and --obstacles");
   const int pois = o.pois.value_or(preset->configurations.front().pois);
   const auto row = find_configuration(*preset, pois);
   if (!row)
@@ -62,27 +66,51 @@ std::optional<int> parse_side(std::string_view text) {
   return side;
 }
 
-GenerationRequest sized_request(const GenerateOptions& o) {
-  const std::string_view size = o.size;
-  const std::size_t x = size.find('x');
-  const std::optional<int> width = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(0, x));
-  const std::optional<int> height = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(x + 1));
-  if (!width || !height) throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", o.size));
+// Counts from --pois, --fires and --obstacles, which `flag` needs.
+GenerationRequest counted_request(const GenerateOptions& o, std::string_view flag) {
+  if (!o.pois) throw UsageError(fmt::format("{} needs --pois", flag));
   GenerationRequest r;
-  r.width = *width;
-  r.height = *height;
-  if (!o.pois) throw UsageError("--size needs --pois");
   r.counts = {*o.pois, o.fires.value_or(0), o.obstacles.value_or(0)};
   r.seed = o.seed;
   r.name = o.name;
   return r;
 }
 
+GenerationRequest sized_request(const GenerateOptions& o) {
+  const std::string_view size = o.size;
+  const std::size_t x = size.find('x');
+  const std::optional<int> width = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(0, x));
+  const std::optional<int> height = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(x + 1));
+  if (!width || !height) throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", o.size));
+  GenerationRequest r = counted_request(o, "--size");
+  r.width = *width;
+  r.height = *height;
+  return r;
+}
+
+// The field's size, base and no-fly cells from a map (its fires, obstacles and PoIs are not
+// used): the shape a preset's or the flags' counts are drawn inside.
+GenerationRequest shaped_request(const GenerateOptions& o) {
+  if (!o.size.empty()) throw UsageError("--shape sets the size: drop --size");
+  GenerationRequest r = o.preset.empty() ? counted_request(o, "--shape") : preset_request(o, true);
+  const Scenario shape = render::read_map_file(o.shape);
+  r.width = shape.width;
+  r.height = shape.height;
+  r.base = shape.base;
+  r.no_fly = shape.no_fly;
+  if (o.name.empty())
+    r.name = fmt::format("{}-{}-{}-{}-s{}", shape.name, r.counts.pois, r.counts.fires, r.counts.obstacles, o.seed);
+  return r;
+}
+
 int run_generate(const GenerateOptions& o) {
-  if (o.preset.empty() && o.size.empty()) throw UsageError("give --preset NAME or --size WxH");
+  if (o.preset.empty() && o.size.empty() && o.shape.empty())
+    throw UsageError("give --preset NAME, --size WxH or --shape MAP");
   const bool to_stdout = o.output.empty() || o.output == "-";
   if (!to_stdout) check_output_path("--output", o.output);
-  const Scenario s = generate_scenario(o.preset.empty() ? sized_request(o) : preset_request(o));
+  const Scenario s = generate_scenario(!o.shape.empty()   ? shaped_request(o)
+                                       : o.preset.empty() ? sized_request(o)
+                                                          : preset_request(o));
   for (const FieldIssue& issue : check_field(s)) fmt::print(stderr, "farlab-headless: warning: {}\n", issue.message);
   if (to_stdout)
     std::cout << to_file_text(scenario_to_json(s));
@@ -101,6 +129,9 @@ void add_generate_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--pois", o->pois, "number of PoIs (with --preset: selects the row; default its first)");
   sub->add_option("--fires", o->fires, "number of fire sources (with --size; default 0)");
   sub->add_option("--obstacles", o->obstacles, "number of obstacles (with --size; default 0)");
+  sub->add_option("--shape", o->shape,
+                  "text or PNG map (SPEC section 8) whose size, base and no-fly cells the field takes; the counts "
+                  "come from --preset's row or --pois, --fires, --obstacles");
   sub->add_option("--seed", o->seed, "random seed (default 0)");
   sub->add_option("--name", o->name, "scenario name (default from the preset, counts and seed)");
   sub->add_option("-o,--output", o->output, "scenario file to write (default: standard output)");

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add_video_command(app, run);
   add_plot_command(app, run);
   add_experiment_command(app, run);
+  add_map_commands(app, run);
   try {
     app.parse(argc, argv);
     return run();

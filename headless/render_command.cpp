@@ -92,9 +92,9 @@ void add_render_command(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand(
       "render",
       "Draw a scenario, or a trajectory on its scenario, as a PNG picture in the style of the paper's Figure 6");
-  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1)");
+  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1 or /2)");
   sub->add_option("--trajectory", o->trajectory,
-                  "trajectory file (farlab-trajectory/1); carries its scenario, so --scenario may be left out");
+                  "trajectory file (farlab-trajectory/1 or /2); carries its scenario, so --scenario may be left out");
   sub->add_option("--overlay", o->overlay,
                   "also draw the --planner-state planner's greedy action (policy) or value (value) in each cell")
       ->check(CLI::IsMember({"policy", "value"}));

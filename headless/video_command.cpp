@@ -64,7 +64,7 @@ void add_video_command(CLI::App& app, CommandRun& run) {
   auto o = std::make_shared<VideoOptions>();
   CLI::App* sub = app.add_subcommand(
       "video", "Play a trajectory as a video, one frame per step: MP4 (H.264) or GIF through ffmpeg, or PNG frames");
-  sub->add_option("--trajectory", o->trajectory, "trajectory file (farlab-trajectory/1)")->required();
+  sub->add_option("--trajectory", o->trajectory, "trajectory file (farlab-trajectory/1 or /2)")->required();
   sub->add_option("--fps", o->fps, "frames (steps) per second (default 10)")->check(CLI::Range(0.1, 240.0));
   sub->add_option("--width", o->width, "frame width in pixels (default 720)")->check(CLI::Range(64, 4096));
   sub->add_option("--height", o->height, "frame height in pixels (default 720)")->check(CLI::Range(64, 4096));

@@ -51,6 +51,8 @@ class JsonField {
 
   // Requires an object whose "format" member is exactly `format`.
   void require_format(std::string_view format) const;
+  // Fails unless the object's "format" is one of `formats`; returns the one it is.
+  std::string_view require_format_of(std::initializer_list<std::string_view> formats) const;
   // Requires an object; fails on the first member not in `known`, saying `problem`.
   void reject_unknown_members(std::initializer_list<std::string_view> known, std::string_view problem) const;
 

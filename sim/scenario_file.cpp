@@ -50,10 +50,12 @@ nlohmann::ordered_json params_to_json(const Params& p) {
 
 }  // namespace
 
+std::string_view scenario_format(const Scenario& s) { return s.no_fly.empty() ? kScenarioFormat : kScenarioFormatV2; }
+
 Scenario read_scenario_field(const JsonField& f) {
-  f.require_format(kScenarioFormat);
-  f.reject_unknown_members({"format", "name", "width", "height", "base", "fires", "obstacles", "pois", "params"},
-                           "unknown field");
+  const std::string_view format = f.require_format_of({kScenarioFormat, kScenarioFormatV2});
+  f.reject_unknown_members(
+      {"format", "name", "width", "height", "base", "fires", "obstacles", "pois", "no_fly", "params"}, "unknown field");
   Scenario s;
   if (auto m = f.optional_member("name")) s.name = m->as_string();
   s.width = f.member("width").as_int();
@@ -62,6 +64,10 @@ Scenario read_scenario_field(const JsonField& f) {
   s.fires = f.member("fires").as_cells();
   s.obstacles = f.member("obstacles").as_cells();
   s.pois = f.member("pois").as_cells();
+  if (auto m = f.optional_member("no_fly")) {
+    if (format == kScenarioFormat) m->fail(fmt::format("needs format {}", json_quoted(kScenarioFormatV2)));
+    s.no_fly = m->as_cells();
+  }
   if (auto m = f.optional_member("params")) s.params = read_params(*m);
   if (auto problem = find_scenario_problem(s)) f.fail_at(problem->field, problem->message);
   return s;
@@ -80,7 +86,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& s) {
   if (auto problem = find_scenario_problem(s))
     throw std::invalid_argument(fmt::format("cannot write scenario: {}: {}", problem->field, problem->message));
   nlohmann::ordered_json j;
-  j["format"] = std::string(kScenarioFormat);
+  j["format"] = std::string(scenario_format(s));
   j["name"] = s.name;
   j["width"] = s.width;
   j["height"] = s.height;
@@ -88,6 +94,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& s) {
   j["fires"] = cells_to_json(s.fires);
   j["obstacles"] = cells_to_json(s.obstacles);
   j["pois"] = cells_to_json(s.pois);
+  if (!s.no_fly.empty()) j["no_fly"] = cells_to_json(s.no_fly);
   j["params"] = params_to_json(s.params);
   return j;
 }

@@ -10,6 +10,11 @@
 namespace farlab {
 
 inline constexpr std::string_view kScenarioFormat = "farlab-scenario/1";
+// With SPEC section 8's no_fly cells; written only for a scenario that has some.
+inline constexpr std::string_view kScenarioFormatV2 = "farlab-scenario/2";
+
+// The format a scenario is written in: /2 when it uses a v2 feature, else /1.
+std::string_view scenario_format(const Scenario& scenario);
 
 // Reads and checks a scenario file (SPEC section 5); throws FileError naming file, field and problem.
 Scenario read_scenario_file(const std::filesystem::path& path);

@@ -52,10 +52,13 @@ bool read_metrics(const JsonField& f, Metrics& m) {
 }
 
 Trajectory read_trajectory(const JsonField& f) {
-  f.require_format(kTrajectoryFormat);
+  const std::string_view format = f.require_format_of({kTrajectoryFormat, kTrajectoryFormatV2});
   f.reject_unknown_members({"format", "scenario", "planner", "actions", "cells", "metrics"}, "unknown field");
   Trajectory t;
   t.scenario = read_scenario_field(f.member("scenario"));
+  if (format == kTrajectoryFormat && scenario_format(t.scenario) != kScenarioFormat)
+    f.fail_at("format", fmt::format("{} cannot hold a {} scenario (expected {})", json_quoted(format),
+                                    json_quoted(scenario_format(t.scenario)), json_quoted(kTrajectoryFormatV2)));
   t.planner = f.member("planner").as_string();
 
   const JsonField actions = f.member("actions");
@@ -122,7 +125,7 @@ Trajectory read_trajectory_file(const std::filesystem::path& path) {
 
 ordered_json trajectory_to_json(const Trajectory& t) {
   ordered_json j;
-  j["format"] = std::string(kTrajectoryFormat);
+  j["format"] = std::string(scenario_format(t.scenario) == kScenarioFormat ? kTrajectoryFormat : kTrajectoryFormatV2);
   j["scenario"] = scenario_to_json(t.scenario);
   j["planner"] = t.planner;
   ordered_json actions = ordered_json::array();

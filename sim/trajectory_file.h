@@ -9,6 +9,8 @@
 namespace farlab {
 
 inline constexpr std::string_view kTrajectoryFormat = "farlab-trajectory/1";
+// The format of a trajectory on a farlab-scenario/2 scenario (a field with no-fly cells).
+inline constexpr std::string_view kTrajectoryFormatV2 = "farlab-trajectory/2";
 
 // Reads and checks a trajectory file (SPEC section 5); throws FileError naming file, field and problem.
 // It checks the form (actions, cells inside the field, one more cell than actions, metrics),

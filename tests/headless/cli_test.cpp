@@ -189,5 +189,61 @@ TEST_F(Cli, DemoRefusesABadFolderAndWritesNothing) {
   }
 }
 
+// SPEC section 8: a text map to a scenario and back, and the same field as a PNG.
+TEST_F(Cli, ImportThenExportGivesTheSameMap) {
+  const std::string map = "B..XX\n.P.XX\n..FP.\nXX.P.\n";
+  std::ofstream(path("valley.txt")) << map;
+  auto r = run("import " + path("valley.txt") + " -o " + path("valley.json") + " --params '{\"CE\": 12}'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Scenario s = read_scenario_file(path("valley.json"));
+  EXPECT_EQ(s.name, "valley");
+  EXPECT_EQ(s.params.CE, 12);
+  EXPECT_EQ(s.no_fly.size(), 6u);
+  r = run("export " + path("valley.json") + " -o " + path("back.txt"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(path("back.txt"));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), map);
+  ASSERT_EQ(run("export " + path("valley.json") + " -o " + path("valley.png")).status, 0);
+  ASSERT_EQ(
+      run("import " + path("valley.png") + " -o " + path("from-png.json") + " --name valley --params '{\"CE\": 12}'")
+          .status,
+      0);
+  EXPECT_EQ(read_scenario_file(path("from-png.json")), s);
+}
+
+TEST_F(Cli, ImportRejectsBadMapsWithLineAndColumnAndWritesNothing) {
+  std::ofstream(path("bad.txt")) << "B..\n.Q.\n";
+  auto r = run("import " + path("bad.txt") + " -o " + path("out.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "farlab-headless: " + path("bad.txt") +
+                       ": line 2, column 2: unknown character 'Q' (a cell is one of . F # P B X)\n");
+  std::ofstream(path("two.txt")) << "B..\n..B\n";
+  r = run("import " + path("two.txt") + " -o " + path("out.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("line 2, column 3: a second base"), std::string::npos) << r.err;
+  r = run("export " + path("two.txt") + " -o " + path("out.bmp"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "farlab-headless: " + path("out.bmp") + ": a map file ends in .txt (text) or .png (one pixel a cell)\n");
+  EXPECT_EQ(run("import " + path("bad.txt") + " -o " + path("out.json") + " --params '{\"CE\": -1}'").status, 2);
+  EXPECT_EQ(run("export " + path("missing.json") + " -o " + path("out.txt")).status, 2);
+  EXPECT_EQ(files_besides_stderr(), 2u);  // the two maps
+}
+
+TEST_F(Cli, GenerateDrawsAPresetRowInsideAShape) {
+  std::ofstream(path("shape.txt")) << "XXXX......\nXXX.......\nX...B.....\n..........\n..........\n"
+                                      "..........\n..........\n........XX\n.......XXX\n......XXXX\n";
+  const auto r =
+      run("generate --shape " + path("shape.txt") + " --preset forest8 --pois 8 --seed 3 -o " + path("f.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Scenario s = read_scenario_file(path("f.json"));
+  EXPECT_EQ(s.name, "shape-8-4-2-s3");
+  EXPECT_EQ(s.base, (Cell{4, 2}));
+  EXPECT_EQ(s.no_fly.size(), 17u);
+  EXPECT_EQ(s.pois.size(), 8u);
+  EXPECT_EQ(s.fires.size(), 4u);
+  EXPECT_EQ(s.obstacles.size(), 2u);
+}
+
 }  // namespace
 }  // namespace farlab

@@ -301,10 +301,10 @@ std::string file_text(const BadInput& c) {
 // Kept unwrapped so each case stays one line.
 // clang-format off
 const BadInput kBadScenarios[] = {
-    {"WrongFormat", R"({"format": "farlab-scenario/9"})", R"(format: expected "farlab-scenario/1", got "farlab-scenario/9")"},
-    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-scenario/1"))"},
-    {"FormatNumber", R"({"format": 1})", R"(format: expected "farlab-scenario/1", got 1)"},
-    {"TrajectoryFormat", R"({"format": "farlab-trajectory/1"})", R"(format: expected "farlab-scenario/1", got "farlab-trajectory/1")"},
+    {"WrongFormat", R"({"format": "farlab-scenario/9"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-scenario/9")"},
+    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2"))"},
+    {"FormatNumber", R"({"format": 1})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got 1)"},
+    {"TrajectoryFormat", R"({"format": "farlab-trajectory/1"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-trajectory/1")"},
     {"UnknownField", R"({"colour": "red"})", "colour: unknown field"},
     {"UnknownOddKey", R"({"a b": 1})", R"(["a b"]: unknown field)"},
     {"NameNumber", R"({"name": 3})", "name: must be a string, got 3"},
