@@ -66,6 +66,8 @@ void TrainingSession::start(std::shared_ptr<const Field> field, const TrainingRe
     watch_.run();
     greedy_.reset();
     error_.clear();
+    inspect_at_.reset();
+    inspection_.reset();
   }
   planner_ = std::move(planner);
   field_ = std::move(field);
@@ -116,7 +118,9 @@ TrainingState TrainingSession::state() const {
 }
 
 TrainingSnapshot TrainingSession::take_snapshot() {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
+  // Training has ended: nothing changes the planner any more, so this thread answers.
+  if (planner_ && !running_) answer_inspection(lock);
   TrainingSnapshot s;
   s.state = state_;
   s.new_records = std::exchange(pending_, {});
@@ -127,16 +131,36 @@ TrainingSnapshot TrainingSession::take_snapshot() {
   s.episodes_per_second = episodes_per_second_;
   s.greedy = std::exchange(greedy_, std::nullopt);
   s.error = error_;
+  s.inspection = std::exchange(inspection_, std::nullopt);
   return s;
 }
 
-bool TrainingSession::with_planner(const std::function<void(const Planner&)>& fn) {
-  std::unique_lock lock(mutex_);
-  if (!planner_) return false;
-  ++borrowers_;
-  changed_.wait(lock, [this] { return parked_ || !running_; });
+void TrainingSession::request_inspection(const EpisodeState& at) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!planner_) return;
+    inspect_at_ = at;
+  }
+  changed_.notify_all();  // a paused training thread answers at once
+}
+
+void TrainingSession::answer_inspection(std::unique_lock<std::mutex>& lock) {
+  if (!inspect_at_) return;
+  const EpisodeState at = *std::exchange(inspect_at_, std::nullopt);
+  // Outside the lock: a network's inspection of every cell must not hold up the UI's snapshot.
   lock.unlock();
-  // Given back even if fn throws, or training would wait for it forever.
+  Inspection inspection = planner_->inspect(at);
+  lock.lock();
+  inspection_.emplace(at, std::move(inspection));
+}
+
+bool TrainingSession::with_planner(const std::function<void(const Planner&)>& fn) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!planner_ || (running_ && !parked_)) return false;
+    ++borrowers_;
+  }
+  // Given back even if fn throws, or a parked training would wait for it forever.
   struct GiveBack {
     TrainingSession* session;
     ~GiveBack() {
@@ -218,17 +242,24 @@ void TrainingSession::on_episode(const TrainingProgress& progress, const std::st
     rate_seconds_ = seconds;
   }
 
+  answer_inspection(lock);
   const auto may_go_on = [&] { return borrowers_ == 0 && (!pause_requested_ || stop.stop_requested()); };
   if (may_go_on()) return;
   parked_ = true;
-  changed_.notify_all();  // a with_planner call may be waiting for this
-  do {
+  while (!may_go_on()) {
     if (pause_requested_ && !stop.stop_requested() && state_ == TrainingState::Training) {
       state_ = TrainingState::Paused;
       watch_.halt();
     }
+    // Not while the planner is lent out: the inspection would run beside the borrower.
+    if (inspect_at_ && borrowers_ == 0) {
+      parked_ = false;
+      answer_inspection(lock);
+      parked_ = true;
+      continue;
+    }
     changed_.wait(lock);
-  } while (!may_go_on());
+  }
   parked_ = false;
   if (state_ == TrainingState::Paused) {
     state_ = TrainingState::Training;

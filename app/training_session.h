@@ -16,6 +16,7 @@
 
 #include "planners/planner.h"
 #include "planners/registry.h"
+#include "sim/episode.h"
 #include "sim/field.h"
 
 namespace farlab::app {
@@ -44,11 +45,14 @@ struct TrainingSnapshot {
   double episodes_per_second = 0;             // recent rate
   std::optional<std::vector<Action>> greedy;  // set only when a greedy trajectory newer than the one last taken exists
   std::string error;                          // what() of an exception thrown by the planner (state Failed)
+  // The answer to the newest request_inspection() not yet handed over, with the state it inspected.
+  std::optional<std::pair<EpisodeState, Inspection>> inspection;
 };
 
 // Trains one planner at a time on its own thread for the window (MuJoCo simulate's split): the
-// training thread publishes at each episode boundary, where it also pauses and lends the planner
-// out; the UI thread only swaps data under a short lock.
+// training thread publishes at each episode boundary, where it also pauses and answers what the
+// UI asked of the planner (its pending requests); the UI thread only swaps data under a short
+// lock and never waits for an episode to end.
 class TrainingSession {
  public:
   // How often, at most, the greedy trajectory is flown again during training.
@@ -70,9 +74,12 @@ class TrainingSession {
   void stop();
   TrainingState state() const;
   TrainingSnapshot take_snapshot();
-  // Runs fn on the planner on this thread at a point where training is not changing it (paused, finished, stopped:
-  // at once; while training: at the next episode boundary, so this waits at most one episode). Returns false (fn not
-  // run) when there is no planner.
+  // Asks for the planner's inspection of `at`, published in a later snapshot: by the training thread at its next
+  // episode boundary (paused: at once), else by the next take_snapshot(). Never waits; a newer request replaces one
+  // not yet answered. Ignored when there is no planner.
+  void request_inspection(const EpisodeState& at);
+  // Runs fn on the planner on this thread when training is not changing it (paused, finished, stopped, failed) and
+  // returns true; returns false (fn not run) while it trains or when there is no planner. Never waits.
   bool with_planner(const std::function<void(const Planner&)>& fn);
   std::shared_ptr<const Field> field() const;  // the field being trained on (null before start)
   // The request started, its preset resolved to the planner's default when it was empty.
@@ -94,6 +101,8 @@ class TrainingSession {
   void discard();
   void train(std::stop_token stop, TrainingBudget budget);
   void on_episode(const TrainingProgress& progress, const std::stop_token& stop);
+  // Answers the pending inspection request, if any, outside the lock (held on entry and on return).
+  void answer_inspection(std::unique_lock<std::mutex>& lock);
 
   const PlannerRegistry* registry_;
   std::shared_ptr<const Field> field_;
@@ -111,7 +120,7 @@ class TrainingSession {
   bool running_ = false;          // the training thread may be changing the planner
   bool parked_ = false;           // the training thread waits at an episode boundary
   bool pause_requested_ = false;  // park at the next boundary until resume() or stop()
-  int borrowers_ = 0;             // with_planner calls waiting for or using the planner
+  int borrowers_ = 0;             // with_planner calls using the planner (parked or ended only)
   std::vector<TrainingRecord> pending_;
   std::vector<std::string> extra_columns_;
   int episode_ = 0;
@@ -120,6 +129,8 @@ class TrainingSession {
   Stopwatch watch_;
   std::optional<std::vector<Action>> greedy_;
   std::string error_;
+  std::optional<EpisodeState> inspect_at_;  // asked, not yet answered
+  std::optional<std::pair<EpisodeState, Inspection>> inspection_;
 
   std::jthread thread_;  // last: joined before everything it uses is destroyed
 };

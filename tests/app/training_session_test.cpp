@@ -115,7 +115,14 @@ class ScriptedPlanner final : public Planner {
     }
   }
   Action act(const EpisodeState&) const override { return Action::Land; }
-  Inspection inspect(const EpisodeState&) const override { return {}; }
+  // Every cell valued at the episodes trained so far; the greedy action Land on the UAV's cell.
+  Inspection inspect(const EpisodeState& at) const override {
+    Inspection i;
+    i.value.assign(static_cast<std::size_t>(field().cell_count()), static_cast<double>(records_.size()));
+    i.greedy.assign(i.value.size(), std::nullopt);
+    i.greedy[static_cast<std::size_t>(at.cell)] = Action::Land;
+    return i;
+  }
   nlohmann::json save() const override { return {}; }
   void load(const nlohmann::json&) override {}
 
@@ -346,27 +353,83 @@ TEST(TrainingSession, APlannerThrowingReportsFailedWithItsMessage) {
   EXPECT_TRUE(taken.last.error.empty());
 }
 
-TEST(TrainingSession, WithPlannerDuringTrainingRunsAtAnEpisodeBoundary) {
+TEST(TrainingSession, WithPlannerNeverWaitsForTraining) {
   Registry registry;
   TrainingSession session(registry.planners);
-  session.start(small_field(), qlearning(kEndless));
-  ASSERT_TRUE(eventually([&] { return session.take_snapshot().episode >= 5; }));
-  for (int i = 0; i < 3; ++i) {
-    bool ran = false;
-    EXPECT_TRUE(session.with_planner([&](const Planner& p) {
-      ran = true;
-      // The training thread waits where it published its last episode, and goes no further meanwhile.
-      const int episode = session.take_snapshot().episode;
-      EXPECT_EQ(static_cast<int>(p.records().size()), episode);
-      std::this_thread::sleep_for(5ms);
-      EXPECT_EQ(session.take_snapshot().episode, episode);
-      EXPECT_FALSE(greedy_actions(p).empty());
-    }));
-    EXPECT_TRUE(ran);
-  }
-  EXPECT_EQ(session.state(), TrainingState::Training);
+  session.start(small_field(), scripted("gated", kEndless));  // held at the gate inside its first episode
+  EXPECT_FALSE(session.with_planner([](const Planner&) { FAIL() << "the planner is training"; }));
+  session.pause();
+  registry.gate->let_through();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
+  bool ran = false;
+  EXPECT_TRUE(session.with_planner([&](const Planner& p) { ran = p.records().size() == 1; }));
+  EXPECT_TRUE(ran);
+  session.resume();
   const int before = session.take_snapshot().episode;
   EXPECT_TRUE(eventually([&] { return session.take_snapshot().episode > before; })) << "training goes on";
+}
+
+// The state after flying east once from the base: the inspection must be of this state, not the start.
+EpisodeState moved_east(const Field& field) {
+  EpisodeState at = start_episode(field);
+  at.cell = field.index({1, 0});
+  at.steps = 1;
+  return at;
+}
+
+TEST(TrainingSession, AnInspectionAskedDuringAnEpisodeComesAtItsEnd) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  EXPECT_FALSE(session.take_snapshot().inspection);
+  session.request_inspection(start_episode(*field));  // no planner: nothing to answer
+  EXPECT_FALSE(session.take_snapshot().inspection);
+
+  session.start(field, scripted("gated", kEndless));
+  const EpisodeState at = moved_east(*field);
+  // The planner is inside its first episode until the gate opens: the request returns at once unanswered.
+  session.request_inspection(at);
+  std::this_thread::sleep_for(20ms);
+  EXPECT_FALSE(session.take_snapshot().inspection);
+  registry.gate->let_through();
+  std::optional<std::pair<EpisodeState, Inspection>> answer;
+  ASSERT_TRUE(eventually([&] {
+    answer = session.take_snapshot().inspection;
+    return answer.has_value();
+  }));
+  EXPECT_EQ(answer->first, at);
+  const Inspection& inspection = answer->second;
+  ASSERT_EQ(inspection.value.size(), static_cast<std::size_t>(field->cell_count()));
+  EXPECT_GE(inspection.value[0], 1) << "asked before the first episode, answered after one at least";
+  EXPECT_EQ(inspection.greedy[static_cast<std::size_t>(at.cell)], Action::Land);
+  EXPECT_FALSE(session.take_snapshot().inspection) << "handed over once";
+}
+
+TEST(TrainingSession, APausedOrEndedSessionAnswersAtOnce) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  session.start(field, scripted("gated", kEndless));
+  session.pause();
+  registry.gate->let_through();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
+  session.request_inspection(start_episode(*field));
+  session.request_inspection(moved_east(*field));  // replaces the one before
+  std::optional<std::pair<EpisodeState, Inspection>> answer;
+  ASSERT_TRUE(eventually([&] {
+    answer = session.take_snapshot().inspection;
+    return answer.has_value();
+  }));
+  EXPECT_EQ(answer->first, moved_east(*field));
+  EXPECT_EQ(answer->second.value[0], 1) << "paused after its first episode";
+  EXPECT_EQ(session.state(), TrainingState::Paused);
+
+  session.stop();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Stopped; }));
+  session.request_inspection(start_episode(*field));
+  answer = session.take_snapshot().inspection;
+  ASSERT_TRUE(answer) << "the snapshot right after the request answers it";
+  EXPECT_EQ(answer->first, start_episode(*field));
 }
 
 TEST(TrainingSession, DestructionWhileTrainingOrPausedStopsTheThread) {

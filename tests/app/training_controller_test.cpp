@@ -1,0 +1,235 @@
+#include "app/training_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <memory>
+#include <thread>
+
+namespace farlab::app {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::shared_ptr<const Field> small_field() {
+  Scenario s;
+  s.name = "controller";
+  s.width = s.height = 5;
+  s.base = {0, 0};
+  s.pois = {{2, 2}, {4, 1}, {1, 4}};
+  s.fires = {{3, 2}};
+  return std::make_shared<const Field>(s);
+}
+
+TrainingRequest qlearning(int episodes) {
+  TrainingRequest r;
+  r.planner = "qlearning";
+  r.preset = "paper";
+  r.seed = 3;
+  r.budget.episodes = episodes;
+  return r;
+}
+
+// Updates once a millisecond until a training has ended (or failed) and been reported; every piece of news kept.
+struct Updates {
+  std::vector<TrainingNews> news;
+  bool until_reported(TrainingController& c, const std::shared_ptr<const Field>& field, EpisodePlayer& player) {
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (std::chrono::steady_clock::now() < deadline) {
+      news.push_back(c.update(field, player));
+      if (news.back().ended || news.back().error) return true;
+      std::this_thread::sleep_for(1ms);
+    }
+    return false;
+  }
+};
+
+struct Builtin {
+  PlannerRegistry planners;
+  Builtin() { register_builtin_planners(planners); }
+};
+
+TEST(TrainingController, ATrainingThatEndsIsMeasuredShownAndCompared) {
+  Builtin registry;
+  TrainingController c(registry.planners);
+  const auto field = small_field();
+  EpisodePlayer player;
+  EXPECT_FALSE(c.start(field, qlearning(300)));
+  EXPECT_TRUE(c.running());
+  EXPECT_TRUE(c.trained_on(field));
+  EXPECT_FALSE(c.trained_on(small_field())) << "another field, however alike";
+  Updates u;
+  ASSERT_TRUE(u.until_reported(c, field, player));
+  const TrainingNews& last = u.news.back();
+  EXPECT_TRUE(last.ended);
+  EXPECT_FALSE(last.error);
+  EXPECT_NE(last.message.find("qlearning (paper): CR"), std::string::npos) << last.message;
+
+  EXPECT_EQ(c.curves().rows(), 300u);
+  ASSERT_EQ(c.comparison().results().size(), 1u);
+  const RunResult& run = c.comparison().results()[0];
+  EXPECT_EQ(run.episodes, 300);
+  ASSERT_FALSE(player.empty());
+  EXPECT_EQ(player.source(), "qlearning (paper)");
+  EXPECT_EQ(std::vector<Action>(player.actions().begin(), player.actions().end()), run.actions);
+  EXPECT_EQ(player.step(), player.steps()) << "shown at its end";
+  EXPECT_TRUE(c.has_planner_to_save(field));
+  EXPECT_NE(c.planner_file_text().find("farlab-planner/1"), std::string::npos);
+
+  const TrainingNews again = c.update(field, player);
+  EXPECT_FALSE(again.ended) << "reported once";
+  EXPECT_EQ(c.comparison().results().size(), 1u);
+}
+
+TEST(TrainingController, ATrainingOfAnotherFieldIsNeitherShownNorCompared) {
+  Builtin registry;
+  TrainingController c(registry.planners);
+  EpisodePlayer player;
+  ASSERT_FALSE(c.start(small_field(), qlearning(200)));
+  const auto edited = small_field();
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (c.state() != TrainingState::Finished && std::chrono::steady_clock::now() < deadline) {
+    EXPECT_FALSE(c.update(edited, player).ended);
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_FALSE(c.update(edited, player).ended);
+  EXPECT_TRUE(player.empty());
+  EXPECT_TRUE(c.comparison().results().empty());
+  EXPECT_FALSE(c.has_planner_to_save(edited));
+}
+
+TEST(TrainingController, APlayerDrivenByTheUserNoLongerFollowsTheLiveFlight) {
+  Builtin registry;
+  TrainingController c(registry.planners);
+  const auto field = small_field();
+  EpisodePlayer player;
+  ASSERT_FALSE(c.start(field, qlearning(100000000)));
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (player.empty() && std::chrono::steady_clock::now() < deadline) {
+    c.update(field, player);
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_FALSE(player.empty()) << "the live greedy flight is shown";
+  EXPECT_NE(player.source().find("after"), std::string::npos) << player.source();
+  player.clear();
+  c.follow_live(false);
+  for (int i = 0; i < 400; ++i) {
+    c.update(field, player);
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_TRUE(player.empty()) << "past the greedy refresh interval, still nothing loaded";
+  c.stop();
+  Updates u;
+  ASSERT_TRUE(u.until_reported(c, field, player));
+  EXPECT_EQ(player.source(), "qlearning (paper)") << "the final flight is shown all the same";
+}
+
+TEST(TrainingController, ABadRequestIsRefusedWithItsReason) {
+  Builtin registry;
+  TrainingController c(registry.planners);
+  TrainingRequest bad = qlearning(10);
+  bad.planner = "no-such-planner";
+  const std::optional<std::string> problem = c.start(small_field(), bad);
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->find("no-such-planner"), std::string::npos) << *problem;
+  EXPECT_TRUE(c.start(nullptr, qlearning(10)));
+  EXPECT_EQ(c.state(), TrainingState::Idle);
+}
+
+// Lands at once, or throws in train() when asked to fail.
+class InstantPlanner final : public Planner {
+ public:
+  InstantPlanner(std::shared_ptr<const Field> field, bool fail) : Planner(std::move(field), 0), fail_(fail) {}
+  std::string_view name() const override { return "instant"; }
+  void train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) override {
+    if (fail_) throw std::runtime_error("instant failure");
+    TrainingRecord r;
+    r.episode = 1;
+    records_.push_back(r);
+    progress({1, 1, 0, &records_.back()});
+  }
+  Action act(const EpisodeState&) const override { return Action::Land; }
+  Inspection inspect(const EpisodeState&) const override { return {}; }
+  nlohmann::json save() const override { return {}; }
+  void load(const nlohmann::json&) override {}
+
+ private:
+  bool fail_;
+};
+
+PlannerInfo instant(std::string name, bool fail) {
+  return {std::move(name), "lands", {"only"}, [fail](std::shared_ptr<const Field> f, auto, auto) {
+            return std::make_unique<InstantPlanner>(std::move(f), fail);
+          }};
+}
+
+TEST(TrainingController, CompareAllTrainsEveryPlannerInTurn) {
+  PlannerRegistry planners;
+  planners.add(instant("first", false));
+  planners.add(instant("second", false));
+  planners.add(instant("third", false));
+  TrainingController c(planners);
+  const auto field = small_field();
+  EpisodePlayer player;
+  ASSERT_FALSE(c.start_all(field, 7, 5));
+  EXPECT_EQ(c.queued(), 2u);
+  EXPECT_EQ(c.request().budget.seconds, 5);
+  EXPECT_EQ(c.request().seed, 7u);
+  for (int i = 0; i < 3; ++i) {
+    Updates u;
+    ASSERT_TRUE(u.until_reported(c, field, player)) << "run " << i;
+  }
+  ASSERT_EQ(c.comparison().results().size(), 3u);
+  EXPECT_EQ(c.comparison().results()[0].planner, "first");
+  EXPECT_EQ(c.comparison().results()[2].planner, "third");
+  EXPECT_EQ(c.queued(), 0u);
+  c.field_changed();
+  EXPECT_TRUE(c.comparison().results().empty());
+}
+
+TEST(TrainingController, AFailureIsReportedAndEndsTheQueue) {
+  PlannerRegistry planners;
+  planners.add(instant("failing", true));
+  planners.add(instant("after", false));
+  TrainingController c(planners);
+  const auto field = small_field();
+  EpisodePlayer player;
+  ASSERT_FALSE(c.start_all(field, 1, 5));
+  Updates u;
+  ASSERT_TRUE(u.until_reported(c, field, player));
+  EXPECT_TRUE(u.news.back().error);
+  EXPECT_EQ(u.news.back().message, "training failed: instant failure");
+  EXPECT_EQ(c.queued(), 0u);
+  EXPECT_TRUE(c.comparison().results().empty());
+}
+
+TEST(TrainingController, StopForgetsTheQueue) {
+  PlannerRegistry planners;
+  planners.add(instant("first", false));
+  planners.add(instant("second", false));
+  TrainingController c(planners);
+  ASSERT_FALSE(c.start_all(small_field(), 1, 5));
+  c.stop();
+  EXPECT_EQ(c.queued(), 0u);
+}
+
+TEST(TrainingController, HandsOverTheSessionsInspectionOnce) {
+  Builtin registry;
+  TrainingController c(registry.planners);
+  const auto field = small_field();
+  EpisodePlayer player;
+  ASSERT_FALSE(c.start(field, qlearning(50)));
+  Updates u;
+  ASSERT_TRUE(u.until_reported(c, field, player));
+  c.request_inspection(start_episode(*field));
+  EXPECT_FALSE(c.take_inspection()) << "not before the next update";
+  c.update(field, player);
+  const auto answer = c.take_inspection();
+  ASSERT_TRUE(answer);
+  EXPECT_EQ(answer->first, start_episode(*field));
+  EXPECT_EQ(answer->second.value.size(), static_cast<std::size_t>(field->cell_count()));
+  EXPECT_FALSE(c.take_inspection());
+}
+
+}  // namespace
+}  // namespace farlab::app
