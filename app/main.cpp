@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
   std::string screenshot_path;
   int width = 0;
   int height = 0;
+  std::string frame_log;
+  std::string train_planner;
+  std::string train_preset;
   cli.add_option("--scenario", scenario_path, "Open this scenario or trajectory file (default: a Forest8 field)");
   CLI::Option* quit_option =
       cli.add_option("--quit-after-frames", quit_after_frames, "Close the window after drawing N frames")
@@ -71,6 +74,10 @@ int main(int argc, char** argv) {
   cli.add_option("--screenshot", screenshot_path, "Write the last frame drawn to this PNG file")->needs(quit_option);
   cli.add_option("--width", width, "Window width (default: as last time, else 1280)")->check(CLI::Range(640, 8192));
   cli.add_option("--height", height, "Window height (default: as last time, else 800)")->check(CLI::Range(480, 8192));
+  CLI::Option* train_option =
+      cli.add_option("--train", train_planner, "Start training this planner on the field at once (as Train does)");
+  cli.add_option("--preset", train_preset, "The preset of --train (default: the planner's first)")->needs(train_option);
+  cli.add_option("--frame-times", frame_log, "Log every frame's time (CSV: seconds, frame_ms, training state)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -139,13 +146,27 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   {
     farlab::app::Lab lab(std::move(settings), settings_file, fonts);
+    if (!frame_log.empty()) {
+      try {
+        lab.log_frame_times(frame_log);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "farlab: --frame-times: %s\n", e.what());
+        exit_code = 2;
+      }
+    }
     if (!scenario_path.empty()) {
       lab.open_file(scenario_path);
     } else if (std::filesystem::is_regular_file(default_scenario())) {
       lab.open_file(default_scenario(), farlab::app::Lab::OpenAs::Template);
     }
+    if (!train_planner.empty() && exit_code == 0 && !lab.train(train_planner, train_preset)) {
+      std::fprintf(stderr, "farlab: --train %s --preset %s: no such planner and preset, or it cannot train here\n",
+                   train_planner.c_str(), train_preset.empty() ? "(default)" : train_preset.c_str());
+      exit_code = 2;
+    }
     const ImVec4 clear_color(0.10f, 0.11f, 0.13f, 1.00f);
-    for (int frame = 1; !glfwWindowShouldClose(window); ++frame) {
+    // A bad --frame-times ends the run before its first frame.
+    for (int frame = 1; exit_code != 2 && !glfwWindowShouldClose(window); ++frame) {
       // Nothing moving: wait for input (or a tenth of a second, for the training thread's news).
       if (lab.animating() || quit_after_frames > 0 || frame < 3) {
         glfwPollEvents();

@@ -21,10 +21,6 @@ namespace farlab::app {
 
 namespace {
 
-// While training, the overlay follows the learner this often; more would slow a fast learner
-// for a picture no one can read that quickly.
-constexpr auto kOverlayRefresh = std::chrono::milliseconds(400);
-
 bool is_trajectory_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
@@ -37,26 +33,16 @@ Lab::Lab(Settings settings, std::filesystem::path settings_file, const render::F
     : settings_(std::move(settings)),
       settings_file_(std::move(settings_file)),
       fonts_(fonts),
-      editor_(generate_preset_scenario(presets()[0], presets()[0].configurations[0], 1)),
-      session_(registry_) {
+      document_(generate_preset_scenario(presets()[0], presets()[0].configurations[0], 1)),
+      training_(registry_) {
   register_builtin_planners(registry_);
+  add_commands();
   if (const std::optional<Tool> tool = tool_from_string(settings_.tool)) tool_ = *tool;
   overlay_mode_ = settings_.overlay == "policy"  ? OverlayMode::Policy
                   : settings_.overlay == "value" ? OverlayMode::Value
                                                  : OverlayMode::None;
   player_.set_speed(settings_.playback_speed);
-  int planner = 0;
-  for (std::size_t i = 0; i < registry_.all().size(); ++i) {
-    if (registry_.all()[i].name == settings_.planner) planner = static_cast<int>(i);
-  }
-  int preset = 0;
-  const std::vector<std::string>& presets_of = registry_.all()[planner].presets;
-  for (std::size_t i = 0; i < presets_of.size(); ++i) {
-    if (presets_of[i] == settings_.planner_preset) preset = static_cast<int>(i);
-  }
-  choose_planner(planner, preset);
-  saved_revision_ = editor_.revision();
-  sync_field();
+  choose_planner_named(settings_.planner, settings_.planner_preset);
 }
 
 Lab::~Lab() = default;
@@ -76,21 +62,19 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
     if (is_trajectory_file(path)) {
       Trajectory trajectory = read_trajectory_file(path);
       if (!may_edit()) return false;
-      editor_.reset(trajectory.scenario);
-      sync_field();
-      load_episode(std::move(trajectory.actions), fmt::format("{} ({})", trajectory.planner, path.filename().string()));
-      scenario_path_.clear();
+      document_.open(trajectory.scenario, {});
+      sync();
+      if (document_.field()) {
+        show_flight(player_, document_.field(), std::move(trajectory.actions),
+                    fmt::format("{} ({})", trajectory.planner, path.filename().string()));
+      }
     } else {
       Scenario scenario = read_scenario_file(path);
       if (!may_edit()) return false;
-      editor_.reset(std::move(scenario));
-      scenario_path_ = path;
-      sync_field();
+      document_.open(std::move(scenario), as == OpenAs::Template ? std::filesystem::path() : path);
+      sync();
     }
-    saved_revision_ = editor_.revision();
-    if (as == OpenAs::Template) {
-      scenario_path_.clear();
-    } else {
+    if (as == OpenAs::Document) {
       settings_.add_recent(std::filesystem::absolute(path).string());
       remember_folder(path);
     }
@@ -117,36 +101,23 @@ void Lab::save_settings_now() {
   }
 }
 
-void Lab::sync_field() {
-  if (field_revision_ == editor_.revision()) return;
-  field_revision_ = editor_.revision();
-  try {
-    field_ = std::make_shared<const Field>(editor_.scenario());
-    field_problem_.clear();
-  } catch (const std::exception& e) {
-    field_.reset();
-    field_problem_ = e.what();
-  }
+void Lab::sync() {
+  if (!document_.sync()) return;
   // An episode, overlay and comparison belong to the field they were flown on.
   player_.clear();
-  overlay_.reset();
-  comparison_.clear();
-  queue_.clear();
+  overlay_.clear();
+  training_.field_changed();
 }
 
 bool Lab::may_edit() {
-  const TrainingState state = session_.state();
-  if (state != TrainingState::Training && state != TrainingState::Paused) return true;
+  if (!training_.running()) return true;
   ask_stop_training_ = true;
   return false;
 }
 
-void Lab::undo() {
-  if (editor_.can_undo() && may_edit()) editor_.undo();
-}
-
-void Lab::redo() {
-  if (editor_.can_redo() && may_edit()) editor_.redo();
+EpisodePlayer& Lab::drive_player() {
+  training_.follow_live(false);
+  return player_;
 }
 
 void Lab::new_field(int width, int height) {
@@ -155,23 +126,27 @@ void Lab::new_field(int width, int height) {
   s.name = fmt::format("custom-{}x{}", width, height);
   s.width = width;
   s.height = height;
-  s.params = editor_.scenario().params;
-  editor_.replace(std::move(s));
-  scenario_path_.clear();
+  s.params = document_.scenario().params;
+  document_.replace(std::move(s));
 }
 
 void Lab::random_field(int preset, int configuration, int seed) {
   if (!may_edit()) return;
   const Preset& p = presets()[preset];
-  editor_.replace(generate_preset_scenario(p, p.configurations[configuration], static_cast<std::uint64_t>(seed)));
-  scenario_path_.clear();
+  document_.replace(generate_preset_scenario(p, p.configurations[configuration], static_cast<std::uint64_t>(seed)));
+}
+
+void Lab::save_or_ask() {
+  if (document_.path().empty()) {
+    open_dialog(DialogPurpose::SaveScenario);
+  } else {
+    save_scenario(document_.path());
+  }
 }
 
 void Lab::save_scenario(const std::filesystem::path& path) {
   try {
-    write_scenario_file(path, editor_.scenario());
-    scenario_path_ = path;
-    saved_revision_ = editor_.revision();
+    document_.save(path);
     settings_.add_recent(std::filesystem::absolute(path).string());
     remember_folder(path);
     message(fmt::format("saved {}", path.string()));
@@ -191,19 +166,12 @@ void Lab::save_trajectory(const std::filesystem::path& path) {
   }
 }
 
-bool Lab::planner_to_save() const {
-  const TrainingState state = session_.state();
-  return session_.field() == field_ && field_ &&
-         (state == TrainingState::Finished || state == TrainingState::Stopped || state == TrainingState::Paused);
-}
-
 void Lab::save_planner(const std::filesystem::path& path) {
-  if (!planner_to_save()) return message("no trained planner of this field to save", true);
+  if (!training_.has_planner_to_save(document_.field())) {
+    return message("no trained planner of this field to save", true);
+  }
   try {
-    std::string text;
-    session_.with_planner(
-        [&](const Planner& planner) { text = planner_file_text(planner, session_.request().preset); });
-    write_file_atomically(path, text);
+    write_file_atomically(path, training_.planner_file_text());
     remember_folder(path);
     message(fmt::format("saved {} (farlab-headless render --planner-state draws its overlay)", path.string()));
   } catch (const std::exception& e) {
@@ -212,7 +180,7 @@ void Lab::save_planner(const std::filesystem::path& path) {
 }
 
 void Lab::export_png(const std::filesystem::path& path) {
-  if (!field_) return message("the field is not valid: nothing to export", true);
+  if (!document_.field()) return message("the field is not valid: nothing to export", true);
   try {
     export_figure_png(path, current_figure(), 1024, 1024);
     remember_folder(path);
@@ -240,7 +208,7 @@ void Lab::choose_planner(int planner, int preset) {
   const PlannerInfo& info = registry_.all()[planner];
   choice_.parameters.clear();
   try {
-    const auto field = std::make_shared<const Field>(editor_.scenario());
+    const auto field = std::make_shared<const Field>(document_.scenario());
     const std::unique_ptr<Planner> made = info.make(field, 1, info.presets[preset]);
     for (const ParameterTable::Entry& e : made->parameters().entries()) {
       const std::string text = ParameterTable::text(e);
@@ -251,24 +219,30 @@ void Lab::choose_planner(int planner, int preset) {
   }
 }
 
-bool Lab::launch(const TrainingRequest& request) {
-  if (!field_) {
-    message("the field is not valid: " + field_problem_, true);
-    return false;
+void Lab::launch(const TrainingRequest& request) {
+  if (std::optional<std::string> problem = training_.start(document_.field(), request)) {
+    return message(document_.field() ? *problem : "the field is not valid: " + document_.problem(), true);
   }
-  try {
-    session_.start(field_, request);
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-    return false;
-  }
-  session_reported_ = false;
-  follow_live_ = true;
-  curves_.reset({});
   curves_drawing_.mark_stale();
-  last_snapshot_ = {};
-  message(fmt::format("training {} ({})", request.planner, session_.request().preset));
-  return true;
+  overlay_.clear();
+  message(fmt::format("training {} ({})", request.planner, training_.request().preset));
+}
+
+bool Lab::choose_planner_named(std::string_view planner, std::string_view preset) {
+  const std::span<const PlannerInfo> planners = registry_.all();
+  const auto info =
+      std::find_if(planners.begin(), planners.end(), [&](const PlannerInfo& p) { return p.name == planner; });
+  const int index = info == planners.end() ? 0 : static_cast<int>(info - planners.begin());
+  const std::vector<std::string>& presets_of = planners[index].presets;
+  const auto named = std::find(presets_of.begin(), presets_of.end(), preset);
+  choose_planner(index, named == presets_of.end() ? 0 : static_cast<int>(named - presets_of.begin()));
+  return info != planners.end() && (preset.empty() || named != presets_of.end());
+}
+
+bool Lab::train(std::string_view planner, std::string_view preset) {
+  if (!choose_planner_named(planner, preset)) return false;
+  start_training();
+  return training_.running() || training_.state() == TrainingState::Finished;
 }
 
 void Lab::start_training() {
@@ -285,99 +259,32 @@ void Lab::start_training() {
   launch(request);
 }
 
-void Lab::start_next_queued() {
-  while (std::optional<TrainingRequest> request = queue_.next()) {
-    if (launch(*request)) return;
-  }
-}
-
-void Lab::run_oracle() {
-  TrainingRequest request;
-  request.planner = "oracle";
-  launch(request);
-}
-
-void Lab::load_episode(std::vector<Action> actions, std::string source) {
-  if (!field_) return;
-  player_.load(field_, std::move(actions), std::move(source));
-  // The whole flight first; Home (or |<) replays it from the take-off.
-  player_.to_end();
-  overlay_.reset();
-  overlay_step_ = -1;
-}
-
 void Lab::show_run(std::size_t index) {
-  const std::span<const RunResult> runs = comparison_.results();
-  if (index >= runs.size()) return;
-  load_episode(runs[index].actions, fmt::format("{} ({})", runs[index].planner, runs[index].preset));
-}
-
-void Lab::sync_training() {
-  TrainingSnapshot snapshot = session_.take_snapshot();
-  if (!snapshot.new_records.empty()) {
-    // The planner's own columns are known once it runs: the table takes them with its first rows.
-    if (curves_.rows() == 0) curves_.reset(snapshot.extra_columns);
-    curves_.append(snapshot.new_records);
-    curves_drawing_.mark_stale();
-  }
-  const bool running = snapshot.state == TrainingState::Training || snapshot.state == TrainingState::Paused;
-  // While training, the player shows the newest greedy flight, unless the user is stepping
-  // through one.
-  if (snapshot.greedy && running && follow_live_ && field_ && session_.field() == field_) {
-    load_episode(std::move(*snapshot.greedy), fmt::format("{} ({}) after {} episodes", session_.request().planner,
-                                                          session_.request().preset, snapshot.episode));
-  }
-  snapshot.new_records.clear();
-  last_snapshot_ = std::move(snapshot);
-
-  const TrainingState state = last_snapshot_.state;
-  const bool ended = state == TrainingState::Finished || state == TrainingState::Stopped;
-  if (ended && !session_reported_ && session_.field() == field_) {
-    session_reported_ = true;
-    session_.with_planner([&](const Planner& planner) {
-      RunResult run = measure_run(planner, session_.request(), last_snapshot_.episode, last_snapshot_.seconds);
-      load_episode(run.actions, fmt::format("{} ({})", run.planner, run.preset));
-      message(fmt::format("{} ({}): CR {:.2f}  SR {:.2f}  EC {:.2f}  after {} episodes in {:.1f} s", run.planner,
-                          run.preset, run.metrics.coverage, run.metrics.safety, run.metrics.energy, run.episodes,
-                          run.train_seconds));
-      comparison_.add(std::move(run));
-    });
-    overlay_step_ = -1;
-    if (!queue_.empty()) start_next_queued();
-  } else if (state == TrainingState::Failed && !session_reported_) {
-    session_reported_ = true;
-    message("training failed: " + last_snapshot_.error, true);
-    queue_.clear();
-  }
+  const std::span<const RunResult> runs = training_.comparison().results();
+  if (index >= runs.size() || !document_.field()) return;
+  show_flight(player_, document_.field(), runs[index].actions,
+              fmt::format("{} ({})", runs[index].planner, runs[index].preset));
 }
 
 void Lab::refresh_overlay() {
-  if (overlay_mode_ == OverlayMode::None || !field_ || session_.field() != field_) {
-    overlay_.reset();
-    return;
-  }
-  const TrainingState state = session_.state();
-  const bool live = state == TrainingState::Training;
-  const auto now = std::chrono::steady_clock::now();
-  const int step = player_.empty() ? 0 : player_.step();
-  if (step == overlay_step_ && overlay_ && (!live || now - overlay_time_ < kOverlayRefresh)) return;
+  const std::shared_ptr<const Field>& field = document_.field();
+  if (overlay_mode_ == OverlayMode::None || !training_.trained_on(field)) return;
   // The planner is asked about the PoIs visited by the step shown.
-  const EpisodeState at = player_.empty() ? start_episode(*field_) : player_.state();
-  session_.with_planner([&](const Planner& planner) {
-    const Inspection inspection = planner.inspect(at);
-    overlay_ = render::CellOverlay{inspection.greedy, inspection.value};
-  });
-  overlay_step_ = step;
-  overlay_time_ = now;
+  const EpisodeState at = player_.empty() ? start_episode(*field) : player_.state();
+  const bool live = training_.state() == TrainingState::Training;
+  if (std::optional<EpisodeState> ask = overlay_.request(at, live, std::chrono::steady_clock::now())) {
+    training_.request_inspection(*ask);
+  }
 }
 
 render::SceneFigure Lab::current_figure() const {
   render::SceneFigure figure =
-      player_.empty() ? render::episode_figure(*field_, {}, "")
+      player_.empty() ? render::episode_figure(*document_.field(), {}, "")
                       : render::episode_frame(player_.field(), player_.actions(), player_.source(), player_.step());
-  if (overlay_) {
+  const Inspection* inspection = overlay_.inspection();
+  if (inspection && overlay_mode_ != OverlayMode::None && training_.trained_on(document_.field())) {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
-    figure.scene.overlay = overlay_;
+    figure.scene.overlay = render::CellOverlay{inspection->greedy, inspection->value};
     if (overlay_mode_ == OverlayMode::Policy) figure.scene.overlay->value.clear();
     if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->arrows.clear();
   }
@@ -385,16 +292,11 @@ render::SceneFigure Lab::current_figure() const {
 }
 
 void Lab::record_frame_time(double seconds) {
-  const auto now = std::chrono::steady_clock::now();
-  std::erase_if(recent_frames_, [&](const auto& f) { return now - f.first > std::chrono::seconds(2); });
-  recent_frames_.emplace_back(now, seconds);
-  worst_frame_seconds_ = 0;
-  for (const auto& f : recent_frames_) worst_frame_seconds_ = std::max(worst_frame_seconds_, f.second);
+  frame_times_.record(seconds, std::chrono::steady_clock::now(), to_string(training_.state()));
 }
 
 bool Lab::animating() const {
-  const TrainingState state = session_.state();
-  return state == TrainingState::Training || player_.playing() || video_.has_value();
+  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value();
 }
 
 void Lab::frame() {
@@ -404,8 +306,12 @@ void Lab::frame() {
                         : std::chrono::duration<double>(now - last_frame_).count();
   last_frame_ = now;
 
-  sync_field();
-  sync_training();
+  sync();
+  const TrainingNews news = training_.update(document_.field(), player_);
+  if (news.curves_grew) curves_drawing_.mark_stale();
+  if (!news.message.empty()) message(news.message, news.error);
+  if (news.ended) overlay_.refresh();
+  if (auto answer = training_.take_inspection()) overlay_.receive(std::move(*answer));
   if (player_.playing()) player_.advance(dt);
   refresh_overlay();
   if (video_) {
@@ -457,24 +363,7 @@ void Lab::frame() {
   draw_compare_panel();
   ImGui::End();
 
-  const float centre_width = size.x - left - right;
-  // A planner that does not learn by episodes (the oracle: one record) has no curves to show.
-  const bool curves = show_curves_ && curves_.rows() > 1;
-  const float curves_height = curves ? std::round(size.y * 0.45f) : 0;
-  ImGui::SetNextWindowPos(ImVec2(origin.x + left, origin.y));
-  ImGui::SetNextWindowSize(ImVec2(centre_width, size.y - curves_height));
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-  ImGui::Begin("##field_view", nullptr, panel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-  draw_field_view();
-  ImGui::End();
-  if (curves) {
-    ImGui::SetNextWindowPos(ImVec2(origin.x + left, origin.y + size.y - curves_height));
-    ImGui::SetNextWindowSize(ImVec2(centre_width, curves_height));
-    ImGui::Begin("##curves_view", nullptr, panel | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
-    draw_curves_view();
-    ImGui::End();
-  }
-  ImGui::PopStyleVar();
+  draw_centre(ImVec2(origin.x + left, origin.y), ImVec2(size.x - left - right, size.y));
 
   ImGui::SetNextWindowPos(ImVec2(origin.x, origin.y + size.y));
   ImGui::SetNextWindowSize(ImVec2(size.x, status));

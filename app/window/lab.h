@@ -3,25 +3,25 @@
 #include <imgui.h>
 
 #include <chrono>
-#include <cstdint>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "app/comparison.h"
+#include "app/command_table.h"
+#include "app/document.h"
 #include "app/episode_player.h"
-#include "app/field_editor.h"
-#include "app/record_curves.h"
+#include "app/frame_times.h"
+#include "app/overlay_cache.h"
 #include "app/settings.h"
-#include "app/training_session.h"
+#include "app/training_controller.h"
 #include "app/window/cached_drawing.h"
 #include "app/window/figure_export.h"
 #include "app/window/file_dialog.h"
 #include "planners/registry.h"
 #include "render/fonts.h"
-#include "render/scene.h"
+#include "render/scene_figure.h"
 
 namespace farlab::app {
 
@@ -46,8 +46,9 @@ struct TrainingChoice {
   float seconds = 0;  // 0: no limit
 };
 
-// The whole lab window: the field editor, the training session, the episode player and the
-// comparison, drawn as Dear ImGui panels around the field view every frame.
+// The lab window: the panels, menus and views of Dear ImGui around the document (the scenario
+// edited), the training, the episode player and the overlay, each a plain class of app/; what
+// the user can do is one table of commands read by the menu, the keyboard and the buttons.
 class Lab {
  public:
   Lab(Settings settings, std::filesystem::path settings_file, const render::Fonts& fonts);
@@ -58,6 +59,9 @@ class Lab {
   // file of the user's own rather than overwrite it.
   enum class OpenAs { Document, Template };
   bool open_file(const std::filesystem::path& path, OpenAs as = OpenAs::Document);
+  // Chooses a planner and preset by name (empty: its first) and trains it as Train does; false
+  // for an unknown name (the first planner is then chosen) or a training that cannot start.
+  bool train(std::string_view planner, std::string_view preset);
   // Builds and draws one frame of the UI.
   void frame();
   // Whether something moves on its own (training, playback, a video being written), so the
@@ -65,11 +69,19 @@ class Lab {
   bool animating() const;
   // How long the last frame took to build, draw and present (not the wait for input before it).
   void record_frame_time(double seconds);
+  // Logs every frame's time to `path` (FrameTimes::log_to).
+  void log_frame_times(const std::filesystem::path& path) { frame_times_.log_to(path); }
   // Settings to persist: window size and layout are filled in by the caller.
   Settings& settings() { return settings_; }
   void save_settings_now();
 
  private:
+  // Commands (lab_commands.cpp) and the widgets that run them.
+  void add_commands();
+  void menu_item(std::string_view id);
+  // A button running the command; `text` replaces its button text (a label that changes).
+  bool command_button(std::string_view id, ImVec2 size = ImVec2(0, 0), const char* text = nullptr);
+
   // Panels.
   void draw_menu_bar();
   void draw_edit_panel();
@@ -77,6 +89,7 @@ class Lab {
   void draw_training_panel();
   void draw_player_panel();
   void draw_compare_panel();
+  void draw_centre(ImVec2 min, ImVec2 size);
   void draw_field_view();
   void draw_curves_view();
   void draw_status_bar();
@@ -84,37 +97,31 @@ class Lab {
   void handle_shortcuts();
 
   // Actions.
+  enum class DialogPurpose { OpenScenario, SaveScenario, SaveTrajectory, SavePlanner, ExportPng, ExportVideo };
+  void open_dialog(DialogPurpose purpose);
+  void save_or_ask();
   void new_field(int width, int height);
   void random_field(int preset, int configuration, int seed);
   void save_scenario(const std::filesystem::path& path);
   void save_trajectory(const std::filesystem::path& path);
   void save_planner(const std::filesystem::path& path);
-  // A trained planner of this field to save (training ended, stopped or paused).
-  bool planner_to_save() const;
   void export_png(const std::filesystem::path& path);
   void start_video(const std::filesystem::path& path);
-  // Starts the session on the field; false (and a message) when it cannot.
-  bool launch(const TrainingRequest& request);
+  // Starts a training on the field (or reports why not).
+  void launch(const TrainingRequest& request);
   void start_training();
-  void start_next_queued();
-  void run_oracle();
   void choose_planner(int planner, int preset);
-  void load_episode(std::vector<Action> actions, std::string source);
+  // By name; true when both were known (else the first of each).
+  bool choose_planner_named(std::string_view planner, std::string_view preset);
   void show_run(std::size_t index);
-  void undo();
-  void redo();
   // The player as the user's controls drive it: from then on it no longer follows the live
   // greedy flight of a training, so that stepping through one is not undone a moment later.
-  EpisodePlayer& drive_player() {
-    follow_live_ = false;
-    return player_;
-  }
+  EpisodePlayer& drive_player();
   // Editing while a planner trains on the field asks first; true when editing may go on.
   bool may_edit();
 
-  // State kept in step with the editor and the session each frame.
-  void sync_field();
-  void sync_training();
+  // State kept in step with the document and the training each frame.
+  void sync();
   void refresh_overlay();
   render::SceneFigure current_figure() const;
   void message(std::string text, bool error = false);
@@ -125,36 +132,22 @@ class Lab {
   std::filesystem::path settings_file_;
   render::Fonts fonts_;
   PlannerRegistry registry_;
+  CommandTable commands_;
 
-  FieldEditor editor_;
-  std::shared_ptr<const Field> field_;  // the editor's scenario, compiled; null when invalid
-  std::uint64_t field_revision_ = ~std::uint64_t{0};
-  std::string field_problem_;
-  std::filesystem::path scenario_path_;
-  std::uint64_t saved_revision_ = 0;
+  Document document_;
   Tool tool_ = Tool::Fire;
   bool painting_ = false;
 
-  TrainingSession session_;
+  TrainingController training_;
   TrainingChoice choice_;
-  RecordCurves curves_;
   CachedDrawing curves_drawing_;
-  TrainingSnapshot last_snapshot_;
-  bool session_reported_ = true;  // the finished session's result is in the comparison
 
   EpisodePlayer player_;
-  bool follow_live_ = true;
   OverlayMode overlay_mode_ = OverlayMode::None;
-  std::optional<render::CellOverlay> overlay_;
-  std::chrono::steady_clock::time_point overlay_time_{};
-  int overlay_step_ = -1;
+  OverlayCache overlay_;
 
-  Comparison comparison_;
-  RunQueue queue_;
   std::optional<VideoExport> video_;
-
   FileDialog dialog_;
-  enum class DialogPurpose { OpenScenario, SaveScenario, SaveTrajectory, SavePlanner, ExportPng, ExportVideo };
   DialogPurpose dialog_purpose_ = DialogPurpose::OpenScenario;
 
   bool ask_stop_training_ = false;
@@ -167,11 +160,9 @@ class Lab {
   bool message_error_ = false;
   std::chrono::steady_clock::time_point message_time_{};
   std::chrono::steady_clock::time_point last_frame_{};
-  // The longest frame of the last two seconds, shown in the status bar: training must never
-  // make the window stutter.
-  std::vector<std::pair<std::chrono::steady_clock::time_point, double>> recent_frames_;
-  double worst_frame_seconds_ = 0;
+  FrameTimes frame_times_;
   bool show_curves_ = true;
+  float curves_share_ = 0.4f;  // of the centre's height, set by the splitter above the curves
 };
 
 }  // namespace farlab::app

@@ -14,9 +14,6 @@ namespace farlab::app {
 
 namespace {
 
-constexpr const char* kToolLabels[] = {"Fire", "Obstacle", "PoI", "Base", "Erase"};
-constexpr const char* kToolKeys[] = {"F", "O", "P", "B", "E"};
-
 void help_marker(const char* text) {
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");
@@ -37,25 +34,26 @@ void Lab::draw_edit_panel() {
   ImGui::PopTextWrapPos();
   for (std::size_t i = 0; i < std::size(kTools); ++i) {
     if (i > 0 && i != 3) ImGui::SameLine();
-    const bool active = tool_ == kTools[i];
-    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    if (ImGui::Button(fmt::format("{} ({})", kToolLabels[i], kToolKeys[i]).c_str())) tool_ = kTools[i];
-    if (active) ImGui::PopStyleColor();
+    const std::string id = "tool_" + std::string(to_string(kTools[i]));
+    const Command& c = commands_.get(id);
+    command_button(id, ImVec2(0, 0), fmt::format("{} ({})", c.label, c.keys()).c_str());
   }
   ImGui::Separator();
 
-  const Scenario& s = editor_.scenario();
+  FieldEditor& editor = document_.editor();
+  const Scenario& s = editor.scenario();
+  const std::shared_ptr<const Field>& field = document_.field();
   // ImGui edits its own copy while the field is active; the name changes on Enter.
   std::string name = s.name;
   ImGui::SetNextItemWidth(-1);
   if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && name != s.name && may_edit()) {
-    editor_.set_name(name);
+    editor.set_name(name);
   }
   ImGui::Text("%d x %d cells, base (%d, %d)", s.width, s.height, s.base.x, s.base.y);
-  if (field_) {
-    ImGui::Text("%zu fires, %zu obstacles, %d PoIs", s.fires.size(), s.obstacles.size(), field_->poi_count());
-    ImGui::Text("HR %d   MR %d   LR %d", field_->count(Risk::High), field_->count(Risk::Moderate),
-                field_->count(Risk::Low));
+  if (field) {
+    ImGui::Text("%zu fires, %zu obstacles, %d PoIs", s.fires.size(), s.obstacles.size(), field->poi_count());
+    ImGui::Text("HR %d   MR %d   LR %d", field->count(Risk::High), field->count(Risk::Moderate),
+                field->count(Risk::Low));
   }
 
   if (ImGui::CollapsingHeader("New field", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -103,12 +101,12 @@ void Lab::draw_edit_panel() {
 
   if (ImGui::CollapsingHeader("Field check", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::PushTextWrapPos(0);
-    if (!field_problem_.empty()) {
-      ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", field_problem_.c_str());
-    } else if (editor_.issues().empty()) {
+    if (!document_.problem().empty()) {
+      ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", document_.problem().c_str());
+    } else if (editor.issues().empty()) {
       ImGui::TextColored(ImVec4(0.4f, 0.85f, 0.45f, 1), "Every PoI can be reached and brought home.");
     } else {
-      for (const FieldIssue& issue : editor_.issues()) {
+      for (const FieldIssue& issue : editor.issues()) {
         ImGui::TextColored(ImVec4(0.95f, 0.6f, 0.25f, 1), "%s", issue.message.c_str());
       }
       ImGui::TextDisabled("Their cells are outlined in magenta in the field.");
@@ -118,7 +116,7 @@ void Lab::draw_edit_panel() {
 }
 
 void Lab::draw_parameters_panel() {
-  Params p = editor_.scenario().params;
+  Params p = document_.scenario().params;
   bool changed = false;
   const auto real = [&](const char* label, double& value, double step, const char* help) {
     ImGui::SetNextItemWidth(9 * ImGui::GetFontSize());
@@ -159,12 +157,12 @@ void Lab::draw_parameters_panel() {
     if (const std::optional<ParamProblem> problem = find_param_problem(p)) {
       message(fmt::format("{} {}", problem->field, problem->message), true);
     } else if (may_edit()) {
-      editor_.set_params(p);
+      document_.editor().set_params(p);
     }
   }
   ImGui::Spacing();
   if (ImGui::Button("Defaults")) {
-    if (may_edit()) editor_.set_params(Params{});
+    if (may_edit()) document_.editor().set_params(Params{});
   }
 }
 

@@ -1,5 +1,4 @@
-// The menu bar, the keyboard shortcuts and the lab's modal questions.
-#include <GLFW/glfw3.h>
+// The menu bar (read from the command table) and the lab's modal questions and dialogs.
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -13,62 +12,13 @@ namespace {
 
 std::filesystem::path asset_dir() { return std::filesystem::path(FARLAB_ASSET_DIR) / "scenarios"; }
 
-// Letters by their GLFW key codes: the ImGui 1.86 GLFW backend indexes io.KeysDown by them.
-bool pressed(int glfw_key) { return ImGui::IsKeyPressed(glfw_key, false); }
-bool pressed_repeat(int glfw_key) { return ImGui::IsKeyPressed(glfw_key, true); }
-
 }  // namespace
-
-void Lab::handle_shortcuts() {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput || dialog_.is_open()) return;
-  const bool ctrl = io.KeyCtrl;
-  if (ctrl) {
-    if (pressed(GLFW_KEY_Z)) io.KeyShift ? redo() : undo();
-    if (pressed(GLFW_KEY_Y)) redo();
-    if (pressed(GLFW_KEY_Q)) glfwSetWindowShouldClose(glfwGetCurrentContext(), GLFW_TRUE);
-    if (pressed(GLFW_KEY_S)) {
-      if (scenario_path_.empty() || io.KeyShift) {
-        dialog_purpose_ = DialogPurpose::SaveScenario;
-        dialog_.open(FileDialog::Mode::Save, "Save scenario", settings_.last_directory,
-                     editor_.scenario().name + ".json", {".json"});
-      } else {
-        save_scenario(scenario_path_);
-      }
-    }
-    if (pressed(GLFW_KEY_O)) {
-      dialog_purpose_ = DialogPurpose::OpenScenario;
-      dialog_.open(FileDialog::Mode::Open, "Open scenario or trajectory", settings_.last_directory, "", {".json"});
-    }
-    return;
-  }
-  if (!player_.empty()) {
-    if (pressed(GLFW_KEY_SPACE)) drive_player().toggle_play();
-    if (pressed_repeat(GLFW_KEY_RIGHT)) drive_player().step_forward();
-    if (pressed_repeat(GLFW_KEY_LEFT)) drive_player().step_back();
-    if (pressed(GLFW_KEY_HOME)) drive_player().to_start();
-    if (pressed(GLFW_KEY_END)) drive_player().to_end();
-  }
-  if (pressed(GLFW_KEY_F)) tool_ = Tool::Fire;
-  if (pressed(GLFW_KEY_O)) tool_ = Tool::Obstacle;
-  if (pressed(GLFW_KEY_P)) tool_ = Tool::Poi;
-  if (pressed(GLFW_KEY_B)) tool_ = Tool::Base;
-  if (pressed(GLFW_KEY_E)) tool_ = Tool::Erase;
-  if (pressed(GLFW_KEY_T)) {
-    const TrainingState state = session_.state();
-    if (state != TrainingState::Training && state != TrainingState::Paused) start_training();
-  }
-  if (pressed(GLFW_KEY_F1)) show_shortcuts_ = true;
-}
 
 void Lab::draw_menu_bar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New field...")) show_new_field_ = true;
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) {
-      dialog_purpose_ = DialogPurpose::OpenScenario;
-      dialog_.open(FileDialog::Mode::Open, "Open scenario or trajectory", settings_.last_directory, "", {".json"});
-    }
+    menu_item("new");
+    menu_item("open");
     if (ImGui::BeginMenu("Open preset")) {
       std::string error;
       const std::vector<std::string> json = {".json"};
@@ -86,68 +36,39 @@ void Lab::draw_menu_bar() {
       ImGui::EndMenu();
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Save", "Ctrl+S")) {
-      if (scenario_path_.empty()) {
-        dialog_purpose_ = DialogPurpose::SaveScenario;
-        dialog_.open(FileDialog::Mode::Save, "Save scenario", settings_.last_directory,
-                     editor_.scenario().name + ".json", {".json"});
-      } else {
-        save_scenario(scenario_path_);
-      }
-    }
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S")) {
-      dialog_purpose_ = DialogPurpose::SaveScenario;
-      dialog_.open(FileDialog::Mode::Save, "Save scenario", settings_.last_directory, editor_.scenario().name + ".json",
-                   {".json"});
-    }
-    if (ImGui::MenuItem("Save trajectory...", nullptr, false, !player_.empty())) {
-      dialog_purpose_ = DialogPurpose::SaveTrajectory;
-      dialog_.open(FileDialog::Mode::Save, "Save trajectory", settings_.last_directory,
-                   editor_.scenario().name + "-trajectory.json", {".json"});
-    }
-    if (ImGui::MenuItem("Save trained planner...", nullptr, false, planner_to_save())) {
-      dialog_purpose_ = DialogPurpose::SavePlanner;
-      dialog_.open(FileDialog::Mode::Save, "Save trained planner", settings_.last_directory,
-                   editor_.scenario().name + "-" + session_.request().planner + ".json", {".json"});
-    }
+    for (const char* id : {"save", "save_as", "save_trajectory", "save_planner"}) menu_item(id);
     ImGui::Separator();
-    if (ImGui::MenuItem("Export picture (PNG)...", nullptr, false, field_ != nullptr)) {
-      dialog_purpose_ = DialogPurpose::ExportPng;
-      dialog_.open(FileDialog::Mode::Save, "Export picture", settings_.last_directory, editor_.scenario().name + ".png",
-                   {".png"});
-    }
-    if (ImGui::MenuItem("Export video (MP4, GIF)...", nullptr, false, !player_.empty() && !video_)) {
-      dialog_purpose_ = DialogPurpose::ExportVideo;
-      dialog_.open(FileDialog::Mode::Save, "Export video", settings_.last_directory, editor_.scenario().name + ".mp4",
-                   {".mp4", ".gif"});
-    }
+    menu_item("export_png");
+    menu_item("export_video");
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) glfwSetWindowShouldClose(glfwGetCurrentContext(), GLFW_TRUE);
+    menu_item("quit");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, editor_.can_undo())) undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Y", false, editor_.can_redo())) redo();
+    menu_item("undo");
+    menu_item("redo");
     ImGui::Separator();
-    for (Tool tool : kTools) {
-      const std::string label(to_string(tool));
-      if (ImGui::MenuItem(label.c_str(), nullptr, tool_ == tool)) tool_ = tool;
-    }
+    for (Tool tool : kTools) menu_item("tool_" + std::string(to_string(tool)));
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("No overlay", nullptr, overlay_mode_ == OverlayMode::None)) overlay_mode_ = OverlayMode::None;
-    if (ImGui::MenuItem("Greedy actions", nullptr, overlay_mode_ == OverlayMode::Policy)) {
-      overlay_mode_ = OverlayMode::Policy;
-    }
-    if (ImGui::MenuItem("Value heat", nullptr, overlay_mode_ == OverlayMode::Value)) overlay_mode_ = OverlayMode::Value;
-    overlay_step_ = -1;
+    for (const char* id : {"overlay_none", "overlay_policy", "overlay_value"}) menu_item(id);
     ImGui::Separator();
-    ImGui::MenuItem("Training curves", nullptr, &show_curves_);
+    menu_item("curves");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Train")) {
+    for (const char* id : {"train", "oracle", "compare_all"}) menu_item(id);
+    ImGui::Separator();
+    for (const char* id : {"pause", "resume", "stop"}) menu_item(id);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Episode")) {
+    for (const char* id : {"play", "to_start", "step_back", "step_forward", "to_end"}) menu_item(id);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
-    if (ImGui::MenuItem("Keyboard shortcuts", "F1")) show_shortcuts_ = true;
+    menu_item("shortcuts");
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
@@ -173,8 +94,7 @@ void Lab::draw_popups() {
     ImGui::TextUnformatted("A planner is training on this field.");
     ImGui::TextUnformatted("What it learned belongs to the field as it is: stop training to edit it?");
     if (ImGui::Button("Stop training", ImVec2(140, 0))) {
-      queue_.clear();
-      session_.stop();
+      training_.stop();
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -207,20 +127,13 @@ void Lab::draw_popups() {
     show_shortcuts_ = false;
   }
   if (ImGui::BeginPopupModal("Keyboard shortcuts", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const char* rows[][2] = {{"F  O  P  B  E", "fire, obstacle, PoI, base, erase tool"},
-                             {"Ctrl+Z / Ctrl+Y", "undo / redo"},
-                             {"Ctrl+O, Ctrl+S, Ctrl+Shift+S", "open, save, save as"},
-                             {"T", "train the chosen planner"},
-                             {"Space", "play / pause the episode"},
-                             {"Left / Right", "step back / forward"},
-                             {"Home / End", "jump to the start / end"},
-                             {"F1", "this help"}};
     if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_SizingFixedFit)) {
-      for (const auto& row : rows) {
+      for (const Command& c : commands_.all()) {
+        if (c.shortcuts.empty()) continue;
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(row[0]);
+        ImGui::TextUnformatted(c.keys().c_str());
         ImGui::TableNextColumn();
-        ImGui::TextDisabled("%s", row[1]);
+        ImGui::TextDisabled("%s", c.label.c_str());
       }
       ImGui::EndTable();
     }

@@ -39,7 +39,7 @@ const char* event_name(StepEvent event) {
 
 void Lab::draw_training_panel() {
   if (!ImGui::CollapsingHeader("Train", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const TrainingState state = session_.state();
+  const TrainingState state = training_.state();
   const bool busy = running(state);
   const std::span<const PlannerInfo> planners = registry_.all();
 
@@ -94,54 +94,33 @@ void Lab::draw_training_panel() {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   const ImVec2 button(std::floor((ImGui::GetContentRegionAvail().x - 2 * spacing) / 3), 0);
   if (!busy) {
-    ImGui::BeginDisabled(!field_);
-    if (ImGui::Button("Train (T)", button)) start_training();
+    command_button("train", button, "Train (T)");
     ImGui::SameLine();
-    if (ImGui::Button("Oracle", button)) run_oracle();
+    command_button("oracle", button);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The best route any planner could fly (exact up to 20 PoIs)");
     ImGui::SameLine();
-    if (ImGui::Button("Compare all", button)) {
-      queue_.clear();
-      for (const PlannerInfo& info : planners) {
-        TrainingRequest request;
-        request.planner = info.name;
-        request.seed = static_cast<std::uint64_t>(choice_.seed);
-        // The deep planners' own budgets take minutes on a large field; a common cap keeps
-        // the comparison interactive (the time is shown beside each result).
-        request.budget.seconds = choice_.seconds > 0 ? choice_.seconds : 120;
-        queue_.push(std::move(request));
-      }
-      start_next_queued();
-    }
+    command_button("compare_all", button);
     if (ImGui::IsItemHovered()) {
       ImGui::SetTooltip(
           "Train every planner on this field in turn (its default preset, at most 2 minutes\n"
           "each unless seconds is set) and list the results in Compare");
     }
-    ImGui::EndDisabled();
   } else {
-    if (state == TrainingState::Paused) {
-      if (ImGui::Button("Resume", button)) session_.resume();
-    } else if (ImGui::Button("Pause", button)) {
-      session_.pause();
-    }
+    command_button(state == TrainingState::Paused ? "resume" : "pause", button);
     ImGui::SameLine();
-    if (ImGui::Button("Stop", button)) {
-      queue_.clear();
-      session_.stop();
-    }
+    command_button("stop", button);
   }
 
-  const TrainingSnapshot& s = last_snapshot_;
+  const TrainingSnapshot& s = training_.snapshot();
+  const TrainingRequest& request = training_.request();
   if (state != TrainingState::Idle) {
     const float fraction = s.total_episodes > 0 ? static_cast<float>(s.episode) / s.total_episodes : 0.0f;
     const std::string overlay_text = fmt::format("{} / {}", s.episode, s.total_episodes);
     ImGui::ProgressBar(std::clamp(fraction, 0.0f, 1.0f), ImVec2(-1, 0), overlay_text.c_str());
-    ImGui::Text("%s %s (%s): %s, %.0f episodes/s", std::string(to_string(state)).c_str(),
-                session_.request().planner.c_str(),
-                session_.request().preset.empty() ? "default" : session_.request().preset.c_str(),
-                duration_text(s.seconds).c_str(), s.episodes_per_second);
-    if (!queue_.empty()) ImGui::TextDisabled("%zu more planners queued", queue_.size());
+    ImGui::Text("%s %s (%s): %s, %.0f episodes/s", std::string(to_string(state)).c_str(), request.planner.c_str(),
+                request.preset.empty() ? "default" : request.preset.c_str(), duration_text(s.seconds).c_str(),
+                s.episodes_per_second);
+    if (training_.queued() > 0) ImGui::TextDisabled("%zu more planners queued", training_.queued());
     if (state == TrainingState::Failed) ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "%s", s.error.c_str());
   }
 }
@@ -154,22 +133,15 @@ void Lab::draw_player_panel() {
   }
   ImGui::TextWrapped("%s", player_.source().c_str());
   const ImVec2 small(2.6f * ImGui::GetFontSize(), 0);
-  if (ImGui::Button("|<", small)) drive_player().to_start();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("To the start (Home)");
+  command_button("to_start", small);
   ImGui::SameLine();
-  if (ImGui::Button("<", small)) drive_player().step_back();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Step back (Left)");
+  command_button("step_back", small);
   ImGui::SameLine();
-  if (ImGui::Button(player_.playing() ? "Pause" : "Play", ImVec2(4.5f * ImGui::GetFontSize(), 0))) {
-    drive_player().toggle_play();
-  }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Play or pause (Space)");
+  command_button("play", ImVec2(4.5f * ImGui::GetFontSize(), 0), player_.playing() ? "Pause" : "Play");
   ImGui::SameLine();
-  if (ImGui::Button(">", small)) drive_player().step_forward();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Step forward (Right)");
+  command_button("step_forward", small);
   ImGui::SameLine();
-  if (ImGui::Button(">|", small)) drive_player().to_end();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("To the end (End)");
+  command_button("to_end", small);
 
   int step = player_.step();
   ImGui::SetNextItemWidth(-1);
@@ -215,10 +187,7 @@ void Lab::draw_player_panel() {
   const char* overlays[] = {"no overlay", "greedy actions", "value heat"};
   int mode = static_cast<int>(overlay_mode_);
   ImGui::SetNextItemWidth(-1);
-  if (ImGui::Combo("##overlay", &mode, overlays, 3)) {
-    overlay_mode_ = static_cast<OverlayMode>(mode);
-    overlay_step_ = -1;
-  }
+  if (ImGui::Combo("##overlay", &mode, overlays, 3)) overlay_mode_ = static_cast<OverlayMode>(mode);
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("What the trained planner would do, or how it values each cell, with the PoIs visited so far");
   }
@@ -226,7 +195,7 @@ void Lab::draw_player_panel() {
 
 void Lab::draw_compare_panel() {
   if (!ImGui::CollapsingHeader("Compare", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const std::span<const RunResult> runs = comparison_.results();
+  const std::span<const RunResult> runs = training_.comparison().results();
   if (runs.empty()) {
     ImGui::TextDisabled("Each finished training on this field adds a row.");
     return;
@@ -266,7 +235,7 @@ void Lab::draw_compare_panel() {
     }
     ImGui::EndTable();
   }
-  if (ImGui::SmallButton("Clear")) comparison_.clear();
+  if (ImGui::SmallButton("Clear")) training_.clear_comparison();
 }
 
 }  // namespace farlab::app

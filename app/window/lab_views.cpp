@@ -1,13 +1,15 @@
 // The centre of the window: the field as the renderer draws it (the same figure as
-// farlab-headless render), painted on with the mouse, and the training curves below it.
+// farlab-headless render), painted on with the mouse, and below a splitter the training curves.
 #include <fmt/format.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
 
 #include "app/window/lab.h"
 #include "render/curves_figure.h"
+#include "render/legend.h"
 #include "render/palette.h"
 #include "render/scene_figure.h"
 
@@ -42,29 +44,103 @@ constexpr const char* kActionNames[] = {"north", "east", "south", "west", "land"
 // however long the training (farlab-headless plot draws every episode).
 constexpr std::size_t kPreviewRows = 20000;
 
+// The splitter between the field and the curves: its height, and the least share of the centre
+// either side keeps.
+constexpr float kSplitter = 6;
+constexpr float kMinShare = 0.15f;
+
+// The field figure laid out in [min, max] with its legend in a column at the right instead of
+// below when that gives the field bigger cells (a pane wider than tall), the field and its legend
+// centred together: the figure's rectangle, and the legend's corner when it moved.
+struct FieldViewLayout {
+  ImVec2 figure_min, figure_max;
+  std::optional<ImVec2> side_legend;
+  float legend_width = 0;
+};
+
+FieldViewLayout layout_field_view(ImVec2 min, ImVec2 max, const render::SceneFigure& figure,
+                                  const render::Fonts& fonts) {
+  const FieldViewLayout below{min, max, std::nullopt, 0};
+  if (figure.legend.empty()) return below;
+  const float gap = std::round(fonts.px(render::TextRole::Label));
+  const ImVec2 column = render::legend_size(figure.legend, 14 * fonts.px(render::TextRole::Label), fonts);
+  const ImVec2 figure_max(max.x - column.x - gap, max.y);
+  if (figure_max.x <= min.x) return below;
+  render::SceneFigure bare = figure;
+  bare.legend.clear();
+  const render::FieldView side = render::layout_scene_figure(min, figure_max, bare, fonts).field;
+  if (side.cell <= render::layout_scene_figure(min, max, figure, fonts).field.cell) return below;
+  const float field_width = side.max().x - side.origin.x;
+  const float shift =
+      std::max(0.0f, std::round(min.x + 0.5f * (max.x - min.x - field_width - gap - column.x) - side.origin.x));
+  return {ImVec2(min.x + shift, min.y), ImVec2(figure_max.x + shift, max.y),
+          ImVec2(side.max().x + shift + gap, side.origin.y), column.x};
+}
+
 }  // namespace
+
+void Lab::draw_centre(ImVec2 min, ImVec2 size) {
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoTitleBar |
+                                 ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse;
+  ImGui::SetNextWindowPos(min);
+  ImGui::SetNextWindowSize(size);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(0, 0));
+  ImGui::Begin("##centre", nullptr, flags);
+  // A planner that does not learn by episodes (the oracle: one record) has no curves to show.
+  const bool curves = show_curves_ && training_.curves().rows() > 1;
+  const float curves_height = curves ? std::round(size.y * curves_share_) : 0;
+  const float field_height = size.y - curves_height - (curves ? kSplitter : 0);
+  ImGui::BeginChild("##field_view", ImVec2(size.x, field_height), false, flags);
+  draw_field_view();
+  ImGui::EndChild();
+  if (curves) {
+    const ImVec2 bar = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##splitter", ImVec2(size.x, kSplitter));
+    const bool active = ImGui::IsItemActive();
+    if (ImGui::IsItemHovered() || active) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNS);
+    if (active)
+      curves_share_ = std::clamp(curves_share_ - ImGui::GetIO().MouseDelta.y / size.y, kMinShare, 1 - kMinShare);
+    ImGui::GetWindowDrawList()->AddRectFilled(
+        bar, ImVec2(bar.x + size.x, bar.y + kSplitter),
+        ImGui::GetColorU32(active ? ImGuiCol_SeparatorActive : ImGuiCol_Separator));
+    ImGui::BeginChild("##curves_view", ImVec2(size.x, curves_height), false, flags);
+    draw_curves_view();
+    ImGui::EndChild();
+  }
+  ImGui::End();
+  ImGui::PopStyleVar(2);
+}
 
 void Lab::draw_field_view() {
   const ImVec2 min = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 max(min.x + avail.x, min.y + avail.y);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  if (!field_) {
-    dl->AddRectFilled(min, max, render::im(render::palette::kPaper));
+  dl->AddRectFilled(min, max, render::im(render::palette::kPaper));
+  const std::shared_ptr<const Field>& field = document_.field();
+  if (!field) {
     ImGui::SetCursorScreenPos(ImVec2(min.x + 20, min.y + 20));
     ImGui::PushStyleColor(ImGuiCol_Text, render::im(render::palette::kHighRisk));
-    ImGui::TextUnformatted(("The field is not valid: " + field_problem_).c_str());
+    ImGui::TextUnformatted(("The field is not valid: " + document_.problem()).c_str());
     ImGui::PopStyleColor();
     return;
   }
-  const render::SceneFigure figure = current_figure();
-  const render::SceneFigureLayout layout = render::layout_scene_figure(min, max, figure, fonts_);
-  render::draw_scene_figure(dl, min, max, figure, fonts_);
+  render::SceneFigure figure = current_figure();
+  const FieldViewLayout room = layout_field_view(min, max, figure, fonts_);
+  if (room.side_legend) {
+    render::draw_legend(dl, *room.side_legend, room.legend_width, figure.legend, fonts_);
+    figure.legend.clear();
+  }
+  const render::SceneFigureLayout layout =
+      render::layout_scene_figure(room.figure_min, room.figure_max, figure, fonts_);
+  render::draw_scene_figure(dl, room.figure_min, room.figure_max, figure, fonts_, false);
 
   // The field check's findings, outlined where they are.
   const render::FieldView& view = layout.field;
   const float thick = std::max(2.0f, std::round(view.cell * 0.07f));
-  for (const FieldIssue& issue : editor_.issues()) {
+  for (const FieldIssue& issue : document_.editor().issues()) {
     for (const Cell c : issue.cells) {
       const ImVec2 a = view.corner(c);
       dl->AddRect(ImVec2(a.x + thick / 2, a.y + thick / 2),
@@ -80,23 +156,23 @@ void Lab::draw_field_view() {
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   const Cell cell{static_cast<int>(std::floor((mouse.x - view.origin.x) / view.cell)),
                   static_cast<int>(std::floor((mouse.y - view.origin.y) / view.cell))};
-  const bool on_field = view.cell > 0 && field_->inside(cell);
+  const bool on_field = view.cell > 0 && field->inside(cell);
   if (ImGui::IsItemActivated() && on_field) painting_ = may_edit();
-  if (painting_ && ImGui::IsItemActive() && on_field) editor_.paint(cell, tool_);
+  if (painting_ && ImGui::IsItemActive() && on_field) document_.editor().paint(cell, tool_);
   if (painting_ && !ImGui::IsItemActive()) {
     painting_ = false;
-    editor_.end_stroke();
+    document_.editor().end_stroke();
   }
 
   if (hovered && on_field) {
     const ImVec2 a = view.corner(cell);
     dl->AddRect(a, ImVec2(a.x + view.cell, a.y + view.cell), IM_COL32(0, 120, 255, 255), 0, 0, 2);
     ImGui::BeginTooltip();
-    const CellContent content = content_at(editor_.scenario(), cell);
+    const CellContent content = content_at(document_.scenario(), cell);
     ImGui::Text("cell (%d, %d): %s", cell.x, cell.y, content_name(content));
-    const int poi = field_->poi_at(field_->index(cell));
+    const int poi = field->poi_at(field->index(cell));
     if (poi >= 0) {
-      const Poi& p = field_->pois()[poi];
+      const Poi& p = field->pois()[poi];
       ImGui::Text("PoI %d, %s", poi, risk_label(p.risk));
       if (std::isfinite(p.fire_distance)) {
         ImGui::Text("%.2f cells from the nearest fire", p.fire_distance);
@@ -104,13 +180,15 @@ void Lab::draw_field_view() {
         ImGui::TextUnformatted("no fire on the field");
       }
     }
-    if (overlay_) {
-      const int i = field_->index(cell);
-      if (i < static_cast<int>(overlay_->arrows.size()) && overlay_->arrows[i]) {
-        ImGui::Text("greedy action: %s", kActionNames[static_cast<int>(*overlay_->arrows[i])]);
+    if (figure.scene.overlay) {
+      // The inspection as drawn holds both: the tooltip shows both.
+      const Inspection& inspection = *overlay_.inspection();
+      const int i = field->index(cell);
+      if (i < static_cast<int>(inspection.greedy.size()) && inspection.greedy[i]) {
+        ImGui::Text("greedy action: %s", kActionNames[static_cast<int>(*inspection.greedy[i])]);
       }
-      if (i < static_cast<int>(overlay_->value.size()) && std::isfinite(overlay_->value[i])) {
-        ImGui::Text("value %.3f", overlay_->value[i]);
+      if (i < static_cast<int>(inspection.value.size()) && std::isfinite(inspection.value[i])) {
+        ImGui::Text("value %.3f", inspection.value[i]);
       }
     }
     ImGui::TextDisabled("left button: paint %s", std::string(to_string(tool_)).c_str());
@@ -121,23 +199,22 @@ void Lab::draw_field_view() {
 void Lab::draw_curves_view() {
   const ImVec2 min = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  const std::string title = fmt::format("Training of {} ({}) on {}", session_.request().planner,
-                                        session_.request().preset.empty() ? "default" : session_.request().preset,
-                                        field_ ? field_->scenario().name : "");
+  const TrainingRequest& request = training_.request();
+  const std::string title = fmt::format("Training of {} ({}) on {}", request.planner,
+                                        request.preset.empty() ? "default" : request.preset, document_.scenario().name);
   const ImVec2 max(min.x + avail.x, min.y + avail.y);
   curves_drawing_.draw(ImGui::GetWindowDrawList(), min, max, [&](ImDrawList* dl) {
-    render::draw_curves_figure(dl, min, max, curves_.preview(kPreviewRows), title, fonts_);
+    render::draw_curves_figure(dl, min, max, training_.curves().preview(kPreviewRows), title, fonts_);
   });
 }
 
 void Lab::draw_status_bar() {
-  const bool unsaved = editor_.revision() != saved_revision_;
   ImGui::AlignTextToFramePadding();
-  ImGui::TextDisabled("%s%s", scenario_path_.empty() ? "(not saved)" : scenario_path_.string().c_str(),
-                      unsaved ? " *" : "");
+  ImGui::TextDisabled("%s%s", document_.path().empty() ? "(not saved)" : document_.path().string().c_str(),
+                      document_.dirty() ? " *" : "");
   ImGui::SameLine();
   ImGui::TextDisabled("| tool: %s | longest frame of the last 2 s: %.0f ms", std::string(to_string(tool_)).c_str(),
-                      worst_frame_seconds_ * 1000);
+                      frame_times_.worst_recent() * 1000);
   if (video_) {
     ImGui::SameLine();
     ImGui::ProgressBar(static_cast<float>(video_->progress()), ImVec2(12 * ImGui::GetFontSize(), 0), "video");
