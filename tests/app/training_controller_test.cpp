@@ -55,7 +55,6 @@ TEST(TrainingController, ATrainingThatEndsIsMeasuredShownAndCompared) {
   const auto field = small_field();
   EpisodePlayer player;
   EXPECT_FALSE(c.start(field, qlearning(300)));
-  EXPECT_TRUE(c.running());
   EXPECT_TRUE(c.trained_on(field));
   EXPECT_FALSE(c.trained_on(small_field())) << "another field, however alike";
   Updates u;

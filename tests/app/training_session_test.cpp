@@ -414,13 +414,12 @@ TEST(TrainingSession, APausedOrEndedSessionAnswersAtOnce) {
   registry.gate->let_through();
   ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
   session.request_inspection(start_episode(*field));
-  session.request_inspection(moved_east(*field));  // replaces the one before
+  session.request_inspection(moved_east(*field));  // the first may be answered already, this one must be
   std::optional<std::pair<EpisodeState, Inspection>> answer;
   ASSERT_TRUE(eventually([&] {
     answer = session.take_snapshot().inspection;
-    return answer.has_value();
+    return answer && answer->first == moved_east(*field);
   }));
-  EXPECT_EQ(answer->first, moved_east(*field));
   EXPECT_EQ(answer->second.value[0], 1) << "paused after its first episode";
   EXPECT_EQ(session.state(), TrainingState::Paused);
 
