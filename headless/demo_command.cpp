@@ -2,8 +2,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <utility>
 
 #include "headless/command.h"
@@ -45,6 +48,32 @@ std::filesystem::path demo_folder(const std::string& out) {
   if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
     throw UsageError(fmt::format("--out {}: is not a folder", out));
   return folder;
+}
+
+// How to type this program from the current folder: its bare name when PATH finds it (installed),
+// else its path, relative when below this folder. After scripts/lab in a fresh clone that is
+// build/headless/farlab-headless, which is not on PATH.
+std::string program_to_type() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "farlab-headless";
+  const std::string name = self.filename().string();
+  std::string_view dirs = std::getenv("PATH") ? std::getenv("PATH") : "";
+  while (!dirs.empty()) {
+    const std::size_t colon = std::min(dirs.find(':'), dirs.size());
+    const fs::path dir(dirs.substr(0, colon));
+    dirs.remove_prefix(std::min(colon + 1, dirs.size()));
+    if (!dir.empty() && fs::equivalent(dir / name, self, ec)) return name;
+  }
+  const fs::path relative = self.lexically_relative(fs::current_path(ec));
+  std::string typed = relative.empty() || *relative.begin() == ".." ? self.string()
+                      : relative.has_parent_path()                  ? relative.string()
+                                                                    : "./" + relative.string();
+  const bool plain = std::all_of(typed.begin(), typed.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("/._-+").find(c) != std::string_view::npos;
+  });
+  return plain ? typed : "'" + typed + "'";
 }
 
 // What a user without a display gets from scripts/lab: the paper's method trained on a Table IV
@@ -97,14 +126,13 @@ int run_demo(const DemoOptions& o) {
       {&scenario, "the field"}, {&trajectory, "Q-learning's greedy episode"}, {&figure, "the episode as in Figure 6"}};
   const std::size_t width = std::max({scenario.size(), trajectory.size(), figure.size()});
   for (const auto& [file, what] : wrote) fmt::print("wrote {:<{}}  {}\n", *file, width, what);
+  const std::string program = program_to_type();
   fmt::print("\nlook further:\n");
-  fmt::print("  farlab-headless video --trajectory {} -o {}\n", trajectory, (out / "episode.mp4").string());
-  fmt::print("  farlab-headless train --scenario {} --save-planner --out {}\n", scenario, run);
-  fmt::print("  farlab-headless plot --curves {}/curves.csv -o {}\n", run, (out / "curves.png").string());
-  fmt::print(
-      "  farlab-headless render --trajectory {0}/trajectory.json --planner-state {0}/planner.json "
-      "--overlay policy -o {1}\n",
-      run, (out / "policy.png").string());
+  fmt::print("  {} video --trajectory {} -o {}\n", program, trajectory, (out / "episode.mp4").string());
+  fmt::print("  {} train --scenario {} --save-planner --out {}\n", program, scenario, run);
+  fmt::print("  {} plot --curves {}/curves.csv -o {}\n", program, run, (out / "curves.png").string());
+  fmt::print("  {0} render --trajectory {1}/trajectory.json --planner-state {1}/planner.json --overlay policy -o {2}\n",
+             program, run, (out / "policy.png").string());
   return 0;
 }
 

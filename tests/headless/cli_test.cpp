@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -176,6 +177,18 @@ TEST_F(Cli, DemoTrainsAndWritesTheFlightAndItsFigure) {
   EXPECT_EQ(read_scenario_file(path("demo/field.json")),
             generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 2));
   EXPECT_EQ(read_trajectory_file(path("demo/trajectory.json")).planner, "qlearning");
+  // The commands to look further with run this very program as typed (it need not be on PATH).
+  const std::size_t further = r.out.find("look further:\n");
+  ASSERT_NE(further, std::string::npos) << r.out;
+  std::istringstream lines(r.out.substr(further));
+  std::string line, program;
+  std::getline(lines, line);
+  int commands = 0;
+  while (lines >> program && std::getline(lines, line)) {
+    EXPECT_TRUE(std::filesystem::equivalent(program, FARLAB_HEADLESS)) << program;
+    ++commands;
+  }
+  EXPECT_EQ(commands, 4);
 }
 
 TEST_F(Cli, DemoRefusesABadFolderAndWritesNothing) {
