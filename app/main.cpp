@@ -25,6 +25,8 @@ namespace {
 
 // The UI's text size; the field view's labels are drawn at the same size.
 constexpr float kLabelPx = 14;
+// The shortest time between the starts of two frames: a 60 Hz display's refresh.
+constexpr double kFrameSeconds = 1.0 / 60;
 
 std::string last_glfw_error = "unknown error";
 bool window_open = false;  // before that, a GLFW error ends up in the one line main() prints
@@ -166,14 +168,18 @@ int main(int argc, char** argv) {
     }
     const ImVec4 clear_color(0.10f, 0.11f, 0.13f, 1.00f);
     // A bad --frame-times ends the run before its first frame.
+    auto frame_start = std::chrono::steady_clock::now();
     for (int frame = 1; exit_code != 2 && !glfwWindowShouldClose(window); ++frame) {
-      // Nothing moving: wait for input (or a tenth of a second, for the training thread's news).
-      if (lab.animating() || quit_after_frames > 0 || frame < 3) {
+      // Something moving: the next frame when input comes or a display refresh after the last began (a display
+      // without vsync, such as Xvfb, would otherwise spin and take the training thread's core). Nothing moving:
+      // wait for input, or a tenth of a second for the training thread's news.
+      const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count();
+      if (frame < 3 || ((lab.animating() || quit_after_frames > 0) && since >= kFrameSeconds)) {
         glfwPollEvents();
       } else {
-        glfwWaitEventsTimeout(0.1);
+        glfwWaitEventsTimeout(lab.animating() || quit_after_frames > 0 ? kFrameSeconds - since : 0.1);
       }
-      const auto frame_start = std::chrono::steady_clock::now();
+      frame_start = std::chrono::steady_clock::now();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "planners/planner_file.h"
@@ -144,61 +145,59 @@ void Lab::save_or_ask() {
   }
 }
 
-void Lab::save_scenario(const std::filesystem::path& path) {
+void Lab::write_out(const std::filesystem::path& path, const std::function<void()>& write, bool announce) {
   try {
-    document_.save(path);
-    settings_.add_recent(std::filesystem::absolute(path).string());
+    write();
     remember_folder(path);
-    message(fmt::format("saved {}", path.string()));
+    if (announce) message(fmt::format("wrote {}", path.string()));
   } catch (const std::exception& e) {
     message(e.what(), true);
   }
 }
 
+void Lab::save_scenario(const std::filesystem::path& path) {
+  write_out(path, [&] {
+    document_.save(path);
+    settings_.add_recent(std::filesystem::absolute(path).string());
+  });
+}
+
 void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
-  try {
+  write_out(path, [&] {
     write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.actions()));
-    remember_folder(path);
-    message(fmt::format("saved {}", path.string()));
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  });
 }
 
 void Lab::save_planner(const std::filesystem::path& path) {
   if (!training_.has_planner_to_save(document_.field())) {
     return message("no trained planner of this field to save", true);
   }
-  try {
-    write_file_atomically(path, training_.planner_file_text());
-    remember_folder(path);
-    message(fmt::format("saved {} (farlab-headless render --planner-state draws its overlay)", path.string()));
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  write_out(
+      path,
+      [&] {
+        write_file_atomically(path, training_.planner_file_text());
+        message(fmt::format("wrote {} (farlab-headless render --planner-state draws its overlay)", path.string()));
+      },
+      false);
 }
 
 void Lab::export_png(const std::filesystem::path& path) {
   if (!document_.field()) return message("the field is not valid: nothing to export", true);
-  try {
-    export_figure_png(path, current_figure(), 1024, 1024);
-    remember_folder(path);
-    message(fmt::format("wrote {}", path.string()));
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  write_out(path, [&] { export_figure_png(path, current_figure(), 1024, 1024); });
 }
 
 void Lab::start_video(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to record: train a planner or open a trajectory", true);
-  try {
-    video_.emplace(path, player_.field_ptr(), std::vector<Action>(player_.actions().begin(), player_.actions().end()),
-                   player_.source(), 720, 720, 10.0);
-    remember_folder(path);
-  } catch (const std::exception& e) {
-    message(e.what(), true);
-  }
+  // Announced when the last frame is in.
+  write_out(
+      path,
+      [&] {
+        video_.emplace(path, player_.field_ptr(),
+                       std::vector<Action>(player_.actions().begin(), player_.actions().end()), player_.source(), 720,
+                       720, 10.0);
+      },
+      false);
 }
 
 void Lab::choose_planner(int planner, int preset) {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -100,6 +101,9 @@ class Lab {
   enum class DialogPurpose { OpenScenario, SaveScenario, SaveTrajectory, SavePlanner, ExportPng, ExportVideo };
   void open_dialog(DialogPurpose purpose);
   void save_or_ask();
+  // Runs `write` for a file the user chose: its folder is remembered, "wrote PATH" said (unless
+  // not `announce`), and what it throws shown as an error.
+  void write_out(const std::filesystem::path& path, const std::function<void()>& write, bool announce = true);
   void new_field(int width, int height);
   void random_field(int preset, int configuration, int seed);
   void save_scenario(const std::filesystem::path& path);

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <filesystem>
 
 #include "sim/scenario_file.h"
+#include "tests/sim/temp_dir.h"
 
 namespace farlab::app {
 namespace {
@@ -17,13 +17,6 @@ Scenario small_scenario() {
   s.base = {0, 0};
   s.pois = {{3, 3}};
   return s;
-}
-
-std::filesystem::path temp_file(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("farlab-document-test-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
 }
 
 TEST(Document, CompilesTheFieldOnlyAfterAChange) {
@@ -62,14 +55,14 @@ TEST(Document, IsDirtyFromAnEditUntilSavedAndBelongsToTheFileSaved) {
   d.editor().end_stroke();
   EXPECT_TRUE(d.dirty());
 
-  const std::filesystem::path file = temp_file("saved.json");
+  const farlab::testing::TempDir dir("farlab-document");
+  const std::filesystem::path file = dir.path() / "saved.json";
   d.save(file);
   EXPECT_FALSE(d.dirty());
   EXPECT_EQ(d.path(), file);
   EXPECT_EQ(read_scenario_file(file), d.scenario());
   d.editor().undo();
   EXPECT_TRUE(d.dirty()) << "the file holds the fire";
-  std::filesystem::remove_all(file.parent_path());
 }
 
 TEST(Document, OpeningStartsCleanWithoutHistoryAndReplacingForgetsTheFile) {

@@ -1,11 +1,11 @@
 #include "app/frame_times.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "tests/sim/temp_dir.h"
 
 namespace farlab::app {
 namespace {
@@ -27,7 +27,8 @@ TEST(FrameTimes, TheWorstIsOfTheLastTwoSeconds) {
 }
 
 TEST(FrameTimes, LogsEveryFrameWithTheTrainingState) {
-  const std::string path = testing::TempDir() + "frame-times-" + std::to_string(getpid()) + ".csv";
+  const farlab::testing::TempDir dir("farlab-frame-times");
+  const std::filesystem::path path = dir.path() / "frames.csv";
   {
     FrameTimes times;
     times.log_to(path);
@@ -35,10 +36,7 @@ TEST(FrameTimes, LogsEveryFrameWithTheTrainingState) {
     times.record(0.0125, now, "training");
     times.record(0.002, now, "finished");
   }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::istringstream lines(text.str());
+  std::istringstream lines(farlab::testing::read_text(path));
   std::string header, first, second, more;
   std::getline(lines, header);
   std::getline(lines, first);
@@ -47,7 +45,6 @@ TEST(FrameTimes, LogsEveryFrameWithTheTrainingState) {
   EXPECT_EQ(first.substr(first.find(',')), ",12.500,training") << first;
   EXPECT_EQ(second.substr(second.find(',')), ",2.000,finished") << second;
   EXPECT_FALSE(std::getline(lines, more));
-  std::remove(path.c_str());
 }
 
 TEST(FrameTimes, AnUnwritableLogIsAnError) {

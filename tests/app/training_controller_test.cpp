@@ -3,23 +3,20 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <initializer_list>
 #include <memory>
+#include <string>
 #include <thread>
+
+#include "tests/app/scripted_planner.h"
 
 namespace farlab::app {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::shared_ptr<const Field> small_field() {
-  Scenario s;
-  s.name = "controller";
-  s.width = s.height = 5;
-  s.base = {0, 0};
-  s.pois = {{2, 2}, {4, 1}, {1, 4}};
-  s.fires = {{3, 2}};
-  return std::make_shared<const Field>(s);
-}
+using testing::kEndless;
+using testing::ScriptedPlanner;
+using testing::small_field;
 
 TrainingRequest qlearning(int episodes) {
   TrainingRequest r;
@@ -44,16 +41,18 @@ struct Updates {
   }
 };
 
-struct Builtin {
+// A controller of the builtin planners, the field it trains on and the player it shows flights in.
+class Controlled : public ::testing::Test {
+ protected:
+  Controlled() { register_builtin_planners(planners); }
+
   PlannerRegistry planners;
-  Builtin() { register_builtin_planners(planners); }
+  TrainingController c{planners};
+  const std::shared_ptr<const Field> field = small_field();
+  EpisodePlayer player;
 };
 
-TEST(TrainingController, ATrainingThatEndsIsMeasuredShownAndCompared) {
-  Builtin registry;
-  TrainingController c(registry.planners);
-  const auto field = small_field();
-  EpisodePlayer player;
+TEST_F(Controlled, ATrainingThatEndsIsMeasuredShownAndCompared) {
   EXPECT_FALSE(c.start(field, qlearning(300)));
   EXPECT_TRUE(c.trained_on(field));
   EXPECT_FALSE(c.trained_on(small_field())) << "another field, however alike";
@@ -80,10 +79,7 @@ TEST(TrainingController, ATrainingThatEndsIsMeasuredShownAndCompared) {
   EXPECT_EQ(c.comparison().results().size(), 1u);
 }
 
-TEST(TrainingController, ATrainingOfAnotherFieldIsNeitherShownNorCompared) {
-  Builtin registry;
-  TrainingController c(registry.planners);
-  EpisodePlayer player;
+TEST_F(Controlled, ATrainingOfAnotherFieldIsNeitherShownNorCompared) {
   ASSERT_FALSE(c.start(small_field(), qlearning(200)));
   const auto edited = small_field();
   const auto deadline = std::chrono::steady_clock::now() + 60s;
@@ -97,11 +93,7 @@ TEST(TrainingController, ATrainingOfAnotherFieldIsNeitherShownNorCompared) {
   EXPECT_FALSE(c.has_planner_to_save(edited));
 }
 
-TEST(TrainingController, APlayerDrivenByTheUserNoLongerFollowsTheLiveFlight) {
-  Builtin registry;
-  TrainingController c(registry.planners);
-  const auto field = small_field();
-  EpisodePlayer player;
+TEST_F(Controlled, APlayerDrivenByTheUserNoLongerFollowsTheLiveFlight) {
   ASSERT_FALSE(c.start(field, qlearning(100000000)));
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (player.empty() && std::chrono::steady_clock::now() < deadline) {
@@ -123,9 +115,7 @@ TEST(TrainingController, APlayerDrivenByTheUserNoLongerFollowsTheLiveFlight) {
   EXPECT_EQ(player.source(), "qlearning (paper)") << "the final flight is shown all the same";
 }
 
-TEST(TrainingController, ABadRequestIsRefusedWithItsReason) {
-  Builtin registry;
-  TrainingController c(registry.planners);
+TEST_F(Controlled, ABadRequestIsRefusedWithItsReason) {
   TrainingRequest bad = qlearning(10);
   bad.planner = "no-such-planner";
   const std::optional<std::string> problem = c.start(small_field(), bad);
@@ -135,38 +125,20 @@ TEST(TrainingController, ABadRequestIsRefusedWithItsReason) {
   EXPECT_EQ(c.state(), TrainingState::Idle);
 }
 
-// Lands at once, or throws in train() when asked to fail.
-class InstantPlanner final : public Planner {
- public:
-  InstantPlanner(std::shared_ptr<const Field> field, bool fail) : Planner(std::move(field), 0), fail_(fail) {}
-  std::string_view name() const override { return "instant"; }
-  void train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) override {
-    if (fail_) throw std::runtime_error("instant failure");
-    TrainingRecord r;
-    r.episode = 1;
-    records_.push_back(r);
-    progress({1, 1, 0, &records_.back()});
+// Scripted planners of ten trivial episodes, in this order; the one named "failing" throws in its first.
+PlannerRegistry scripted_planners(std::initializer_list<std::string> names) {
+  PlannerRegistry planners;
+  for (const std::string& name : names) {
+    const bool fail = name == "failing";
+    planners.add({name, "lands", {"only"}, [fail](std::shared_ptr<const Field> f, auto, auto) {
+                    return std::make_unique<ScriptedPlanner>(std::move(f), nullptr, fail ? 0 : kEndless);
+                  }});
   }
-  Action act(const EpisodeState&) const override { return Action::Land; }
-  Inspection inspect(const EpisodeState&) const override { return {}; }
-  nlohmann::json save() const override { return {}; }
-  void load(const nlohmann::json&) override {}
-
- private:
-  bool fail_;
-};
-
-PlannerInfo instant(std::string name, bool fail) {
-  return {std::move(name), "lands", {"only"}, [fail](std::shared_ptr<const Field> f, auto, auto) {
-            return std::make_unique<InstantPlanner>(std::move(f), fail);
-          }};
+  return planners;
 }
 
 TEST(TrainingController, CompareAllTrainsEveryPlannerInTurn) {
-  PlannerRegistry planners;
-  planners.add(instant("first", false));
-  planners.add(instant("second", false));
-  planners.add(instant("third", false));
+  const PlannerRegistry planners = scripted_planners({"first", "second", "third"});
   TrainingController c(planners);
   const auto field = small_field();
   EpisodePlayer player;
@@ -187,9 +159,7 @@ TEST(TrainingController, CompareAllTrainsEveryPlannerInTurn) {
 }
 
 TEST(TrainingController, AFailureIsReportedAndEndsTheQueue) {
-  PlannerRegistry planners;
-  planners.add(instant("failing", true));
-  planners.add(instant("after", false));
+  const PlannerRegistry planners = scripted_planners({"failing", "after"});
   TrainingController c(planners);
   const auto field = small_field();
   EpisodePlayer player;
@@ -197,26 +167,20 @@ TEST(TrainingController, AFailureIsReportedAndEndsTheQueue) {
   Updates u;
   ASSERT_TRUE(u.until_reported(c, field, player));
   EXPECT_TRUE(u.news.back().error);
-  EXPECT_EQ(u.news.back().message, "training failed: instant failure");
+  EXPECT_EQ(u.news.back().message, "training failed: scripted failure");
   EXPECT_EQ(c.queued(), 0u);
   EXPECT_TRUE(c.comparison().results().empty());
 }
 
 TEST(TrainingController, StopForgetsTheQueue) {
-  PlannerRegistry planners;
-  planners.add(instant("first", false));
-  planners.add(instant("second", false));
+  const PlannerRegistry planners = scripted_planners({"first", "second"});
   TrainingController c(planners);
   ASSERT_FALSE(c.start_all(small_field(), 1, 5));
   c.stop();
   EXPECT_EQ(c.queued(), 0u);
 }
 
-TEST(TrainingController, HandsOverTheSessionsInspectionOnce) {
-  Builtin registry;
-  TrainingController c(registry.planners);
-  const auto field = small_field();
-  EpisodePlayer player;
+TEST_F(Controlled, HandsOverTheSessionsInspectionOnce) {
   ASSERT_FALSE(c.start(field, qlearning(50)));
   Updates u;
   ASSERT_TRUE(u.until_reported(c, field, player));
