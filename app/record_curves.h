@@ -23,6 +23,7 @@ class RecordCurves {
 
  private:
   render::CurveTable table_;
+  std::size_t extra_columns_ = 0;
 };
 
 }  // namespace farlab::app

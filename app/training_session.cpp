@@ -46,10 +46,11 @@ TrainingSession::~TrainingSession() { discard(); }
 void TrainingSession::start(std::shared_ptr<const Field> field, const TrainingRequest& request) {
   if (!field) throw std::invalid_argument("training needs a field");
   // Everything that can reject the request comes before the running session is touched.
-  std::unique_ptr<Planner> planner = registry_->make(request.planner, field, request.seed, request.preset);
-  for (const auto& [name, value] : request.parameters) planner->parameters().set(name, value);
+  PlannerValues values = registry_->at(request.planner).values(request.preset);
+  for (const auto& [name, value] : request.parameters) values.set(name, value);
+  std::unique_ptr<Planner> planner = registry_->make(field, values, request.seed);
   TrainingRequest started = request;
-  if (started.preset.empty()) started.preset = registry_->find(request.planner)->presets.front();
+  started.preset = planner->preset();
 
   discard();
   {

@@ -153,13 +153,10 @@ std::unique_ptr<Prepared> prepare(const ExperimentOptions& o, const PlannerRegis
   m.jobs_planned = p->planned;
   m.jobs_before = p->already_done;
   const JobSpec first = plan_jobs(p->plan).front();
-  const auto field = std::make_shared<const Field>(job_scenario(first));
-  m.environment = scenario_to_json(field->scenario())["params"];
-  for (const PlannerChoice& c : p->plan.planners) {
-    const auto planner = registry.make(c.planner, field, p->plan.first_seed, c.preset);
-    if (planner->parameters().find("threads")) planner->parameters().set("threads", "1");
-    m.planners.push_back({c, p->plan.budgets.of(c.planner, c.preset), planner->parameters().to_json()});
-  }
+  m.environment = scenario_to_json(job_scenario(first))["params"];
+  for (const PlannerChoice& c : p->plan.planners)
+    m.planners.push_back(
+        {c, p->plan.budgets.of(c.planner, c.preset), job_values(registry, c.planner, c.preset).to_json()});
   p->previous_manifest = read_previous_manifest(p->folder / "manifest.json");
   return p;
 }
@@ -170,13 +167,12 @@ void write_manifest(const Prepared& p) {
 
 }  // namespace
 
-ExperimentOutcome run_experiment(const ExperimentOptions& o, const ExperimentHooks& hooks) {
+ExperimentOutcome run_experiment(const ExperimentOptions& o, const PlannerRegistry& registry,
+                                 const ExperimentHooks& hooks) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   if (o.jobs < 0) throw std::invalid_argument(fmt::format("--jobs {}: must be 1 or more (0: every core)", o.jobs));
   const int threads = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
   std::unique_ptr<ProcessGroup> group = join_process_group(threads);
   const int rank = group->rank();
   const std::string host = this_process(threads).host;

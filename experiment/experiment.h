@@ -51,6 +51,7 @@ struct ExperimentOutcome {
 // finished job's line to DIR/results.jsonl, then writes the report and DIR/manifest.json.
 // Throws std::invalid_argument for bad options (naming the flag), FileError for a bad
 // results.jsonl, std::runtime_error when a job fails (after the report of what finished).
-ExperimentOutcome run_experiment(const ExperimentOptions& options, const ExperimentHooks& hooks);
+ExperimentOutcome run_experiment(const ExperimentOptions& options, const PlannerRegistry& registry,
+                                 const ExperimentHooks& hooks);
 
 }  // namespace farlab::experiment

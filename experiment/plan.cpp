@@ -88,9 +88,10 @@ std::vector<PlannerChoice> choose_planners(const PlannerRegistry& registry, cons
           fmt::format("--preset-of {}: unknown planner {} (known: {})", text, c.planner, known()));
     if (std::find(names.begin(), names.end(), c.planner) == names.end())
       throw std::invalid_argument(fmt::format("--preset-of {}: {} is not one of --planners", text, c.planner));
-    if (std::find(info->presets.begin(), info->presets.end(), c.preset) == info->presets.end()) {
+    if (std::none_of(info->presets.begin(), info->presets.end(),
+                     [&](const PlannerPreset& p) { return p.name == c.preset; })) {
       std::string presets;
-      for (const std::string& p : info->presets) presets += (presets.empty() ? "" : ", ") + p;
+      for (const PlannerPreset& p : info->presets) presets += (presets.empty() ? "" : ", ") + p.name;
       throw std::invalid_argument(
           fmt::format("--preset-of {}: {} has no preset {} (presets: {})", text, c.planner, c.preset, presets));
     }
@@ -107,7 +108,7 @@ std::vector<PlannerChoice> choose_planners(const PlannerRegistry& registry, cons
         out.push_back(c);
         any = true;
       }
-    if (!any) out.push_back({name, registry.find(name)->presets.front()});
+    if (!any) out.push_back({name, registry.find(name)->presets.front().name});
   }
   return out;
 }

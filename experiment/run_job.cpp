@@ -7,11 +7,17 @@
 
 namespace farlab::experiment {
 
+PlannerValues job_values(const PlannerRegistry& registry, std::string_view planner, std::string_view preset) {
+  PlannerValues values = registry.at(planner).values(preset);
+  if (values.has("threads")) values.set("threads", ParameterValue(1));
+  return values;
+}
+
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
                                     std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
-  const std::unique_ptr<Planner> planner = registry.make(job.id.planner, field, job.id.seed, job.id.planner_preset);
-  if (planner->parameters().find("threads")) planner->parameters().set("threads", "1");
+  const std::unique_ptr<Planner> planner =
+      registry.make(field, job_values(registry, job.id.planner, job.id.planner_preset), job.id.seed);
 
   const auto start = std::chrono::steady_clock::now();
   planner->train(job.budget, {}, stop);

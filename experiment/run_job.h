@@ -10,9 +10,13 @@
 
 namespace farlab::experiment {
 
-// Runs one job: builds its field, makes its planner seeded with the job's seed, trains it within
-// the budget on this thread alone (a planner's own `threads` parameter, if it has one, is set to
-// 1: the experiment's parallelism is one job per worker), and flies one greedy episode. The same
+// The values a job's planner runs with: its preset's, on this thread alone (a planner's own
+// `threads` parameter, if it has one, is 1: the experiment's parallelism is one job per worker).
+// Throws std::invalid_argument for an unknown planner or preset.
+PlannerValues job_values(const PlannerRegistry& registry, std::string_view planner, std::string_view preset);
+
+// Runs one job: builds its field, makes its planner with job_values() seeded with the job's seed,
+// trains it within the budget, and flies one greedy episode. The same
 // job gives the same record on every run, but for train_seconds. Nothing when `stop` was requested:
 // a planner cut short is not the job's result.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,

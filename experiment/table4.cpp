@@ -45,7 +45,8 @@ RowKey row_key(const ResultRecord& r, const PlannerRegistry& registry) {
     if (planners[i].name != r.id.planner) continue;
     k.planner_rank = static_cast<int>(i);
     const auto& presets = planners[i].presets;
-    const auto p = std::find(presets.begin(), presets.end(), r.id.planner_preset);
+    const auto p = std::find_if(presets.begin(), presets.end(),
+                                [&](const PlannerPreset& preset) { return preset.name == r.id.planner_preset; });
     if (p != presets.end()) k.preset_rank = static_cast<int>(p - presets.begin());
   }
   return k;

@@ -9,6 +9,7 @@
 #include "planners/ddqn/double_q_learner.h"
 #include "planners/ga/ga_planner.h"
 #include "planners/ga/genome_flight.h"
+#include "planners/registry.h"
 #include "sim/generation.h"
 #include "sim/observation.h"
 
@@ -79,7 +80,7 @@ void mlp_forward_backward(benchmark::State& bench, int batch) {
 
 // A2C training (tuned preset) on forest8: environment steps per second, learning included.
 void a2c_steps(benchmark::State& bench) {
-  A2cPlanner planner(forest8_field(), 3, "tuned");
+  A2cPlanner planner(forest8_field(), builtin_values("a2c", "tuned"), 3);
   const long before = planner.environment_steps();
   for (auto _ : bench) planner.train({16, 0}, {}, {});
   bench.counters["steps/s"] =
@@ -90,9 +91,10 @@ void a2c_steps(benchmark::State& bench) {
 // generations (random genomes mostly land at once and would flatter the rate).
 void ga_fitness(benchmark::State& bench) {
   const auto field = forest8_field();
-  GaPlanner ga(field, 4, "tuned");
-  ga.parameters().set("threads", "1");
-  ga.parameters().set("patience", "1000000");
+  PlannerValues values = builtin_values("ga", "tuned");
+  values.set("threads", "1");
+  values.set("patience", "1000000");
+  GaPlanner ga(field, values, 4);
   ga.train({100, 0}, {}, {});
   const nlohmann::json saved = ga.save();
   std::vector<std::vector<Gene>> population;
@@ -144,6 +146,15 @@ void sum_tree_update(benchmark::State& bench, int capacity) {
 }
 
 }  // namespace
+
+PlannerValues builtin_values(std::string_view planner, std::string_view preset) {
+  static const PlannerRegistry registry = [] {
+    PlannerRegistry made;
+    register_builtin_planners(made);
+    return made;
+  }();
+  return registry.at(planner).values(preset);
+}
 
 void register_ddqn_a2c_ga_benchmarks() {
   for (int batch : {64, 512})

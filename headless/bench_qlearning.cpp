@@ -1,5 +1,6 @@
 #include <benchmark/benchmark.h>
 
+#include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
 #include "planners/oracle/oracle_planner.h"
 #include "planners/qlearning/qlearning_planner.h"
@@ -19,7 +20,7 @@ void qlearning_updates(benchmark::State& bench) {
   const auto field = forest8_field();
   long updates = 0;
   for (auto _ : bench) {
-    QLearningPlanner q(field, 1, "tuned");
+    QLearningPlanner q(field, builtin_values("qlearning", "tuned"), 1);
     q.train({20000, 0}, {}, {});
     updates += q.updates();
   }
@@ -30,7 +31,7 @@ void qlearning_updates(benchmark::State& bench) {
 void qlearning_train_forest8(benchmark::State& bench) {
   const auto field = forest8_field();
   for (auto _ : bench) {
-    QLearningPlanner q(field, 1, "tuned");
+    QLearningPlanner q(field, builtin_values("qlearning", "tuned"), 1);
     q.train({}, {}, {});
     bench.counters["states"] = q.table().size();
   }
@@ -44,7 +45,7 @@ void oracle_exact_20_pois(benchmark::State& bench) {
   r.seed = 1;
   const auto field = std::make_shared<const Field>(generate_scenario(r));
   for (auto _ : bench) {
-    OraclePlanner oracle(field, 1, "best");
+    OraclePlanner oracle(field, builtin_values("oracle", "best"), 1);
     oracle.train({}, {}, {});
     bench.counters["exact"] = oracle.exact();
   }
@@ -54,7 +55,7 @@ void oracle_exact_20_pois(benchmark::State& bench) {
 void oracle_heuristic_forest12_64(benchmark::State& bench) {
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest12"), {64, 32, 16}, 1));
   for (auto _ : bench) {
-    OraclePlanner oracle(field, 1, "best");
+    OraclePlanner oracle(field, builtin_values("oracle", "best"), 1);
     oracle.train({}, {}, {});
   }
 }

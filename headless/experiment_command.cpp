@@ -42,9 +42,7 @@ std::string command_line() {
   return out.empty() ? "farlab-headless experiment" : out;
 }
 
-int run_report(const std::string& folder) {
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
+int run_report(const std::string& folder, const PlannerRegistry& registry) {
   const experiment::ReportOutcome report = experiment::write_report(folder, registry);
   for (const std::string& w : report.warnings) fmt::print(stderr, "farlab-headless: warning: {}\n", w);
   for (const auto& f : report.files) fmt::print("wrote {}\n", f.string());
@@ -52,11 +50,13 @@ int run_report(const std::string& folder) {
 }
 
 int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
   if (!flags.report.empty()) {
     for (const CLI::Option* o : sub.get_options())
       if (o->count() > 0 && o->get_name() != "--report")
         throw UsageError(fmt::format("--report DIR stands alone: drop {}", o->get_name()));
-    return run_report(flags.report);
+    return run_report(flags.report, registry);
   }
   experiment::ExperimentOptions o = flags.options;
   o.program = fmt::format("farlab-headless {}", FARLAB_VERSION);
@@ -80,7 +80,7 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
   hooks.warn = [&bar](const std::string& w) { bar.message("farlab-headless: warning: " + w); };
   experiment::ExperimentOutcome outcome;
   try {
-    outcome = experiment::run_experiment(o, hooks);
+    outcome = experiment::run_experiment(o, registry, hooks);
   } catch (const std::invalid_argument& e) {
     bar.finish();
     throw UsageError(e.what());

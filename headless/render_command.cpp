@@ -42,25 +42,26 @@ void check_overlay_flags(const RenderOptions& o) {
 }
 
 // What the planner offers to draw for the visited set after `step` steps of the episode.
-render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in,
-                                    std::shared_ptr<const Field> field) {
+CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in, std::shared_ptr<const Field> field) {
   const int steps = static_cast<int>(in.actions.size());
   if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
   const EpisodeState state =
       replay(*field, std::span<const Action>(in.actions).first(static_cast<std::size_t>(std::max(o.step, 0))))
           .final_state;
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
   std::unique_ptr<Planner> planner;
   try {
-    planner = read_planner_file(o.planner_state, field);
+    planner = read_planner_file(o.planner_state, field, registry);
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--planner-state {}: {}", o.planner_state, e.what()));
   }
-  Inspection seen = planner->inspect(state);
-  render::CellOverlay overlay;
+  CellOverlay seen = planner->inspect(state);
+  CellOverlay overlay;
   bool any = false;
   if (o.overlay == "policy") {
-    overlay.arrows = std::move(seen.greedy);
-    any = std::any_of(overlay.arrows.begin(), overlay.arrows.end(), [](const auto& a) { return a.has_value(); });
+    overlay.greedy = std::move(seen.greedy);
+    any = std::any_of(overlay.greedy.begin(), overlay.greedy.end(), [](const auto& a) { return a.has_value(); });
   } else {
     overlay.value = std::move(seen.value);
     any = render::value_range(overlay).has_value();

@@ -32,6 +32,7 @@ struct TrainOptions {
   std::string out;
   bool save_planner = false;
   bool list = false;
+  bool describe = false;
 };
 
 volatile std::sig_atomic_t interrupted = 0;
@@ -51,17 +52,44 @@ std::string utc_now() {
 int list_planners(const PlannerRegistry& registry) {
   for (const PlannerInfo& p : registry.all()) {
     std::string presets;
-    for (const std::string& name : p.presets) presets += (presets.empty() ? "" : ", ") + name;
-    fmt::print("{:<10} {}\n{:<10} presets: {} (default {})\n", p.name, p.description, "", presets, p.presets.front());
+    for (const PlannerPreset& preset : p.presets) presets += (presets.empty() ? "" : ", ") + preset.name;
+    fmt::print("{:<10} {}\n{:<10} presets: {} (default {})\n", p.name, p.description, "", presets,
+               p.presets.front().name);
   }
   return 0;
+}
+
+// The values --planner, --preset and --set ask for.
+PlannerValues resolve_values(const PlannerRegistry& registry, const TrainOptions& o) {
+  try {
+    PlannerValues values = registry.at(o.planner).values(o.preset);
+    for (const std::string& s : o.settings) values.set_assignment(s);
+    return values;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+// The values as --describe prints them: what a run with these flags would train with.
+nlohmann::ordered_json describe(const PlannerValues& values) {
+  nlohmann::ordered_json j;
+  j["planner"] = values.planner();
+  j["preset"] = values.preset();
+  j["values"] = values.to_json();
+  return j;
 }
 
 int run_train(const TrainOptions& o) {
   PlannerRegistry registry;
   register_builtin_planners(registry);
   if (o.list) return list_planners(registry);
-  if (o.scenario.empty() || o.out.empty()) throw UsageError("train needs --scenario FILE and --out DIR (or --list)");
+  const PlannerValues values = resolve_values(registry, o);
+  if (o.describe) {
+    fmt::print("{}", to_file_text(describe(values)));
+    return 0;
+  }
+  if (o.scenario.empty() || o.out.empty())
+    throw UsageError("train needs --scenario FILE and --out DIR (or --list, or --describe)");
   namespace fs = std::filesystem;
   const fs::path out = o.out;
   const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
@@ -70,14 +98,7 @@ int run_train(const TrainOptions& o) {
   if (fs::exists(out) && !fs::is_directory(out)) throw UsageError(fmt::format("--out {}: is not a folder", o.out));
 
   const auto field = std::make_shared<const Field>(read_scenario_file(o.scenario));
-  std::unique_ptr<Planner> planner;
-  try {
-    planner = registry.make(o.planner, field, o.seed, o.preset);
-    for (const std::string& s : o.settings) planner->parameters().set_assignment(s);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  const std::string preset = o.preset.empty() ? registry.find(o.planner)->presets.front() : o.preset;
+  const std::unique_ptr<Planner> planner = registry.make(field, values, o.seed);
 
   interrupted = 0;
   std::signal(SIGINT, on_interrupt);
@@ -104,14 +125,14 @@ int run_train(const TrainOptions& o) {
   const nlohmann::json summary = planner->summary();
   for (const auto& [key, value] : summary.items()) metrics[key] = value;
   write_file_atomically(out / "metrics.json", to_file_text(metrics));
-  if (o.save_planner) write_file_atomically(out / "planner.json", planner_file_text(*planner, preset));
+  if (o.save_planner) write_file_atomically(out / "planner.json", planner_file_text(*planner));
 
   nlohmann::ordered_json run;
   run["format"] = "farlab-run/1";
   run["program"] = fmt::format("farlab-headless {}", FARLAB_VERSION);
   run["planner"] = planner->name();
-  run["preset"] = preset;
-  run["parameters"] = planner->parameters().to_json();
+  run["preset"] = planner->preset();
+  run["parameters"] = planner->values().to_json();
   run["seed"] = o.seed;
   run["scenario"] = {{"file", o.scenario}, {"name", field->scenario().name}};
   run["budget"] = {{"episodes", o.episodes}, {"seconds", o.seconds}};
@@ -125,7 +146,7 @@ int run_train(const TrainOptions& o) {
   fmt::print(
       "{} ({}) on {}: CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {}  returned {}  reward {:.4f}  [{:.2f} s, {} "
       "episodes{}]\n",
-      planner->name(), preset, field->scenario().name, m.coverage, m.safety, m.energy, m.steps,
+      planner->name(), planner->preset(), field->scenario().name, m.coverage, m.safety, m.energy, m.steps,
       m.returned ? "yes" : "no", m.reward, wall, planner->records().size(),
       stop.stop_requested() ? ", stopped early" : "");
   return 0;
@@ -149,6 +170,9 @@ void add_train_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--out", o->out, "run folder to write (created if missing)");
   sub->add_flag("--save-planner", o->save_planner, "also write planner.json, the trained planner (may be large)");
   sub->add_flag("--list", o->list, "list the planners and their presets");
+  sub->add_flag("--describe", o->describe,
+                "print the parameters --planner, --preset and --set resolve to, as JSON, and train nothing "
+                "(needs no --scenario)");
   sub->callback([o, &run] { run = [o] { return run_train(*o); }; });
 }
 

@@ -26,12 +26,21 @@ ActionMask::ActionMask(const Field& field, bool enabled) : bits_(field.cell_coun
 
 int ActionMask::count(int cell) const { return std::popcount(static_cast<unsigned>(bits_[cell])); }
 
-Action best_allowed(const float* values, std::uint8_t allowed) {
+namespace {
+
+template <typename Real>
+Action best_of(const Real* values, std::uint8_t allowed) {
   int best = -1;
   for (int a = 0; a < kActionCount; ++a)
     if (((allowed >> a) & 1u) && (best < 0 || values[a] > values[best])) best = a;
   return static_cast<Action>(best);
 }
+
+}  // namespace
+
+Action best_allowed(const float* values, std::uint8_t allowed) { return best_of(values, allowed); }
+
+Action best_allowed(const double* values, std::uint8_t allowed) { return best_of(values, allowed); }
 
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng) {
   auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(mask.count(cell))));

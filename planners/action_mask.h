@@ -28,6 +28,7 @@ class ActionMask {
 
 // The allowed action with the largest value (the first on ties): greedy Q or policy.
 Action best_allowed(const float* values, std::uint8_t allowed);
+Action best_allowed(const double* values, std::uint8_t allowed);
 
 // One of the allowed actions of a cell, uniformly (one Rng draw).
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng);

@@ -7,32 +7,35 @@
 
 namespace farlab {
 
+namespace {
+
+// The registry entry of a planner class whose parameters are `schema`.
+template <typename Made, typename Params>
+PlannerInfo entry(std::string name, std::string description, const ParameterSchema<Params>& schema,
+                  std::vector<PlannerPreset> presets) {
+  return {std::move(name), std::move(description), schema.spec(), std::move(presets),
+          [](std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed) {
+            return std::make_unique<Made>(std::move(field), values, seed);
+          }};
+}
+
+}  // namespace
+
 void register_builtin_planners(PlannerRegistry& registry) {
-  registry.add({"qlearning", "the paper's method: tabular Q-learning over (UAV cell, visited PoIs), Eq. 15",
-                QLearningPlanner::presets(),
-                [](std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset) {
-                  return std::make_unique<QLearningPlanner>(std::move(field), seed, preset);
-                }});
-  registry.add({"ddqn", "Double DQN with prioritized experience replay (Algorithm 2, Eqs. 16-19, Table V)",
-                DdqnPlanner::presets(),
-                [](std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset) {
-                  return std::make_unique<DdqnPlanner>(std::move(field), seed, preset);
-                }});
-  registry.add({"a2c", "advantage actor-critic, lockstep episodes and n-step returns (Eqs. 20-21)",
-                A2cPlanner::presets(),
-                [](std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset) {
-                  return std::make_unique<A2cPlanner>(std::move(field), seed, preset);
-                }});
-  registry.add({"ga", "genetic algorithm over action sequences, the episode's reward as fitness (Sec. IV-D)",
-                GaPlanner::presets(),
-                [](std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset) {
-                  return std::make_unique<GaPlanner>(std::move(field), seed, preset);
-                }});
-  registry.add({"oracle", "full-knowledge route planner: the most PoIs that still land, least energy (the ceiling)",
-                OraclePlanner::presets(),
-                [](std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset) {
-                  return std::make_unique<OraclePlanner>(std::move(field), seed, preset);
-                }});
+  registry.add(entry<QLearningPlanner>("qlearning",
+                                       "the paper's method: tabular Q-learning over (UAV cell, visited PoIs), Eq. 15",
+                                       qlearning_parameters(), qlearning_presets()));
+  registry.add(entry<DdqnPlanner>("ddqn",
+                                  "Double DQN with prioritized experience replay (Algorithm 2, Eqs. 16-19, Table V)",
+                                  ddqn_parameters(), ddqn_presets()));
+  registry.add(entry<A2cPlanner>("a2c", "advantage actor-critic, lockstep episodes and n-step returns (Eqs. 20-21)",
+                                 a2c_parameters(), a2c_presets()));
+  registry.add(entry<GaPlanner>("ga",
+                                "genetic algorithm over action sequences, the episode's reward as fitness (Sec. IV-D)",
+                                ga_parameters(), ga_presets()));
+  registry.add(entry<OraclePlanner>(
+      "oracle", "full-knowledge route planner: the most PoIs that still land, least energy (the ceiling)",
+      oracle_parameters(), oracle_presets()));
 }
 
 }  // namespace farlab

@@ -16,9 +16,9 @@ std::vector<Action> greedy_actions(const Planner& planner) {
   return actions;
 }
 
-Inspection inspect_actions(const Field& field, const EpisodeState& state,
-                           const std::function<Action(const EpisodeState&)>& act) {
-  Inspection out;
+CellOverlay inspect_actions(const Field& field, const EpisodeState& state,
+                            const std::function<Action(const EpisodeState&)>& act) {
+  CellOverlay out;
   out.greedy.resize(field.cell_count());
   out.value.assign(field.cell_count(), std::numeric_limits<double>::quiet_NaN());
   for (int cell = 0; cell < field.cell_count(); ++cell) {

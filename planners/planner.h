@@ -12,7 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "planners/parameter_table.h"
+#include "planners/parameter_spec.h"
+#include "sim/cell_overlay.h"
 #include "sim/metrics.h"
 
 namespace farlab {
@@ -46,27 +47,20 @@ struct TrainingProgress {
 };
 using ProgressCallback = std::function<void(const TrainingProgress&)>;
 
-// What a learner offers to draw for one visited set: per cell, the greedy action and its
-// value (NaN and nothing where the planner knows no value).
-struct Inspection {
-  std::vector<std::optional<Action>> greedy;
-  std::vector<double> value;
-};
-
-// One planner of one field: trains, then flies greedily. Planners own their random
-// generators, seeded at construction; the same seed gives the same results exactly.
+// One planner of one field, made from complete values of its kind (PlannerInfo::make) and never
+// reshaped after: trains, then flies greedily. Planners own their random generators, seeded at
+// construction; the same seed gives the same results exactly.
 class Planner {
  public:
   virtual ~Planner() = default;
-  // The parameter table points into the planner: it never moves.
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
   virtual std::string_view name() const = 0;
   const Field& field() const { return *field_; }
-  // The planner's knobs by name (SPEC-style names, documented defaults).
-  ParameterTable& parameters() { return parameters_; }
-  const ParameterTable& parameters() const { return parameters_; }
+  // The values it was made with, and the preset they started from.
+  const PlannerValues& values() const { return values_; }
+  const std::string& preset() const { return values_.preset(); }
 
   // Learns the field until the budget is spent or `stop` is requested; results so far are kept
   // and training may be resumed by calling again.
@@ -74,11 +68,12 @@ class Planner {
   // The greedy (no exploration) action in a state of this field.
   virtual Action act(const EpisodeState& state) const = 0;
   // Values and greedy actions for drawing; empty vectors when the planner has none.
-  virtual Inspection inspect(const EpisodeState& state) const = 0;
+  virtual CellOverlay inspect(const EpisodeState& state) const = 0;
 
   // Everything needed to act as trained, and to continue training, as JSON.
   virtual nlohmann::json save() const = 0;
-  // Restores what save() wrote; throws std::invalid_argument on data of another planner or field.
+  // Restores what save() wrote; throws std::invalid_argument on data of another planner or
+  // field, or saved with other values (read them first: PlannerValues::from_json).
   virtual void load(const nlohmann::json& saved) = 0;
 
   // Facts about the trained planner worth reporting beside its metrics (the oracle: "exact").
@@ -89,11 +84,15 @@ class Planner {
   const std::vector<TrainingRecord>& records() const { return records_; }
 
  protected:
-  Planner(std::shared_ptr<const Field> field, std::uint64_t seed) : field_(std::move(field)), seed_(seed) {}
+  Planner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed)
+      : field_(std::move(field)), values_(std::move(values)), seed_(seed) {}
+  // Throws std::invalid_argument unless `saved` holds this planner's name and values (save()'s
+  // "planner" and "parameters").
+  void check_saved(const nlohmann::json& saved) const;
 
   std::shared_ptr<const Field> field_;
+  PlannerValues values_;
   std::uint64_t seed_;
-  ParameterTable parameters_;
   std::vector<TrainingRecord> records_;
 };
 
@@ -102,7 +101,7 @@ std::vector<Action> greedy_actions(const Planner& planner);
 
 // The inspection of a planner that knows actions but no values (routes, flights): per free cell
 // the action `act` takes with the UAV moved there and the same PoIs visited; values all NaN.
-Inspection inspect_actions(const Field& field, const EpisodeState& state,
-                           const std::function<Action(const EpisodeState&)>& act);
+CellOverlay inspect_actions(const Field& field, const EpisodeState& state,
+                            const std::function<Action(const EpisodeState&)>& act);
 
 }  // namespace farlab

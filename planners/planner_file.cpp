@@ -4,7 +4,6 @@
 
 #include <stdexcept>
 
-#include "planners/registry.h"
 #include "sim/file_error.h"
 #include "sim/json_reader.h"
 #include "sim/scenario_file.h"
@@ -17,17 +16,18 @@ constexpr std::string_view kFormat = "farlab-planner/1";
 
 }  // namespace
 
-std::string planner_file_text(const Planner& planner, std::string_view preset) {
+std::string planner_file_text(const Planner& planner) {
   nlohmann::ordered_json file;
   file["format"] = kFormat;
   file["planner"] = planner.name();
-  file["preset"] = preset;
+  file["preset"] = planner.preset();
   file["scenario"] = scenario_to_json(planner.field().scenario());
   file["state"] = planner.save();
   return file.dump();
 }
 
-std::unique_ptr<Planner> read_planner_file(const std::filesystem::path& path, std::shared_ptr<const Field> field) {
+std::unique_ptr<Planner> read_planner_file(const std::filesystem::path& path, std::shared_ptr<const Field> field,
+                                           const PlannerRegistry& registry) {
   const std::string source = path.string();
   const nlohmann::json saved = parse_json_text(read_file_bytes(path), source);
   const JsonField root(saved, source);
@@ -43,15 +43,17 @@ std::unique_ptr<Planner> read_planner_file(const std::filesystem::path& path, st
             ? fmt::format("trained on another version of scenario {} (its cells or parameters differ)", drawn)
             : fmt::format("trained on scenario {}, not on {}", trained_on.name, drawn));
   }
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
-  std::unique_ptr<Planner> planner = registry.make(name, std::move(field), 0, preset);
+  const nlohmann::json& state = root.member("state").json();
   try {
-    planner->load(root.member("state").json());
+    // The values the state was saved with; without any, load() names what is wrong with it.
+    PlannerValues values = registry.at(name).values(preset);
+    if (state.is_object() && state.contains("parameters")) values.from_json(state["parameters"]);
+    std::unique_ptr<Planner> planner = registry.make(std::move(field), values, 0);
+    planner->load(state);
+    return planner;
   } catch (const nlohmann::json::exception& e) {
     throw FileError(source, "state", fmt::format("not a saved {} planner ({})", name, e.what()));
   }
-  return planner;
 }
 
 }  // namespace farlab

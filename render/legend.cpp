@@ -149,7 +149,7 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
     items.push_back({LegendSymbol::Path, "Path, step 0 \u2192 " + std::to_string(scene.path_steps)});
   if (!scene.collisions.empty()) items.push_back({LegendSymbol::Collision, "Collision"});
   if (scene.uav) items.push_back({LegendSymbol::Uav, "UAV"});
-  if (scene.overlay && !scene.overlay->arrows.empty()) items.push_back({LegendSymbol::GreedyArrow, "Greedy action"});
+  if (scene.overlay && !scene.overlay->greedy.empty()) items.push_back({LegendSymbol::GreedyArrow, "Greedy action"});
   if (scene.overlay)
     if (const auto range = value_range(*scene.overlay)) {
       char text[96];

@@ -57,12 +57,12 @@ void draw_value_heat(ImDrawList* dl, const FieldView& v, const Field& field, con
 void draw_greedy_arrows(ImDrawList* dl, const FieldView& v, const Field& field, const CellOverlay& overlay) {
   const ImU32 color = im(palette::kArrow);
   const float t = std::max(1.5f, 0.045f * v.cell);
-  for (int i = 0; i < std::min<int>(field.cell_count(), static_cast<int>(overlay.arrows.size())); ++i) {
-    if (!overlay.arrows[i] || field.blocked(i)) continue;
+  for (int i = 0; i < std::min<int>(field.cell_count(), static_cast<int>(overlay.greedy.size())); ++i) {
+    if (!overlay.greedy[i] || field.blocked(i)) continue;
     const Cell c = field.cell(i);
     const ImVec2 centre = v.centre(c);
-    const int a = static_cast<int>(*overlay.arrows[i]);
-    if (*overlay.arrows[i] == Action::Land) {
+    const int a = static_cast<int>(*overlay.greedy[i]);
+    if (*overlay.greedy[i] == Action::Land) {
       dl->AddCircle(centre, 0.16f * v.cell, color, 24, t);
       dl->AddCircleFilled(centre, 0.06f * v.cell, color, 12);
       continue;

@@ -8,18 +8,11 @@
 
 #include "render/field_view.h"
 #include "render/fonts.h"
+#include "sim/cell_overlay.h"
 #include "sim/field.h"
 #include "sim/trajectory.h"
 
 namespace farlab::render {
-
-// What a learner offers to draw, per cell (Field::index): the greedy action, none where it has
-// none, and its value, NaN where unknown. Either may be empty. Plain data so that render does
-// not depend on planners: the caller converts Planner::inspect's result.
-struct CellOverlay {
-  std::vector<std::optional<Action>> arrows;
-  std::vector<double> value;
-};
 
 // The UAV, on `from`, tried to fly into the fire or obstacle cell `into` at `step`.
 struct CollisionMark {

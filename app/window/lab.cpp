@@ -50,9 +50,9 @@ Lab::Lab(Settings settings, std::filesystem::path settings_file, const render::F
     if (registry_.all()[i].name == settings_.planner) planner = static_cast<int>(i);
   }
   int preset = 0;
-  const std::vector<std::string>& presets_of = registry_.all()[planner].presets;
+  const std::vector<PlannerPreset>& presets_of = registry_.all()[planner].presets;
   for (std::size_t i = 0; i < presets_of.size(); ++i) {
-    if (presets_of[i] == settings_.planner_preset) preset = static_cast<int>(i);
+    if (presets_of[i].name == settings_.planner_preset) preset = static_cast<int>(i);
   }
   choose_planner(planner, preset);
   saved_revision_ = editor_.revision();
@@ -109,7 +109,7 @@ void Lab::save_settings_now() {
                                                             : "none";
   settings_.playback_speed = player_.speed();
   settings_.planner = registry_.all()[choice_.planner].name;
-  settings_.planner_preset = registry_.all()[choice_.planner].presets[choice_.preset];
+  settings_.planner_preset = registry_.all()[choice_.planner].presets[choice_.preset].name;
   try {
     save_settings(settings_file_, settings_);
   } catch (const std::exception& e) {
@@ -201,8 +201,7 @@ void Lab::save_planner(const std::filesystem::path& path) {
   if (!planner_to_save()) return message("no trained planner of this field to save", true);
   try {
     std::string text;
-    session_.with_planner(
-        [&](const Planner& planner) { text = planner_file_text(planner, session_.request().preset); });
+    session_.with_planner([&](const Planner& planner) { text = planner_file_text(planner); });
     write_file_atomically(path, text);
     remember_folder(path);
     message(fmt::format("saved {} (farlab-headless render --planner-state draws its overlay)", path.string()));
@@ -236,18 +235,14 @@ void Lab::start_video(const std::filesystem::path& path) {
 void Lab::choose_planner(int planner, int preset) {
   choice_.planner = planner;
   choice_.preset = preset;
-  // The parameter texts of the preset, as the planner itself reports them.
+  // The parameter texts of the preset, from the registry's spec.
   const PlannerInfo& info = registry_.all()[planner];
+  const PlannerValues values = info.values(info.presets[preset].name);
   choice_.parameters.clear();
-  try {
-    const auto field = std::make_shared<const Field>(editor_.scenario());
-    const std::unique_ptr<Planner> made = info.make(field, 1, info.presets[preset]);
-    for (const ParameterTable::Entry& e : made->parameters().entries()) {
-      const std::string text = ParameterTable::text(e);
-      choice_.parameters.push_back({e.name, e.doc, text, text, std::holds_alternative<bool*>(e.value)});
-    }
-  } catch (const std::exception&) {
-    // An invalid field has no planner to ask; Train stays disabled until the field is valid.
+  for (std::size_t i = 0; i < values.spec().size(); ++i) {
+    const ParameterSpec& s = values.spec()[i];
+    const std::string text = PlannerValues::text(values.values()[i]);
+    choice_.parameters.push_back({s.name, s.doc, text, text, std::holds_alternative<bool>(s.default_value)});
   }
 }
 
@@ -275,7 +270,7 @@ void Lab::start_training() {
   const PlannerInfo& info = registry_.all()[choice_.planner];
   TrainingRequest request;
   request.planner = info.name;
-  request.preset = info.presets[choice_.preset];
+  request.preset = info.presets[choice_.preset].name;
   for (const ParameterText& p : choice_.parameters) {
     if (p.text != p.preset_text) request.parameters.emplace_back(p.name, p.text);
   }
@@ -363,10 +358,7 @@ void Lab::refresh_overlay() {
   if (step == overlay_step_ && overlay_ && (!live || now - overlay_time_ < kOverlayRefresh)) return;
   // The planner is asked about the PoIs visited by the step shown.
   const EpisodeState at = player_.empty() ? start_episode(*field_) : player_.state();
-  session_.with_planner([&](const Planner& planner) {
-    const Inspection inspection = planner.inspect(at);
-    overlay_ = render::CellOverlay{inspection.greedy, inspection.value};
-  });
+  session_.with_planner([&](const Planner& planner) { overlay_ = planner.inspect(at); });
   overlay_step_ = step;
   overlay_time_ = now;
 }
@@ -379,7 +371,7 @@ render::SceneFigure Lab::current_figure() const {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
     figure.scene.overlay = overlay_;
     if (overlay_mode_ == OverlayMode::Policy) figure.scene.overlay->value.clear();
-    if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->arrows.clear();
+    if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->greedy.clear();
   }
   return figure;
 }

@@ -145,7 +145,7 @@ class Lab {
   EpisodePlayer player_;
   bool follow_live_ = true;
   OverlayMode overlay_mode_ = OverlayMode::None;
-  std::optional<render::CellOverlay> overlay_;
+  std::optional<CellOverlay> overlay_;
   std::chrono::steady_clock::time_point overlay_time_{};
   int overlay_step_ = -1;
 

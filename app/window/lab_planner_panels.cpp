@@ -54,11 +54,11 @@ void Lab::draw_training_panel() {
     }
     ImGui::EndCombo();
   }
-  const std::vector<std::string>& presets = planners[choice_.planner].presets;
+  const std::vector<PlannerPreset>& presets = planners[choice_.planner].presets;
   ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
-  if (ImGui::BeginCombo("preset", presets[choice_.preset].c_str())) {
+  if (ImGui::BeginCombo("preset", presets[choice_.preset].name.c_str())) {
     for (std::size_t i = 0; i < presets.size(); ++i) {
-      if (ImGui::Selectable(presets[i].c_str(), static_cast<int>(i) == choice_.preset)) {
+      if (ImGui::Selectable(presets[i].name.c_str(), static_cast<int>(i) == choice_.preset)) {
         choose_planner(choice_.planner, static_cast<int>(i));
       }
     }

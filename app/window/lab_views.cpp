@@ -106,8 +106,8 @@ void Lab::draw_field_view() {
     }
     if (overlay_) {
       const int i = field_->index(cell);
-      if (i < static_cast<int>(overlay_->arrows.size()) && overlay_->arrows[i]) {
-        ImGui::Text("greedy action: %s", kActionNames[static_cast<int>(*overlay_->arrows[i])]);
+      if (i < static_cast<int>(overlay_->greedy.size()) && overlay_->greedy[i]) {
+        ImGui::Text("greedy action: %s", kActionNames[static_cast<int>(*overlay_->greedy[i])]);
       }
       if (i < static_cast<int>(overlay_->value.size()) && std::isfinite(overlay_->value[i])) {
         ImGui::Text("value %.3f", overlay_->value[i]);

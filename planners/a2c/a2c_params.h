@@ -1,5 +1,9 @@
 #pragma once
 
+#include <vector>
+
+#include "planners/parameter_schema.h"
+
 namespace farlab {
 
 // The A2C planner's knobs. Defaults are the `tuned` preset; `paper` follows Eqs. 20-21 literally
@@ -19,5 +23,10 @@ struct A2cParams {
   int eval_interval = 10;              // episodes between greedy evaluations for keep_best
   bool keep_best = true;               // act with the policy whose greedy episode earned the most so far
 };
+
+// The A2C parameters by name, with their ranges and docs.
+const ParameterSchema<A2cParams>& a2c_parameters();
+// tuned (the default) and paper.
+std::vector<PlannerPreset> a2c_presets();
 
 }  // namespace farlab

@@ -15,7 +15,6 @@ namespace farlab {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kNoReturn = -std::numeric_limits<double>::infinity();
 
 std::vector<int> network_sizes(const Field& field, const A2cParams& p, int outputs) {
   std::vector<int> sizes{observation_size(field)};
@@ -44,47 +43,15 @@ Action sample(const MaskedSoftmax& pi, std::uint8_t allowed, Rng& rng) {
 
 }  // namespace
 
-A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset)
-    : Planner(std::move(field), seed), rng_(seed), best_return_(kNoReturn) {
-  if (preset == "paper") {
-    // Eqs. 20-21 as written: the one-step TD error as the advantage, one episode at a time, no
-    // entropy bonus or clipping; Table V's learning rate for both networks, Table III's discount.
-    params_.episodes = 5000;  // the paper gives none; one update per step makes these slow
-    params_.actor_learning_rate = 0.6;
-    params_.critic_learning_rate = 0.6;
-    params_.gamma = 0.97;
-    params_.environments = 1;
-    params_.n_steps = 1;
-    params_.entropy_coef = 0;
-    params_.gradient_clip = 0;
-    params_.mask_actions = false;
-    params_.keep_best = false;
-  }
-  A2cParams& p = params_;
-  parameters_.add("episodes", "training episodes when the budget names none", p.episodes, 1, 100000000);
-  parameters_.add("hidden_layers", "hidden ReLU layers of each network", p.hidden_layers, 1, 8);
-  parameters_.add("hidden_units", "width of each hidden layer", p.hidden_units, 1, 4096);
-  parameters_.add("actor_learning_rate", "beta of Eq. 20: the policy network's Adam step", p.actor_learning_rate, 0,
-                  10);
-  parameters_.add("critic_learning_rate", "alpha of Eq. 21: the value network's Adam step", p.critic_learning_rate, 0,
-                  10);
-  parameters_.add("gamma", "discount factor", p.gamma, 0, 1);
-  parameters_.add("environments", "episodes flown in lockstep", p.environments, 1, 1024);
-  parameters_.add("n_steps", "steps per environment per update (n-step returns)", p.n_steps, 1, 1000);
-  parameters_.add("entropy_coef", "weight of the entropy bonus", p.entropy_coef, 0, 100);
-  parameters_.add("gradient_clip", "cap on each network's gradient norm; 0: none", p.gradient_clip, 0, 1e9);
-  parameters_.add("mask_actions", "choose only moves that stay in the field off fire and obstacles, L on the base",
-                  p.mask_actions);
-  parameters_.add("eval_interval", "episodes between greedy evaluations (keep_best)", p.eval_interval, 1, 1000000);
-  parameters_.add("keep_best", "act with the policy whose greedy episode earned the most", p.keep_best);
-  rebuild();
-}
+A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
+    : A2cPlanner(std::move(field), values, seed, a2c_parameters().params(values)) {}
 
-void A2cPlanner::rebuild() {
-  rng_ = Rng(seed_);
-  mask_ = std::make_unique<ActionMask>(field(), params_.mask_actions);
-  actor_ = nn::Mlp(network_sizes(field(), params_, kActionCount));
-  critic_ = nn::Mlp(network_sizes(field(), params_, 1));
+A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed,
+                       A2cParams params)
+    : NetworkPlanner(std::move(field), values, seed, {params.mask_actions, params.keep_best, params.eval_interval}),
+      params_(params),
+      actor_(network_sizes(*field_, params_, kActionCount)),
+      critic_(network_sizes(*field_, params_, 1)) {
   // Small last layers: a near-uniform first policy and values near 0.
   actor_.initialize(rng_, 0.01f);
   critic_.initialize(rng_, 0.01f);
@@ -92,13 +59,9 @@ void A2cPlanner::rebuild() {
   critic_adam_ =
       nn::Adam(critic_.parameter_count(), {.learning_rate = static_cast<float>(params_.critic_learning_rate)});
   policy_ = actor_;
-  best_return_ = kNoReturn;
-  episodes_done_ = 0;
-  steps_ = 0;
-  const int d = observation_size(field()), envs = params_.environments, batch = envs * params_.n_steps;
+  const int d = observation_size(*field_), envs = params_.environments, batch = envs * params_.n_steps;
   step_obs_.resize(envs, d);
   rollout_obs_.resize(batch, d);
-  one_obs_.resize(1, d);
   actor_grad_.resize(batch, kActionCount);
   critic_grad_.resize(batch, 1);
   actions_.assign(batch, Action::Land);
@@ -117,7 +80,7 @@ void A2cPlanner::learn() {
   actor_grad_.setZero();
   float actor_loss = 0, critic_loss = 0, entropy = 0;
   for (int i = 0; i < batch; ++i) {
-    const std::uint8_t allowed = mask_->bits(cells_[i]);
+    const std::uint8_t allowed = mask_.bits(cells_[i]);
     const MaskedSoftmax pi(logits.data() + i * kActionCount, allowed);
     const float advantage = returns_[i] - value(i, 0);  // delta_t, n-step
     const int taken = static_cast<int>(actions_[i]);
@@ -144,30 +107,11 @@ void A2cPlanner::learn() {
   entropy_ = entropy * scale;
 }
 
-double A2cPlanner::evaluate_greedy() {
-  EpisodeState s = start_episode(field());
-  double total = 0;
-  while (!s.done()) {
-    write_row(field(), one_obs_, 0, s);
-    const Action a = best_allowed(actor_.forward(one_obs_, ws_one_).data(), mask_->bits(s.cell));
-    total += step(field(), s, a).reward;
-  }
-  if (params_.keep_best && total >= best_return_) {
-    best_return_ = total;
-    policy_ = actor_;
-  }
-  return total;
-}
-
 void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const auto must_stop = [&] { return stop.stop_requested() || (budget.seconds > 0 && elapsed() >= budget.seconds); };
-  if (!started_) rebuild();  // parameters set since construction take effect
-  started_ = true;
-  actor_adam_.settings().learning_rate = static_cast<float>(params_.actor_learning_rate);
-  critic_adam_.settings().learning_rate = static_cast<float>(params_.critic_learning_rate);
 
   const int envs = params_.environments, n = params_.n_steps;
   const int horizon = episodes_done_ + (budget.episodes > 0 ? budget.episodes : params_.episodes);
@@ -188,7 +132,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
       for (int e = 0; e < envs; ++e) {
         const int i = t * envs + e;
         EpisodeState& s = states[e];
-        const std::uint8_t allowed = mask_->bits(s.cell);
+        const std::uint8_t allowed = mask_.bits(s.cell);
         const Action a = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
         cells_[i] = s.cell;
         actions_[i] = a;
@@ -203,7 +147,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
           rec.episode = ++episodes_done_;
           rec.visited = s.visited_count;
           double greedy = kNaN;
-          evaluated_last = params_.keep_best && rec.episode % params_.eval_interval == 0;
+          evaluated_last = evaluates_after(rec.episode);
           if (evaluated_last) greedy = evaluate_greedy();
           rec.extra = {actor_loss_, critic_loss_, entropy_, greedy};
           records_.push_back(std::move(rec));
@@ -233,77 +177,33 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
     }
     learn();
   }
-  if (trained > 0) {
-    if (!params_.keep_best)
-      policy_ = actor_;
-    else if (!evaluated_last)
-      evaluate_greedy();
-  }
+  finish_training(trained, evaluated_last);
 }
 
-Action A2cPlanner::act(const EpisodeState& state) const {
-  nn::Matrix obs(1, observation_size(field()));
-  write_row(field(), obs, 0, state);
+void A2cPlanner::cell_values(const nn::Matrix& observations, const nn::Matrix&, CellOverlay& overlay) const {
   nn::MlpWorkspace ws;
-  return best_allowed(policy_.forward(obs, ws).data(), mask_->bits(state.cell));
-}
-
-Inspection A2cPlanner::inspect(const EpisodeState& state) const {
-  const Field& f = field();
-  const int cells = f.cell_count();
-  nn::Matrix obs(cells, observation_size(f));
-  for (int cell = 0; cell < cells; ++cell) {
-    EpisodeState there = state;
-    there.cell = cell;
-    write_row(f, obs, cell, there);
-  }
-  nn::MlpWorkspace ws_policy, ws_value;
-  const nn::Matrix& logits = policy_.forward(obs, ws_policy);
-  const nn::Matrix& value = critic_.forward(obs, ws_value);
-  Inspection out;
-  out.greedy.resize(cells);
-  out.value.assign(cells, kNaN);
-  for (int cell = 0; cell < cells; ++cell) {
-    if (f.blocked(cell)) continue;
-    out.greedy[cell] = best_allowed(logits.data() + cell * kActionCount, mask_->bits(cell));
-    out.value[cell] = value(cell, 0);
-  }
-  return out;
+  const nn::Matrix& value = critic_.forward(observations, ws);
+  for (int cell = 0; cell < field().cell_count(); ++cell)
+    if (overlay.greedy[cell]) overlay.value[cell] = value(cell, 0);
 }
 
 nlohmann::json A2cPlanner::save() const {
-  return {{"planner", "a2c"},
-          {"parameters", parameters_.to_json()},
-          {"episodes", episodes_done_},
-          {"steps", steps_},
-          {"best_return", std::isfinite(best_return_) ? nlohmann::json(best_return_) : nlohmann::json()},
-          {"actor", actor_.to_json()},
-          {"critic", critic_.to_json()},
-          {"policy", policy_.to_json()},
-          {"actor_adam", actor_adam_.to_json()},
-          {"critic_adam", critic_adam_.to_json()}};
+  return save_with({{"actor", actor_.to_json()},
+                    {"critic", critic_.to_json()},
+                    {"actor_adam", actor_adam_.to_json()},
+                    {"critic_adam", critic_adam_.to_json()}});
 }
 
 void A2cPlanner::load(const nlohmann::json& saved) {
-  if (!saved.is_object() || saved.value("planner", "") != "a2c") throw std::invalid_argument("a2c: not a saved a2c");
-  parameters_.from_json(saved.at("parameters"));
-  rebuild();
+  load_shared(saved);
   nn::Mlp actor = nn::Mlp::from_json(saved.at("actor"), "a2c.actor");
   nn::Mlp critic = nn::Mlp::from_json(saved.at("critic"), "a2c.critic");
-  nn::Mlp policy = nn::Mlp::from_json(saved.at("policy"), "a2c.policy");
-  if (actor.sizes() != actor_.sizes() || policy.sizes() != actor_.sizes() || critic.sizes() != critic_.sizes())
+  if (actor.sizes() != actor_.sizes() || critic.sizes() != critic_.sizes())
     throw std::invalid_argument("a2c: the saved networks do not fit this field and these parameters");
   actor_ = std::move(actor);
   critic_ = std::move(critic);
-  policy_ = std::move(policy);
   actor_adam_.load_json(saved.at("actor_adam"), "a2c.actor_adam");
   critic_adam_.load_json(saved.at("critic_adam"), "a2c.critic_adam");
-  const nlohmann::json& best = saved.at("best_return");
-  best_return_ = best.is_number() ? best.get<double>() : kNoReturn;
-  episodes_done_ = saved.at("episodes").get<int>();
-  steps_ = saved.at("steps").get<long>();
-  records_.clear();
-  started_ = true;
 }
 
 }  // namespace farlab

@@ -1,12 +1,8 @@
 #pragma once
 
-#include <memory>
-
 #include "planners/a2c/a2c_params.h"
-#include "planners/action_mask.h"
+#include "planners/network_planner.h"
 #include "planners/nn/adam.h"
-#include "planners/nn/mlp.h"
-#include "planners/planner.h"
 
 namespace farlab {
 
@@ -17,14 +13,13 @@ namespace farlab {
 // R_t - V(s_t). Separate actor and critic networks, each with its own Adam and learning rate.
 // Input: the observation planes of SPEC section 4 (sim/observation.h), nothing else.
 // act() is the argmax of the policy over the allowed actions (ActionMask).
-class A2cPlanner final : public Planner {
+class A2cPlanner final : public NetworkPlanner {
  public:
-  A2cPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset);
+  // `values` of a2c_parameters().
+  A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed);
 
   std::string_view name() const override { return "a2c"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
-  Action act(const EpisodeState& state) const override;
-  Inspection inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
   std::vector<std::string> extra_columns() const override {
@@ -32,35 +27,26 @@ class A2cPlanner final : public Planner {
   }
 
   const A2cParams& params() const { return params_; }
-  // Environment steps flown in training so far, over every lockstep episode.
-  long environment_steps() const { return steps_; }
-  // tuned (the default) and paper.
-  static std::vector<std::string> presets() { return {"tuned", "paper"}; }
 
  private:
-  void rebuild();
+  A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed, A2cParams params);
+  const nn::Mlp& trained() const override { return actor_; }
+  // The critic's V of each free cell.
+  void cell_values(const nn::Matrix& observations, const nn::Matrix& scores, CellOverlay& overlay) const override;
   // One update from the rollout buffers (Eqs. 20-21); sets the loss figures.
   void learn();
-  double evaluate_greedy();
 
   A2cParams params_;
-  Rng rng_;
-  std::unique_ptr<ActionMask> mask_;
   nn::Mlp actor_, critic_;  // pi(a|s; theta), V(s; omega)
   nn::Adam actor_adam_, critic_adam_;
-  nn::Mlp policy_;  // the actor act() uses
-  double best_return_;
-  int episodes_done_ = 0;
-  long steps_ = 0;
-  bool started_ = false;
 
   // Rollout buffers, row t * environments + e, reused every update.
-  nn::Matrix step_obs_, rollout_obs_, actor_grad_, critic_grad_, one_obs_;
+  nn::Matrix step_obs_, rollout_obs_, actor_grad_, critic_grad_;
   std::vector<Action> actions_;
   std::vector<float> rewards_, returns_;
   std::vector<std::uint8_t> dones_;
   std::vector<int> cells_;
-  nn::MlpWorkspace ws_step_, ws_bootstrap_, ws_actor_, ws_critic_, ws_one_;
+  nn::MlpWorkspace ws_step_, ws_bootstrap_, ws_actor_, ws_critic_;
   nn::Vector actor_gradient_, critic_gradient_;
   float actor_loss_ = 0, critic_loss_ = 0, entropy_ = 0;
 };

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <vector>
+
+#include "planners/parameter_schema.h"
+
 namespace farlab {
 
 // The DDQN planner's knobs. Defaults are the `tuned` preset; `paper` is Table V where it
@@ -27,5 +31,10 @@ struct DdqnParams {
   int eval_interval = 10;       // episodes between greedy evaluations for keep_best
   bool keep_best = true;        // act with the network whose greedy episode earned the most so far
 };
+
+// The DDQN parameters by name, with their ranges and docs.
+const ParameterSchema<DdqnParams>& ddqn_parameters();
+// tuned (the default) and paper.
+std::vector<PlannerPreset> ddqn_presets();
 
 }  // namespace farlab

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <vector>
+
+#include "planners/parameter_schema.h"
+
 namespace farlab {
 
 // The GA planner's knobs. Defaults are the `tuned` preset; `paper` flies raw genes
@@ -16,5 +20,10 @@ struct GaParams {
   bool mask_actions = true;     // decoding skips genes that cannot help there (see GenomeDecoder)
   int threads = 0;              // fitness evaluation threads; 0: every core (results do not depend on it)
 };
+
+// The GA parameters by name, with their ranges and docs.
+const ParameterSchema<GaParams>& ga_parameters();
+// tuned (the default) and paper.
+std::vector<PlannerPreset> ga_presets();
 
 }  // namespace farlab

@@ -36,30 +36,14 @@ std::vector<Gene> genes_from_text(const std::string& text, std::string_view what
 
 }  // namespace
 
-GaPlanner::GaPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset)
-    : Planner(std::move(field), seed), rng_(seed), home_(*field_), best_fitness_(kNoFitness) {
-  if (preset == "paper") {
-    // The paper gives only the fitness (its reward) and the stopping rule; its GA flies raw
-    // action genes, collisions and all.
-    params_.mask_actions = false;
-  }
-  GaParams& p = params_;
-  parameters_.add("generations", "generations when the budget names none", p.generations, 1, 100000000);
-  parameters_.add("population", "genomes per generation", p.population, 2, 1000000);
-  parameters_.add("genome_length", "actions per genome; 0: twice the steps a full battery allows", p.genome_length, 0,
-                  1000000);
-  parameters_.add("tournament_size", "genomes per tournament", p.tournament_size, 1, 1000);
-  parameters_.add("crossover_rate", "chance of two-point crossover per pair of parents", p.crossover_rate, 0, 1);
-  parameters_.add("mutation_rate", "chance per gene of being redrawn", p.mutation_rate, 0, 1);
-  parameters_.add("elites", "fittest genomes kept unchanged", p.elites, 0, 1000000);
-  parameters_.add("patience", "stop after this many generations without a better best fitness", p.patience, 1,
-                  100000000);
-  parameters_.add("mask_actions",
-                  "decoding skips genes naming a move off the field, into fire or obstacles, L off base",
-                  p.mask_actions);
-  parameters_.add("threads", "fitness evaluation threads; 0: every core", p.threads, 0, 1024);
-  rebuild();
-}
+GaPlanner::GaPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
+    : Planner(std::move(field), values, seed),
+      params_(ga_parameters().params(values_)),
+      rng_(seed),
+      home_(*field_),
+      mask_(*field_, params_.mask_actions),
+      best_fitness_(kNoFitness),
+      best_flight_(genome_flight(decoder(), best_)) {}  // the home policy alone until trained
 
 int GaPlanner::genome_length() const {
   if (params_.genome_length > 0) return params_.genome_length;
@@ -68,18 +52,6 @@ int GaPlanner::genome_length() const {
   int steps = static_cast<int>(std::ceil(p.CE / p.E_base));
   if (p.max_steps) steps = std::min(steps, *p.max_steps);
   return 2 * std::max(steps, 1);
-}
-
-void GaPlanner::rebuild() {
-  rng_ = Rng(seed_);
-  mask_ = std::make_unique<ActionMask>(field(), params_.mask_actions);
-  population_.clear();
-  fitness_.clear();
-  best_.clear();
-  best_fitness_ = kNoFitness;
-  best_flight_ = genome_flight(decoder(), best_);  // the home policy alone until trained
-  generations_done_ = 0;
-  stagnant_ = 0;
 }
 
 std::span<const Gene> GaPlanner::genome(const std::vector<Gene>& pool, int i) const {
@@ -108,8 +80,6 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
   const auto start = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   const auto must_stop = [&] { return stop.stop_requested() || (budget.seconds > 0 && elapsed() >= budget.seconds); };
-  if (!started_) rebuild();  // parameters set since construction take effect
-  started_ = true;
   converged_ = false;
   stagnant_ = 0;
 
@@ -122,7 +92,7 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
     out.resize(static_cast<std::size_t>(pop));
     workers.run(pop, [&](int i) { out[static_cast<std::size_t>(i)] = genome_fitness(dec, genome(pool, i)); });
   };
-  if (population_.size() != gene_count) {  // the first generation, or the sizes changed: start afresh
+  if (population_.empty()) {  // the first generation
     population_.resize(gene_count);
     for (Gene& g : population_) g = static_cast<Gene>(rng_.below(kActionCount));
   }
@@ -193,7 +163,7 @@ Action GaPlanner::act(const EpisodeState& state) const {
   return home_.act(state);
 }
 
-Inspection GaPlanner::inspect(const EpisodeState& state) const {
+CellOverlay GaPlanner::inspect(const EpisodeState& state) const {
   return inspect_actions(field(), state, [this](const EpisodeState& there) { return act(there); });
 }
 
@@ -202,7 +172,7 @@ nlohmann::json GaPlanner::save() const {
   if (!population_.empty())
     for (int i = 0; i < params_.population; ++i) population.push_back(genes_text(genome(population_, i)));
   return {{"planner", "ga"},
-          {"parameters", parameters_.to_json()},
+          {"parameters", values_.to_json()},
           {"generations", generations_done_},
           {"best", genes_text(best_)},
           {"best_fitness", std::isfinite(best_fitness_) ? nlohmann::json(best_fitness_) : nlohmann::json()},
@@ -210,9 +180,9 @@ nlohmann::json GaPlanner::save() const {
 }
 
 void GaPlanner::load(const nlohmann::json& saved) {
-  if (!saved.is_object() || saved.value("planner", "") != "ga") throw std::invalid_argument("ga: not a saved ga");
-  parameters_.from_json(saved.at("parameters"));
-  rebuild();
+  check_saved(saved);
+  population_.clear();
+  fitness_.clear();
   best_ = genes_from_text(saved.at("best").get<std::string>(), "ga.best");
   const nlohmann::json& fit = saved.at("best_fitness");
   best_fitness_ = fit.is_number() ? fit.get<double>() : kNoFitness;
@@ -227,7 +197,6 @@ void GaPlanner::load(const nlohmann::json& saved) {
     throw std::invalid_argument("ga.population: not as many genomes as the population parameter says");
   generations_done_ = saved.at("generations").get<int>();
   records_.clear();
-  started_ = true;
 }
 
 }  // namespace farlab

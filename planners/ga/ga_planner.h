@@ -1,7 +1,5 @@
 #pragma once
 
-#include <memory>
-
 #include "planners/action_mask.h"
 #include "planners/ga/ga_params.h"
 #include "planners/ga/genome_flight.h"
@@ -18,13 +16,14 @@ namespace farlab {
 // the shortest way home, then L).
 class GaPlanner final : public Planner {
  public:
-  GaPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset);
+  // `values` of ga_parameters().
+  GaPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed);
 
   std::string_view name() const override { return "ga"; }
   // One record per generation: the episode of its fittest genome.
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
   Action act(const EpisodeState& state) const override;
-  Inspection inspect(const EpisodeState& state) const override;
+  CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
   std::vector<std::string> extra_columns() const override { return {"best_fitness", "mean_fitness"}; }
@@ -33,12 +32,9 @@ class GaPlanner final : public Planner {
   // Whether the last train() ended because the best fitness stopped improving.
   bool converged() const { return converged_; }
   int genome_length() const;
-  // tuned (the default) and paper.
-  static std::vector<std::string> presets() { return {"tuned", "paper"}; }
 
  private:
-  void rebuild();
-  GenomeDecoder decoder() const { return {&field(), mask_.get(), &home_}; }
+  GenomeDecoder decoder() const { return {&field(), &mask_, &home_}; }
   std::span<const Gene> genome(const std::vector<Gene>& pool, int i) const;
   int tournament();
   void adopt_best(int i);
@@ -46,7 +42,7 @@ class GaPlanner final : public Planner {
   GaParams params_;
   Rng rng_;
   HomePolicy home_;
-  std::unique_ptr<ActionMask> mask_;
+  ActionMask mask_;
   std::vector<Gene> population_;  // population x genome_length genes, genome after genome
   std::vector<double> fitness_;
   std::vector<Gene> best_;  // the fittest genome so far
@@ -55,7 +51,6 @@ class GaPlanner final : public Planner {
   int generations_done_ = 0;
   int stagnant_ = 0;
   bool converged_ = false;
-  bool started_ = false;
 };
 
 }  // namespace farlab

@@ -9,14 +9,8 @@
 
 namespace farlab {
 
-OraclePlanner::OraclePlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset)
-    : Planner(std::move(field), seed), paths_(*field_) {
-  params_.priority_first = preset == "priority";
-  parameters_.add("priority_first", "every HR before any MR before any LR", params_.priority_first);
-  parameters_.add("exact_limit", "exact search up to this many PoIs, heuristic beyond", params_.exact_limit, 0,
-                  kMaxExactPois);
-  parameters_.add("restarts", "perturbations the heuristic tries beyond exact_limit", params_.restarts, 0, 1000000);
-}
+OraclePlanner::OraclePlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
+    : Planner(std::move(field), values, seed), params_(oracle_parameters().params(values_)), paths_(*field_) {}
 
 void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) {
   const auto start = std::chrono::steady_clock::now();
@@ -81,18 +75,16 @@ Action OraclePlanner::fallback(const EpisodeState& state) const {
   return paths_.toward(state.cell, -1, avoid);
 }
 
-Inspection OraclePlanner::inspect(const EpisodeState& state) const {
+CellOverlay OraclePlanner::inspect(const EpisodeState& state) const {
   return inspect_actions(field(), state, [this](const EpisodeState& there) { return fallback(there); });
 }
 
 nlohmann::json OraclePlanner::save() const {
-  return {{"planner", "oracle"}, {"parameters", parameters_.to_json()}, {"poi_order", poi_order_}, {"exact", exact_}};
+  return {{"planner", "oracle"}, {"parameters", values_.to_json()}, {"poi_order", poi_order_}, {"exact", exact_}};
 }
 
 void OraclePlanner::load(const nlohmann::json& saved) {
-  if (!saved.is_object() || saved.value("planner", "") != "oracle")
-    throw std::invalid_argument("oracle: not a saved oracle");
-  parameters_.from_json(saved.at("parameters"));
+  check_saved(saved);
   adopt(saved.at("poi_order").get<std::vector<int>>(), saved.at("exact").get<bool>());
 }
 

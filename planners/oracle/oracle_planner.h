@@ -2,28 +2,23 @@
 
 #include <memory>
 
+#include "planners/oracle/oracle_params.h"
 #include "planners/oracle/route_flight.h"
 #include "planners/planner.h"
 
 namespace farlab {
 
-// The oracle's knobs.
-struct OracleParams {
-  bool priority_first = false;  // every HR before any MR before any LR, as the reward intends
-  int exact_limit = 20;         // exact search up to this many PoIs, heuristic beyond
-  int restarts = 300;           // perturbations the heuristic tries
-};
-
 // A full-knowledge route planner: the reference ceiling. It sees the whole field, plans the
 // route that rescues the most PoIs and still lands (ties: least energy), and flies it.
 class OraclePlanner final : public Planner {
  public:
-  OraclePlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset);
+  // `values` of oracle_parameters().
+  OraclePlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed);
 
   std::string_view name() const override { return "oracle"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
   Action act(const EpisodeState& state) const override;
-  Inspection inspect(const EpisodeState& state) const override;
+  CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
   nlohmann::json summary() const override { return {{"exact", exact_}}; }
@@ -32,8 +27,6 @@ class OraclePlanner final : public Planner {
   bool exact() const { return exact_; }
   // The planned flight, from the base to the landing.
   const std::vector<Action>& route() const { return actions_; }
-
-  static std::vector<std::string> presets() { return {"best", "priority"}; }
 
  private:
   void adopt(std::vector<int> poi_order, bool exact);

@@ -6,68 +6,13 @@
 
 namespace farlab {
 
-namespace {
-
-// Which actions may be taken at each cell: with `mask`, none that can never help.
-std::vector<std::array<bool, kActionCount>> allowed_actions(const Field& f, bool mask) {
-  std::vector<std::array<bool, kActionCount>> allowed(f.cell_count());
-  for (int cell = 0; cell < f.cell_count(); ++cell)
-    for (Action a : kAllActions) {
-      bool ok = true;
-      if (mask && a == Action::Land) ok = cell == f.base_index();
-      if (mask && a != Action::Land) ok = f.target(cell, a) >= 0 && !f.blocked(f.target(cell, a));
-      allowed[cell][static_cast<int>(a)] = ok;
-    }
-  return allowed;
-}
-
-}  // namespace
-
-QLearningParams QLearningPlanner::preset(std::string_view name) {
-  QLearningParams p;  // the defaults are Table III: the `paper` preset
-  if (name == "tuned") {
-    // Measured on the Table IV rows against the oracle (see docs/qlearning.md): a deterministic
-    // field wants alpha = 1; gamma near 1 values coverage over the discount; the rest steers
-    // exploration, which Q-learning, being off-policy, may do any way it likes.
-    p.learning_rate = 1.0;
-    p.discount = 0.999;
-    p.epsilon_min = 0.01;
-    p.epsilon_decay = 0.99997;
-    p.episodes = 500000;
-    p.optimism = 1;
-    p.guide = 0.1;
-    p.mask_useless = true;
-    p.backward_replay = true;
-    p.homing = 0.01;
-    p.replay_best = true;
-  }
-  return p;
-}
-
-QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, std::uint64_t seed, std::string_view preset_name)
-    : Planner(std::move(field), seed),
-      params_(preset(preset_name)),
+QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
+    : Planner(std::move(field), values, seed),
+      params_(qlearning_parameters().params(values_)),
       paths_(*field_),
+      mask_(*field_, params_.mask_useless),
       rng_(seed),
       epsilon_(params_.epsilon_start) {
-  allowed_ = allowed_actions(this->field(), params_.mask_useless);
-  ParameterTable& t = parameters_;
-  t.add("learning_rate", "alpha of Eq. 15", params_.learning_rate, 0, 1);
-  t.add("discount", "gamma of Eq. 15", params_.discount, 0, 1);
-  t.add("epsilon_start", "exploration rate of the first episode (Eq. 1)", params_.epsilon_start, 0, 1);
-  t.add("epsilon_min", "exploration rate floor (Eq. 1)", params_.epsilon_min, 0, 1);
-  t.add("epsilon_decay", "exploration rate factor per episode (Eq. 1)", params_.epsilon_decay, 0, 1);
-  t.add("episodes", "training episodes when no budget is given", params_.episodes, 1, 100000000);
-  t.add("optimism", "a new state's Q starts at optimism * 2 (k + 1), landing with one PoI more than the k visited",
-        params_.optimism, 0, 1e6);
-  t.add("guide", "minus guide * steps to the nearest unvisited PoI (or home) where a new state's action leads",
-        params_.guide, 0, 1e6);
-  t.add("mask_useless", "never fly out of the field, into fire or obstacles, or L off the base", params_.mask_useless);
-  t.add("backward_replay", "after each episode, apply Eq. 15 again from its last step to its first",
-        params_.backward_replay);
-  t.add("replay_best", "after each episode, also replay the best episode so far backwards", params_.replay_best);
-  t.add("homing", "per training step, the chance to fly straight home and land for the rest of the episode",
-        params_.homing, 0, 1);
   avoid_none_.assign(this->field().poi_count(), false);
 }
 
@@ -106,10 +51,8 @@ QRow QLearningPlanner::initial_row(const QState& s) const {
 }
 
 std::pair<Action, double> QLearningPlanner::best(const QRow& q, int cell) const {
-  int best_action = -1;
-  for (int a = 0; a < kActionCount; ++a)
-    if (allowed_[cell][a] && (best_action < 0 || q[a] > q[best_action])) best_action = a;
-  return {static_cast<Action>(best_action), q[best_action]};
+  const Action a = best_allowed(q.data(), mask_.bits(cell));
+  return {a, q[static_cast<int>(a)]};
 }
 
 void QLearningPlanner::update(int row, Action a, double reward, int next_row, int cell_after) {
@@ -122,11 +65,9 @@ void QLearningPlanner::update(int row, Action a, double reward, int next_row, in
 
 void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   const Field& f = field();
-  allowed_ = allowed_actions(f, params_.mask_useless);
   const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::vector<Action> choices;
   for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
     if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
     EpisodeState s = start_episode(f);
@@ -146,10 +87,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
         a = s.cell == f.base_index() || paths_.steps(s.cell, -1) < 0 ? Action::Land
                                                                      : paths_.toward(s.cell, -1, avoid_none_);
       } else if (rng_.uniform() < epsilon_) {
-        choices.clear();
-        for (Action c : kAllActions)
-          if (allowed_[s.cell][static_cast<int>(c)]) choices.push_back(c);
-        a = choices[rng_.below(choices.size())];
+        a = random_allowed_action(mask_, s.cell, rng_);
       } else {
         a = best(table_.values(row), s.cell).first;
       }
@@ -194,9 +132,9 @@ Action QLearningPlanner::act(const EpisodeState& state) const {
   return best(row < 0 ? initial_row(key) : table_.values(row), state.cell).first;
 }
 
-Inspection QLearningPlanner::inspect(const EpisodeState& state) const {
+CellOverlay QLearningPlanner::inspect(const EpisodeState& state) const {
   const Field& f = field();
-  Inspection out;
+  CellOverlay out;
   out.greedy.resize(f.cell_count());
   out.value.assign(f.cell_count(), std::numeric_limits<double>::quiet_NaN());
   for (int cell = 0; cell < f.cell_count(); ++cell) {
@@ -216,17 +154,14 @@ nlohmann::json QLearningPlanner::save() const {
     rows.push_back({s.cell, s.visited.words(), table_.values(r)});
   }
   return {{"planner", "qlearning"},
-          {"parameters", parameters_.to_json()},
+          {"parameters", values_.to_json()},
           {"epsilon", epsilon_},
           {"episodes_trained", records_.size()},
           {"q", std::move(rows)}};
 }
 
 void QLearningPlanner::load(const nlohmann::json& saved) {
-  if (!saved.is_object() || saved.value("planner", "") != "qlearning")
-    throw std::invalid_argument("qlearning: not a saved Q-learning planner");
-  parameters_.from_json(saved.at("parameters"));
-  allowed_ = allowed_actions(field(), params_.mask_useless);
+  check_saved(saved);
   epsilon_ = saved.at("epsilon").get<double>();
   table_.clear();
   for (const auto& r : saved.at("q")) {

@@ -43,7 +43,7 @@ TEST(Comparison, MeasureRunFliesTheGreedyEpisodeAndReplaysIt) {
   for (const char* name : {"qlearning", "oracle"}) {
     TrainingRequest request;
     request.planner = name;
-    request.preset = registry.find(name)->presets.front();
+    request.preset = registry.find(name)->presets.front().name;
     request.seed = 5;
     request.budget.episodes = 200;
     const auto planner = registry.make(name, field, request.seed, request.preset);

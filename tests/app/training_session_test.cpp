@@ -99,8 +99,9 @@ struct Gate {
 // Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them.
 class ScriptedPlanner final : public Planner {
  public:
-  ScriptedPlanner(std::shared_ptr<const Field> field, std::shared_ptr<Gate> gate, int fail_after)
-      : Planner(std::move(field), 0), gate_(std::move(gate)), fail_after_(fail_after) {}
+  ScriptedPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::shared_ptr<Gate> gate,
+                  int fail_after)
+      : Planner(std::move(field), values, 0), gate_(std::move(gate)), fail_after_(fail_after) {}
 
   std::string_view name() const override { return "scripted"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override {
@@ -115,7 +116,7 @@ class ScriptedPlanner final : public Planner {
     }
   }
   Action act(const EpisodeState&) const override { return Action::Land; }
-  Inspection inspect(const EpisodeState&) const override { return {}; }
+  CellOverlay inspect(const EpisodeState&) const override { return {}; }
   nlohmann::json save() const override { return {}; }
   void load(const nlohmann::json&) override {}
 
@@ -131,12 +132,18 @@ struct Registry {
 
   Registry() {
     register_builtin_planners(planners);
-    planners.add({"gated", "waits for the test", {"only"}, [g = gate](std::shared_ptr<const Field> f, auto, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), g, kEndless);
+    const auto none = std::make_shared<const ParameterSpecs>();
+    planners.add({"gated",
+                  "waits for the test",
+                  none,
+                  {{"only", {}}},
+                  [g = gate](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
+                    return std::make_unique<ScriptedPlanner>(std::move(f), v, g, kEndless);
                   }});
-    planners.add({"failing", "throws", {"only"}, [](std::shared_ptr<const Field> f, auto, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), nullptr, 2);
-                  }});
+    planners.add(
+        {"failing", "throws", none, {{"only", {}}}, [](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
+           return std::make_unique<ScriptedPlanner>(std::move(f), v, nullptr, 2);
+         }});
   }
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "planners/a2c/masked_softmax.h"
+#include "tests/planners/builtin_values.h"
 #include "tests/planners/planner_checks.h"
 #include "tests/planners/small_field.h"
 
@@ -12,13 +13,14 @@ namespace farlab {
 namespace {
 
 testing::MakePlanner make_a2c() {
-  return
-      [](std::uint64_t seed) { return std::make_unique<A2cPlanner>(testing::small_learning_field(), seed, "tuned"); };
+  return [](std::uint64_t seed) {
+    return std::make_unique<A2cPlanner>(testing::small_learning_field(), testing::values_of("a2c", "tuned"), seed);
+  };
 }
 
 TEST(A2c, LearnsTheSmallFieldToFullCoverageAndReturns) {
   // 1500 episodes solve this field for each of seeds 1-6 (1000 episodes: 4 of 6); under 1 s.
-  A2cPlanner p(testing::small_learning_field(), 1, "tuned");
+  A2cPlanner p(testing::small_learning_field(), testing::values_of("a2c", "tuned"), 1);
   p.train({1500, 0}, {}, {});
   const Metrics m = testing::greedy_metrics(p);
   EXPECT_EQ(m.coverage, 1.0);
@@ -35,8 +37,8 @@ TEST(A2c, DeterministicForASeedAndRoundTripsThroughJson) {
 TEST(A2c, HonoursBudgetsProgressAndStop) { testing::expect_budget_progress_and_stop(make_a2c()); }
 
 TEST(A2c, PaperPresetIsEquations20And21AsWritten) {
-  EXPECT_EQ(A2cPlanner::presets().front(), "tuned");
-  A2cPlanner paper(testing::small_learning_field(), 1, "paper");
+  EXPECT_EQ(testing::builtin_registry().at("a2c").presets.front().name, "tuned");
+  A2cPlanner paper(testing::small_learning_field(), testing::values_of("a2c", "paper"), 1);
   EXPECT_EQ(paper.params().n_steps, 1);  // delta_t = r + gamma V(s') - V(s)
   EXPECT_EQ(paper.params().environments, 1);
   EXPECT_EQ(paper.params().entropy_coef, 0.0);

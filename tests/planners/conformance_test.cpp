@@ -6,6 +6,7 @@
 #include "sim/generation.h"
 #include "sim/random.h"
 #include "sim/trajectory.h"
+#include "tests/planners/builtin_values.h"
 
 namespace farlab {
 namespace {
@@ -13,14 +14,8 @@ namespace {
 // What every registered planner must do (OpenSpiel's RandomSimTest idea), at small budgets.
 class Conformance : public ::testing::TestWithParam<std::string> {
  protected:
-  static PlannerRegistry& registry() {
-    static PlannerRegistry r = [] {
-      PlannerRegistry made;
-      register_builtin_planners(made);
-      return made;
-    }();
-    return r;
-  }
+  static const PlannerRegistry& registry() { return testing::builtin_registry(); }
+  const PlannerInfo& info() const { return registry().at(GetParam()); }
   // A 5x5 field with 3 PoIs, 2 fires and an obstacle.
   static std::shared_ptr<const Field> small_field() {
     GenerationRequest r;
@@ -64,7 +59,19 @@ TEST_P(Conformance, SaveLoadRoundTrip) {
   auto b = registry().make(GetParam(), small_field(), 99);
   b->load(nlohmann::json::parse(a->save().dump()));
   EXPECT_EQ(greedy_actions(*b), greedy_actions(*a));
-  EXPECT_EQ(b->parameters().to_json(), a->parameters().to_json());
+  EXPECT_EQ(b->values(), a->values());
+  // State saved with other values is refused, not loaded into a planner of another shape.
+  PlannerValues other = a->values();
+  const ParameterSpec& first = other.spec().front();
+  const std::string now = PlannerValues::text(other.values().front());
+  if (std::holds_alternative<bool>(first.default_value))
+    other.set(first.name, now == "true" ? "false" : "true");
+  else
+    other.set(first.name, PlannerValues::text(now == PlannerValues::text(first.max) ? first.min : first.max));
+  ASSERT_NE(other, a->values());
+  nlohmann::json saved = a->save();
+  saved["parameters"] = other.to_json();
+  EXPECT_THROW(b->load(saved), std::invalid_argument);
 }
 
 TEST_P(Conformance, RecordsAreFiniteAndOnePerEpisode) {
@@ -94,18 +101,69 @@ TEST_P(Conformance, BeatsAUniformlyRandomPolicy) {
   EXPECT_GT(greedy, random_total / kEpisodes);
 }
 
-TEST_P(Conformance, StopsWhenAsked) {
+TEST_P(Conformance, StopsWhenAskedWithoutAnotherEpisode) {
+  {
+    auto p = registry().make(GetParam(), small_field(), 2);
+    std::stop_source stop;
+    stop.request_stop();
+    p->train({budget(GetParam()), 0}, {}, stop.get_token());
+    // The oracle's training is one planning step, which a stop does not cut.
+    EXPECT_EQ(p->records().size(), GetParam() == "oracle" ? 1u : 0u);
+  }
   auto p = registry().make(GetParam(), small_field(), 2);
   std::stop_source stop;
-  stop.request_stop();
-  p->train({budget(GetParam()), 0}, {}, stop.get_token());
-  EXPECT_LE(p->records().size(), 1u);
+  int calls = 0, after_stop = 0;
+  p->train(
+      {budget(GetParam()), 0},
+      [&](const TrainingProgress& pr) {
+        ++calls;
+        if (stop.stop_requested()) ++after_stop;
+        if (pr.episode == 2) stop.request_stop();
+      },
+      stop.get_token());
+  EXPECT_EQ(after_stop, 0);
+  EXPECT_EQ(p->records().size(), static_cast<std::size_t>(calls));
+  EXPECT_EQ(calls, GetParam() == "oracle" ? 1 : 2);
 }
 
-TEST_P(Conformance, ParametersRoundTripThroughText) {
-  auto p = registry().make(GetParam(), small_field(), 2);
-  for (const auto& e : p->parameters().entries()) p->parameters().set(e.name, ParameterTable::text(e));
-  EXPECT_THROW(p->parameters().set("no_such_parameter", "1"), std::invalid_argument);
+TEST_P(Conformance, ParametersRoundTripThroughTextAndJson) {
+  for (const PlannerPreset& preset : info().presets) {
+    SCOPED_TRACE(preset.name);
+    const PlannerValues values = info().values(preset.name);
+    EXPECT_EQ(values.planner(), GetParam());
+    EXPECT_EQ(values.preset(), preset.name);
+    ASSERT_EQ(values.values().size(), info().parameters->size());
+    // A preset is its changes on top of the defaults, and nothing else.
+    for (std::size_t i = 0; i < values.spec().size(); ++i) {
+      const ParameterSpec& s = values.spec()[i];
+      bool changed = false;
+      for (const auto& [name, value] : preset.changes)
+        if (name == s.name) changed = true;
+      if (!changed) {
+        EXPECT_EQ(values.values()[i], s.default_value) << s.name;
+      }
+      EXPECT_EQ(values.values()[i].index(), s.default_value.index()) << s.name;
+    }
+    PlannerValues by_text = info().values(preset.name == info().presets.front().name ? info().presets.back().name
+                                                                                     : info().presets.front().name);
+    for (std::size_t i = 0; i < values.spec().size(); ++i)
+      by_text.set_assignment(values.spec()[i].name + "=" + PlannerValues::text(values.values()[i]));
+    EXPECT_EQ(by_text.values(), values.values());
+    PlannerValues by_json = info().values(preset.name);
+    by_json.from_json(nlohmann::json::parse(values.to_json().dump()));
+    EXPECT_EQ(by_json, values);
+    const auto planner = registry().make(small_field(), values, 2);
+    EXPECT_EQ(planner->values(), values);
+    EXPECT_EQ(planner->preset(), preset.name);
+  }
+  PlannerValues v = info().values();
+  EXPECT_THROW(v.set("no_such_parameter", "1"), std::invalid_argument);
+  const ParameterSpec& last = v.spec().back();
+  if (!std::holds_alternative<bool>(last.default_value)) {
+    EXPECT_THROW(v.set(last.name, PlannerValues::text(ParameterValue(last.max + 1))), std::invalid_argument);
+  }
+  EXPECT_THROW(info().values("no_such_preset"), std::invalid_argument);
+  EXPECT_EQ(v, info().values());  // a rejected value changes nothing
 }
 
 std::vector<std::string> registered_names() {

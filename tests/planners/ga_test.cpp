@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "planners/ga/parallel_for.h"
+#include "tests/planners/builtin_values.h"
 #include "tests/planners/planner_checks.h"
 #include "tests/planners/small_field.h"
 #include "tests/sim/ascii_field.h"
@@ -13,11 +14,13 @@ namespace farlab {
 namespace {
 
 testing::MakePlanner make_ga() {
-  return [](std::uint64_t seed) { return std::make_unique<GaPlanner>(testing::small_learning_field(), seed, "tuned"); };
+  return [](std::uint64_t seed) {
+    return std::make_unique<GaPlanner>(testing::small_learning_field(), testing::values_of("ga", "tuned"), seed);
+  };
 }
 
 TEST(Ga, LearnsTheSmallFieldToFullCoverageAndReturns) {
-  GaPlanner p(testing::small_learning_field(), 1, "tuned");
+  GaPlanner p(testing::small_learning_field(), testing::values_of("ga", "tuned"), 1);
   p.train({}, {}, {});
   EXPECT_TRUE(p.converged());  // stopped by the patience rule, not the generation cap
   const Metrics m = testing::greedy_metrics(p);
@@ -31,9 +34,11 @@ TEST(Ga, LearnsTheSmallFieldToFullCoverageAndReturns) {
 }
 
 TEST(Ga, ResultsDoNotDependOnTheThreadCount) {
-  GaPlanner one(testing::small_learning_field(), 4, "tuned"), many(testing::small_learning_field(), 4, "tuned");
-  one.parameters().set("threads", "1");
-  many.parameters().set("threads", "3");
+  PlannerValues one_thread = testing::values_of("ga", "tuned"), three_threads = one_thread;
+  one_thread.set("threads", "1");
+  three_threads.set("threads", "3");
+  GaPlanner one(testing::small_learning_field(), one_thread, 4),
+      many(testing::small_learning_field(), three_threads, 4);
   one.train({60, 0}, {}, {});
   many.train({60, 0}, {}, {});
   nlohmann::json a = one.save(), b = many.save();
@@ -46,9 +51,9 @@ TEST(Ga, DeterministicForASeedAndRoundTripsThroughJson) { testing::expect_determ
 
 TEST(Ga, HonoursBudgetsProgressAndStop) {
   testing::expect_budget_progress_and_stop([](std::uint64_t seed) {
-    auto p = std::make_unique<GaPlanner>(testing::small_learning_field(), seed, "tuned");
-    p->parameters().set("patience", "100000000");  // so that only the budgets end training
-    return p;
+    PlannerValues values = testing::values_of("ga", "tuned");
+    values.set("patience", "100000000");  // so that only the budgets end training
+    return std::make_unique<GaPlanner>(testing::small_learning_field(), values, seed);
   });
 }
 
@@ -69,7 +74,7 @@ TEST(Ga, MaskedDecodingSkipsUselessGenesAndRawDecodingFliesThem) {
 }
 
 TEST(Ga, OffTheEvolvedFlightItGoesHomeAndLands) {
-  GaPlanner p(testing::small_learning_field(), 1, "tuned");
+  GaPlanner p(testing::small_learning_field(), testing::values_of("ga", "tuned"), 1);
   p.train({5, 0}, {}, {});
   EpisodeState s = start_episode(p.field());
   s.steps = 3;  // a state the best flight never had

@@ -7,6 +7,7 @@
 #include "sim/generation.h"
 #include "sim/trajectory.h"
 #include "tests/planners/brute_force.h"
+#include "tests/planners/builtin_values.h"
 #include "tests/sim/ascii_field.h"
 
 namespace farlab {
@@ -14,7 +15,7 @@ namespace {
 
 Metrics oracle_metrics(const Scenario& s, std::string_view preset = "best", OraclePlanner** out = nullptr) {
   static std::unique_ptr<OraclePlanner> keep;
-  keep = std::make_unique<OraclePlanner>(std::make_shared<const Field>(s), 1, preset);
+  keep = std::make_unique<OraclePlanner>(std::make_shared<const Field>(s), testing::values_of("oracle", preset), 1);
   keep->train({}, {}, {});
   if (out) *out = keep.get();
   return replay(keep->field(), greedy_actions(*keep)).metrics;
@@ -102,7 +103,7 @@ TEST(Oracle, SaveLoadGivesTheSameFlight) {
   const Scenario s = generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 5);
   OraclePlanner* oracle = nullptr;
   oracle_metrics(s, "best", &oracle);
-  OraclePlanner copy(std::make_shared<const Field>(s), 9, "best");
+  OraclePlanner copy(std::make_shared<const Field>(s), testing::values_of("oracle", "best"), 9);
   copy.load(oracle->save());
   EXPECT_EQ(greedy_actions(copy), greedy_actions(*oracle));
   EXPECT_EQ(copy.exact(), oracle->exact());

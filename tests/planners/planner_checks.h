@@ -26,7 +26,7 @@ inline void expect_deterministic_and_round_trip(const MakePlanner& make, int epi
   c->load(nlohmann::json::parse(a->save().dump()));
   EXPECT_EQ(greedy_actions(*c), greedy_actions(*a));
   const EpisodeState start = start_episode(a->field());
-  const Inspection ia = a->inspect(start), ic = c->inspect(start);
+  const CellOverlay ia = a->inspect(start), ic = c->inspect(start);
   EXPECT_EQ(ia.greedy, ic.greedy);
   ASSERT_EQ(ia.value.size(), ic.value.size());
   for (std::size_t i = 0; i < ia.value.size(); ++i) {

@@ -34,8 +34,8 @@ class PlannerFile : public ::testing::Test {
 };
 
 TEST_F(PlannerFile, RoundTripFliesAndValuesAsTrained) {
-  const auto path = write("q.json", planner_file_text(*trained_, "tuned"));
-  const std::unique_ptr<Planner> read = read_planner_file(path, field_);
+  const auto path = write("q.json", planner_file_text(*trained_));
+  const std::unique_ptr<Planner> read = read_planner_file(path, field_, registry_);
   EXPECT_EQ(read->name(), "qlearning");
   EXPECT_EQ(greedy_actions(*read), greedy_actions(*trained_));
   const EpisodeState start = start_episode(*field_);
@@ -51,13 +51,13 @@ TEST_F(PlannerFile, RoundTripFliesAndValuesAsTrained) {
 }
 
 TEST_F(PlannerFile, AnotherScenarioIsRefused) {
-  const auto path = write("q.json", planner_file_text(*trained_, "tuned"));
+  const auto path = write("q.json", planner_file_text(*trained_));
   Scenario other = field_->scenario();
   other.name = "other";
   EXPECT_THROW(
       {
         try {
-          read_planner_file(path, std::make_shared<const Field>(other));
+          read_planner_file(path, std::make_shared<const Field>(other), registry_);
         } catch (const std::invalid_argument& e) {
           EXPECT_STREQ(e.what(), ("trained on scenario " + field_->scenario().name + ", not on other").c_str());
           throw;
@@ -66,14 +66,14 @@ TEST_F(PlannerFile, AnotherScenarioIsRefused) {
       std::invalid_argument);
   Scenario changed = field_->scenario();
   changed.params.CE = 9;
-  EXPECT_THROW(read_planner_file(path, std::make_shared<const Field>(changed)), std::invalid_argument)
+  EXPECT_THROW(read_planner_file(path, std::make_shared<const Field>(changed), registry_), std::invalid_argument)
       << "the same name with other parameters is another field";
 }
 
 TEST_F(PlannerFile, AFileOfAnotherKindIsAFileError) {
-  EXPECT_THROW(read_planner_file(write("raw.json", trained_->save().dump()), field_), FileError)
+  EXPECT_THROW(read_planner_file(write("raw.json", trained_->save().dump()), field_, registry_), FileError)
       << "a bare Planner::save() has no format";
-  EXPECT_THROW(read_planner_file(write("bad.json", "{"), field_), FileError);
+  EXPECT_THROW(read_planner_file(write("bad.json", "{"), field_, registry_), FileError);
 }
 
 }  // namespace

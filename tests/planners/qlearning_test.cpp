@@ -5,6 +5,7 @@
 #include "sim/generation.h"
 #include "sim/trajectory.h"
 #include "tests/planners/brute_force.h"
+#include "tests/planners/builtin_values.h"
 #include "tests/sim/ascii_field.h"
 
 namespace farlab {
@@ -17,7 +18,7 @@ std::string letters(const std::vector<Action>& actions) {
 }
 
 TEST(QLearning, PaperPresetIsTableIII) {
-  const QLearningParams p = QLearningPlanner::preset("paper");
+  const QLearningParams p = qlearning_parameters().params(testing::values_of("qlearning", "paper"));
   EXPECT_EQ(p.learning_rate, 0.001);
   EXPECT_EQ(p.discount, 0.97);
   EXPECT_EQ(p.epsilon_start, 1.0);
@@ -28,7 +29,8 @@ TEST(QLearning, PaperPresetIsTableIII) {
 }
 
 TEST(QLearning, EpsilonDecaysPerEpisodeByEq1) {
-  QLearningPlanner q(std::make_shared<const Field>(testing::ascii_field({"B.P", "..."})), 1, "paper");
+  QLearningPlanner q(std::make_shared<const Field>(testing::ascii_field({"B.P", "..."})),
+                     testing::values_of("qlearning", "paper"), 1);
   q.train({10, 0}, {}, {});
   EXPECT_DOUBLE_EQ(q.records()[0].epsilon, 1.0);
   EXPECT_DOUBLE_EQ(q.records()[9].epsilon, std::pow(0.9996, 9));
@@ -47,8 +49,9 @@ TEST(QLearning, TunedReachesTheOptimalRouteOnTinyFields) {
     {
       const auto field = std::make_shared<const Field>(testing::ascii_field(rows));
       SCOPED_TRACE(rows.front());
-      QLearningPlanner q(field, 3, "tuned");
-      q.parameters().set("epsilon_decay", "0.999");
+      PlannerValues values = testing::values_of("qlearning", "tuned");
+      values.set("epsilon_decay", "0.999");
+      QLearningPlanner q(field, values, 3);
       q.train({6000, 0}, {}, {});
       const Metrics m = replay(*field, greedy_actions(q)).metrics;
       const testing::BruteForceBest best = testing::brute_force_best(*field);
@@ -62,7 +65,7 @@ TEST(QLearning, TunedReachesTheOptimalRouteOnTinyFields) {
 TEST(QLearning, GoldenTrajectory) {
   // Pinned once: any change to exploration, updates or the generator shows here.
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3));
-  QLearningPlanner q(field, 1, "tuned");
+  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
   q.train({20000, 0}, {}, {});
   EXPECT_EQ(letters(greedy_actions(q)), "SEEESESWSWSWSWSNNEENNNEEEEENNWWWWWWWL");
   EXPECT_EQ(q.table().size(), 6418);
@@ -70,7 +73,7 @@ TEST(QLearning, GoldenTrajectory) {
 
 TEST(QLearning, MaskedPlannerNeverCollides) {
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 2));
-  QLearningPlanner q(field, 1, "tuned");
+  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
   q.train({2000, 0}, {}, {});
   for (const TrainingRecord& r : q.records()) EXPECT_EQ(r.collisions, 0);
 }

@@ -133,7 +133,7 @@ class RenderOverlayCli : public RenderCli {
   }
 
   // The saved planner, loaded here as render loads it, and what it offers at the start.
-  Inspection start_inspection(const Field& field) const {
+  CellOverlay start_inspection(const Field& field) const {
     PlannerRegistry registry;
     register_builtin_planners(registry);
     std::ifstream in(path("run/planner.json"));
@@ -155,7 +155,7 @@ class RenderOverlayCli : public RenderCli {
   }
 
   // The figure render draws for the scenario alone with an overlay.
-  static render::SceneFigure overlay_figure(const Field& field, render::CellOverlay overlay) {
+  static render::SceneFigure overlay_figure(const Field& field, CellOverlay overlay) {
     render::SceneFigure figure = render::episode_figure(field, {}, "");
     figure.scene.overlay = std::move(overlay);
     figure.legend = render::scene_legend(figure.scene);
@@ -173,7 +173,7 @@ class RenderOverlayCli : public RenderCli {
 
 TEST_F(RenderOverlayCli, PolicyOverlayDrawsTheGreedyArrows) {
   const Field field(tiny_scenario());
-  const Inspection seen = start_inspection(field);
+  const CellOverlay seen = start_inspection(field);
   const std::optional<Cell> cell = plain_cell(field, [&](int i) {
     return seen.greedy[i] && *seen.greedy[i] != Action::Land;  // an arrow runs through the centre
   });
@@ -196,7 +196,7 @@ TEST_F(RenderOverlayCli, PolicyOverlayDrawsTheGreedyArrows) {
 
 TEST_F(RenderOverlayCli, ValueOverlayDrawsTheValueHeat) {
   const Field field(tiny_scenario());
-  const Inspection seen = start_inspection(field);
+  const CellOverlay seen = start_inspection(field);
   const auto range = render::value_range({{}, seen.value});
   ASSERT_TRUE(range);
   int best = -1;
@@ -270,7 +270,7 @@ TEST_F(RenderOverlayCli, OverlayRefusesAMissingOrUnfitPlanner) {
       {"{", "p0.json"},
       {R"({"planner": "qlearning"})", "p1.json: format: is missing"},
       {planner_file("3", "{}"), "p2.json: planner: "},
-      {planner_file(R"("qlearning")", "{}"), "p3.json: qlearning: not a saved Q-learning planner"},
+      {planner_file(R"("qlearning")", "{}"), "p3.json: qlearning: not a saved qlearning planner"},
       {planner_file(R"("nope")", "{}"), "unknown planner 'nope'"},
   };
   for (std::size_t i = 0; i < std::size(malformed); ++i) {

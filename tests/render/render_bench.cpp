@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/oracle/oracle_planner.h"
+#include "planners/registry.h"
 #include "render/offscreen_renderer.h"
 #include "render/png_file.h"
 #include "render/scene_figure.h"
@@ -36,9 +36,11 @@ struct Fixture {
     dir = fs::temp_directory_path() / ("farlab-render-bench-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     scenario = generate_preset_scenario(*find_preset("forest12"), {16, 8, 0}, 3);
-    OraclePlanner planner(std::make_shared<const Field>(scenario), 1, "best");
-    planner.train({}, {}, {});
-    actions = greedy_actions(planner);
+    PlannerRegistry registry;
+    register_builtin_planners(registry);
+    const auto planner = registry.make("oracle", std::make_shared<const Field>(scenario), 1);
+    planner->train({}, {}, {});
+    actions = greedy_actions(*planner);
     trajectory = dir / "trajectory.json";
     write_trajectory_file(trajectory, make_trajectory(Field(scenario), "oracle", actions));
   }

@@ -15,6 +15,7 @@
 #include "render/image.h"
 #include "sim/trajectory.h"
 #include "tests/headless/run_program.h"
+#include "tests/planners/builtin_values.h"
 
 namespace farlab::testing {
 
@@ -61,7 +62,7 @@ inline bool near_color(std::uint32_t a, std::uint32_t b, int tolerance = 2) {
 
 // The oracle's greedy flight on a scenario.
 inline std::vector<Action> oracle_actions(const Scenario& scenario) {
-  OraclePlanner planner(std::make_shared<const Field>(scenario), 1, "best");
+  OraclePlanner planner(std::make_shared<const Field>(scenario), values_of("oracle", "best"), 1);
   planner.train({}, {}, {});
   return greedy_actions(planner);
 }

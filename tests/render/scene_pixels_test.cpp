@@ -151,7 +151,7 @@ TEST_F(ScenePixels, OverlayShowsValueHeatAndGreedyArrows) {
   const Field field(small_scenario());
   Scene scene = episode_scene(field, {});
   CellOverlay overlay;
-  overlay.arrows.assign(field.cell_count(), Action::East);
+  overlay.greedy.assign(field.cell_count(), Action::East);
   overlay.value.assign(field.cell_count(), 0.0);
   overlay.value[field.index({4, 3})] = 10.0;  // the highest value
   scene.overlay = overlay;

@@ -1,0 +1,29 @@
+#include "planners/ga/ga_params.h"
+
+namespace farlab {
+
+const ParameterSchema<GaParams>& ga_parameters() {
+  using P = GaParams;
+  static const ParameterSchema<GaParams> schema{
+      {"generations", "generations when the budget names none", &P::generations, 1, 100000000},
+      {"population", "genomes per generation", &P::population, 2, 1000000},
+      {"genome_length", "actions per genome; 0: twice the steps a full battery allows", &P::genome_length, 0, 1000000},
+      {"tournament_size", "genomes per tournament", &P::tournament_size, 1, 1000},
+      {"crossover_rate", "chance of two-point crossover per pair of parents", &P::crossover_rate, 0, 1},
+      {"mutation_rate", "chance per gene of being redrawn", &P::mutation_rate, 0, 1},
+      {"elites", "fittest genomes kept unchanged", &P::elites, 0, 1000000},
+      {"patience", "stop after this many generations without a better best fitness", &P::patience, 1, 100000000},
+      {"mask_actions", "decoding skips genes naming a move off the field, into fire or obstacles, L off base",
+       &P::mask_actions},
+      {"threads", "fitness evaluation threads; 0: every core", &P::threads, 0, 1024},
+  };
+  return schema;
+}
+
+std::vector<PlannerPreset> ga_presets() {
+  // paper: the paper gives only the fitness (its reward) and the stopping rule; its GA flies raw
+  // action genes, collisions and all.
+  return {{"tuned", {}}, {"paper", {{"mask_actions", false}}}};
+}
+
+}  // namespace farlab

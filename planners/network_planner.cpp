@@ -1,0 +1,106 @@
+#include "planners/network_planner.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "sim/observation.h"
+
+namespace farlab {
+
+namespace {
+
+constexpr double kNoReturn = -std::numeric_limits<double>::infinity();
+
+void write_row(const Field& field, nn::Matrix& m, int row, const EpisodeState& s) {
+  write_observation(field, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
+}
+
+}  // namespace
+
+NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed,
+                               Acting acting)
+    : Planner(std::move(field), std::move(values), seed),
+      rng_(seed),
+      mask_(*field_, acting.mask_actions),
+      best_return_(kNoReturn),
+      acting_(acting),
+      one_obs_(1, observation_size(*field_)) {}
+
+Action NetworkPlanner::act(const EpisodeState& state) const {
+  nn::Matrix obs(1, observation_size(field()));
+  write_row(field(), obs, 0, state);
+  nn::MlpWorkspace ws;
+  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(state.cell));
+}
+
+CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
+  const Field& f = field();
+  const int cells = f.cell_count();
+  nn::Matrix obs(cells, observation_size(f));
+  for (int cell = 0; cell < cells; ++cell) {
+    EpisodeState there = state;
+    there.cell = cell;
+    write_row(f, obs, cell, there);
+  }
+  nn::MlpWorkspace ws;
+  const nn::Matrix& scores = policy_.forward(obs, ws);
+  CellOverlay out;
+  out.greedy.resize(cells);
+  out.value.assign(cells, std::numeric_limits<double>::quiet_NaN());
+  for (int cell = 0; cell < cells; ++cell)
+    if (!f.blocked(cell)) out.greedy[cell] = best_allowed(scores.data() + cell * kActionCount, mask_.bits(cell));
+  cell_values(obs, scores, out);
+  return out;
+}
+
+double NetworkPlanner::evaluate_greedy() {
+  EpisodeState s = start_episode(field());
+  double total = 0;
+  while (!s.done()) {
+    write_row(field(), one_obs_, 0, s);
+    const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(s.cell));
+    total += step(field(), s, a).reward;
+  }
+  if (acting_.keep_best && total >= best_return_) {
+    best_return_ = total;
+    policy_ = trained();
+  }
+  return total;
+}
+
+void NetworkPlanner::finish_training(int episodes, bool evaluated_last) {
+  if (episodes == 0) return;
+  if (!acting_.keep_best)
+    policy_ = trained();
+  else if (!evaluated_last)
+    evaluate_greedy();
+}
+
+nlohmann::json NetworkPlanner::save_with(nlohmann::json own) const {
+  own["planner"] = name();
+  own["parameters"] = values_.to_json();
+  own["episodes"] = episodes_done_;
+  own["steps"] = steps_;
+  own["best_return"] = std::isfinite(best_return_) ? nlohmann::json(best_return_) : nlohmann::json();
+  own["policy"] = policy_.to_json();
+  return own;
+}
+
+void NetworkPlanner::load_shared(const nlohmann::json& saved) {
+  check_saved(saved);
+  nn::Mlp policy = nn::Mlp::from_json(saved.at("policy"), fmt::format("{}.policy", name()));
+  if (policy.sizes() != trained().sizes())
+    throw std::invalid_argument(
+        fmt::format("{}: the saved networks do not fit this field and these parameters", name()));
+  policy_ = std::move(policy);
+  steps_ = saved.at("steps").get<long>();
+  const nlohmann::json& best = saved.at("best_return");
+  best_return_ = best.is_number() ? best.get<double>() : kNoReturn;
+  episodes_done_ = saved.at("episodes").get<int>();
+  records_.clear();
+}
+
+}  // namespace farlab

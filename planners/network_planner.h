@@ -1,0 +1,65 @@
+#pragma once
+
+#include "planners/action_mask.h"
+#include "planners/nn/mlp.h"
+#include "planners/planner.h"
+#include "sim/random.h"
+
+namespace farlab {
+
+// What the network learners (DDQN, A2C) share. A network scores the five actions of a state
+// from its observation planes (sim/observation.h): Q-values or policy logits. act() takes the
+// best action the mask allows under the acting network, which is the trained network as it ended
+// training or, with keep_best, the one whose greedy episode earned the most so far.
+class NetworkPlanner : public Planner {
+ public:
+  Action act(const EpisodeState& state) const override;
+  // Per free cell the acting network's greedy action and the value cell_values() gives.
+  CellOverlay inspect(const EpisodeState& state) const override;
+
+  // Environment steps flown in training so far.
+  long environment_steps() const { return steps_; }
+
+ protected:
+  // How the learner acts and keeps its best network (the parameters both learners have).
+  struct Acting {
+    bool mask_actions = true;
+    bool keep_best = true;
+    int eval_interval = 10;
+  };
+  NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed, Acting acting);
+
+  // The network being trained, whose scores pick actions.
+  virtual const nn::Mlp& trained() const = 0;
+  // inspect()'s value of each free cell from the observations of every cell (one row each) and
+  // the acting network's scores of them, into `overlay.value`.
+  virtual void cell_values(const nn::Matrix& observations, const nn::Matrix& scores, CellOverlay& overlay) const = 0;
+
+  // The return of trained()'s greedy episode; adopts trained() for act() when keep_best and it
+  // is at least the best so far.
+  double evaluate_greedy();
+  // Whether training episode `episode` (from 1) ends with a greedy evaluation.
+  bool evaluates_after(int episode) const { return acting_.keep_best && episode % acting_.eval_interval == 0; }
+  // The end of a train() that trained `episodes`: act with the trained network, or with
+  // keep_best evaluate it unless the last episode did.
+  void finish_training(int episodes, bool evaluated_last);
+  // save() of the shared state and the learner's own members.
+  nlohmann::json save_with(nlohmann::json own) const;
+  // load()'s shared part: the name and values, the counters, and the acting network, which must
+  // fit trained(). Records are not saved; resumed schedules count from the saved episodes.
+  void load_shared(const nlohmann::json& saved);
+
+  Rng rng_;
+  ActionMask mask_;
+  nn::Mlp policy_;  // the network act() uses
+  double best_return_;
+  int episodes_done_ = 0;
+  long steps_ = 0;
+
+ private:
+  Acting acting_;
+  nn::Matrix one_obs_;
+  nn::MlpWorkspace ws_one_;
+};
+
+}  // namespace farlab

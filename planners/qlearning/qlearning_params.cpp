@@ -1,0 +1,47 @@
+#include "planners/qlearning/qlearning_params.h"
+
+namespace farlab {
+
+const ParameterSchema<QLearningParams>& qlearning_parameters() {
+  using P = QLearningParams;
+  static const ParameterSchema<QLearningParams> schema{
+      {"learning_rate", "alpha of Eq. 15", &P::learning_rate, 0, 1},
+      {"discount", "gamma of Eq. 15", &P::discount, 0, 1},
+      {"epsilon_start", "exploration rate of the first episode (Eq. 1)", &P::epsilon_start, 0, 1},
+      {"epsilon_min", "exploration rate floor (Eq. 1)", &P::epsilon_min, 0, 1},
+      {"epsilon_decay", "exploration rate factor per episode (Eq. 1)", &P::epsilon_decay, 0, 1},
+      {"episodes", "training episodes when no budget is given", &P::episodes, 1, 100000000},
+      {"optimism", "a new state's Q starts at optimism * 2 (k + 1), landing with one PoI more than the k visited",
+       &P::optimism, 0, 1e6},
+      {"guide", "minus guide * steps to the nearest unvisited PoI (or home) where a new state's action leads",
+       &P::guide, 0, 1e6},
+      {"mask_useless", "never fly out of the field, into fire or obstacles, or L off the base", &P::mask_useless},
+      {"backward_replay", "after each episode, apply Eq. 15 again from its last step to its first",
+       &P::backward_replay},
+      {"replay_best", "after each episode, also replay the best episode so far backwards", &P::replay_best},
+      {"homing", "per training step, the chance to fly straight home and land for the rest of the episode", &P::homing,
+       0, 1},
+  };
+  return schema;
+}
+
+std::vector<PlannerPreset> qlearning_presets() {
+  // tuned: measured on the Table IV rows against the oracle (docs/planners.md): a deterministic
+  // field wants alpha = 1; gamma near 1 values coverage over the discount; the rest steers
+  // exploration, which Q-learning, being off-policy, may do any way it likes.
+  return {{"tuned",
+           {{"learning_rate", 1.0},
+            {"discount", 0.999},
+            {"epsilon_min", 0.01},
+            {"epsilon_decay", 0.99997},
+            {"episodes", 500000},
+            {"optimism", 1.0},
+            {"guide", 0.1},
+            {"mask_useless", true},
+            {"backward_replay", true},
+            {"homing", 0.01},
+            {"replay_best", true}}},
+          {"paper", {}}};
+}
+
+}  // namespace farlab

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <vector>
+
+#include "planners/parameter_schema.h"
+
+namespace farlab {
+
+// The knobs of tabular Q-learning (Algorithm 1). Defaults are Table III: the `paper` preset.
+struct QLearningParams {
+  double learning_rate = 0.001;  // alpha of Eq. 15
+  double discount = 0.97;        // gamma of Eq. 15
+  double epsilon_start = 1.0;    // Eq. 1
+  double epsilon_min = 0.001;
+  double epsilon_decay = 0.9996;  // per episode
+  int episodes = 20000;           // the default budget
+  double optimism = 0;            // a new state's Q starts at optimism * 2 (k + 1): landing (Eq. 11) with one PoI more
+  double guide = 0;               // minus guide * steps to the nearest unvisited PoI (or home) where an action leads
+  bool mask_useless = false;      // never fly out of the field, into fire or obstacles, or L off the base
+  bool backward_replay = false;   // after each episode, apply Eq. 15 again from its last step to its first
+  double homing = 0;         // per exploring step, the chance to fly straight home and land for the rest of the episode
+  bool replay_best = false;  // after each episode, also replay the best episode so far backwards
+};
+
+// The Q-learning parameters by name, with their ranges and docs.
+const ParameterSchema<QLearningParams>& qlearning_parameters();
+// tuned (the default) and paper.
+std::vector<PlannerPreset> qlearning_presets();
+
+}  // namespace farlab
