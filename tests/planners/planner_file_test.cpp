@@ -50,6 +50,34 @@ TEST_F(PlannerFile, RoundTripFliesAndValuesAsTrained) {
   }
 }
 
+TEST_F(PlannerFile, ThePresetAndTheValuesSetComeBack) {
+  PlannerValues values = registry_.at("ddqn").values("paper");
+  values.set("hidden_units", "8");
+  values.set("eval_interval", "3");
+  const auto ddqn = registry_.make(field_, values, 4);
+  ddqn->train({.episodes = 3}, {}, {});
+  const auto path = write("d.json", planner_file_text(*ddqn));
+  const std::unique_ptr<Planner> read = read_planner_file(path, field_, registry_);
+  EXPECT_EQ(read->preset(), "paper");
+  EXPECT_EQ(read->values(), values);
+  EXPECT_EQ(greedy_actions(*read), greedy_actions(*ddqn));
+}
+
+TEST_F(PlannerFile, AnUnknownPresetIsRefused) {
+  nlohmann::json file = nlohmann::json::parse(planner_file_text(*trained_));
+  file["preset"] = "fast";
+  EXPECT_THROW(
+      {
+        try {
+          read_planner_file(write("q.json", file.dump()), field_, registry_);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_STREQ(e.what(), "qlearning: unknown preset 'fast' (known: tuned, paper)");
+          throw;
+        }
+      },
+      std::invalid_argument);
+}
+
 TEST_F(PlannerFile, AnotherScenarioIsRefused) {
   const auto path = write("q.json", planner_file_text(*trained_));
   Scenario other = field_->scenario();
