@@ -23,18 +23,18 @@ class OverlayCache {
   // the planner learns (`live`), when that was asked kRefresh ago or more.
   std::optional<EpisodeState> request(const EpisodeState& at, bool live, Clock::time_point now);
   // An answer of the training session: kept when it is of the state last asked.
-  void receive(std::pair<EpisodeState, Inspection> answer);
+  void receive(std::pair<EpisodeState, CellOverlay> answer);
   // The planner changed (training ended, another began): ask again, still showing the last answer.
   void refresh() { asked_.reset(); }
   // Forgets everything: the overlay belonged to another field.
   void clear();
   // The newest answer kept; null before any.
-  const Inspection* inspection() const { return shown_ ? &*shown_ : nullptr; }
+  const CellOverlay* inspection() const { return shown_ ? &*shown_ : nullptr; }
 
  private:
   std::optional<EpisodeState> asked_;
   Clock::time_point asked_time_{};
-  std::optional<Inspection> shown_;
+  std::optional<CellOverlay> shown_;
 };
 
 }  // namespace farlab::app

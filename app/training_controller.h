@@ -59,7 +59,7 @@ class TrainingController {
 
   // TrainingSession::request_inspection, and its answer from the last update (taken once).
   void request_inspection(const EpisodeState& at) { session_.request_inspection(at); }
-  std::optional<std::pair<EpisodeState, Inspection>> take_inspection() { return std::exchange(inspection_, {}); }
+  std::optional<std::pair<EpisodeState, CellOverlay>> take_inspection() { return std::exchange(inspection_, {}); }
 
   TrainingState state() const { return session_.state(); }
   bool running() const;
@@ -88,7 +88,7 @@ class TrainingController {
   TrainingSnapshot snapshot_;
   bool reported_ = true;  // the ended session's result is in the comparison
   bool follow_live_ = true;
-  std::optional<std::pair<EpisodeState, Inspection>> inspection_;
+  std::optional<std::pair<EpisodeState, CellOverlay>> inspection_;
 };
 
 }  // namespace farlab::app

@@ -46,7 +46,7 @@ struct TrainingSnapshot {
   std::optional<std::vector<Action>> greedy;  // set only when a greedy trajectory newer than the one last taken exists
   std::string error;                          // what() of an exception thrown by the planner (state Failed)
   // The answer to the newest request_inspection() not yet handed over, with the state it inspected.
-  std::optional<std::pair<EpisodeState, Inspection>> inspection;
+  std::optional<std::pair<EpisodeState, CellOverlay>> inspection;
 };
 
 // Trains one planner at a time on its own thread for the window (MuJoCo simulate's split): the
@@ -130,7 +130,7 @@ class TrainingSession {
   std::optional<std::vector<Action>> greedy_;
   std::string error_;
   std::optional<EpisodeState> inspect_at_;  // asked, not yet answered
-  std::optional<std::pair<EpisodeState, Inspection>> inspection_;
+  std::optional<std::pair<EpisodeState, CellOverlay>> inspection_;
 
   std::jthread thread_;  // last: joined before everything it uses is destroyed
 };

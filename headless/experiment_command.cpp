@@ -43,9 +43,7 @@ std::string command_line() {
   return out.empty() ? "farlab-headless experiment" : out;
 }
 
-int run_report(const std::string& folder) {
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
+int run_report(const std::string& folder, const PlannerRegistry& registry) {
   const experiment::ReportOutcome report = experiment::write_report(folder, registry, result_figure_painter());
   for (const std::string& w : report.warnings) fmt::print(stderr, "farlab-headless: warning: {}\n", w);
   for (const auto& f : report.files) fmt::print("wrote {}\n", f.string());
@@ -53,11 +51,13 @@ int run_report(const std::string& folder) {
 }
 
 int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
   if (!flags.report.empty()) {
     for (const CLI::Option* o : sub.get_options())
       if (o->count() > 0 && o->get_name() != "--report")
         throw UsageError(fmt::format("--report DIR stands alone: drop {}", o->get_name()));
-    return run_report(flags.report);
+    return run_report(flags.report, registry);
   }
   experiment::ExperimentOptions o = flags.options;
   o.program = fmt::format("farlab-headless {}", FARLAB_VERSION);
@@ -82,7 +82,7 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
   hooks.paint_figure = result_figure_painter();
   experiment::ExperimentOutcome outcome;
   try {
-    outcome = experiment::run_experiment(o, hooks);
+    outcome = experiment::run_experiment(o, registry, hooks);
   } catch (const std::invalid_argument& e) {
     bar.finish();
     throw UsageError(e.what());

@@ -14,8 +14,8 @@ EpisodeState at_cell(int cell) {
   return s;
 }
 
-Inspection valued(double v) {
-  Inspection i;
+CellOverlay valued(double v) {
+  CellOverlay i;
   i.value = {v};
   i.greedy = {Action::Land};
   return i;

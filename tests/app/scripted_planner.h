@@ -64,8 +64,9 @@ struct Gate {
 // Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them.
 class ScriptedPlanner final : public Planner {
  public:
-  ScriptedPlanner(std::shared_ptr<const Field> field, std::shared_ptr<Gate> gate, int fail_after)
-      : Planner(std::move(field), 0), gate_(std::move(gate)), fail_after_(fail_after) {}
+  ScriptedPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::shared_ptr<Gate> gate,
+                  int fail_after)
+      : Planner(std::move(field), values, 0), gate_(std::move(gate)), fail_after_(fail_after) {}
 
   std::string_view name() const override { return "scripted"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override {
@@ -81,8 +82,8 @@ class ScriptedPlanner final : public Planner {
   }
   Action act(const EpisodeState&) const override { return Action::Land; }
   // Every cell valued at the episodes trained so far; the greedy action Land on the UAV's cell.
-  Inspection inspect(const EpisodeState& at) const override {
-    Inspection i;
+  CellOverlay inspect(const EpisodeState& at) const override {
+    CellOverlay i;
     i.value.assign(static_cast<std::size_t>(field().cell_count()), static_cast<double>(records_.size()));
     i.greedy.assign(i.value.size(), std::nullopt);
     i.greedy[static_cast<std::size_t>(at.cell)] = Action::Land;

@@ -130,8 +130,8 @@ PlannerRegistry scripted_planners(std::initializer_list<std::string> names) {
   PlannerRegistry planners;
   for (const std::string& name : names) {
     const bool fail = name == "failing";
-    planners.add({name, "lands", {"only"}, [fail](std::shared_ptr<const Field> f, auto, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), nullptr, fail ? 0 : kEndless);
+    planners.add({name, "lands", std::make_shared<const ParameterSpecs>(), {{"only", {}}}, [fail](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
+                    return std::make_unique<ScriptedPlanner>(std::move(f), v, nullptr, fail ? 0 : kEndless);
                   }});
   }
   return planners;
