@@ -94,7 +94,7 @@ void Lab::save_settings_now() {
                                                             : "none";
   settings_.playback_speed = player_.speed();
   settings_.planner = registry_.all()[choice_.planner].name;
-  settings_.planner_preset = registry_.all()[choice_.planner].presets[choice_.preset];
+  settings_.planner_preset = registry_.all()[choice_.planner].presets[choice_.preset].name;
   try {
     save_settings(settings_file_, settings_);
   } catch (const std::exception& e) {
@@ -203,18 +203,14 @@ void Lab::start_video(const std::filesystem::path& path) {
 void Lab::choose_planner(int planner, int preset) {
   choice_.planner = planner;
   choice_.preset = preset;
-  // The parameter texts of the preset, as the planner itself reports them.
+  // The parameter texts of the preset, from the registry's spec.
   const PlannerInfo& info = registry_.all()[planner];
+  const PlannerValues values = info.values(info.presets[preset].name);
   choice_.parameters.clear();
-  try {
-    const auto field = std::make_shared<const Field>(document_.scenario());
-    const std::unique_ptr<Planner> made = info.make(field, 1, info.presets[preset]);
-    for (const ParameterTable::Entry& e : made->parameters().entries()) {
-      const std::string text = ParameterTable::text(e);
-      choice_.parameters.push_back({e.name, e.doc, text, text, std::holds_alternative<bool*>(e.value)});
-    }
-  } catch (const std::exception&) {
-    // An invalid field has no planner to ask; Train stays disabled until the field is valid.
+  for (std::size_t i = 0; i < values.spec().size(); ++i) {
+    const ParameterSpec& s = values.spec()[i];
+    const std::string text = PlannerValues::text(values.values()[i]);
+    choice_.parameters.push_back({s.name, s.doc, text, text, std::holds_alternative<bool>(s.default_value)});
   }
 }
 
@@ -232,8 +228,9 @@ bool Lab::choose_planner_named(std::string_view planner, std::string_view preset
   const auto info =
       std::find_if(planners.begin(), planners.end(), [&](const PlannerInfo& p) { return p.name == planner; });
   const int index = info == planners.end() ? 0 : static_cast<int>(info - planners.begin());
-  const std::vector<std::string>& presets_of = planners[index].presets;
-  const auto named = std::find(presets_of.begin(), presets_of.end(), preset);
+  const std::vector<PlannerPreset>& presets_of = planners[index].presets;
+  const auto named =
+      std::find_if(presets_of.begin(), presets_of.end(), [&](const PlannerPreset& p) { return p.name == preset; });
   choose_planner(index, named == presets_of.end() ? 0 : static_cast<int>(named - presets_of.begin()));
   return info != planners.end() && (preset.empty() || named != presets_of.end());
 }
@@ -248,7 +245,7 @@ void Lab::start_training() {
   const PlannerInfo& info = registry_.all()[choice_.planner];
   TrainingRequest request;
   request.planner = info.name;
-  request.preset = info.presets[choice_.preset];
+  request.preset = info.presets[choice_.preset].name;
   for (const ParameterText& p : choice_.parameters) {
     if (p.text != p.preset_text) request.parameters.emplace_back(p.name, p.text);
   }
@@ -280,12 +277,12 @@ render::SceneFigure Lab::current_figure() const {
   render::SceneFigure figure =
       player_.empty() ? render::episode_figure(*document_.field(), {}, "")
                       : render::episode_frame(player_.field(), player_.actions(), player_.source(), player_.step());
-  const Inspection* inspection = overlay_.inspection();
+  const CellOverlay* inspection = overlay_.inspection();
   if (inspection && overlay_mode_ != OverlayMode::None && training_.trained_on(document_.field())) {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
-    figure.scene.overlay = render::CellOverlay{inspection->greedy, inspection->value};
+    figure.scene.overlay = *inspection;
     if (overlay_mode_ == OverlayMode::Policy) figure.scene.overlay->value.clear();
-    if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->arrows.clear();
+    if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->greedy.clear();
   }
   return figure;
 }
