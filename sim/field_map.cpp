@@ -26,10 +26,11 @@ FieldMap scenario_map(const Scenario& s) {
 
 Scenario map_scenario(const FieldMap& map, MapFormat format, std::string_view source, std::string name) {
   const std::string file(source);
-  for (auto [side, what] : {std::pair{map.height, "rows"}, {map.width, "columns"}})
+  for (auto [side, what] : {std::pair{map.height, "row"}, {map.width, "column"}})
     if (side < kMinFieldSide || side > kMaxFieldSide)
       throw FileError(file, "",
-                      fmt::format("the map has {} {}, a field has {}..{}", side, what, kMinFieldSide, kMaxFieldSide));
+                      fmt::format("the map has {} {}{}, a field has {}..{}", side, what, side == 1 ? "" : "s",
+                                  kMinFieldSide, kMaxFieldSide));
   Scenario s;
   s.name = std::move(name);
   s.width = map.width;

@@ -6,6 +6,7 @@
 
 #include "planners/qlearning/qlearning_planner.h"
 #include "sim/generation.h"
+#include "tests/planners/builtin_values.h"
 #include "tests/sim/ascii_field.h"
 
 namespace farlab {
@@ -30,7 +31,7 @@ TEST(QTableMemory, ABigFieldIsRefusedBeforeTrainingInOneLine) {
   r.params.CE = 1000;  // 18182 steps an episode
   auto field = std::make_shared<const Field>(generate_scenario(r));
   ASSERT_GT(q_table_state_bound(*field, 100000000) * q_table_bytes_per_state(), available_memory_bytes());
-  QLearningPlanner planner(field, 1, "tuned");
+  QLearningPlanner planner(field, testing::values_of("qlearning", "tuned"), 1);
   try {
     planner.train({100000000, 0}, {}, {});
     FAIL() << "trained";

@@ -63,8 +63,8 @@ TEST(TextMap, RejectsBadMapsNamingTheLineAndColumn) {
   EXPECT_EQ(text_error("B..\n\n...\n"), "m.txt: line 2: has 0 cells, line 1 has 3");
   EXPECT_EQ(text_error(""), "m.txt: file is empty");
   EXPECT_EQ(text_error("\n"), "m.txt: file is empty");
-  EXPECT_EQ(text_error("B.P.\n"), "m.txt: the map has 1 rows, a field has 2..64");
-  EXPECT_EQ(text_error("B\n.\n"), "m.txt: the map has 1 columns, a field has 2..64");
+  EXPECT_EQ(text_error("B.P.\n"), "m.txt: the map has 1 row, a field has 2..64");
+  EXPECT_EQ(text_error("B\n.\n"), "m.txt: the map has 1 column, a field has 2..64");
 }
 
 TEST(TextMap, RejectsMapsOver64By64) {
