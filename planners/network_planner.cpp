@@ -20,13 +20,12 @@ void write_row(const Field& field, nn::Matrix& m, int row, const EpisodeState& s
 
 }  // namespace
 
-NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed,
-                               Acting acting)
+NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed)
     : Planner(std::move(field), std::move(values), seed),
+      keep_best_{std::get<bool>(values_.value("keep_best")), std::get<int>(values_.value("eval_interval"))},
       rng_(seed),
-      mask_(*field_, acting.mask_actions),
+      mask_(*field_, std::get<bool>(values_.value("mask_actions"))),
       best_return_(kNoReturn),
-      acting_(acting),
       one_obs_(1, observation_size(*field_)) {}
 
 Action NetworkPlanner::act(const EpisodeState& state) const {
@@ -64,7 +63,7 @@ double NetworkPlanner::evaluate_greedy() {
     const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(s.cell));
     total += step(field(), s, a).reward;
   }
-  if (acting_.keep_best && total >= best_return_) {
+  if (keep_best_.enabled && total >= best_return_) {
     best_return_ = total;
     policy_ = trained();
   }
@@ -73,7 +72,7 @@ double NetworkPlanner::evaluate_greedy() {
 
 void NetworkPlanner::finish_training(int episodes, bool evaluated_last) {
   if (episodes == 0) return;
-  if (!acting_.keep_best)
+  if (!keep_best_.enabled)
     policy_ = trained();
   else if (!evaluated_last)
     evaluate_greedy();

@@ -10,7 +10,8 @@ namespace farlab {
 // What the network learners (DDQN, A2C) share. A network scores the five actions of a state
 // from its observation planes (sim/observation.h): Q-values or policy logits. act() takes the
 // best action the mask allows under the acting network, which is the trained network as it ended
-// training or, with keep_best, the one whose greedy episode earned the most so far.
+// training or, with keep_best, the one whose greedy episode earned the most so far. Both
+// learners' parameters include mask_actions, keep_best and eval_interval, read here.
 class NetworkPlanner : public Planner {
  public:
   Action act(const EpisodeState& state) const override;
@@ -21,13 +22,7 @@ class NetworkPlanner : public Planner {
   long environment_steps() const { return steps_; }
 
  protected:
-  // How the learner acts and keeps its best network (the parameters both learners have).
-  struct Acting {
-    bool mask_actions = true;
-    bool keep_best = true;
-    int eval_interval = 10;
-  };
-  NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed, Acting acting);
+  NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed);
 
   // The network being trained, whose scores pick actions.
   virtual const nn::Mlp& trained() const = 0;
@@ -39,7 +34,7 @@ class NetworkPlanner : public Planner {
   // is at least the best so far.
   double evaluate_greedy();
   // Whether training episode `episode` (from 1) ends with a greedy evaluation.
-  bool evaluates_after(int episode) const { return acting_.keep_best && episode % acting_.eval_interval == 0; }
+  bool evaluates_after(int episode) const { return keep_best_.enabled && episode % keep_best_.eval_interval == 0; }
   // The end of a train() that trained `episodes`: act with the trained network, or with
   // keep_best evaluate it unless the last episode did.
   void finish_training(int episodes, bool evaluated_last);
@@ -49,6 +44,12 @@ class NetworkPlanner : public Planner {
   // fit trained(). Records are not saved; resumed schedules count from the saved episodes.
   void load_shared(const nlohmann::json& saved);
 
+  // How the learner keeps its best network.
+  struct KeepBest {
+    bool enabled;
+    int eval_interval;
+  };
+  const KeepBest keep_best_;
   Rng rng_;
   ActionMask mask_;
   nn::Mlp policy_;  // the network act() uses
@@ -57,7 +58,6 @@ class NetworkPlanner : public Planner {
   long steps_ = 0;
 
  private:
-  Acting acting_;
   nn::Matrix one_obs_;
   nn::MlpWorkspace ws_one_;
 };

@@ -44,12 +44,8 @@ Action sample(const MaskedSoftmax& pi, std::uint8_t allowed, Rng& rng) {
 }  // namespace
 
 A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
-    : A2cPlanner(std::move(field), values, seed, a2c_parameters().params(values)) {}
-
-A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed,
-                       A2cParams params)
-    : NetworkPlanner(std::move(field), values, seed, {params.mask_actions, params.keep_best, params.eval_interval}),
-      params_(params),
+    : NetworkPlanner(std::move(field), values, seed),
+      params_(a2c_parameters().params(values_)),
       actor_(network_sizes(*field_, params_, kActionCount)),
       critic_(network_sizes(*field_, params_, 1)) {
   // Small last layers: a near-uniform first policy and values near 0.

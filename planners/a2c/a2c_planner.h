@@ -29,7 +29,6 @@ class A2cPlanner final : public NetworkPlanner {
   const A2cParams& params() const { return params_; }
 
  private:
-  A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed, A2cParams params);
   const nn::Mlp& trained() const override { return actor_; }
   // The critic's V of each free cell.
   void cell_values(const nn::Matrix& observations, const nn::Matrix& scores, CellOverlay& overlay) const override;

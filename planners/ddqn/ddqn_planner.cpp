@@ -17,12 +17,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
-    : DdqnPlanner(std::move(field), values, seed, ddqn_parameters().params(values)) {}
-
-DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed,
-                         DdqnParams params)
-    : NetworkPlanner(std::move(field), values, seed, {params.mask_actions, params.keep_best, params.eval_interval}),
-      params_(params),
+    : NetworkPlanner(std::move(field), values, seed),
+      params_(ddqn_parameters().params(values_)),
       learner_(*field_, mask_, params_, rng_) {
   policy_ = learner_.online();
 }

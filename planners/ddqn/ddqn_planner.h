@@ -25,7 +25,6 @@ class DdqnPlanner final : public NetworkPlanner {
   const DdqnParams& params() const { return params_; }
 
  private:
-  DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed, DdqnParams params);
   const nn::Mlp& trained() const override { return learner_.online(); }
   // The Q-value of each free cell's greedy action.
   void cell_values(const nn::Matrix& observations, const nn::Matrix& scores, CellOverlay& overlay) const override;

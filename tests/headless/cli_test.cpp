@@ -12,6 +12,7 @@
 #include "sim/scenario_file.h"
 #include "sim/trajectory_file.h"
 #include "tests/headless/run_program.h"
+#include "tests/planners/builtin_values.h"
 
 namespace farlab {
 namespace {
@@ -187,6 +188,65 @@ TEST_F(Cli, DemoRefusesABadFolderAndWritesNothing) {
     EXPECT_NE(r.err.find("--out " + out), std::string::npos) << r.err;
     EXPECT_EQ(files_besides_stderr(), 1u) << out;
   }
+}
+
+// train --describe: the values a run would train with, as JSON, without a scenario or training.
+// What train --describe prints for these values.
+nlohmann::json describe_json(const PlannerValues& values) {
+  return {{"planner", values.planner()}, {"preset", values.preset()}, {"values", values.to_json()}};
+}
+
+TEST_F(Cli, DescribeEveryPlannerAndPresetPrintsItsValues) {
+  for (const PlannerInfo& info : testing::builtin_registry().all()) {
+    for (const PlannerPreset& preset : info.presets) {
+      SCOPED_TRACE(info.name + " " + preset.name);
+      const auto r = run("train --planner " + info.name + " --preset " + preset.name + " --describe");
+      ASSERT_EQ(r.status, 0) << r.err;
+      const nlohmann::json printed = nlohmann::json::parse(r.out);
+      EXPECT_EQ(printed, describe_json(info.values(preset.name)));
+      EXPECT_EQ(printed["values"].size(), info.parameters->size());
+    }
+    // No --preset: the default, the first.
+    const auto r = run("train --planner " + info.name + " --describe");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["preset"], info.presets.front().name);
+  }
+  EXPECT_EQ(files_besides_stderr(), 0u);
+}
+
+TEST_F(Cli, DescribeSetValuesOverrideThePreset) {
+  const auto r = run("train --planner ddqn --preset paper --set hidden_units=16 --set keep_best=true --describe");
+  ASSERT_EQ(r.status, 0) << r.err;
+  PlannerValues values = testing::values_of("ddqn", "paper");
+  values.set("hidden_units", "16");
+  values.set("keep_best", "true");
+  const nlohmann::json printed = nlohmann::json::parse(r.out);
+  EXPECT_EQ(printed, describe_json(values));
+  EXPECT_EQ(printed["values"]["hidden_units"], 16);
+  EXPECT_EQ(printed["values"]["learning_rate"], 0.6);  // the paper preset's
+}
+
+TEST_F(Cli, DescribeUnknownPresetOrParameterIsOneLineAndExitTwo) {
+  const struct {
+    std::string args, says;
+  } bad[] = {
+      {"--planner ga --preset fast --describe", "ga: unknown preset 'fast' (known: tuned, paper)"},
+      {"--planner ga --set speed=3 --describe", "unknown parameter 'speed' (this planner has: generations, "},
+      {"--planner ga --set population=1 --describe", "population: 1 is outside 2..1000000"},
+      {"--planner nope --describe", "unknown planner 'nope'"},
+      // Without --describe too, before any scenario is read or anything written.
+      {"--planner qlearning --preset fast --scenario missing.json --out " + path("run"),
+       "qlearning: unknown preset 'fast'"},
+  };
+  for (const auto& b : bad) {
+    SCOPED_TRACE(b.args);
+    const auto r = run("train " + b.args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find(b.says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_EQ(files_besides_stderr(), 0u);
 }
 
 }  // namespace
