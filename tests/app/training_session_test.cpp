@@ -3,38 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <condition_variable>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <thread>
+
+#include "tests/app/scripted_planner.h"
 
 namespace farlab::app {
 namespace {
 
 using namespace std::chrono_literals;
-
-// 5x5: base top left, three PoIs, one fire (one PoI beside it at high risk).
-std::shared_ptr<const Field> small_field() {
-  Scenario s;
-  s.name = "session";
-  s.width = s.height = 5;
-  s.base = {0, 0};
-  s.pois = {{2, 2}, {4, 1}, {1, 4}};
-  s.fires = {{3, 2}};
-  return std::make_shared<const Field>(s);
-}
-
-// Polls until pred holds; false after a deadline generous enough for a loaded sanitizer build.
-template <typename Pred>
-bool eventually(Pred pred) {
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
-}
+using testing::eventually;
+using testing::Gate;
+using testing::kEndless;
+using testing::ScriptedPlanner;
+using testing::small_field;
 
 // What the UI would have drawn: every snapshot's records and the greedy flights handed over.
 struct Taken {
@@ -74,57 +57,6 @@ TrainingRequest qlearning(int episodes, std::string preset = "paper") {
   return r;
 }
 
-// Far more episodes than any test waits for: such runs end by stop().
-constexpr int kEndless = 100000000;
-
-// A door the test opens for a planner's training thread.
-struct Gate {
-  std::mutex mutex;
-  std::condition_variable opened;
-  bool open = false;
-
-  void let_through() {
-    {
-      std::lock_guard lock(mutex);
-      open = true;
-    }
-    opened.notify_all();
-  }
-  void wait() {
-    std::unique_lock lock(mutex);
-    opened.wait(lock, [this] { return open; });
-  }
-};
-
-// Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them.
-class ScriptedPlanner final : public Planner {
- public:
-  ScriptedPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::shared_ptr<Gate> gate,
-                  int fail_after)
-      : Planner(std::move(field), values, 0), gate_(std::move(gate)), fail_after_(fail_after) {}
-
-  std::string_view name() const override { return "scripted"; }
-  void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override {
-    if (gate_) gate_->wait();
-    const int episodes = budget.episodes > 0 ? budget.episodes : 10;
-    for (int e = 1; e <= episodes && !stop.stop_requested(); ++e) {
-      if (e > fail_after_) throw std::runtime_error("scripted failure");
-      TrainingRecord r;
-      r.episode = static_cast<int>(records_.size()) + 1;
-      records_.push_back(r);
-      progress({e, episodes, 0, &records_.back()});
-    }
-  }
-  Action act(const EpisodeState&) const override { return Action::Land; }
-  CellOverlay inspect(const EpisodeState&) const override { return {}; }
-  nlohmann::json save() const override { return {}; }
-  void load(const nlohmann::json&) override {}
-
- private:
-  std::shared_ptr<Gate> gate_;
-  int fail_after_;
-};
-
 // The builtin planners, and "gated" (waits at gate) and "failing" (throws after 2 episodes) scripted ones.
 struct Registry {
   std::shared_ptr<Gate> gate = std::make_shared<Gate>();
@@ -132,18 +64,8 @@ struct Registry {
 
   Registry() {
     register_builtin_planners(planners);
-    const auto none = std::make_shared<const ParameterSpecs>();
-    planners.add({"gated",
-                  "waits for the test",
-                  none,
-                  {{"only", {}}},
-                  [g = gate](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), v, g, kEndless);
-                  }});
-    planners.add(
-        {"failing", "throws", none, {{"only", {}}}, [](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
-           return std::make_unique<ScriptedPlanner>(std::move(f), v, nullptr, 2);
-         }});
+    planners.add(testing::scripted_planner("gated", "waits for the test", gate, kEndless));
+    planners.add(testing::scripted_planner("failing", "throws", nullptr, 2));
   }
 };
 
@@ -353,27 +275,82 @@ TEST(TrainingSession, APlannerThrowingReportsFailedWithItsMessage) {
   EXPECT_TRUE(taken.last.error.empty());
 }
 
-TEST(TrainingSession, WithPlannerDuringTrainingRunsAtAnEpisodeBoundary) {
+TEST(TrainingSession, WithPlannerNeverWaitsForTraining) {
   Registry registry;
   TrainingSession session(registry.planners);
-  session.start(small_field(), qlearning(kEndless));
-  ASSERT_TRUE(eventually([&] { return session.take_snapshot().episode >= 5; }));
-  for (int i = 0; i < 3; ++i) {
-    bool ran = false;
-    EXPECT_TRUE(session.with_planner([&](const Planner& p) {
-      ran = true;
-      // The training thread waits where it published its last episode, and goes no further meanwhile.
-      const int episode = session.take_snapshot().episode;
-      EXPECT_EQ(static_cast<int>(p.records().size()), episode);
-      std::this_thread::sleep_for(5ms);
-      EXPECT_EQ(session.take_snapshot().episode, episode);
-      EXPECT_FALSE(greedy_actions(p).empty());
-    }));
-    EXPECT_TRUE(ran);
-  }
-  EXPECT_EQ(session.state(), TrainingState::Training);
+  session.start(small_field(), scripted("gated", kEndless));  // held at the gate inside its first episode
+  EXPECT_FALSE(session.with_planner([](const Planner&) { FAIL() << "the planner is training"; }));
+  session.pause();
+  registry.gate->let_through();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
+  bool ran = false;
+  EXPECT_TRUE(session.with_planner([&](const Planner& p) { ran = p.records().size() == 1; }));
+  EXPECT_TRUE(ran);
+  session.resume();
   const int before = session.take_snapshot().episode;
   EXPECT_TRUE(eventually([&] { return session.take_snapshot().episode > before; })) << "training goes on";
+}
+
+// The state after flying east once from the base: the inspection must be of this state, not the start.
+EpisodeState moved_east(const Field& field) {
+  EpisodeState at = start_episode(field);
+  at.cell = field.index({1, 0});
+  at.steps = 1;
+  return at;
+}
+
+TEST(TrainingSession, AnInspectionAskedDuringAnEpisodeComesAtItsEnd) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  EXPECT_FALSE(session.take_snapshot().inspection);
+  session.request_inspection(start_episode(*field));  // no planner: nothing to answer
+  EXPECT_FALSE(session.take_snapshot().inspection);
+
+  session.start(field, scripted("gated", kEndless));
+  const EpisodeState at = moved_east(*field);
+  // The planner is inside its first episode until the gate opens: the request returns at once unanswered.
+  session.request_inspection(at);
+  std::this_thread::sleep_for(20ms);
+  EXPECT_FALSE(session.take_snapshot().inspection);
+  registry.gate->let_through();
+  std::optional<std::pair<EpisodeState, CellOverlay>> answer;
+  ASSERT_TRUE(eventually([&] {
+    answer = session.take_snapshot().inspection;
+    return answer.has_value();
+  }));
+  EXPECT_EQ(answer->first, at);
+  const CellOverlay& inspection = answer->second;
+  ASSERT_EQ(inspection.value.size(), static_cast<std::size_t>(field->cell_count()));
+  EXPECT_GE(inspection.value[0], 1) << "asked before the first episode, answered after one at least";
+  EXPECT_EQ(inspection.greedy[static_cast<std::size_t>(at.cell)], Action::Land);
+  EXPECT_FALSE(session.take_snapshot().inspection) << "handed over once";
+}
+
+TEST(TrainingSession, APausedOrEndedSessionAnswersAtOnce) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  session.start(field, scripted("gated", kEndless));
+  session.pause();
+  registry.gate->let_through();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
+  session.request_inspection(start_episode(*field));
+  session.request_inspection(moved_east(*field));  // the first may be answered already, this one must be
+  std::optional<std::pair<EpisodeState, CellOverlay>> answer;
+  ASSERT_TRUE(eventually([&] {
+    answer = session.take_snapshot().inspection;
+    return answer && answer->first == moved_east(*field);
+  }));
+  EXPECT_EQ(answer->second.value[0], 1) << "paused after its first episode";
+  EXPECT_EQ(session.state(), TrainingState::Paused);
+
+  session.stop();
+  ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Stopped; }));
+  session.request_inspection(start_episode(*field));
+  answer = session.take_snapshot().inspection;
+  ASSERT_TRUE(answer) << "the snapshot right after the request answers it";
+  EXPECT_EQ(answer->first, start_episode(*field));
 }
 
 TEST(TrainingSession, DestructionWhileTrainingOrPausedStopsTheThread) {
