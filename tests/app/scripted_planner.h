@@ -100,7 +100,10 @@ class ScriptedPlanner final : public Planner {
 // A registry entry of scripted planners: no parameters, one preset "only".
 inline PlannerInfo scripted_planner(std::string name, std::string description, std::shared_ptr<Gate> gate,
                                     int fail_after) {
-  return {std::move(name), std::move(description), std::make_shared<const ParameterSpecs>(), {{"only", {}}},
+  return {std::move(name),
+          std::move(description),
+          std::make_shared<const ParameterSpecs>(),
+          {{"only", {}}},
           [gate, fail_after](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
             return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after);
           }};
