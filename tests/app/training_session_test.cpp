@@ -64,18 +64,8 @@ struct Registry {
 
   Registry() {
     register_builtin_planners(planners);
-    const auto none = std::make_shared<const ParameterSpecs>();
-    planners.add({"gated",
-                  "waits for the test",
-                  none,
-                  {{"only", {}}},
-                  [g = gate](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), v, g, kEndless);
-                  }});
-    planners.add(
-        {"failing", "throws", none, {{"only", {}}}, [](std::shared_ptr<const Field> f, const PlannerValues& v, auto) {
-           return std::make_unique<ScriptedPlanner>(std::move(f), v, nullptr, 2);
-         }});
+    planners.add(testing::scripted_planner("gated", "waits for the test", gate, kEndless));
+    planners.add(testing::scripted_planner("failing", "throws", nullptr, 2));
   }
 };
 
