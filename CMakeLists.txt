@@ -11,6 +11,8 @@ endif()
 
 option(FARLAB_BUILD_APP "Build the interactive window (farlab)" ON)
 option(FARLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FARLAB_TSAN "Build with ThreadSanitizer (scripts/test --tsan)" OFF)
+option(FARLAB_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang; scripts/fuzz)" OFF)
 option(FARLAB_MPI "Share experiment jobs among MPI processes" OFF)
 option(FARLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 

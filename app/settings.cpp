@@ -18,6 +18,7 @@
 #include "sim/file_error.h"
 #include "sim/json_reader.h"
 #include "sim/json_writer.h"
+#include "sim/printable.h"
 
 namespace farlab::app {
 
@@ -131,7 +132,8 @@ Settings load_settings(const fs::path& path, std::string* warning) {
     root.require_format(kFormat);
     std::vector<std::string> problems;
     Settings settings = read_settings(root, problems);
-    if (warning && !problems.empty()) *warning = fmt::format("{}: {}", source, fmt::join(problems, "; "));
+    // The parts of a FileError are as the file gave them: escaped here, as FileError::what() is.
+    if (warning && !problems.empty()) *warning = printable(fmt::format("{}: {}", source, fmt::join(problems, "; ")));
     return settings;
   } catch (const FileError& e) {
     if (warning) *warning = e.what();

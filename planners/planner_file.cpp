@@ -7,6 +7,7 @@
 #include "planners/registry.h"
 #include "sim/file_error.h"
 #include "sim/json_reader.h"
+#include "sim/printable.h"
 #include "sim/scenario_file.h"
 
 namespace farlab {
@@ -35,23 +36,28 @@ std::unique_ptr<Planner> read_planner_file(const std::filesystem::path& path, st
   root.reject_unknown_members({"format", "planner", "preset", "scenario", "state"}, "is not part of a planner file");
   const std::string name = root.member("planner").as_string();
   const std::string preset = root.member("preset").as_string();
-  const Scenario trained_on = read_scenario_field(root.member("scenario"));
-  if (trained_on != field->scenario()) {
-    const std::string& drawn = field->scenario().name;
-    throw std::invalid_argument(
-        trained_on.name == drawn
-            ? fmt::format("trained on another version of scenario {} (its cells or parameters differ)", drawn)
-            : fmt::format("trained on scenario {}, not on {}", trained_on.name, drawn));
-  }
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
-  std::unique_ptr<Planner> planner = registry.make(name, std::move(field), 0, preset);
   try {
-    planner->load(root.member("state").json());
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(source, "state", fmt::format("not a saved {} planner ({})", name, e.what()));
+    const Scenario trained_on = read_scenario_field(root.member("scenario"));
+    if (trained_on != field->scenario()) {
+      const std::string& drawn = field->scenario().name;
+      throw std::invalid_argument(
+          trained_on.name == drawn
+              ? fmt::format("trained on another version of scenario {} (its cells or parameters differ)", drawn)
+              : fmt::format("trained on scenario {}, not on {}", trained_on.name, drawn));
+    }
+    PlannerRegistry registry;
+    register_builtin_planners(registry);
+    std::unique_ptr<Planner> planner = registry.make(name, std::move(field), 0, preset);
+    try {
+      planner->load(root.member("state").json());
+    } catch (const nlohmann::json::exception& e) {
+      throw FileError(source, "state", fmt::format("not a saved {} planner ({})", name, e.what()));
+    }
+    return planner;
+  } catch (const std::invalid_argument& e) {
+    // Names from the file (its scenario's, its planner's) reach these messages.
+    throw std::invalid_argument(printable(e.what()));
   }
-  return planner;
 }
 
 }  // namespace farlab

@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   cmake ninja-build g++ pkg-config
+  # the fuzz build (scripts/fuzz): clang with its libFuzzer and sanitizer runtimes
+  clang libclang-rt-dev
   # libraries
   libfmt-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libabsl-dev

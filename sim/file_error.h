@@ -4,11 +4,14 @@
 #include <string>
 #include <utility>
 
+#include "sim/printable.h"
+
 namespace farlab {
 
 // Why a farlab file (or a JSON document standing for one) cannot be read. what() is one
 // line, "FILE: FIELD: PROBLEM", e.g. "bad.json: fires[2]: cell (9, 1) is outside the 8x8
-// field"; FIELD is left out for problems of the whole file ("bad.json: file is empty").
+// field"; FIELD is left out for problems of the whole file ("bad.json: file is empty"). Control
+// characters and bytes that are not UTF-8 are escaped in what() (sim/printable.h), not in the parts.
 struct FileError : std::runtime_error {
   FileError(std::string file, std::string field, std::string problem)
       : std::runtime_error(one_line(file, field, problem)),
@@ -28,10 +31,9 @@ struct FileError : std::runtime_error {
       if (!line.empty()) line += ": ";
       line += *part;
     }
-    // A path or key holding a line break must not split the message a log or status bar shows.
-    for (char& c : line)
-      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
-    return line;
+    // A path, key or value holding a line break must not split the message a log or status bar
+    // shows, nor a byte that is not UTF-8 break the terminal or the window's text.
+    return printable(line);
   }
 };
 

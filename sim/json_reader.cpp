@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "sim/file_error.h"
+#include "sim/printable.h"
 
 namespace farlab {
 
@@ -34,11 +35,12 @@ std::string short_reason(const json::exception& e) {
   if (const auto close = w.find("] "); w.starts_with("[json.exception.") && close != w.npos) w.remove_prefix(close + 2);
   for (std::string_view preamble : {"parse error at ", "parse error: "})
     if (w.starts_with(preamble)) w.remove_prefix(preamble.size());
-  std::string out;
-  for (char c : w) out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  // Cut before escaping, on a character boundary, so that no escape or UTF-8 sequence is cut in two.
   constexpr std::size_t kMaxReason = 200;
-  if (out.size() > kMaxReason) out.replace(kMaxReason - 3, out.npos, "...");
-  return out;
+  if (w.size() <= kMaxReason) return printable(w);
+  std::size_t cut = kMaxReason - 3;
+  while (cut > 0 && (static_cast<unsigned char>(w[cut]) & 0xC0) == 0x80) --cut;
+  return printable(w.substr(0, cut)) + "...";
 }
 
 // Where the parser is, so that problems it finds without naming a place (a number too large

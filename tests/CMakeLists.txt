@@ -64,3 +64,4 @@ target_compile_definitions(experiment_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FI
   FARLAB_MPIEXEC="$<$<BOOL:${FARLAB_MPI}>:${MPIEXEC_EXECUTABLE}>")
 add_dependencies(experiment_tests farlab-headless)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(fuzz)
