@@ -13,6 +13,27 @@ option(FARLAB_BUILD_APP "Build the interactive window (farlab)" ON)
 option(FARLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FARLAB_MPI "Share experiment jobs among MPI processes" OFF)
 option(FARLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The Python module (python/): on when Debian's pybind11 and NumPy are found. It is built for
+# Debian's Python, whose packages (python3-numpy, python3-pytest) it uses, whatever python3 comes
+# first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(FARLAB_PYTHON_DEFAULT OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE FARLAB_NUMPY_MISSING
+    OUTPUT_QUIET ERROR_QUIET)
+  if(NOT FARLAB_NUMPY_MISSING)
+    set(FARLAB_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(FARLAB_BUILD_PYTHON "Build the Python module farlab (needs pybind11 and NumPy)" ${FARLAB_PYTHON_DEFAULT})
+if(FARLAB_BUILD_PYTHON)
+  # The libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/farlab_defaults.cmake)
 
@@ -31,6 +52,9 @@ add_subdirectory(experiment)
 add_subdirectory(headless)
 if(FARLAB_BUILD_APP AND EXISTS ${PROJECT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
+endif()
+if(FARLAB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FARLAB_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,48 @@
+#include "python/observed_episode.h"
+
+#include <algorithm>
+
+namespace farlab::python {
+
+namespace {
+
+float& at(std::span<float> obs, const Field& field, int plane, int cell) {
+  return obs[static_cast<std::size_t>(plane) * field.cell_count() + cell];
+}
+
+void write_battery_plane(const Field& field, const EpisodeState& state, std::span<float> obs) {
+  const float battery = static_cast<float>(std::clamp(state.battery / field.params().CE, 0.0, 1.0));
+  const std::span<float> plane = obs.subspan(static_cast<std::size_t>(kBatteryPlane) * field.cell_count(),
+                                             static_cast<std::size_t>(field.cell_count()));
+  std::fill(plane.begin(), plane.end(), battery);
+}
+
+}  // namespace
+
+void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
+  state_ = start_episode(field);
+  tracker_ = MetricsTracker(field);
+  // sim's layout ends in one battery float where our battery plane starts: the plane overwrites it.
+  write_observation(field, state_, obs);
+  write_battery_plane(field, state_, obs);
+}
+
+StepResult ObservedEpisode::step(const Field& field, Action action, std::span<float> obs) {
+  const int from = state_.cell;
+  const StepResult r = farlab::step(field, state_, action);
+  tracker_.record(state_, r);
+  if (state_.cell != from) {
+    at(obs, field, static_cast<int>(ObservationPlane::Uav), from) = 0;
+    at(obs, field, static_cast<int>(ObservationPlane::Uav), state_.cell) = 1;
+  }
+  if (r.event == StepEvent::Visit) {
+    const int cell = field.index(field.pois()[r.poi].cell);
+    for (ObservationPlane p :
+         {ObservationPlane::UnvisitedHigh, ObservationPlane::UnvisitedModerate, ObservationPlane::UnvisitedLow})
+      at(obs, field, static_cast<int>(p), cell) = 0;
+  }
+  write_battery_plane(field, state_, obs);
+  return r;
+}
+
+}  // namespace farlab::python

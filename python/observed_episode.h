@@ -1,0 +1,39 @@
+#pragma once
+
+#include <span>
+
+#include "sim/episode.h"
+#include "sim/metrics.h"
+#include "sim/observation.h"
+
+namespace farlab::python {
+
+// The planes a Python learner sees: SPEC section 4's planes (sim/observation.h), then the battery
+// fraction as one more plane holding that value in every cell, so that an observation is a single
+// float32 array (planes, height, width) as convolutional and flattening policies expect.
+inline constexpr int kPlanes = kObservationPlanes + 1;
+inline constexpr int kBatteryPlane = kObservationPlanes;
+
+// Floats in one observation: kPlanes * width * height.
+inline int observation_floats(const Field& field) { return kPlanes * field.cell_count(); }
+
+// One episode with its observation kept current in a caller's buffer: a step changes a few cells
+// of it (the UAV, a visited PoI) and the battery plane, so nothing is rewritten in full but at reset.
+class ObservedEpisode {
+ public:
+  explicit ObservedEpisode(const Field& field) : state_(start_episode(field)), tracker_(field) {}
+
+  // Starts a new episode and writes its whole observation into `obs` (observation_floats(field)).
+  void reset(const Field& field, std::span<float> obs);
+  // Flies one step and updates `obs` to the state after it. Precondition: !state().done().
+  StepResult step(const Field& field, Action action, std::span<float> obs);
+
+  const EpisodeState& state() const { return state_; }
+  Metrics metrics() const { return tracker_.metrics(state_); }
+
+ private:
+  EpisodeState state_;
+  MetricsTracker tracker_;
+};
+
+}  // namespace farlab::python

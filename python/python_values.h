@@ -1,0 +1,31 @@
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "sim/metrics.h"
+#include "sim/scenario.h"
+
+namespace farlab::python {
+
+namespace py = pybind11;
+
+// A JSON document as Python values (dicts, lists, numbers, strings, None), through Python's json.
+py::object to_python(const nlohmann::ordered_json& json);
+// Python values as a JSON document; FileError naming `source` when they are not JSON.
+nlohmann::json from_python(py::handle value, std::string_view source);
+
+// True for a str or an os.PathLike.
+bool is_path(py::handle value);
+// A str or os.PathLike as a path; TypeError naming `what` for anything else.
+std::filesystem::path path_argument(py::handle value, std::string_view what);
+// A scenario given as a path to a scenario file or as a dict in the scenario format.
+Scenario scenario_argument(py::handle value);
+
+// The metrics under the names a trajectory file gives them (SPEC sections 3 and 7).
+py::dict metrics_dict(const Metrics& metrics);
+
+}  // namespace farlab::python

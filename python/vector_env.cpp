@@ -1,0 +1,128 @@
+#include "python/vector_env.h"
+
+#include <fmt/format.h>
+
+#include "python/python_values.h"
+#include "python/step_names.h"
+
+namespace farlab::python {
+
+namespace {
+
+template <typename T>
+py::array_t<T> read_only_buffer(std::vector<py::ssize_t> shape) {
+  py::array_t<T> a(shape);
+  a.attr("flags").attr("writeable") = false;  // written through data pointers only
+  return a;
+}
+
+// The buffer's data for writing: the arrays are read-only to Python only.
+template <typename T>
+T* writable(py::array_t<T>& buffer) {
+  return const_cast<T*>(buffer.data());
+}
+
+// The actions as int64, checked before any episode moves: a bad one leaves every episode as it was.
+py::array_t<std::int64_t> checked_actions(const py::array& actions, int n) {
+  if (actions.ndim() != 1 || actions.shape(0) != n)
+    throw py::value_error(fmt::format("actions: expected an integer array of shape ({},), got shape {}", n,
+                                      std::string(py::str(actions.attr("shape")))));
+  const char kind = actions.dtype().kind();
+  if (kind != 'i' && kind != 'u')
+    throw py::value_error(
+        fmt::format("actions: expected integers, got dtype {}", std::string(py::str(actions.dtype()))));
+  auto checked = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(actions);
+  const std::int64_t* a = checked.data();
+  for (int i = 0; i < n; ++i)
+    if (a[i] < 0 || a[i] >= kActionCount)
+      throw py::value_error(fmt::format("actions[{}]: {} is not an action (0..4 = N, E, S, W, L)", i, a[i]));
+  return checked;
+}
+
+}  // namespace
+
+VectorEnv::VectorEnv(py::handle scenario, int n, std::uint64_t seed, bool copy)
+    : field_(std::make_shared<const Field>(scenario_argument(scenario))), seed_(seed), copy_(copy) {
+  if (n < 1 || n > (1 << 20)) throw py::value_error(fmt::format("n: {} is outside 1..1048576", n));
+  const std::vector<py::ssize_t> obs_shape = {n, kPlanes, field_->height(), field_->width()};
+  obs_ = read_only_buffer<float>(obs_shape);
+  final_obs_ = read_only_buffer<float>(obs_shape);
+  reward_ = read_only_buffer<double>({n});
+  terminated_ = read_only_buffer<bool>({n});
+  truncated_ = read_only_buffer<bool>({n});
+  ended_ = read_only_buffer<bool>({n});
+  event_ = read_only_buffer<std::int8_t>({n});
+  reward_part_ = read_only_buffer<std::int8_t>({n});
+  episodes_.assign(static_cast<std::size_t>(n), ObservedEpisode(*field_));
+  last_metrics_.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) episodes_[i].reset(*field_, observation_row(obs_, i));
+}
+
+std::span<float> VectorEnv::observation_row(py::array_t<float>& buffer, int i) {
+  const std::size_t floats = static_cast<std::size_t>(observation_floats(*field_));
+  return {writable(buffer) + floats * i, floats};
+}
+
+py::object VectorEnv::out(const py::array& buffer) const {
+  if (!copy_) return buffer;
+  return py::array(buffer.dtype(), std::vector<py::ssize_t>(buffer.shape(), buffer.shape() + buffer.ndim()),
+                   buffer.data());
+}
+
+py::tuple VectorEnv::reset(std::optional<std::uint64_t> seed) {
+  if (seed) seed_ = *seed;
+  for (int i = 0; i < size(); ++i) episodes_[i].reset(*field_, observation_row(obs_, i));
+  return py::make_tuple(out(obs_), py::dict());
+}
+
+py::tuple VectorEnv::step(const py::array& actions) {
+  const int n = size();
+  const py::array_t<std::int64_t> checked = checked_actions(actions, n);
+  const std::int64_t* a = checked.data();
+  const std::size_t floats = static_cast<std::size_t>(observation_floats(*field_));
+  float* obs = writable(obs_);
+  float* final_obs = writable(final_obs_);
+  double* reward = writable(reward_);
+  bool* term = writable(terminated_);
+  bool* trunc = writable(truncated_);
+  bool* ended = writable(ended_);
+  std::int8_t* event = writable(event_);
+  std::int8_t* part = writable(reward_part_);
+  bool any_ended = false;
+  {
+    py::gil_scoped_release release;
+    for (int i = 0; i < n; ++i) {
+      const std::span<float> row(obs + floats * i, floats);
+      ObservedEpisode& e = episodes_[i];
+      const StepResult r = e.step(*field_, static_cast<Action>(a[i]), row);
+      reward[i] = r.reward;
+      term[i] = terminated(r.end);
+      trunc[i] = truncated(r.end);
+      ended[i] = r.done();
+      event[i] = static_cast<std::int8_t>(r.event);
+      part[i] = static_cast<std::int8_t>(r.part);
+      if (r.done()) {
+        any_ended = true;
+        std::copy(row.begin(), row.end(), final_obs + floats * i);
+        last_metrics_[i] = e.metrics();
+        e.reset(*field_, row);
+      }
+    }
+  }
+  py::dict info;
+  info[event_key()] = out(event_);
+  info[reward_part_key()] = out(reward_part_);
+  if (any_ended) {
+    info["final_obs"] = out(final_obs_);
+    info["_final_obs"] = out(ended_);
+  }
+  return py::make_tuple(out(obs_), out(reward_), out(terminated_), out(truncated_), std::move(info));
+}
+
+py::list VectorEnv::metrics() const {
+  py::list out;
+  for (const auto& m : last_metrics_) out.append(m ? py::object(metrics_dict(*m)) : py::none());
+  return out;
+}
+
+}  // namespace farlab::python

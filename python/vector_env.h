@@ -1,0 +1,52 @@
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "python/observed_episode.h"
+
+namespace farlab::python {
+
+namespace py = pybind11;
+
+// farlab.VectorEnv's C++ side: n episodes on one field, stepped together in one call, each reset as
+// soon as it ends (Gymnasium's same-step autoreset: the observation returned for an ended episode
+// is its successor's first, the last one is in info["final_obs"]). The outputs live in arrays kept
+// from step to step; with `copy` each call returns copies of them, without it the arrays
+// themselves, read-only and overwritten by the next call.
+class VectorEnv {
+ public:
+  VectorEnv(py::handle scenario, int n, std::uint64_t seed, bool copy);
+
+  // (observations, info) of n new episodes.
+  py::tuple reset(std::optional<std::uint64_t> seed);
+  // (observations, rewards, terminated, truncated, info) for one action per episode.
+  py::tuple step(const py::array& actions);
+  // Per episode slot, the metrics of the last episode that ended there (None before the first).
+  py::list metrics() const;
+
+  int size() const { return static_cast<int>(episodes_.size()); }
+  std::uint64_t seed() const { return seed_; }
+  const Field& field() const { return *field_; }
+
+ private:
+  py::object out(const py::array& buffer) const;
+  std::span<float> observation_row(py::array_t<float>& buffer, int i);
+
+  std::shared_ptr<const Field> field_;
+  std::vector<ObservedEpisode> episodes_;
+  std::vector<std::optional<Metrics>> last_metrics_;
+  std::uint64_t seed_;
+  bool copy_;
+  py::array_t<float> obs_, final_obs_;
+  py::array_t<double> reward_;
+  py::array_t<bool> terminated_, truncated_, ended_;
+  py::array_t<std::int8_t> event_, reward_part_;
+};
+
+}  // namespace farlab::python
