@@ -22,7 +22,8 @@ endif()
 find_package(Python3 3.9 COMPONENTS Interpreter Development.Module QUIET)
 find_package(pybind11 2.6 CONFIG QUIET)
 set(FARLAB_PYTHON_DEFAULT OFF)
-if(Python3_FOUND AND pybind11_FOUND)
+# Not under the sanitizers: Python would have to load their runtimes before anything else.
+if(Python3_FOUND AND pybind11_FOUND AND NOT FARLAB_SANITIZE)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE FARLAB_NUMPY_MISSING
     OUTPUT_QUIET ERROR_QUIET)
   if(NOT FARLAB_NUMPY_MISSING)
@@ -30,10 +31,6 @@ if(Python3_FOUND AND pybind11_FOUND)
   endif()
 endif()
 option(FARLAB_BUILD_PYTHON "Build the Python module farlab (needs pybind11 and NumPy)" ${FARLAB_PYTHON_DEFAULT})
-if(FARLAB_BUILD_PYTHON)
-  # The libraries are linked into the module, a shared object.
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 
 include(cmake/farlab_defaults.cmake)
 

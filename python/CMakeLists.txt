@@ -6,6 +6,9 @@ file(GLOB FARLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 pybind11_add_module(_farlab NO_EXTRAS ${FARLAB_PYTHON_SOURCES})
 farlab_defaults(_farlab)
 target_link_libraries(_farlab PRIVATE sim planners render render_offscreen)
+# The libraries it links go into a shared object: position-independent code.
+set_target_properties(sim planners render render_offscreen imgui_opengl3_backend PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
 set_target_properties(_farlab PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/farlab)
 
 file(GLOB FARLAB_PYTHON_PACKAGE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/farlab/*.py)

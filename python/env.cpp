@@ -20,11 +20,11 @@ void check_render_size(int width, int height) {
 
 }  // namespace
 
-Env::Env(py::handle scenario, std::uint64_t seed, int render_width, int render_height)
+Env::Env(py::handle scenario, py::handle seed, int render_width, int render_height)
     : field_(std::make_shared<const Field>(scenario_argument(scenario))),
       episode_(*field_),
       obs_(static_cast<std::size_t>(observation_floats(*field_))),
-      seed_(seed),
+      seed_(seed_argument(seed)),
       render_width_(render_width),
       render_height_(render_height) {
   check_render_size(render_width, render_height);
@@ -37,18 +37,16 @@ py::array_t<float> Env::observation() const {
   return out;
 }
 
-py::tuple Env::reset(std::optional<std::uint64_t> seed) {
-  if (seed) seed_ = *seed;
+py::tuple Env::reset(py::handle seed) {
+  if (const auto given = optional_seed_argument(seed)) seed_ = *given;
   episode_.reset(*field_, obs_);
   actions_.clear();
   return py::make_tuple(observation(), py::dict());
 }
 
-py::tuple Env::step(long action) {
-  if (action < 0 || action >= kActionCount)
-    throw py::value_error(fmt::format("action: {} is not an action (0..4 = N, E, S, W, L)", action));
+py::tuple Env::step(py::handle action) {
+  const Action a = action_argument(action);
   if (episode_.state().done()) throw std::runtime_error("step: the episode has ended: call reset() first");
-  const Action a = static_cast<Action>(action);
   const StepResult r = episode_.step(*field_, a, obs_);
   actions_.push_back(a);
   py::dict info;

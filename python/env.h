@@ -21,12 +21,12 @@ namespace py = pybind11;
 // kept for its trajectory and its picture.
 class Env {
  public:
-  Env(py::handle scenario, std::uint64_t seed, int render_width, int render_height);
+  Env(py::handle scenario, py::handle seed, int render_width, int render_height);
 
   // (observation, info); a new seed replaces the one given at construction.
-  py::tuple reset(std::optional<std::uint64_t> seed);
+  py::tuple reset(py::handle seed);
   // (observation, reward, terminated, truncated, info) for an action 0..4 = N, E, S, W, L.
-  py::tuple step(long action);
+  py::tuple step(py::handle action);
   // The metrics of the episode so far.
   py::dict metrics() const { return metrics_dict(episode_.metrics()); }
   // The episode so far as a trajectory file holds it.

@@ -11,7 +11,7 @@ namespace farlab::python {
 void bind_environments(py::module_& m) {
   // dynamic_attr: the Python classes in farlab/__init__.py keep Gymnasium's attributes on them.
   py::class_<Env>(m, "Env", py::dynamic_attr(), "One episode on a field (farlab.Env wraps this).")
-      .def(py::init<py::handle, std::uint64_t, int, int>(), py::arg("scenario"), py::arg("seed") = 0,
+      .def(py::init<py::handle, py::handle, int, int>(), py::arg("scenario"), py::arg("seed") = 0,
            py::arg("render_width") = 512, py::arg("render_height") = 512)
       .def("_reset", &Env::reset, py::arg("seed") = py::none())
       .def("step", &Env::step, py::arg("action"),
@@ -61,7 +61,7 @@ void bind_environments(py::module_& m) {
 
   py::class_<VectorEnv>(m, "VectorEnv", py::dynamic_attr(),
                         "n episodes stepped together (farlab.VectorEnv wraps this).")
-      .def(py::init<py::handle, int, std::uint64_t, bool>(), py::arg("scenario"), py::arg("n"), py::arg("seed") = 0,
+      .def(py::init<py::handle, int, py::handle, bool>(), py::arg("scenario"), py::arg("n"), py::arg("seed") = 0,
            py::arg("copy") = true)
       .def("_reset", &VectorEnv::reset, py::arg("seed") = py::none())
       .def("step", &VectorEnv::step, py::arg("actions"),

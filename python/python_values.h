@@ -2,10 +2,13 @@
 
 #include <pybind11/pybind11.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string_view>
 
+#include "sim/cell.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 
@@ -24,6 +27,13 @@ bool is_path(py::handle value);
 std::filesystem::path path_argument(py::handle value, std::string_view what);
 // A scenario given as a path to a scenario file or as a dict in the scenario format.
 Scenario scenario_argument(py::handle value);
+
+// A seed: an int in 0..2**64-1; ValueError or TypeError naming it otherwise.
+std::uint64_t seed_argument(py::handle value);
+// An optional seed: None or a seed.
+std::optional<std::uint64_t> optional_seed_argument(py::handle value);
+// An action: an int (or NumPy integer) 0..4 = N, E, S, W, L; ValueError or TypeError otherwise.
+Action action_argument(py::handle value);
 
 // The metrics under the names a trajectory file gives them (SPEC sections 3 and 7).
 py::dict metrics_dict(const Metrics& metrics);

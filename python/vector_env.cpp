@@ -23,7 +23,12 @@ T* writable(py::array_t<T>& buffer) {
 }
 
 // The actions as int64, checked before any episode moves: a bad one leaves every episode as it was.
-py::array_t<std::int64_t> checked_actions(const py::array& actions, int n) {
+py::array_t<std::int64_t> checked_actions(py::handle given, int n) {
+  const py::array actions = py::array::ensure(given);
+  if (!actions) {
+    PyErr_Clear();
+    throw py::type_error(fmt::format("actions: expected an integer array of shape ({},)", n));
+  }
   if (actions.ndim() != 1 || actions.shape(0) != n)
     throw py::value_error(fmt::format("actions: expected an integer array of shape ({},), got shape {}", n,
                                       std::string(py::str(actions.attr("shape")))));
@@ -41,8 +46,8 @@ py::array_t<std::int64_t> checked_actions(const py::array& actions, int n) {
 
 }  // namespace
 
-VectorEnv::VectorEnv(py::handle scenario, int n, std::uint64_t seed, bool copy)
-    : field_(std::make_shared<const Field>(scenario_argument(scenario))), seed_(seed), copy_(copy) {
+VectorEnv::VectorEnv(py::handle scenario, int n, py::handle seed, bool copy)
+    : field_(std::make_shared<const Field>(scenario_argument(scenario))), seed_(seed_argument(seed)), copy_(copy) {
   if (n < 1 || n > (1 << 20)) throw py::value_error(fmt::format("n: {} is outside 1..1048576", n));
   const std::vector<py::ssize_t> obs_shape = {n, kPlanes, field_->height(), field_->width()};
   obs_ = read_only_buffer<float>(obs_shape);
@@ -69,13 +74,13 @@ py::object VectorEnv::out(const py::array& buffer) const {
                    buffer.data());
 }
 
-py::tuple VectorEnv::reset(std::optional<std::uint64_t> seed) {
-  if (seed) seed_ = *seed;
+py::tuple VectorEnv::reset(py::handle seed) {
+  if (const auto given = optional_seed_argument(seed)) seed_ = *given;
   for (int i = 0; i < size(); ++i) episodes_[i].reset(*field_, observation_row(obs_, i));
   return py::make_tuple(out(obs_), py::dict());
 }
 
-py::tuple VectorEnv::step(const py::array& actions) {
+py::tuple VectorEnv::step(py::handle actions) {
   const int n = size();
   const py::array_t<std::int64_t> checked = checked_actions(actions, n);
   const std::int64_t* a = checked.data();

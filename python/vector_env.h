@@ -21,12 +21,12 @@ namespace py = pybind11;
 // themselves, read-only and overwritten by the next call.
 class VectorEnv {
  public:
-  VectorEnv(py::handle scenario, int n, std::uint64_t seed, bool copy);
+  VectorEnv(py::handle scenario, int n, py::handle seed, bool copy);
 
   // (observations, info) of n new episodes.
-  py::tuple reset(std::optional<std::uint64_t> seed);
+  py::tuple reset(py::handle seed);
   // (observations, rewards, terminated, truncated, info) for one action per episode.
-  py::tuple step(const py::array& actions);
+  py::tuple step(py::handle actions);
   // Per episode slot, the metrics of the last episode that ended there (None before the first).
   py::list metrics() const;
 

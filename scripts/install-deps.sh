@@ -17,6 +17,8 @@ packages=(
   ffmpeg xvfb xdotool x11-apps imagemagick
   # experiments over MPI
   libopenmpi-dev openmpi-bin
+  # the Python module (python/) and its tests, for Debian's /usr/bin/python3
+  python3-dev python3-pybind11 python3-numpy python3-pytest
 )
 
 missing=()

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Environment steps per second under a random policy, on one core (SPEC section 9's targets):
+farlab.VectorEnv (n = 256) including the NumPy round trip, farlab.Env.step from a Python loop,
+and the plain-Python environment a user would otherwise write (plain_env.py).
+
+    PYTHONPATH=build/python /usr/bin/python3 python/bench/bench.py [--seconds 3] [--preset forest8]
+"""
+
+import argparse
+import os
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+import farlab
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from plain_env import PlainEnv  # noqa: E402
+
+
+def timed(seconds, run):
+    """Calls run() (which returns the env steps it took) until `seconds` have passed: steps per second."""
+    steps, start = 0, time.perf_counter()
+    while (elapsed := time.perf_counter() - start) < seconds:
+        steps += run()
+    return steps / elapsed
+
+
+def vector_env(scenario, n, copy, seconds):
+    envs = farlab.VectorEnv(scenario, n, copy=copy)
+    rng = np.random.default_rng(0)
+
+    def run():
+        for _ in range(100):
+            envs.step(rng.integers(0, 5, n))  # the policy's actions and every output array each call
+        return 100 * n
+
+    return timed(seconds, run)
+
+
+def python_loop(env, seconds):
+    actions = np.random.default_rng(0).integers(0, 5, 100_000).tolist()
+
+    def run():
+        for action in actions:
+            obs, reward, terminated, truncated, info = env.step(action)
+            if terminated or truncated:
+                env.reset()
+        return len(actions)
+
+    env.reset()
+    return timed(seconds, run)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=3.0, help="time per measurement")
+    parser.add_argument("--preset", default="forest8", help="the field: this preset's first row, seed 1")
+    parser.add_argument("-n", type=int, default=256, help="VectorEnv size")
+    args = parser.parse_args()
+    scenario = farlab.generate(preset=args.preset, seed=1)
+    print(f"field {scenario['name']} ({scenario['width']}x{scenario['height']}), random policy, "
+          f"{args.seconds:g} s each; load average before: {os.getloadavg()[0]:.2f}")
+    rows = [
+        (f"VectorEnv n={args.n}, copy=False", vector_env(scenario, args.n, False, args.seconds), 10e6),
+        (f"VectorEnv n={args.n}, copy=True", vector_env(scenario, args.n, True, args.seconds), 10e6),
+        ("Env.step, Python loop", python_loop(farlab.Env(scenario), args.seconds), 1e6),
+        ("plain-Python env, Python loop", python_loop(PlainEnv(scenario), args.seconds), None),
+    ]
+    for name, rate, target in rows:
+        verdict = "" if target is None else f"  (target {target / 1e6:g} M: {'met' if rate >= target else 'MISSED'})"
+        print(f"{name:<34} {rate / 1e6:8.3f} M steps/s{verdict}")
+    print(f"load average after: {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()

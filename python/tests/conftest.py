@@ -1,0 +1,56 @@
+"""Shared fixtures: scenarios, the plain-Python environment, and farlab-headless for comparisons."""
+
+import os
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+import farlab
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "python" / "bench"))
+sys.path.insert(0, str(ROOT / "examples"))
+
+
+def headless_path():
+    """farlab-headless: $FARLAB_HEADLESS (ctest sets it), else the build folder's."""
+    path = os.environ.get("FARLAB_HEADLESS") or str(ROOT / "build" / "headless" / "farlab-headless")
+    return path if os.access(path, os.X_OK) else None
+
+
+@pytest.fixture
+def headless():
+    path = headless_path()
+    if path is None:
+        pytest.skip("farlab-headless not built (set FARLAB_HEADLESS to its path)")
+
+    def run(*args):
+        return subprocess.run([path, *map(str, args)], capture_output=True, text=True, timeout=300)
+
+    return run
+
+
+@pytest.fixture
+def small():
+    """5x5, three PoIs, two fires, one obstacle."""
+    return farlab.generate(size=(5, 5), pois=3, fires=2, obstacles=1, seed=1)
+
+
+@pytest.fixture
+def forest8():
+    return farlab.generate(preset="forest8", pois=16, seed=3)
+
+
+def scenario_variants():
+    """Fields that reach every rule: a Table IV field, a non-square one with a step cap, one that
+    ends on collision with nlr_floor raised, and one whose battery lasts a few steps."""
+    capped = farlab.generate(size=(7, 4), pois=5, fires=3, obstacles=2, seed=2)
+    capped["params"]["max_steps"] = 25
+    harsh = farlab.generate(size=(6, 6), pois=6, fires=5, obstacles=3, seed=4)
+    harsh["params"].update(terminate_on_collision=True, nlr_floor=2)
+    short = farlab.generate(size=(4, 5), pois=3, fires=1, obstacles=1, seed=5)
+    short["params"]["CE"] = 0.5
+    return {"forest8": farlab.generate(preset="forest8", pois=16, seed=3), "capped": capped, "harsh": harsh,
+            "short": short}

@@ -1,0 +1,50 @@
+"""The planners by name, from Python."""
+
+import json
+
+import farlab
+
+
+def test_the_registry_lists_every_planner():
+    names = [p["name"] for p in farlab.planners()]
+    assert names == ["qlearning", "ddqn", "a2c", "ga", "oracle"]
+    assert all(p["presets"] for p in farlab.planners())
+
+
+def test_qlearning_learns_the_small_field_and_flies_it_greedily(small, tmp_path, headless):
+    planner = farlab.Planner("qlearning", small, seed=1)
+    assert planner.train(episodes=3000) == 3000 and planner.episodes_trained == 3000
+    metrics = planner.metrics()
+    assert metrics["coverage"] == 1.0 and metrics["returned"] is True
+    actions = planner.greedy_actions()
+    assert farlab.replay(small, actions)["metrics"] == metrics
+
+    env = farlab.Env(small)  # act() in the environment's state follows the same greedy episode
+    flown = []
+    while not env.done:
+        flown.append(planner.act(env))
+        env.step(flown[-1])
+    assert flown == actions and env.metrics() == metrics
+
+    path = tmp_path / "q.json"
+    farlab.write_trajectory(path, planner.trajectory())
+    assert json.loads(path.read_text())["planner"] == "qlearning"
+    assert headless("evaluate", "--trajectory", path).returncode == 0
+
+
+def test_the_same_seed_gives_the_same_planner(small):
+    runs = []
+    for seed in (4, 4, 5):
+        planner = farlab.Planner("qlearning", small, seed=seed, preset="paper")
+        planner.set("episodes", 400)
+        planner.train()
+        runs.append((planner.greedy_actions(), planner.metrics()))
+    assert runs[0] == runs[1]
+    assert planner.parameters["episodes"] == 400
+
+
+def test_the_oracle_is_the_ceiling(forest8):
+    oracle = farlab.Planner("oracle", forest8)
+    oracle.train()
+    assert oracle.metrics()["coverage"] == 1.0
+    assert oracle.name == "oracle"
