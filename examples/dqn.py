@@ -53,7 +53,7 @@ def train(scenario, steps, n=32, batch=128, discount=0.97, lr=1e-3, seed=0):
         after = next_obs.copy()
         if "_final_obs" in info:  # same-step autoreset: the ended episodes' last observations
             ended = info["_final_obs"]
-            after[ended] = info["final_obs"][ended]
+            after[ended] = np.stack(info["final_obs"][ended])
         rows = (position + np.arange(n)) % capacity
         buffer_obs[rows] = obs
         buffer_next[rows] = torch.from_numpy(after)

@@ -51,7 +51,8 @@ VectorEnv::VectorEnv(py::handle scenario, int n, py::handle seed, bool copy)
   if (n < 1 || n > (1 << 20)) throw py::value_error(fmt::format("n: {} is outside 1..1048576", n));
   const std::vector<py::ssize_t> obs_shape = {n, kPlanes, field_->height(), field_->width()};
   obs_ = read_only_buffer<float>(obs_shape);
-  final_obs_ = read_only_buffer<float>(obs_shape);
+  final_obs_.resize(static_cast<std::size_t>(n) * observation_floats(*field_));
+  numpy_full_ = py::module_::import("numpy").attr("full");
   reward_ = read_only_buffer<double>({n});
   terminated_ = read_only_buffer<bool>({n});
   truncated_ = read_only_buffer<bool>({n});
@@ -86,14 +87,13 @@ py::tuple VectorEnv::step(py::handle actions) {
   const std::int64_t* a = checked.data();
   const std::size_t floats = static_cast<std::size_t>(observation_floats(*field_));
   float* obs = writable(obs_);
-  float* final_obs = writable(final_obs_);
   double* reward = writable(reward_);
   bool* term = writable(terminated_);
   bool* trunc = writable(truncated_);
   bool* ended = writable(ended_);
   std::int8_t* event = writable(event_);
   std::int8_t* part = writable(reward_part_);
-  bool any_ended = false;
+  ended_rows_.clear();
   {
     py::gil_scoped_release release;
     for (int i = 0; i < n; ++i) {
@@ -107,8 +107,8 @@ py::tuple VectorEnv::step(py::handle actions) {
       event[i] = static_cast<std::int8_t>(r.event);
       part[i] = static_cast<std::int8_t>(r.part);
       if (r.done()) {
-        any_ended = true;
-        std::copy(row.begin(), row.end(), final_obs + floats * i);
+        ended_rows_.push_back(i);
+        std::copy(row.begin(), row.end(), final_obs_.begin() + static_cast<std::ptrdiff_t>(floats * i));
         last_metrics_[i] = e.metrics();
         e.reset(*field_, row);
       }
@@ -117,8 +117,14 @@ py::tuple VectorEnv::step(py::handle actions) {
   py::dict info;
   info[event_key()] = out(event_);
   info[reward_part_key()] = out(reward_part_);
-  if (any_ended) {
-    info["final_obs"] = out(final_obs_);
+  if (!ended_rows_.empty()) {
+    py::object final_obs = numpy_full_(n, py::none(), "object");
+    for (int i : ended_rows_) {
+      py::array_t<float> last({kPlanes, field_->height(), field_->width()});
+      std::copy_n(final_obs_.begin() + static_cast<std::ptrdiff_t>(floats * i), floats, last.mutable_data());
+      final_obs[py::int_(i)] = last;
+    }
+    info["final_obs"] = final_obs;
     info["_final_obs"] = out(ended_);
   }
   return py::make_tuple(out(obs_), out(reward_), out(terminated_), out(truncated_), std::move(info));

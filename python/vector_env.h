@@ -16,7 +16,8 @@ namespace py = pybind11;
 
 // farlab.VectorEnv's C++ side: n episodes on one field, stepped together in one call, each reset as
 // soon as it ends (Gymnasium's same-step autoreset: the observation returned for an ended episode
-// is its successor's first, the last one is in info["final_obs"]). The outputs live in arrays kept
+// is its successor's first, the last one is in info["final_obs"], an object array as Gymnasium's
+// own vector environments give it, holding an observation where the episode ended, else None). The outputs live in arrays kept
 // from step to step; with `copy` each call returns copies of them, without it the arrays
 // themselves, read-only and overwritten by the next call.
 class VectorEnv {
@@ -43,7 +44,10 @@ class VectorEnv {
   std::vector<std::optional<Metrics>> last_metrics_;
   std::uint64_t seed_;
   bool copy_;
-  py::array_t<float> obs_, final_obs_;
+  py::array_t<float> obs_;
+  std::vector<float> final_obs_;  // the last observations of the episodes that ended on this step
+  std::vector<int> ended_rows_;
+  py::object numpy_full_;
   py::array_t<double> reward_;
   py::array_t<bool> terminated_, truncated_, ended_;
   py::array_t<std::int8_t> event_, reward_part_;

@@ -21,11 +21,13 @@ from plain_env import PlainEnv  # noqa: E402
 
 
 def timed(seconds, run):
-    """Calls run() (which returns the env steps it took) until `seconds` have passed: steps per second."""
-    steps, start = 0, time.perf_counter()
-    while (elapsed := time.perf_counter() - start) < seconds:
+    """Calls run() (which returns the env steps it took) until `seconds` of this process's CPU time have
+    passed: steps per CPU second, i.e. on one core, whatever else the machine runs (the module uses one
+    thread). Also the wall-clock rate."""
+    steps, cpu, wall = 0, time.process_time(), time.perf_counter()
+    while time.process_time() - cpu < seconds:
         steps += run()
-    return steps / elapsed
+    return steps / (time.process_time() - cpu), steps / (time.perf_counter() - wall)
 
 
 def vector_env(scenario, n, copy, seconds):
@@ -62,16 +64,17 @@ def main():
     args = parser.parse_args()
     scenario = farlab.generate(preset=args.preset, seed=1)
     print(f"field {scenario['name']} ({scenario['width']}x{scenario['height']}), random policy, "
-          f"{args.seconds:g} s each; load average before: {os.getloadavg()[0]:.2f}")
+          f"{args.seconds:g} CPU s each; load average before: {os.getloadavg()[0]:.2f}")
     rows = [
         (f"VectorEnv n={args.n}, copy=False", vector_env(scenario, args.n, False, args.seconds), 10e6),
         (f"VectorEnv n={args.n}, copy=True", vector_env(scenario, args.n, True, args.seconds), 10e6),
         ("Env.step, Python loop", python_loop(farlab.Env(scenario), args.seconds), 1e6),
         ("plain-Python env, Python loop", python_loop(PlainEnv(scenario), args.seconds), None),
     ]
-    for name, rate, target in rows:
+    print(f"{'':<34} {'per CPU second':>16} {'wall clock':>12}")
+    for name, (rate, wall), target in rows:
         verdict = "" if target is None else f"  (target {target / 1e6:g} M: {'met' if rate >= target else 'MISSED'})"
-        print(f"{name:<34} {rate / 1e6:8.3f} M steps/s{verdict}")
+        print(f"{name:<34} {rate / 1e6:10.3f} M/s {wall / 1e6:10.3f} M/s{verdict}")
     print(f"load average after: {os.getloadavg()[0]:.2f}")
 
 

@@ -33,11 +33,12 @@ def test_vector_env_equals_n_independent_envs(name, copy):
             if env_terminated or env_truncated:
                 ended += 1
                 assert info["_final_obs"][i]
+                assert info["final_obs"].dtype == object
                 assert np.array_equal(info["final_obs"][i], env_obs)
                 assert vector.metrics()[i] == env.metrics()
                 env_obs, _ = env.reset()
             else:
-                assert "_final_obs" not in info or not info["_final_obs"][i]
+                assert "_final_obs" not in info or (not info["_final_obs"][i] and info["final_obs"][i] is None)
             assert np.array_equal(obs[i], env_obs)
     assert ended >= n
 
