@@ -1,5 +1,9 @@
 # The Python module farlab (SPEC section 9): the C++ extension _farlab and the package around it,
 # laid out in the build folder as python/farlab/ so that PYTHONPATH=<build>/python imports it.
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(FATAL_ERROR "FARLAB_BUILD_PYTHON needs Python 3 with its headers (python3-dev) and pybind11 "
+    "(python3-pybind11): scripts/install-deps.sh installs them")
+endif()
 file(GLOB FARLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # NO_EXTRAS: no link-time optimisation, which would re-optimise all of sim, planners and render at
 # every link of the module.

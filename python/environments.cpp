@@ -1,7 +1,5 @@
 #include <pybind11/stl.h>
 
-#include <string>
-
 #include "python/bindings.h"
 #include "python/env.h"
 #include "python/vector_env.h"
@@ -33,12 +31,11 @@ void bind_environments(py::module_& m) {
       .def_property_readonly(
           "visited",
           [](const Env& e) {
-            const PoiSet& visited = e.state().visited;
-            std::string little_endian(kMaxPois / 8, '\0');
-            for (int k = 0; k < kMaxPois; ++k)
-              if (visited.contains(k)) little_endian[k / 8] = static_cast<char>(little_endian[k / 8] | (1 << (k % 8)));
-            return py::int_(
-                py::module_::import("builtins").attr("int").attr("from_bytes")(py::bytes(little_endian), "little"));
+            const auto& words = e.state().visited.words();  // PoI k is bit k % 64 of word k / 64
+            py::object bits = py::int_(0);
+            for (std::size_t i = words.size(); i-- > 0;)
+              bits = (bits << py::int_(64)) | py::reinterpret_steal<py::object>(PyLong_FromUnsignedLongLong(words[i]));
+            return bits;
           },
           "The visited PoIs as a bit mask (bit k: PoI k): with cell, the tabular state of SPEC section 4.")
       .def_property_readonly("steps", [](const Env& e) { return e.state().steps; })

@@ -152,20 +152,22 @@ def test_seeding_is_deterministic(forest8):
     assert samples[0] == samples[1] != samples[2]
 
 
-def test_visited_and_cell_give_the_tabular_state(small):
-    env = farlab.Env(small)
-    replayed_visits = 0
+@pytest.mark.parametrize("scenario", [farlab.generate(size=(5, 5), pois=3, fires=2, obstacles=1, seed=1),
+                                      farlab.generate(size=(16, 16), pois=200, seed=3)])
+def test_visited_and_cell_give_the_tabular_state(scenario):
+    env = farlab.Env(scenario)
+    pois = [tuple(p) for p in scenario["pois"]]
+    visits = []
     rng = np.random.default_rng(3)
-    for a in rng.integers(0, 4, 400).tolist():
+    for a in rng.integers(0, 4, 2000).tolist():
         _, _, terminated, truncated, info = env.step(a)
         if info["event"] == "visit":
-            replayed_visits += 1
-            x, y = env.cell
-            k = [tuple(p) for p in small["pois"]].index((x, y))
-            assert env.visited >> k & 1
+            visits.append(pois.index(env.cell))
+            assert env.visited >> visits[-1] & 1
         if terminated or truncated:
             break
-    assert bin(env.visited).count("1") == replayed_visits
+    assert env.visited == sum(1 << k for k in visits)
+    assert max(visits) >= 64 or len(pois) < 64
 
 
 def test_render_is_the_figure_farlab_headless_render_draws(forest8, tmp_path, headless):
