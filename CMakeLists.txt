@@ -15,6 +15,24 @@ option(FARLAB_TSAN "Build with ThreadSanitizer (scripts/test --tsan)" OFF)
 option(FARLAB_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang; scripts/fuzz)" OFF)
 option(FARLAB_MPI "Share experiment jobs among MPI processes" OFF)
 option(FARLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The Python module (python/): on when Debian's pybind11 and NumPy are found. It is built for
+# Debian's Python, whose packages (python3-numpy, python3-pytest) it uses, whatever python3 comes
+# first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(FARLAB_PYTHON_DEFAULT OFF)
+# Not under the sanitizers: Python would have to load their runtimes before anything else.
+if(Python3_FOUND AND pybind11_FOUND AND NOT FARLAB_SANITIZE)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy" RESULT_VARIABLE FARLAB_NUMPY_MISSING
+    OUTPUT_QUIET ERROR_QUIET)
+  if(NOT FARLAB_NUMPY_MISSING)
+    set(FARLAB_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(FARLAB_BUILD_PYTHON "Build the Python module farlab (needs pybind11 and NumPy)" ${FARLAB_PYTHON_DEFAULT})
 
 include(cmake/farlab_defaults.cmake)
 
@@ -37,4 +55,8 @@ endif()
 if(FARLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): python/ registers its pytest suite with ctest.
+if(FARLAB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
