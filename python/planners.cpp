@@ -17,6 +17,12 @@ namespace farlab::python {
 
 namespace {
 
+// A value as --set NAME=VALUE writes it.
+std::string value_text(py::handle value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  return py::str(value);
+}
+
 const PlannerRegistry& registry() {
   static const PlannerRegistry r = [] {
     PlannerRegistry out;
@@ -30,14 +36,12 @@ const PlannerRegistry& registry() {
 // stopping at the end of an episode, keeping what it learned, and then raising.
 class PythonPlanner {
  public:
-  PythonPlanner(const std::string& name, py::handle scenario, std::uint64_t seed, const std::string& preset)
+  // The planner with a preset's values, then `values` (name -> value) set over them as --set does.
+  PythonPlanner(const std::string& name, py::handle scenario, std::uint64_t seed, const std::string& preset,
+                const py::dict& values)
       : field_(std::make_shared<const Field>(scenario_argument(scenario))),
-        planner_(registry().make(name, field_, seed, preset)) {}
-
-  void set(const std::string& name, py::handle value) {
-    const std::string text =
-        py::isinstance<py::bool_>(value) ? (value.cast<bool>() ? "true" : "false") : std::string(py::str(value));
-    planner_->parameters().set(name, text);
+        planner_(registry().make(name, field_, seed, preset)) {
+    for (const auto& [key, value] : values) planner_->parameters().set(std::string(py::str(key)), value_text(value));
   }
 
   int train(int episodes, double seconds) {
@@ -100,12 +104,14 @@ void bind_planners(py::module_& m) {
       },
       "The planners by name, with their presets (the first is the default).");
   py::class_<PythonPlanner>(m, "Planner", "A planner of one scenario, made by name (see planners()).")
-      .def(py::init<const std::string&, py::handle, std::uint64_t, const std::string&>(), py::arg("name"),
-           py::arg("scenario"), py::arg("seed") = 0, py::arg("preset") = "")
+      .def(py::init<const std::string&, py::handle, std::uint64_t, const std::string&, const py::dict&>(),
+           py::arg("name"), py::arg("scenario"), py::arg("seed") = 0, py::arg("preset") = "",
+           py::arg("values") = py::dict(),
+           "The named planner with a preset's values (\"\": its default) and `values` (name -> value) set over "
+           "them, each checked by its range as --set NAME=VALUE is.")
       .def_property_readonly("name", &PythonPlanner::name)
       .def_property_readonly("parameters", &PythonPlanner::parameters, "Every parameter and its value.")
       .def_property_readonly("episodes_trained", &PythonPlanner::episodes_trained)
-      .def("set", &PythonPlanner::set, py::arg("name"), py::arg("value"), "Sets a parameter, checked by its range.")
       .def("train", &PythonPlanner::train, py::arg("episodes") = 0, py::arg("seconds") = 0.0,
            "Trains for a budget (0 episodes: the preset's; 0 seconds: no limit); returns the episodes trained. "
            "May be called again to go on training.")

@@ -102,16 +102,15 @@ def test_bad_planner_arguments_raise_the_command_line_message(tmp_path, headless
         result = headless("train", "--scenario", path, "--out", tmp_path / "run", *flags)
         assert result.returncode == 2
         assert result.stderr.strip() == f"farlab-headless: {error.value}"
-    planner = farlab.Planner("qlearning", path)
     for name, value, setting in (("discount", 2.0, "discount=2.0"), ("nosuch", 1, "nosuch=1"),
                                  ("episodes", "many", "episodes=many")):
         with pytest.raises(ValueError) as error:
-            planner.set(name, value)
+            farlab.Planner("qlearning", path, values={name: value})
         result = headless("train", "--scenario", path, "--out", tmp_path / "run", "--set", setting)
         assert result.returncode == 2
         assert result.stderr.strip() == f"farlab-headless: {error.value}"
     with pytest.raises(ValueError, match="act: the environment's scenario is not the one this planner was made for"):
-        planner.act(farlab.Env(bad(pois=[[2, 1]])))
+        farlab.Planner("qlearning", path).act(farlab.Env(bad(pois=[[2, 1]])))
 
 
 def test_nothing_crashes_the_interpreter():
@@ -136,7 +135,8 @@ def test_nothing_crashes_the_interpreter():
             lambda: farlab.check_trajectory(42), lambda: farlab.generate(size=(0, 0), pois=1),
             lambda: farlab.generate(size=(64, 64), pois=10**6), lambda: farlab.generate(preset=3),
             lambda: farlab.Planner("oracle", good).act(None), lambda: farlab.Planner("ga", good).train(episodes=-1),
-            lambda: farlab.Planner("qlearning", good).set("epsilon", float("inf")),
+            lambda: farlab.Planner("qlearning", good, values={"discount": float("inf")}),
+            lambda: farlab.Planner("qlearning", good, values=[1]),
         ]
         for i, call in enumerate(calls):
             try:

@@ -35,8 +35,7 @@ def test_qlearning_learns_the_small_field_and_flies_it_greedily(small, tmp_path,
 def test_the_same_seed_gives_the_same_planner(small):
     runs = []
     for seed in (4, 4, 5):
-        planner = farlab.Planner("qlearning", small, seed=seed, preset="paper")
-        planner.set("episodes", 400)
+        planner = farlab.Planner("qlearning", small, seed=seed, preset="paper", values={"episodes": 400})
         planner.train()
         runs.append((planner.greedy_actions(), planner.metrics()))
     assert runs[0] == runs[1]
