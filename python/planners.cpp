@@ -32,17 +32,21 @@ const PlannerRegistry& registry() {
   return r;
 }
 
+// The named planner's values: a preset's, then `values` (name -> value) set over them as --set does.
+PlannerValues planner_values(const std::string& name, const std::string& preset, const py::dict& values) {
+  PlannerValues out = registry().at(name).values(preset);
+  for (const auto& [key, value] : values) out.set(std::string(py::str(key)), value_text(value));
+  return out;
+}
+
 // A planner of one scenario, trained from Python: training answers Ctrl-C (KeyboardInterrupt) by
 // stopping at the end of an episode, keeping what it learned, and then raising.
 class PythonPlanner {
  public:
-  // The planner with a preset's values, then `values` (name -> value) set over them as --set does.
   PythonPlanner(const std::string& name, py::handle scenario, std::uint64_t seed, const std::string& preset,
                 const py::dict& values)
       : field_(std::make_shared<const Field>(scenario_argument(scenario))),
-        planner_(registry().make(name, field_, seed, preset)) {
-    for (const auto& [key, value] : values) planner_->parameters().set(std::string(py::str(key)), value_text(value));
-  }
+        planner_(registry().make(field_, planner_values(name, preset, values), seed)) {}
 
   int train(int episodes, double seconds) {
     if (episodes < 0) throw py::value_error(fmt::format("episodes: {} must not be negative", episodes));
@@ -81,7 +85,7 @@ class PythonPlanner {
   }
 
   py::dict metrics() const { return metrics_dict(replay(*field_, greedy_actions(*planner_)).metrics); }
-  py::object parameters() const { return to_python(planner_->parameters().to_json()); }
+  py::object parameters() const { return to_python(planner_->values().to_json()); }
   std::string name() const { return std::string(planner_->name()); }
   int episodes_trained() const { return static_cast<int>(planner_->records().size()); }
 
@@ -97,9 +101,12 @@ void bind_planners(py::module_& m) {
       "planners",
       [] {
         py::list out;
-        for (const PlannerInfo& p : registry().all())
-          out.append(py::dict(py::arg("name") = p.name, py::arg("description") = p.description,
-                              py::arg("presets") = p.presets));
+        for (const PlannerInfo& p : registry().all()) {
+          py::list presets;
+          for (const PlannerPreset& preset : p.presets) presets.append(preset.name);
+          out.append(
+              py::dict(py::arg("name") = p.name, py::arg("description") = p.description, py::arg("presets") = presets));
+        }
         return out;
       },
       "The planners by name, with their presets (the first is the default).");
