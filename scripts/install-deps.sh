@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   cmake ninja-build g++ pkg-config
+  # the fuzz build (scripts/fuzz): clang with its libFuzzer and sanitizer runtimes
+  clang libclang-rt-dev
   # libraries
   libfmt-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libabsl-dev
@@ -17,6 +19,8 @@ packages=(
   ffmpeg xvfb xdotool x11-apps imagemagick
   # experiments over MPI
   libopenmpi-dev openmpi-bin
+  # the Python module (python/) and its tests, for Debian's /usr/bin/python3
+  python3-dev python3-pybind11 python3-numpy python3-pytest
 )
 
 missing=()

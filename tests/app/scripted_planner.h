@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planners/planner.h"
+#include "planners/registry.h"
 #include "sim/field.h"
 
 namespace farlab::testing {
@@ -96,5 +96,17 @@ class ScriptedPlanner final : public Planner {
   std::shared_ptr<Gate> gate_;
   int fail_after_;
 };
+
+// A registry entry of scripted planners: no parameters, one preset "only".
+inline PlannerInfo scripted_planner(std::string name, std::string description, std::shared_ptr<Gate> gate,
+                                    int fail_after) {
+  return {std::move(name),
+          std::move(description),
+          std::make_shared<const ParameterSpecs>(),
+          {{"only", {}}},
+          [gate, fail_after](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
+            return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after);
+          }};
+}
 
 }  // namespace farlab::testing
