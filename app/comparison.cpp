@@ -1,7 +1,5 @@
 #include "app/comparison.h"
 
-#include "sim/trajectory.h"
-
 namespace farlab::app {
 
 RunResult measure_run(const Planner& planner, const TrainingRequest& request, int episodes, double train_seconds) {
@@ -11,8 +9,7 @@ RunResult measure_run(const Planner& planner, const TrainingRequest& request, in
   r.seed = request.seed;
   r.episodes = episodes;
   r.train_seconds = train_seconds;
-  r.actions = greedy_actions(planner);
-  r.metrics = replay(planner.field(), r.actions).metrics;
+  r.episode = greedy_episode(planner);
   r.summary = planner.summary();
   return r;
 }
@@ -46,7 +43,7 @@ double value(const Metrics& m, ComparedMetric metric) {
 std::optional<std::size_t> Comparison::best(ComparedMetric metric) const {
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < results_.size(); ++i)
-    if (!best || value(results_[i].metrics, metric) > value(results_[*best].metrics, metric)) best = i;
+    if (!best || value(results_[i].episode.metrics, metric) > value(results_[*best].episode.metrics, metric)) best = i;
   return best;
 }
 

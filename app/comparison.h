@@ -24,12 +24,11 @@ struct RunResult {
   std::uint64_t seed = 0;
   int episodes = 0;  // episodes trained
   double train_seconds = 0;
-  std::vector<Action> actions;  // the greedy episode
-  Metrics metrics;              // of that episode (sim replay)
-  nlohmann::json summary;       // Planner::summary() (the oracle's "exact")
+  EpisodeRecord episode;   // the greedy episode, its metrics in episode.metrics
+  nlohmann::json summary;  // Planner::summary() (the oracle's "exact")
 };
 
-// The result of a trained planner: flies its greedy episode and measures it. Planner, preset and seed come from
+// The result of a trained planner: flies and records its greedy episode. Planner, preset and seed come from
 // the request (TrainingSession::request() has the preset resolved).
 RunResult measure_run(const Planner& planner, const TrainingRequest& request, int episodes, double train_seconds);
 

@@ -7,35 +7,20 @@
 
 namespace farlab::app {
 
-void EpisodePlayer::load(std::shared_ptr<const Field> field, std::vector<Action> actions, std::string source) {
+void EpisodePlayer::load(std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source) {
   if (!field) throw std::invalid_argument("EpisodePlayer::load: no field");
-  Replay replayed = farlab::replay(*field, actions);
-  actions.resize(replayed.steps_taken());
-
-  // The replay keeps only the final state; scrubbing needs the state and metrics after every step.
-  std::vector<EpisodeState> states;
-  std::vector<Metrics> metrics;
-  states.reserve(actions.size() + 1);
-  metrics.reserve(actions.size() + 1);
-  EpisodeState state = start_episode(*field);
-  MetricsTracker tracker(*field);
-  states.push_back(state);
-  metrics.push_back(tracker.metrics(state));
-  for (Action a : actions) {
-    tracker.record(state, farlab::step(*field, state, a));
-    states.push_back(state);
-    metrics.push_back(tracker.metrics(state));
-  }
-
   field_ = std::move(field);
-  actions_ = std::move(actions);
+  record_ = std::move(episode);
   source_ = std::move(source);
-  replay_ = std::move(replayed);
-  states_ = std::move(states);
-  metrics_ = std::move(metrics);
   step_ = 0;
   playing_ = false;
   pending_steps_ = 0;
+}
+
+void EpisodePlayer::load(std::shared_ptr<const Field> field, const std::vector<Action>& actions, std::string source) {
+  if (!field) throw std::invalid_argument("EpisodePlayer::load: no field");
+  EpisodeRecord episode = farlab::replay(*field, actions);
+  load(std::move(field), std::move(episode), std::move(source));
 }
 
 void EpisodePlayer::clear() {
@@ -111,17 +96,17 @@ bool EpisodePlayer::advance(double seconds) {
   return true;
 }
 
-Cell EpisodePlayer::cell() const { return empty() ? Cell{} : replay_.cells[step_]; }
+Cell EpisodePlayer::cell() const { return empty() ? Cell{} : record_.cells[step_]; }
 
-double EpisodePlayer::battery() const { return empty() ? 0.0 : states_[step_].battery; }
+double EpisodePlayer::battery() const { return empty() ? 0.0 : record_.states[step_].battery; }
 
-const StepResult* EpisodePlayer::last_result() const { return step_ > 0 ? &replay_.results[step_ - 1] : nullptr; }
+const StepResult* EpisodePlayer::last_result() const { return step_ > 0 ? &record_.results[step_ - 1] : nullptr; }
 
 std::optional<Action> EpisodePlayer::last_action() const {
   if (step_ == 0) return std::nullopt;
-  return actions_[step_ - 1];
+  return record_.actions[step_ - 1];
 }
 
-Metrics EpisodePlayer::metrics_so_far() const { return empty() ? Metrics{} : metrics_[step_]; }
+Metrics EpisodePlayer::metrics_so_far() const { return empty() ? Metrics{} : record_.metrics_after[step_]; }
 
 }  // namespace farlab::app

@@ -8,23 +8,25 @@
 
 #include "sim/cell.h"
 #include "sim/episode.h"
+#include "sim/episode_record.h"
 #include "sim/field.h"
 #include "sim/metrics.h"
-#include "sim/trajectory.h"
 
 namespace farlab::app {
 
 // The step controller of the episode player (Box2D's pause/single step, MuJoCo's StepControl):
-// play, pause, step, scrub and speed over one episode replayed once on load.
+// play, pause, step, scrub and speed over one recorded episode.
 class EpisodePlayer {
  public:
   static constexpr double kMinSpeed = 0.25;  // steps per second
   static constexpr double kMaxSpeed = 240;
   static constexpr double kDefaultSpeed = 4;
 
-  // Loads an episode; `source` says where it came from ("qlearning (tuned)", a file name). Starts at step 0,
-  // paused; the speed is kept. Throws std::invalid_argument if `field` is null.
-  void load(std::shared_ptr<const Field> field, std::vector<Action> actions, std::string source);
+  // Loads an episode recorded on `field`; `source` says where it came from ("qlearning (tuned)", a file name).
+  // Starts at step 0, paused; the speed is kept. Throws std::invalid_argument if `field` is null.
+  void load(std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source);
+  // Loads the episode `actions` fly (those after it ended are dropped), recording it once.
+  void load(std::shared_ptr<const Field> field, const std::vector<Action>& actions, std::string source);
   // Unloads the episode; the speed is kept.
   void clear();
   // Nothing loaded.
@@ -33,12 +35,12 @@ class EpisodePlayer {
   // The field the episode runs on. Precondition: !empty().
   const Field& field() const { return *field_; }
   std::shared_ptr<const Field> field_ptr() const { return field_; }
-  // The actions actually flown: those after the episode ended are dropped on load.
-  std::span<const Action> actions() const { return actions_; }
+  // The actions actually flown.
+  std::span<const Action> actions() const { return record_.actions; }
   const std::string& source() const { return source_; }
 
   // Steps in the episode.
-  int steps() const { return static_cast<int>(actions_.size()); }
+  int steps() const { return record_.steps(); }
   // Steps shown so far, 0..steps().
   int step() const { return step_; }
   // Shows the first `step` steps, clamped to 0..steps(); keeps playing if playing.
@@ -69,24 +71,20 @@ class EpisodePlayer {
   // The battery En_T (Eq. 6) after step() steps; 0 when empty.
   double battery() const;
   // The episode's state after step() steps (the PoIs visited so far). Precondition: !empty().
-  const EpisodeState& state() const { return states_[step_]; }
+  const EpisodeState& state() const { return record_.states[step_]; }
   // The step that led to step(); null at step 0.
   const StepResult* last_result() const;
   // The action of that step; none at step 0.
   std::optional<Action> last_action() const;
   // The metrics of the first step() steps: the full replay's metrics at the end; default metrics when empty.
   Metrics metrics_so_far() const;
-  // The whole episode as sim replayed it; an empty replay when nothing is loaded.
-  const Replay& replay() const { return replay_; }
+  // The whole episode as recorded; an empty record when nothing is loaded.
+  const EpisodeRecord& record() const { return record_; }
 
  private:
   std::shared_ptr<const Field> field_;
-  std::vector<Action> actions_;
   std::string source_;
-  Replay replay_;
-  // Per step shown, 0..steps(): the state and the metrics so far, so scrubbing costs nothing.
-  std::vector<EpisodeState> states_;
-  std::vector<Metrics> metrics_;
+  EpisodeRecord record_;  // the state and metrics after every step: scrubbing costs nothing
   int step_ = 0;
   bool playing_ = false;
   double speed_ = kDefaultSpeed;

@@ -173,7 +173,7 @@ void TrainingSession::train(std::stop_token stop, TrainingBudget budget) {
       cut_short = stop.stop_requested() && (total_episodes_ == 0 || episode_ < total_episodes_);
     }
     // The trained planner's flight, however recently the last one was flown.
-    std::vector<Action> greedy = greedy_actions(*planner_);
+    EpisodeRecord greedy = greedy_episode(*planner_);
     std::lock_guard lock(mutex_);
     greedy_ = std::move(greedy);
     end = cut_short ? TrainingState::Stopped : TrainingState::Finished;
@@ -200,9 +200,9 @@ void TrainingSession::on_episode(const TrainingProgress& progress, const std::st
   // microseconds, a greedy flight about as long.
   const Clock::time_point now = Clock::now();
   const bool refresh = now - last_greedy_ >= kGreedyInterval;
-  std::optional<std::vector<Action>> greedy;
+  std::optional<EpisodeRecord> greedy;
   if (refresh) {
-    greedy = greedy_actions(*planner_);
+    greedy = greedy_episode(*planner_);
     last_greedy_ = now;
   }
 

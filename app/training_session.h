@@ -39,11 +39,11 @@ struct TrainingSnapshot {
   std::vector<TrainingRecord> new_records;  // records finished since the previous take_snapshot()
   std::vector<std::string> extra_columns;   // the planner's Planner::extra_columns()
   int episode = 0;
-  int total_episodes = 0;                     // from TrainingProgress (the budget the planner works to)
-  double seconds = 0;                         // training wall time so far, pauses excluded
-  double episodes_per_second = 0;             // recent rate
-  std::optional<std::vector<Action>> greedy;  // set only when a greedy trajectory newer than the one last taken exists
-  std::string error;                          // what() of an exception thrown by the planner (state Failed)
+  int total_episodes = 0;               // from TrainingProgress (the budget the planner works to)
+  double seconds = 0;                   // training wall time so far, pauses excluded
+  double episodes_per_second = 0;       // recent rate
+  std::optional<EpisodeRecord> greedy;  // set only when a greedy trajectory newer than the one last taken exists
+  std::string error;                    // what() of an exception thrown by the planner (state Failed)
 };
 
 // Trains one planner at a time on its own thread for the window (MuJoCo simulate's split): the
@@ -118,7 +118,7 @@ class TrainingSession {
   int total_episodes_ = 0;
   double episodes_per_second_ = 0;
   Stopwatch watch_;
-  std::optional<std::vector<Action>> greedy_;
+  std::optional<EpisodeRecord> greedy_;
   std::string error_;
 
   std::jthread thread_;  // last: joined before everything it uses is destroyed

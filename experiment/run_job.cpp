@@ -18,7 +18,7 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (stop.stop_requested()) return std::nullopt;
 
-  const Trajectory flown = make_trajectory(*field, std::string(planner->name()), greedy_actions(*planner));
+  const Trajectory flown = make_trajectory(*field, std::string(planner->name()), greedy_episode(*planner));
   ResultRecord r;
   r.id = job.id;
   r.program = program;

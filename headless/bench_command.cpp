@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
@@ -15,9 +16,12 @@ namespace farlab::headless {
 namespace {
 
 // Raw environment steps per second under a seeded uniformly random policy, on the hardest
-// row of a preset; episodes restart from a copied start state, as rollouts do.
-void environment_steps(benchmark::State& bench, const Preset* preset) {
-  const Field field(generate_preset_scenario(*preset, preset->configurations.front(), 1));
+// row of a preset, static or with spreading fire; episodes restart from a copied start state,
+// as rollouts do.
+void environment_steps(benchmark::State& bench, const Preset* preset, std::optional<Dynamics> dynamics) {
+  Scenario scenario = generate_preset_scenario(*preset, preset->configurations.front(), 1);
+  scenario.dynamics = dynamics;
+  const Field field(scenario);
   const EpisodeState start = start_episode(field);
   EpisodeState state = start;
   Rng rng(42);
@@ -46,7 +50,11 @@ void environment_steps(benchmark::State& bench, const Preset* preset) {
 
 void register_benchmarks() {
   for (const Preset& p : presets())
-    benchmark::RegisterBenchmark(fmt::format("environment_steps/{}", p.name).c_str(), environment_steps, &p);
+    benchmark::RegisterBenchmark(fmt::format("environment_steps/{}", p.name).c_str(), environment_steps, &p,
+                                 std::nullopt);
+  // SPEC section 7's defaults: a tick every 10 steps, p_burn 0.2, no wind.
+  benchmark::RegisterBenchmark("environment_steps/forest12/dynamic", environment_steps, find_preset("forest12"),
+                               Dynamics{});
   register_qlearning_and_oracle_benchmarks();
   register_ddqn_a2c_ga_benchmarks();
 }

@@ -71,10 +71,11 @@ int run_demo(const DemoOptions& o) {
                    },
                    {});
   bar.finish();
-  const Trajectory flown = make_trajectory(*field, "qlearning", greedy_actions(*qlearning));
+  const EpisodeRecord episode = greedy_episode(*qlearning);
+  const Trajectory flown = make_trajectory(*field, "qlearning", episode);
   const std::unique_ptr<Planner> oracle = registry.make("oracle", field, o.seed);
   oracle->train({}, {}, {});
-  const Metrics oracle_metrics = replay(*field, greedy_actions(*oracle)).metrics;
+  const Metrics oracle_metrics = greedy_episode(*oracle).metrics;
 
   fmt::print("\n{}\n", field_text(*field, flown.cells, isatty(STDOUT_FILENO) != 0));
   fmt::print("B base  F fire  # obstacle  H/M/L PoI at high/moderate/low risk  * flown by Q-learning\n\n");
@@ -92,7 +93,7 @@ int run_demo(const DemoOptions& o) {
                     figure = (out / "figure6.png").string(), run = (out / "run").string();
   write_scenario_file(scenario, field->scenario());
   write_trajectory_file(trajectory, flown);
-  write_figure_png(figure, render::episode_figure(*field, flown.actions, "qlearning"), 1024, 1024);
+  write_figure_png(figure, render::episode_figure(*field, episode, "qlearning"), 1024, 1024);
   const std::pair<const std::string*, const char*> wrote[] = {
       {&scenario, "the field"}, {&trajectory, "Q-learning's greedy episode"}, {&figure, "the episode as in Figure 6"}};
   const std::size_t width = std::max({scenario.size(), trajectory.size(), figure.size()});

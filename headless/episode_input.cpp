@@ -16,20 +16,22 @@ namespace farlab::headless {
 EpisodeInput read_episode_input(const std::string& scenario_path, const std::string& trajectory_path) {
   if (scenario_path.empty() && trajectory_path.empty()) throw UsageError("give --scenario FILE or --trajectory FILE");
   EpisodeInput in;
-  if (!scenario_path.empty()) in.scenario = read_scenario_file(scenario_path);
-  if (trajectory_path.empty()) return in;
+  if (trajectory_path.empty()) {
+    in.field = std::make_shared<const Field>(read_scenario_file(scenario_path));
+    in.episode = replay(*in.field, {});
+    return in;
+  }
   Trajectory t = read_trajectory_file(trajectory_path);
-  if (!scenario_path.empty() && !(t.scenario == in.scenario))
+  if (!scenario_path.empty() && !(t.scenario == read_scenario_file(scenario_path)))
     throw UsageError(fmt::format("--trajectory {}: flown on scenario \"{}\", which differs from --scenario {}",
                                  trajectory_path, t.scenario.name, scenario_path));
-  const Field field(t.scenario);
-  const auto disagreements = trajectory_disagreements(t, replay(field, t.actions));
+  in.field = std::make_shared<const Field>(t.scenario);
+  in.episode = replay(*in.field, t.actions);
+  const auto disagreements = trajectory_disagreements(t, in.episode);
   if (!disagreements.empty())
     throw UsageError(
         fmt::format("{}: disagrees with the replay of its actions ({})", trajectory_path, disagreements.front()));
-  in.scenario = std::move(t.scenario);
   in.planner = std::move(t.planner);
-  in.actions = std::move(t.actions);
   return in;
 }
 

@@ -1,19 +1,20 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "sim/episode_record.h"
 
 namespace farlab::headless {
 
-// What render and video draw: a scenario and, from a trajectory file, the planner's actions.
+// What render and video draw: a field and, from a trajectory file, the planner's episode.
 struct EpisodeInput {
-  Scenario scenario;
+  std::shared_ptr<const Field> field;
   std::string planner;
-  std::vector<Action> actions;  // empty without a trajectory
+  EpisodeRecord episode;  // replayed once from the file; without a trajectory, no steps
 };
 
 // Reads --scenario and/or --trajectory (either may be empty, not both). A trajectory must agree

@@ -5,34 +5,77 @@
 
 #include "headless/command.h"
 #include "sim/json_writer.h"
+#include "sim/mean_std.h"
 #include "sim/trajectory_file.h"
 
 namespace farlab::headless {
 
 namespace {
 
-int run_evaluate(const std::string& path) {
-  const Trajectory t = read_trajectory_file(path);
+struct EvaluateOptions {
+  std::string path;
+  int realisations = 0;
+};
+
+// The same actions flown on `count` other realisations of the fire (seeds seed + 1 ..
+// seed + count): the mean and std of CR, lost, SR and EC, how robust the plan is to the fire.
+nlohmann::ordered_json realisations_json(const Trajectory& t, int count) {
+  std::vector<double> coverage, lost, safety, energy;
+  Scenario other = t.scenario;
+  for (int k = 1; k <= count; ++k) {
+    other.dynamics->seed = t.scenario.dynamics->seed + static_cast<std::uint64_t>(k);
+    const Metrics m = replay(Field(other), t.actions).metrics;
+    coverage.push_back(m.coverage);
+    lost.push_back(m.lost);
+    safety.push_back(m.safety);
+    energy.push_back(m.energy);
+  }
+  nlohmann::ordered_json j;
+  j["count"] = count;
+  j["seeds"] = nlohmann::ordered_json::array({t.scenario.dynamics->seed + 1, other.dynamics->seed});
+  for (const auto& [name, values] : {std::pair<const char*, const std::vector<double>*>{"coverage", &coverage},
+                                     {"lost", &lost},
+                                     {"safety", &safety},
+                                     {"energy", &energy}}) {
+    const MeanStd s = mean_std(*values);
+    j[name] = {{"mean", s.mean}, {"std", s.std}};
+  }
+  return j;
+}
+
+int run_evaluate(const EvaluateOptions& o) {
+  const Trajectory t = read_trajectory_file(o.path);
+  if (o.realisations > 0 && !t.scenario.dynamics)
+    throw UsageError(
+        fmt::format("--realisations {}: {} is flown on a static field (no dynamics)", o.realisations, o.path));
   const Field field(t.scenario);
-  const Replay r = replay(field, t.actions);
-  std::cout << to_file_text(metrics_to_json(r.metrics, true));
+  const EpisodeRecord r = replay(field, t.actions);
+  const nlohmann::ordered_json metrics = metrics_to_json(r.metrics, true, field.dynamic());
+  if (o.realisations > 0)
+    std::cout << to_file_text({{"metrics", metrics}, {"realisations", realisations_json(t, o.realisations)}});
+  else
+    std::cout << to_file_text(metrics);
   const auto disagreements = trajectory_disagreements(t, r);
-  for (const std::string& d : disagreements) fmt::print(stderr, "{}: {}\n", path, d);
+  for (const std::string& d : disagreements) fmt::print(stderr, "{}: {}\n", o.path, d);
   if (!disagreements.empty())
-    fmt::print(stderr, "farlab-headless: {}: the file disagrees with the replay of its actions\n", path);
+    fmt::print(stderr, "farlab-headless: {}: the file disagrees with the replay of its actions\n", o.path);
   return disagreements.empty() ? 0 : 1;
 }
 
 }  // namespace
 
 void add_evaluate_command(CLI::App& app, CommandRun& run) {
-  auto path = std::make_shared<std::string>();
+  auto o = std::make_shared<EvaluateOptions>();
   CLI::App* sub = app.add_subcommand(
       "evaluate",
       "Replay a trajectory file's actions on its scenario and print the metrics as JSON; exit 1 when "
       "the file's cells or metrics disagree with the replay");
-  sub->add_option("--trajectory", *path, "trajectory file (farlab-trajectory/1)")->required();
-  sub->callback([path, &run] { run = [path] { return run_evaluate(*path); }; });
+  sub->add_option("--trajectory", o->path, "trajectory file (farlab-trajectory/1 or /2)")->required();
+  sub->add_option("--realisations", o->realisations,
+                  "on a dynamic field, also fly the actions on N other fire seeds (seed+1 .. seed+N) and report "
+                  "the mean and std of coverage, lost, safety and energy")
+      ->check(CLI::Range(1, 100000));
+  sub->callback([o, &run] { run = [o] { return run_evaluate(*o); }; });
 }
 
 }  // namespace farlab::headless

@@ -42,16 +42,13 @@ void check_overlay_flags(const RenderOptions& o) {
 }
 
 // What the planner offers to draw for the visited set after `step` steps of the episode.
-render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in,
-                                    std::shared_ptr<const Field> field) {
-  const int steps = static_cast<int>(in.actions.size());
+render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in) {
+  const int steps = in.episode.steps();
   if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
-  const EpisodeState state =
-      replay(*field, std::span<const Action>(in.actions).first(static_cast<std::size_t>(std::max(o.step, 0))))
-          .final_state;
+  const EpisodeState& state = in.episode.states[std::max(o.step, 0)];
   std::unique_ptr<Planner> planner;
   try {
-    planner = read_planner_file(o.planner_state, field);
+    planner = read_planner_file(o.planner_state, in.field);
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--planner-state {}: {}", o.planner_state, e.what()));
   }
@@ -75,10 +72,9 @@ int run_render(const RenderOptions& o) {
   check_overlay_flags(o);
   check_png_output("--output", o.output);
   const EpisodeInput in = read_episode_input(o.scenario, o.trajectory);
-  const auto field = std::make_shared<const Field>(in.scenario);
-  render::SceneFigure figure = render::episode_figure(*field, in.actions, in.planner);
+  render::SceneFigure figure = render::episode_figure(*in.field, in.episode, in.planner);
   if (!o.overlay.empty()) {
-    figure.scene.overlay = planner_overlay(o, in, field);
+    figure.scene.overlay = planner_overlay(o, in);
     figure.legend = render::scene_legend(figure.scene);
   }
   write_figure_png(o.output, figure, o.width, o.height);

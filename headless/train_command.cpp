@@ -96,7 +96,7 @@ int run_train(const TrainOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const Trajectory trajectory = make_trajectory(*field, std::string(planner->name()), greedy_actions(*planner));
+  const Trajectory trajectory = make_trajectory(*field, std::string(planner->name()), greedy_episode(*planner));
   fs::create_directories(out);
   write_trajectory_file(out / "trajectory.json", trajectory);
   write_file_atomically(out / "curves.csv", training_curves_csv(planner->records(), planner->extra_columns()));

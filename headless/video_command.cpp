@@ -42,14 +42,14 @@ int run_video(const VideoOptions& o) {
   else
     check_output_path("--output", o.output);
   const EpisodeInput in = read_episode_input("", o.trajectory);
-  const Field field(in.scenario);
-  const int steps = static_cast<int>(in.actions.size());
+  const Field& field = *in.field;
+  const int steps = in.episode.steps();
   render::VideoWriter writer(o.output, *format, o.width, o.height, o.fps);
   render::OffscreenRenderer renderer(o.width, o.height);
   if (!renderer.font_warning().empty()) fmt::print(stderr, "farlab-headless: warning: {}\n", renderer.font_warning());
   // One frame per step: the start, then the state after each action.
   for (int step = 0; step <= steps; ++step) {
-    const render::SceneFigure figure = render::episode_frame(field, in.actions, in.planner, step);
+    const render::SceneFigure figure = render::episode_frame(field, in.episode, in.planner, step);
     writer.add_frame(renderer.render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
       render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
     }));

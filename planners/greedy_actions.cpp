@@ -4,17 +4,12 @@
 
 namespace farlab {
 
-std::vector<Action> greedy_actions(const Planner& planner) {
+EpisodeRecord greedy_episode(const Planner& planner) {
   // Every step costs E_base > 0, so the battery ends any greedy episode, however it loops.
-  const Field& field = planner.field();
-  std::vector<Action> actions;
-  EpisodeState state = start_episode(field);
-  while (!state.done()) {
-    actions.push_back(planner.act(state));
-    step(field, state, actions.back());
-  }
-  return actions;
+  return fly(planner.field(), [&](const EpisodeState& state) { return planner.act(state); });
 }
+
+std::vector<Action> greedy_actions(const Planner& planner) { return greedy_episode(planner).actions; }
 
 Inspection inspect_actions(const Field& field, const EpisodeState& state,
                            const std::function<Action(const EpisodeState&)>& act) {

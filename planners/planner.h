@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "planners/parameter_table.h"
-#include "sim/metrics.h"
+#include "sim/episode_record.h"
 
 namespace farlab {
 
@@ -97,7 +97,9 @@ class Planner {
   std::vector<TrainingRecord> records_;
 };
 
-// The actions of the planner's greedy episode from the start; the battery bounds its length.
+// The planner's greedy episode from the start, recorded; the battery bounds its length.
+EpisodeRecord greedy_episode(const Planner& planner);
+// Its actions.
 std::vector<Action> greedy_actions(const Planner& planner);
 
 // The inspection of a planner that knows actions but no values (routes, flights): per free cell

@@ -148,11 +148,12 @@ std::optional<std::pair<double, double>> value_range(const CellOverlay& overlay)
   return r;
 }
 
-Scene episode_scene(const Field& field, std::span<const Action> actions, int step) {
+Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step) {
   Scene s;
   s.field = &field;
-  const Replay r = replay(field, actions);
-  const int total = static_cast<int>(r.steps_taken());
+  if (episode.states.empty()) return episode_scene(field, replay(field, {}), step);
+  const EpisodeRecord& r = episode;
+  const int total = r.steps();
   const int k = step < 0 ? total : std::min(step, total);
   s.path.assign(r.cells.begin(), r.cells.begin() + k + 1);
   s.path_steps = total;
@@ -162,7 +163,7 @@ Scene episode_scene(const Field& field, std::span<const Action> actions, int ste
   for (int i = 0; i < k; ++i) {
     if (r.results[i].event != StepEvent::Collision) continue;
     const Cell from = r.cells[i];
-    const int a = static_cast<int>(actions[i]);
+    const int a = static_cast<int>(r.actions[i]);
     s.collisions.push_back({from, Cell{from.x + kActionDx[a], from.y + kActionDy[a]}, i + 1});
   }
   s.uav = r.cells[k];

@@ -8,8 +8,8 @@
 
 #include "render/field_view.h"
 #include "render/fonts.h"
+#include "sim/episode_record.h"
 #include "sim/field.h"
-#include "sim/trajectory.h"
 
 namespace farlab::render {
 
@@ -41,9 +41,9 @@ struct Scene {
   bool number_rescues = true;  // the step inside each visited PoI; false: a check mark
 };
 
-// The scene of the episode `actions` fly from the base, after `step` steps (all of them for
-// step < 0), with the UAV where it is then. No actions: the field alone, the UAV on the base.
-Scene episode_scene(const Field& field, std::span<const Action> actions, int step = -1);
+// The scene of a recorded episode after `step` steps (all of them for step < 0), with the UAV
+// where it is then. An empty record ({}): the field alone, the UAV on the base.
+Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step = -1);
 
 // Draws the scene's field into `view`: free cells paper white (unless `background` is false:
 // drawn on paper already), the other cells, value heat, grid, greedy arrows, path and

@@ -33,13 +33,12 @@ std::string field_summary(const Field& field) {
                      count(s.obstacles.size(), "obstacle", "obstacles"));
 }
 
-std::string metrics_summary(const Replay& r, bool finished) {
-  const Metrics& m = r.metrics;
+std::string metrics_summary(const Metrics& m, EpisodeEnd end, bool finished) {
   std::string text =
       fmt::format("CR {:.2f} \u00b7 SR {:.2f} \u00b7 EC {:.2f} \u00b7 {} step{} \u00b7 {} collision{}", m.coverage,
                   m.safety, m.energy, m.steps, m.steps == 1 ? "" : "s", m.collisions, m.collisions == 1 ? "" : "s");
   if (finished) {
-    switch (r.final_state.end) {
+    switch (end) {
       case EpisodeEnd::Landed: text += " \u00b7 landed"; break;
       case EpisodeEnd::BatteryExhausted: text += " \u00b7 battery exhausted"; break;
       case EpisodeEnd::StepCap: text += " \u00b7 step cap"; break;
@@ -121,34 +120,33 @@ void draw_scene_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const SceneFigure
   draw_legend(dl, l.legend_min, max.x - min.x - 2 * margin_of(min, max), figure.legend, fonts);
 }
 
-SceneFigure episode_figure(const Field& field, std::span<const Action> actions, std::string_view planner) {
+SceneFigure episode_figure(const Field& field, const EpisodeRecord& episode, std::string_view planner) {
   SceneFigure f;
-  f.scene = episode_scene(field, actions);
-  f.title = title_of(field, actions.empty() ? std::string_view() : planner);
-  if (actions.empty()) {
+  f.scene = episode_scene(field, episode);
+  const bool flown = !episode.actions.empty();
+  f.title = title_of(field, flown ? planner : std::string_view());
+  if (!flown) {
     f.subtitle = field_summary(field);
   } else {
-    const Replay r = replay(field, actions);
-    f.subtitle = metrics_summary(r, true);
-    if (r.final_state.end == EpisodeEnd::Landed) f.scene.uav.reset();
+    f.subtitle = metrics_summary(episode.metrics, episode.final_state.end, true);
+    if (episode.final_state.end == EpisodeEnd::Landed) f.scene.uav.reset();
   }
   f.legend = scene_legend(f.scene);
   return f;
 }
 
-SceneFigure episode_frame(const Field& field, std::span<const Action> actions, std::string_view planner, int step) {
+SceneFigure episode_frame(const Field& field, const EpisodeRecord& episode, std::string_view planner, int step) {
+  if (episode.states.empty()) return episode_frame(field, replay(field, {}), planner, step);
   SceneFigure f;
-  const Replay whole = replay(field, actions);
-  const int steps = static_cast<int>(whole.steps_taken());
+  const int steps = episode.steps();
   step = std::clamp(step, 0, steps);
-  f.scene = episode_scene(field, actions, step);
+  f.scene = episode_scene(field, episode, step);
   f.title = title_of(field, planner);
-  const Replay so_far = replay(field, actions.first(static_cast<std::size_t>(step)));
-  f.subtitle = metrics_summary(so_far, step == steps);
+  const EpisodeState& now = episode.states[step];
+  f.subtitle = metrics_summary(episode.metrics_after[step], now.end, step == steps);
   // The legend of the whole episode, so that it does not change from frame to frame.
-  f.legend = scene_legend(episode_scene(field, actions));
-  f.status = PlaybackStatus{step, steps, so_far.final_state.battery / field.params().CE,
-                            so_far.final_state.visited_count, field.poi_count()};
+  f.legend = scene_legend(episode_scene(field, episode));
+  f.status = PlaybackStatus{step, steps, now.battery / field.params().CE, now.visited_count, field.poi_count()};
   return f;
 }
 

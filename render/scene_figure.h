@@ -51,12 +51,12 @@ SceneFigureLayout layout_scene_figure(ImVec2 min, ImVec2 max, const SceneFigure&
 void draw_scene_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const SceneFigure& figure, const Fonts& fonts,
                        bool background = true);
 
-// The figure of a field and the whole episode `actions` fly on it (none: the field alone), titled
-// with the scenario's name and the planner's, with CR, SR and EC. After a landing the UAV is left
-// out, as it would hide the ends of the path on the base.
-SceneFigure episode_figure(const Field& field, std::span<const Action> actions, std::string_view planner);
+// The figure of a field and a whole recorded episode on it (an empty record: the field alone),
+// titled with the scenario's name and the planner's, with CR, SR and EC. After a landing the UAV
+// is left out, as it would hide the ends of the path on the base.
+SceneFigure episode_figure(const Field& field, const EpisodeRecord& episode, std::string_view planner);
 // Frame `step` (0 to the number of steps) of that episode's video: the path so far, the UAV
 // where it is, the metrics so far, a step counter and a battery gauge.
-SceneFigure episode_frame(const Field& field, std::span<const Action> actions, std::string_view planner, int step);
+SceneFigure episode_frame(const Field& field, const EpisodeRecord& episode, std::string_view planner, int step);
 
 }  // namespace farlab::render

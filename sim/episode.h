@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "sim/field.h"
 #include "sim/poi_set.h"
@@ -32,8 +33,10 @@ struct StepResult {
   double energy = 0;  // Eq. 7: e(t)
   int poi = -1;       // the PoI visited, for Visit
   EpisodeEnd end = EpisodeEnd::Running;
+  Risk risk = Risk::Low;  // the visited PoI's class at the visit, for Visit
 
   bool done() const { return end != EpisodeEnd::Running; }
+  friend bool operator==(const StepResult&, const StepResult&) = default;
 };
 
 // The mutable state of one episode: a flat value, cheap to copy.
@@ -46,6 +49,12 @@ struct EpisodeState {
   double battery = 0;     // En_T of Eq. 6
   EpisodeEnd end = EpisodeEnd::Running;
   PoiSet visited;
+  // On a dynamic field (SPEC section 7): the fire is Field::fire() at `tick`.
+  int tick = 0;  // fire ticks so far
+  int lost_count = 0;
+  PoiSet lost;  // PoIs lost to the fire
+  // With flee: where each PoI stands now (Field::index); empty otherwise, where they stay put.
+  std::vector<std::int16_t> poi_cells;
 
   bool done() const { return end != EpisodeEnd::Running; }
   friend bool operator==(const EpisodeState&, const EpisodeState&) = default;
@@ -61,11 +70,30 @@ inline EpisodeState start_episode(const Field& field) {
   s.cell = field.base_index();
   s.unvisited_low = field.count(Risk::Low);
   s.battery = field.params().CE;
+  if (field.flee())
+    for (const Poi& poi : field.pois()) s.poi_cells.push_back(static_cast<std::int16_t>(field.index(poi.cell)));
   return s;
 }
 
-// One flight step of one second (SPEC section 2). Precondition: !state.done().
-inline StepResult step(const Field& field, EpisodeState& state, Action action) {
+namespace detail {
+
+// The world of a static field: the Field as compiled.
+struct StaticWorld {
+  const Field& field;
+  const EpisodeState& state;
+  bool blocked(int cell) const { return field.blocked(cell); }
+  // The PoI waiting on a cell, or -1.
+  int waiting_poi(int cell) const {
+    const int poi = field.poi_at(cell);
+    return poi >= 0 && !state.visited.contains(poi) ? poi : -1;
+  }
+  Risk risk(int poi) const { return field.pois()[poi].risk; }
+};
+
+// The action of a step resolved on the fire and PoIs as they are (SPEC section 2), counted,
+// with the battery's charge; `world` says what blocks and where PoIs wait.
+template <class World>
+StepResult resolve_action(const Field& field, EpisodeState& state, Action action, const World& world) {
   const Params& p = field.params();
   StepResult r;
   r.energy = p.E_base;
@@ -82,7 +110,7 @@ inline StepResult step(const Field& field, EpisodeState& state, Action action) {
   } else if (const int to = field.target(state.cell, action); to < 0) {
     r.event = StepEvent::OutOfField;
     r.reward = field.blind_reward();
-  } else if (field.blocked(to)) {
+  } else if (world.blocked(to)) {
     r.event = StepEvent::Collision;
     r.part = RewardPart::Col;
     r.reward = field.collision_reward();
@@ -91,14 +119,15 @@ inline StepResult step(const Field& field, EpisodeState& state, Action action) {
     if (p.terminate_on_collision) r.end = EpisodeEnd::Collision;
   } else {
     state.cell = to;
-    const int poi = field.poi_at(to);
-    if (poi >= 0 && !state.visited.contains(poi)) {
+    const int poi = world.waiting_poi(to);
+    if (poi >= 0) {
       r.event = StepEvent::Visit;
       r.part = RewardPart::Poi;
       r.poi = poi;
+      r.risk = world.risk(poi);
       r.energy += p.alpha;
       const double n_lr = std::max(state.unvisited_low, p.nlr_floor);  // Eq. 13 with phi = 1
-      switch (field.pois()[poi].risk) {
+      switch (r.risk) {
         case Risk::High: r.reward = 2.0 * n_lr; break;
         case Risk::Moderate: r.reward = n_lr; break;
         case Risk::Low:
@@ -122,6 +151,17 @@ inline StepResult step(const Field& field, EpisodeState& state, Action action) {
   }
   state.end = r.end;
   return r;
+}
+
+}  // namespace detail
+
+// One step on a dynamic field (SPEC section 7): the action, the end checks, then the fire's tick if due.
+StepResult step_dynamic(const Field& field, EpisodeState& state, Action action);
+
+// One flight step of one second (SPEC section 2; section 7 on a dynamic field). Precondition: !state.done().
+inline StepResult step(const Field& field, EpisodeState& state, Action action) {
+  if (field.dynamic()) return step_dynamic(field, state, action);
+  return detail::resolve_action(field, state, action, detail::StaticWorld{field, state});
 }
 
 }  // namespace farlab

@@ -1,5 +1,7 @@
 #include "sim/field.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace farlab {
@@ -35,6 +37,39 @@ Field::Field(Scenario scenario) : scenario_(std::move(scenario)) {
   const double area = static_cast<double>(n);  // M*M, width*height for non-square fields
   blind_reward_ = -0.15 / area;
   collision_reward_ = -scenario_.params.G / area;
+  if (scenario_.dynamics) compile_dynamics();
+}
+
+void Field::compile_dynamics() {
+  dynamic_ = true;
+  tick_every_ = scenario_.dynamics->every;
+  fire_ = FireTimeline(scenario_);
+  if (flee()) return;  // PoIs move with the UAV's episode: their classes are worked out then
+  // Fire only grows, so each PoI's class only rises: two ticks describe it.
+  moderate_tick_.assign(pois_.size(), kNeverBurns);
+  high_tick_.assign(pois_.size(), kNeverBurns);
+  const int last = fire_.last_tick();
+  for (std::size_t k = 0; k < pois_.size(); ++k)
+    for (int c : fire_.burning_cells(last)) {
+      const long dx = c % width() - pois_[k].cell.x, dy = c / width() - pois_[k].cell.y;
+      const Risk risk = classify_risk(std::sqrt(static_cast<double>(dx * dx + dy * dy)), scenario_.params);
+      const int t = fire_.ignition_tick(c);
+      if (risk == Risk::High) high_tick_[k] = std::min(high_tick_[k], t);
+      if (risk != Risk::Low) moderate_tick_[k] = std::min(moderate_tick_[k], t);
+    }
+  burnt_.assign(last + 1, PoiSet());
+  low_.assign(last + 1, PoiSet());
+  for (int t = 0; t <= last; ++t)
+    for (int k = 0; k < poi_count(); ++k) {
+      if (fire_.burning(index(pois_[k].cell), t)) burnt_[t].insert(k);
+      if (t < moderate_tick_[k]) low_[t].insert(k);
+    }
+}
+
+Risk Field::poi_risk(int poi, int tick) const {
+  if (tick >= high_tick_[poi]) return Risk::High;
+  if (tick >= moderate_tick_[poi]) return Risk::Moderate;
+  return Risk::Low;
 }
 
 }  // namespace farlab

@@ -1,11 +1,14 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "sim/cell.h"
+#include "sim/fire_timeline.h"
+#include "sim/poi_set.h"
 #include "sim/risk.h"
 #include "sim/scenario.h"
 
@@ -13,7 +16,7 @@ namespace farlab {
 
 enum class CellKind : std::uint8_t { Free, Fire, Obstacle, Base };
 
-// A PoI with its risk class (Eq. 3) for the field's current fires.
+// A PoI with its risk class (Eq. 3) for the field's fire sources (the start, on a dynamic field).
 struct Poi {
   Cell cell;
   Risk risk = Risk::Low;
@@ -21,8 +24,8 @@ struct Poi {
 };
 
 // The immutable definition an episode runs on, compiled once from a valid scenario:
-// cell kinds, PoI lookup, risk classes and the per-step rewards of Eqs. 12 and 14.
-// Rollouts copy an EpisodeState, never the Field.
+// cell kinds, PoI lookup, risk classes, the per-step rewards of Eqs. 12 and 14 and, on a
+// dynamic field, the fire's realisation. Rollouts copy an EpisodeState, never the Field.
 class Field {
  public:
   // Throws std::invalid_argument naming the problem if the scenario is invalid.
@@ -38,9 +41,9 @@ class Field {
   Cell cell(int index) const { return {index % scenario_.width, index / scenario_.width}; }
   bool inside(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width() && c.y < height(); }
   CellKind kind(int index) const { return kind_[index]; }
-  // Fire and obstacle cells: flying into one is a collision.
+  // Fire sources and obstacles: flying into one is a collision (a dynamic field adds the fire of the moment).
   bool blocked(int index) const { return code_[index] == kBlockedCode; }
-  // The PoI standing on a cell, or -1.
+  // The PoI standing on a cell at the start, or -1.
   int poi_at(int index) const { return code_[index] >= 0 ? code_[index] : -1; }
   int base_index() const { return base_index_; }
 
@@ -54,7 +57,22 @@ class Field {
   double blind_reward() const { return blind_reward_; }          // Eq. 14: r_pow
   double collision_reward() const { return collision_reward_; }  // Eq. 12: r_col
 
+  // Spreading fire (SPEC section 7): the scenario has dynamics.
+  bool dynamic() const { return dynamic_; }
+  bool flee() const { return dynamic_ && scenario_.dynamics->flee; }
+  // Ticks after every this many steps; 0 on a static field.
+  int tick_every() const { return tick_every_; }
+  // The realisation of the fire; nothing spreads on a static field.
+  const FireTimeline& fire() const { return fire_; }
+  // Without flee, where PoIs stay put: the class of PoI `poi` at fire tick `tick`.
+  Risk poi_risk(int poi, int tick) const;
+  // Without flee: the PoIs whose cell burns by `tick`, and those of class LR at `tick`.
+  const PoiSet& burnt_pois(int tick) const { return burnt_[std::min(tick, fire_.last_tick())]; }
+  const PoiSet& low_pois(int tick) const { return low_[std::min(tick, fire_.last_tick())]; }
+
  private:
+  void compile_dynamics();
+
   static constexpr std::int16_t kFreeCode = -1;
   static constexpr std::int16_t kBlockedCode = -2;
 
@@ -67,6 +85,11 @@ class Field {
   int base_index_ = 0;
   double blind_reward_ = 0;
   double collision_reward_ = 0;
+  bool dynamic_ = false;
+  int tick_every_ = 0;
+  FireTimeline fire_;
+  std::vector<int> moderate_tick_, high_tick_;  // per PoI: the first tick of class MR (HR) or above
+  std::vector<PoiSet> burnt_, low_;             // per tick 0..fire_.last_tick()
 };
 
 }  // namespace farlab

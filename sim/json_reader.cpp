@@ -182,14 +182,17 @@ void JsonField::require_object() const {
   if (!value_->is_object()) fail("must be an object, got " + describe_json(*value_));
 }
 
-void JsonField::require_format(std::string_view format) const {
+std::string_view JsonField::require_format(std::initializer_list<std::string_view> formats) const {
   require_object();
+  std::string expected;
+  for (std::string_view f : formats) expected += (expected.empty() ? "" : " or ") + json_quoted(f);
   const auto it = value_->find("format");
-  if (it == value_->end()) fail_at("format", fmt::format("is missing (expected {})", json_quoted(format)));
-  if (!it->is_string() || it->get_ref<const std::string&>() != format)
-    fail_at("format",
-            fmt::format("expected {}, got {}", json_quoted(format),
-                        it->is_string() ? json_quoted(it->get_ref<const std::string&>()) : describe_json(*it)));
+  if (it == value_->end()) fail_at("format", fmt::format("is missing (expected {})", expected));
+  if (it->is_string())
+    for (std::string_view f : formats)
+      if (it->get_ref<const std::string&>() == f) return f;
+  fail_at("format", fmt::format("expected {}, got {}", expected,
+                                it->is_string() ? json_quoted(it->get_ref<const std::string&>()) : describe_json(*it)));
 }
 
 void JsonField::reject_unknown_members(std::initializer_list<std::string_view> known, std::string_view problem) const {

@@ -50,7 +50,9 @@ class JsonField {
   [[noreturn]] void fail_at(std::string_view relative_path, std::string problem) const;
 
   // Requires an object whose "format" member is exactly `format`.
-  void require_format(std::string_view format) const;
+  void require_format(std::string_view format) const { require_format({format}); }
+  // Requires an object whose "format" member is one of `formats`; returns the one it is.
+  std::string_view require_format(std::initializer_list<std::string_view> formats) const;
   // Requires an object; fails on the first member not in `known`, saying `problem`.
   void reject_unknown_members(std::initializer_list<std::string_view> known, std::string_view problem) const;
 

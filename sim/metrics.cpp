@@ -6,7 +6,7 @@ void MetricsTracker::record(const EpisodeState& after, const StepResult& r) {
   reward_ += r.reward;
   parts_.add(r);
   if (r.event == StepEvent::Visit) {
-    const int risk = static_cast<int>(field_->pois()[r.poi].risk);
+    const int risk = static_cast<int>(r.risk);
     rescue_step_sum_[risk] += after.steps;
     ++rescue_count_[risk];
   }
@@ -23,6 +23,8 @@ Metrics MetricsTracker::metrics(const EpisodeState& s) const {
   m.returned = s.end == EpisodeEnd::Landed;
   m.reward = reward_;
   m.reward_parts = parts_;
+  m.lost = s.lost_count;
+  m.visited = rescue_count_;
   for (int k = 0; k < kRiskCount; ++k)
     if (rescue_count_[k] > 0) m.rescue_step[k] = static_cast<double>(rescue_step_sum_[k]) / rescue_count_[k];
   return m;

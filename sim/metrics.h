@@ -35,6 +35,9 @@ struct Metrics {
   RewardParts reward_parts;
   // Mean step at which the visited PoIs of each risk class were reached; none if no such visit.
   std::array<std::optional<double>, kRiskCount> rescue_step{};
+  // SPEC section 7: PoIs lost to the fire, and the visits per risk class (the class at the visit).
+  int lost = 0;
+  std::array<int, kRiskCount> visited{};
 
   friend bool operator==(const Metrics&, const Metrics&) = default;
 };
@@ -53,7 +56,7 @@ class MetricsTracker {
   double reward_ = 0;
   RewardParts parts_;
   std::array<long, kRiskCount> rescue_step_sum_{};
-  std::array<int, kRiskCount> rescue_count_{};
+  std::array<int, kRiskCount> rescue_count_{};  // visits per class
 };
 
 }  // namespace farlab

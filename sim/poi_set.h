@@ -23,6 +23,12 @@ class PoiSet {
     return n;
   }
   bool empty() const { return size() == 0; }
+  // The PoIs of this set that are not in `other`.
+  PoiSet minus(const PoiSet& other) const {
+    PoiSet out;
+    for (int i = 0; i < kWords; ++i) out.words_[i] = words_[i] & ~other.words_[i];
+    return out;
+  }
   const std::array<std::uint64_t, kWords>& words() const { return words_; }
 
   friend bool operator==(const PoiSet&, const PoiSet&) = default;

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <map>
+
 #include <string_view>
+#include "sim/fire_timeline.h"
 
 namespace farlab {
 
@@ -41,6 +43,14 @@ std::optional<ScenarioProblem> find_scenario_problem(const Scenario& s) {
   if (s.pois.size() > static_cast<std::size_t>(kMaxPois))
     return ScenarioProblem{"pois", fmt::format("has {} PoIs, more than the {} supported", s.pois.size(), kMaxPois)};
   if (auto p = find_param_problem(s.params)) return ScenarioProblem{"params." + p->field, p->message};
+  if (s.dynamics) {
+    if (auto p = find_dynamics_problem(*s.dynamics)) return ScenarioProblem{"dynamics." + p->field, p->message};
+    if (const double ticks = fire_tick_bound(s); ticks > kMaxFireTicks)
+      return ScenarioProblem{"dynamics.every",
+                             fmt::format("the fire could tick {} times in one episode, more than the {} supported: "
+                                         "raise every or set params.max_steps",
+                                         ticks, kMaxFireTicks)};
+  }
   return std::nullopt;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/cell.h"
+#include "sim/dynamics.h"
 #include "sim/params.h"
 
 namespace farlab {
@@ -15,7 +16,7 @@ inline constexpr int kMaxFieldSide = 64;
 inline constexpr int kMaxPois = 256;
 
 // A scenario as a user paints it or a file holds it: plain, editable data.
-// Field::build compiles it into the immutable definition an episode runs on.
+// The Field constructor compiles it into the immutable definition an episode runs on.
 struct Scenario {
   std::string name;
   int width = 8;
@@ -25,6 +26,7 @@ struct Scenario {
   std::vector<Cell> obstacles;
   std::vector<Cell> pois;
   Params params;
+  std::optional<Dynamics> dynamics;  // spreading fire (SPEC section 7); none: a static field
 
   friend bool operator==(const Scenario&, const Scenario&) = default;
 };
@@ -38,7 +40,7 @@ struct ScenarioProblem {
 
 // The first problem that makes the scenario impossible to run (SPEC section 5):
 // sizes outside 2..64, cells outside the field, duplicated or shared by two kinds,
-// too many PoIs, out-of-range parameters.
+// too many PoIs, out-of-range parameters or dynamics, a fire that would tick too often.
 std::optional<ScenarioProblem> find_scenario_problem(const Scenario& scenario);
 
 }  // namespace farlab

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <stdexcept>
 
 #include "sim/atomic_write.h"
@@ -48,12 +49,58 @@ nlohmann::ordered_json params_to_json(const Params& p) {
   return j;
 }
 
+// dynamics.seed: any 64-bit unsigned integer, as a JSON number or, for readers whose numbers are
+// doubles, a string of decimal digits.
+std::uint64_t read_seed(const JsonField& f) {
+  const nlohmann::json& v = f.json();
+  constexpr std::string_view expected = "must be an integer from 0 to 18446744073709551615 (a number or a string)";
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>();
+  if (v.is_string()) {
+    const std::string& text = v.get_ref<const std::string&>();
+    std::uint64_t seed = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (!text.empty() && error == std::errc() && end == text.data() + text.size()) return seed;
+    f.fail(fmt::format("{}, got {}", expected, json_quoted(text)));
+  }
+  f.fail(fmt::format("{}, got {}", expected, describe_json(v)));
+}
+
+Dynamics read_dynamics(const JsonField& f) {
+  f.reject_unknown_members({"every", "p_burn", "wind_to", "wind_speed", "seed", "flee"}, "unknown field");
+  Dynamics d;
+  if (auto m = f.optional_member("every")) d.every = m->as_int();
+  if (auto m = f.optional_member("p_burn")) d.p_burn = m->as_number();
+  if (auto m = f.optional_member("wind_to")) {
+    const std::string name = m->as_string();
+    const auto wind = wind_from_name(name);
+    if (!wind) m->fail(fmt::format("unknown direction {} (expected N, NE, E, SE, S, SW, W or NW)", json_quoted(name)));
+    d.wind_to = *wind;
+  }
+  if (auto m = f.optional_member("wind_speed")) d.wind_speed = m->as_number();
+  if (auto m = f.optional_member("seed")) d.seed = read_seed(*m);
+  if (auto m = f.optional_member("flee")) d.flee = m->as_bool();
+  return d;
+}
+
+nlohmann::ordered_json dynamics_to_json(const Dynamics& d) {
+  nlohmann::ordered_json j;
+  j["every"] = d.every;
+  j["p_burn"] = d.p_burn;
+  j["wind_to"] = std::string(wind_name(d.wind_to));
+  j["wind_speed"] = d.wind_speed;
+  j["seed"] = d.seed;
+  j["flee"] = d.flee;
+  return j;
+}
+
 }  // namespace
 
 Scenario read_scenario_field(const JsonField& f) {
-  f.require_format(kScenarioFormat);
-  f.reject_unknown_members({"format", "name", "width", "height", "base", "fires", "obstacles", "pois", "params"},
-                           "unknown field");
+  const bool v2 = f.require_format({kScenarioFormat, kScenarioFormatV2}) == kScenarioFormatV2;
+  f.reject_unknown_members(
+      {"format", "name", "width", "height", "base", "fires", "obstacles", "pois", "params", "dynamics", "no_fly"},
+      "unknown field");
+  if (auto m = f.optional_member("no_fly")) m->fail("no_fly is not supported yet");
   Scenario s;
   if (auto m = f.optional_member("name")) s.name = m->as_string();
   s.width = f.member("width").as_int();
@@ -63,6 +110,12 @@ Scenario read_scenario_field(const JsonField& f) {
   s.obstacles = f.member("obstacles").as_cells();
   s.pois = f.member("pois").as_cells();
   if (auto m = f.optional_member("params")) s.params = read_params(*m);
+  if (auto m = f.optional_member("dynamics")) {
+    if (!v2)
+      m->fail(fmt::format("needs format {} (the file says {})", json_quoted(kScenarioFormatV2),
+                          json_quoted(kScenarioFormat)));
+    s.dynamics = read_dynamics(*m);
+  }
   if (auto problem = find_scenario_problem(s)) f.fail_at(problem->field, problem->message);
   return s;
 }
@@ -80,7 +133,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& s) {
   if (auto problem = find_scenario_problem(s))
     throw std::invalid_argument(fmt::format("cannot write scenario: {}: {}", problem->field, problem->message));
   nlohmann::ordered_json j;
-  j["format"] = std::string(kScenarioFormat);
+  j["format"] = std::string(s.dynamics ? kScenarioFormatV2 : kScenarioFormat);
   j["name"] = s.name;
   j["width"] = s.width;
   j["height"] = s.height;
@@ -89,6 +142,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& s) {
   j["obstacles"] = cells_to_json(s.obstacles);
   j["pois"] = cells_to_json(s.pois);
   j["params"] = params_to_json(s.params);
+  if (s.dynamics) j["dynamics"] = dynamics_to_json(*s.dynamics);
   return j;
 }
 

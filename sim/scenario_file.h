@@ -10,6 +10,8 @@
 namespace farlab {
 
 inline constexpr std::string_view kScenarioFormat = "farlab-scenario/1";
+// With a v2 feature (SPEC section 7: dynamics); readers take both.
+inline constexpr std::string_view kScenarioFormatV2 = "farlab-scenario/2";
 
 // Reads and checks a scenario file (SPEC section 5); throws FileError naming file, field and problem.
 Scenario read_scenario_file(const std::filesystem::path& path);
@@ -18,7 +20,8 @@ Scenario scenario_from_json(const nlohmann::json& json, std::string_view source_
 // Reads and checks the scenario held by `field`, naming its problems below the field's path.
 Scenario read_scenario_field(const JsonField& field);
 
-// The scenario as a file holds it, keys in SPEC order and params in full; throws
+// The scenario as a file holds it, keys in SPEC order, params (and dynamics) in full, as /1
+// unless it uses a v2 feature; throws
 // std::invalid_argument for a scenario find_scenario_problem rejects, so every file written reads back.
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 // Writes a scenario file atomically; std::invalid_argument if invalid, std::system_error on I/O failure.

@@ -5,33 +5,11 @@
 
 namespace farlab {
 
-Replay replay(const Field& field, std::span<const Action> actions) {
-  Replay out;
-  EpisodeState state = start_episode(field);
-  MetricsTracker tracker(field);
-  out.rescue_step.assign(field.poi_count(), -1);
-  out.cells.push_back(field.cell(state.cell));
-  for (Action a : actions) {
-    if (state.done()) break;
-    const StepResult r = step(field, state, a);
-    tracker.record(state, r);
-    if (r.event == StepEvent::Visit) out.rescue_step[r.poi] = state.steps;
-    out.results.push_back(r);
-    out.cells.push_back(field.cell(state.cell));
-  }
-  out.final_state = state;
-  out.metrics = tracker.metrics(state);
-  return out;
-}
-
-Trajectory make_trajectory(const Field& field, std::string planner, std::span<const Action> actions) {
-  Replay r = replay(field, actions);
-  return Trajectory{field.scenario(),
-                    std::move(planner),
-                    {actions.begin(), actions.begin() + static_cast<std::ptrdiff_t>(r.steps_taken())},
-                    std::move(r.cells),
-                    r.metrics,
-                    true};
+Trajectory make_trajectory(const Field& field, std::string planner, const EpisodeRecord& episode) {
+  Trajectory t{field.scenario(), std::move(planner), episode.actions, episode.cells, episode.metrics, true};
+  // What the file holds: a /1 file has no visits per class, so the trajectory read back equals this one.
+  if (!field.dynamic()) t.metrics.visited = {};
+  return t;
 }
 
 namespace {
@@ -51,7 +29,7 @@ std::string optional_text(const std::optional<double>& v) { return v ? fmt::form
 
 }  // namespace
 
-std::vector<std::string> trajectory_disagreements(const Trajectory& t, const Replay& r) {
+std::vector<std::string> trajectory_disagreements(const Trajectory& t, const EpisodeRecord& r) {
   std::vector<std::string> out;
   if (r.steps_taken() < t.actions.size())
     out.push_back(
@@ -74,6 +52,12 @@ std::vector<std::string> trajectory_disagreements(const Trajectory& t, const Rep
   if (f.returned != m.returned)
     out.push_back(fmt::format("metrics.returned: file has {}, replay gives {}", f.returned, m.returned));
   compare_real(out, "reward", f.reward, m.reward);
+  const bool dynamic = t.scenario.dynamics.has_value();
+  if (dynamic) compare_int(out, "lost", f.lost, m.lost);
+  if (t.detailed_metrics && dynamic)
+    for (Risk k : kAllRisks)
+      compare_int(out, fmt::format("visited.{}", risk_name(k)).c_str(), f.visited[static_cast<int>(k)],
+                  m.visited[static_cast<int>(k)]);
   if (t.detailed_metrics) {
     compare_real(out, "reward_parts.end", f.reward_parts.end, m.reward_parts.end);
     compare_real(out, "reward_parts.poi", f.reward_parts.poi, m.reward_parts.poi);

@@ -28,10 +28,15 @@ int read_count(const JsonField& f) {
 }
 
 // Returns whether the file gave the detailed metrics (reward parts and rescue steps).
-bool read_metrics(const JsonField& f, Metrics& m) {
-  f.reject_unknown_members(
-      {"coverage", "safety", "energy", "steps", "collisions", "returned", "reward", "reward_parts", "rescue_step"},
-      "unknown metric");
+bool read_metrics(const JsonField& f, Metrics& m, bool dynamic) {
+  if (dynamic)
+    f.reject_unknown_members({"coverage", "safety", "energy", "steps", "collisions", "returned", "reward", "lost",
+                              "reward_parts", "rescue_step", "visited"},
+                             "unknown metric");
+  else
+    f.reject_unknown_members(
+        {"coverage", "safety", "energy", "steps", "collisions", "returned", "reward", "reward_parts", "rescue_step"},
+        "unknown metric");
   m.coverage = f.member("coverage").as_number();
   m.safety = f.member("safety").as_number();
   m.energy = f.member("energy").as_number();
@@ -39,12 +44,20 @@ bool read_metrics(const JsonField& f, Metrics& m) {
   m.collisions = read_count(f.member("collisions"));
   m.returned = f.member("returned").as_bool();
   m.reward = f.member("reward").as_number();
+  if (dynamic) m.lost = read_count(f.member("lost"));
   const auto parts = f.optional_member("reward_parts");
   const auto rescue = f.optional_member("rescue_step");
+  const auto visited = dynamic ? f.optional_member("visited") : std::nullopt;
   // One without the other would leave half the detail at made-up defaults.
   if (parts.has_value() != rescue.has_value())
     f.fail_at(parts ? "rescue_step" : "reward_parts", "is missing (reward_parts and rescue_step come together)");
+  if (dynamic && parts.has_value() != visited.has_value())
+    f.fail_at(parts ? "visited" : "reward_parts", "is missing (reward_parts, rescue_step and visited come together)");
   if (!parts) return false;
+  if (visited) {
+    visited->reject_unknown_members({"HR", "MR", "LR"}, "unknown risk class");
+    for (Risk k : kAllRisks) m.visited[static_cast<int>(k)] = read_count(visited->member(risk_name(k)));
+  }
   m.reward_parts = read_reward_parts(*parts);
   rescue->reject_unknown_members({"HR", "MR", "LR"}, "unknown risk class");
   for (Risk k : kAllRisks) m.rescue_step[static_cast<int>(k)] = rescue->member(risk_name(k)).as_optional_number();
@@ -52,10 +65,15 @@ bool read_metrics(const JsonField& f, Metrics& m) {
 }
 
 Trajectory read_trajectory(const JsonField& f) {
-  f.require_format(kTrajectoryFormat);
+  const bool v2 = f.require_format({kTrajectoryFormat, kTrajectoryFormatV2}) == kTrajectoryFormatV2;
   f.reject_unknown_members({"format", "scenario", "planner", "actions", "cells", "metrics"}, "unknown field");
   Trajectory t;
   t.scenario = read_scenario_field(f.member("scenario"));
+  if (v2 != t.scenario.dynamics.has_value())
+    f.fail_at("format", v2 ? fmt::format("is {}, but its scenario has no dynamics (write {})",
+                                         json_quoted(kTrajectoryFormatV2), json_quoted(kTrajectoryFormat))
+                           : fmt::format("is {}, but its scenario has dynamics (write {})",
+                                         json_quoted(kTrajectoryFormat), json_quoted(kTrajectoryFormatV2)));
   t.planner = f.member("planner").as_string();
 
   const JsonField actions = f.member("actions");
@@ -82,13 +100,13 @@ Trajectory read_trajectory(const JsonField& f) {
       cells.element(i).fail(fmt::format("cell {} is outside the {}x{} field", to_string(c), s.width, s.height));
   }
 
-  t.detailed_metrics = read_metrics(f.member("metrics"), t.metrics);
+  t.detailed_metrics = read_metrics(f.member("metrics"), t.metrics, v2);
   return t;
 }
 
 }  // namespace
 
-ordered_json metrics_to_json(const Metrics& m, bool detailed) {
+ordered_json metrics_to_json(const Metrics& m, bool detailed, bool dynamic) {
   ordered_json j;
   j["coverage"] = m.coverage;
   j["safety"] = m.safety;
@@ -97,6 +115,7 @@ ordered_json metrics_to_json(const Metrics& m, bool detailed) {
   j["collisions"] = m.collisions;
   j["returned"] = m.returned;
   j["reward"] = m.reward;
+  if (dynamic) j["lost"] = m.lost;
   if (!detailed) return j;
   j["reward_parts"] = {{"end", m.reward_parts.end},
                        {"poi", m.reward_parts.poi},
@@ -108,6 +127,11 @@ ordered_json metrics_to_json(const Metrics& m, bool detailed) {
     rescue[std::string(risk_name(k))] = step ? ordered_json(*step) : ordered_json(nullptr);
   }
   j["rescue_step"] = std::move(rescue);
+  if (dynamic) {
+    ordered_json visited = ordered_json::object();
+    for (Risk k : kAllRisks) visited[std::string(risk_name(k))] = m.visited[static_cast<int>(k)];
+    j["visited"] = std::move(visited);
+  }
   return j;
 }
 
@@ -122,14 +146,15 @@ Trajectory read_trajectory_file(const std::filesystem::path& path) {
 
 ordered_json trajectory_to_json(const Trajectory& t) {
   ordered_json j;
-  j["format"] = std::string(kTrajectoryFormat);
+  const bool dynamic = t.scenario.dynamics.has_value();
+  j["format"] = std::string(dynamic ? kTrajectoryFormatV2 : kTrajectoryFormat);
   j["scenario"] = scenario_to_json(t.scenario);
   j["planner"] = t.planner;
   ordered_json actions = ordered_json::array();
   for (Action a : t.actions) actions.push_back(std::string(1, action_letter(a)));
   j["actions"] = std::move(actions);
   j["cells"] = cells_to_json(t.cells);
-  j["metrics"] = metrics_to_json(t.metrics, t.detailed_metrics);
+  j["metrics"] = metrics_to_json(t.metrics, t.detailed_metrics, dynamic);
   // Read it back rather than repeat the reader's checks here: what the reader would reject
   // (a cell count off by one, a metric that is NaN) must not reach a file.
   try {

@@ -9,6 +9,8 @@
 namespace farlab {
 
 inline constexpr std::string_view kTrajectoryFormat = "farlab-trajectory/1";
+// The trajectory of a dynamic scenario (SPEC section 7); readers take both.
+inline constexpr std::string_view kTrajectoryFormatV2 = "farlab-trajectory/2";
 
 // Reads and checks a trajectory file (SPEC section 5); throws FileError naming file, field and problem.
 // It checks the form (actions, cells inside the field, one more cell than actions, metrics),
@@ -20,9 +22,9 @@ Trajectory trajectory_from_json(const nlohmann::json& json, std::string_view sou
 // The trajectory as a file holds it, the whole scenario embedded, reward parts and rescue steps
 // only if detailed_metrics; throws std::invalid_argument for one its reader would reject.
 nlohmann::ordered_json trajectory_to_json(const Trajectory& trajectory);
-// The metrics object of a trajectory file: SPEC's seven core metrics, then reward parts and
-// rescue steps when `detailed`.
-nlohmann::ordered_json metrics_to_json(const Metrics& metrics, bool detailed);
+// The metrics object of a trajectory file: SPEC's seven core metrics (and `lost` when `dynamic`),
+// then reward parts and rescue steps (and visits per class when `dynamic`) when `detailed`.
+nlohmann::ordered_json metrics_to_json(const Metrics& metrics, bool detailed, bool dynamic = false);
 
 // Writes a trajectory file atomically; std::invalid_argument if invalid, std::system_error on I/O failure.
 void write_trajectory_file(const std::filesystem::path& path, const Trajectory& trajectory);

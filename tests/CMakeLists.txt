@@ -5,6 +5,7 @@ file(GLOB_RECURSE FARLAB_SIM_TESTS CONFIGURE_DEPENDS sim/*_test.cpp)
 add_executable(sim_tests ${FARLAB_SIM_TESTS})
 farlab_defaults(sim_tests)
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE FARLAB_SIM_VECTORS="${CMAKE_CURRENT_SOURCE_DIR}/sim/vectors")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB FARLAB_HEADLESS_TESTS CONFIGURE_DEPENDS headless/*_test.cpp)

@@ -8,6 +8,7 @@
 #include "render/frame_renderer.h"
 #include "render/scene_figure.h"
 #include "render/video_file.h"
+#include "sim/episode_record.h"
 #include "sim/field.h"
 
 namespace farlab::app {
@@ -28,7 +29,7 @@ class VideoExport {
   // Throws std::invalid_argument for an output that names no video format or a null field,
   // render::VideoError when ffmpeg is missing or cannot start, std::runtime_error when the
   // frames cannot be drawn.
-  VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, std::vector<Action> actions,
+  VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, EpisodeRecord episode,
               std::string planner, int width, int height, double fps);
   VideoExport(const VideoExport&) = delete;
   VideoExport& operator=(const VideoExport&) = delete;
@@ -46,7 +47,7 @@ class VideoExport {
  private:
   std::filesystem::path output_;
   std::shared_ptr<const Field> field_;
-  std::vector<Action> actions_;
+  EpisodeRecord episode_;
   std::string planner_;
   int frames_ = 0;                               // steps of the episode and its start
   int next_ = 0;                                 // the step of the next frame

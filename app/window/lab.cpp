@@ -78,7 +78,8 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
       if (!may_edit()) return false;
       editor_.reset(trajectory.scenario);
       sync_field();
-      load_episode(std::move(trajectory.actions), fmt::format("{} ({})", trajectory.planner, path.filename().string()));
+      load_episode(replay(*field_, trajectory.actions),
+                   fmt::format("{} ({})", trajectory.planner, path.filename().string()));
       scenario_path_.clear();
     } else {
       Scenario scenario = read_scenario_file(path);
@@ -183,7 +184,7 @@ void Lab::save_scenario(const std::filesystem::path& path) {
 void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
   try {
-    write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.actions()));
+    write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.record()));
     remember_folder(path);
     message(fmt::format("saved {}", path.string()));
   } catch (const std::exception& e) {
@@ -225,8 +226,7 @@ void Lab::export_png(const std::filesystem::path& path) {
 void Lab::start_video(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to record: train a planner or open a trajectory", true);
   try {
-    video_.emplace(path, player_.field_ptr(), std::vector<Action>(player_.actions().begin(), player_.actions().end()),
-                   player_.source(), 720, 720, 10.0);
+    video_.emplace(path, player_.field_ptr(), player_.record(), player_.source(), 720, 720, 10.0);
     remember_folder(path);
   } catch (const std::exception& e) {
     message(e.what(), true);
@@ -297,9 +297,9 @@ void Lab::run_oracle() {
   launch(request);
 }
 
-void Lab::load_episode(std::vector<Action> actions, std::string source) {
+void Lab::load_episode(EpisodeRecord episode, std::string source) {
   if (!field_) return;
-  player_.load(field_, std::move(actions), std::move(source));
+  player_.load(field_, std::move(episode), std::move(source));
   // The whole flight first; Home (or |<) replays it from the take-off.
   player_.to_end();
   overlay_.reset();
@@ -309,7 +309,7 @@ void Lab::load_episode(std::vector<Action> actions, std::string source) {
 void Lab::show_run(std::size_t index) {
   const std::span<const RunResult> runs = comparison_.results();
   if (index >= runs.size()) return;
-  load_episode(runs[index].actions, fmt::format("{} ({})", runs[index].planner, runs[index].preset));
+  load_episode(runs[index].episode, fmt::format("{} ({})", runs[index].planner, runs[index].preset));
 }
 
 void Lab::sync_training() {
@@ -336,10 +336,10 @@ void Lab::sync_training() {
     session_reported_ = true;
     session_.with_planner([&](const Planner& planner) {
       RunResult run = measure_run(planner, session_.request(), last_snapshot_.episode, last_snapshot_.seconds);
-      load_episode(run.actions, fmt::format("{} ({})", run.planner, run.preset));
+      load_episode(run.episode, fmt::format("{} ({})", run.planner, run.preset));
       message(fmt::format("{} ({}): CR {:.2f}  SR {:.2f}  EC {:.2f}  after {} episodes in {:.1f} s", run.planner,
-                          run.preset, run.metrics.coverage, run.metrics.safety, run.metrics.energy, run.episodes,
-                          run.train_seconds));
+                          run.preset, run.episode.metrics.coverage, run.episode.metrics.safety,
+                          run.episode.metrics.energy, run.episodes, run.train_seconds));
       comparison_.add(std::move(run));
     });
     overlay_step_ = -1;
@@ -374,7 +374,7 @@ void Lab::refresh_overlay() {
 render::SceneFigure Lab::current_figure() const {
   render::SceneFigure figure =
       player_.empty() ? render::episode_figure(*field_, {}, "")
-                      : render::episode_frame(player_.field(), player_.actions(), player_.source(), player_.step());
+                      : render::episode_frame(player_.field(), player_.record(), player_.source(), player_.step());
   if (overlay_) {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
     figure.scene.overlay = overlay_;

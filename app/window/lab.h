@@ -99,7 +99,7 @@ class Lab {
   void start_next_queued();
   void run_oracle();
   void choose_planner(int planner, int preset);
-  void load_episode(std::vector<Action> actions, std::string source);
+  void load_episode(EpisodeRecord episode, std::string source);
   void show_run(std::size_t index);
   void undo();
   void redo();

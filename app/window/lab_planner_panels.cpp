@@ -254,13 +254,13 @@ void Lab::draw_compare_panel() {
                           static_cast<unsigned long long>(r.seed));
       }
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", r.metrics.coverage);
+      ImGui::Text("%.2f", r.episode.metrics.coverage);
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", r.metrics.safety);
+      ImGui::Text("%.2f", r.episode.metrics.safety);
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", r.metrics.energy);
+      ImGui::Text("%.2f", r.episode.metrics.energy);
       ImGui::TableNextColumn();
-      ImGui::Text("%d", r.metrics.steps);
+      ImGui::Text("%d", r.episode.metrics.steps);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(duration_text(r.train_seconds).c_str());
     }

@@ -29,7 +29,7 @@ void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progres
   for (int node : route.order) order.push_back(problem.candidates[node - 1]);
   adopt(std::move(order), exact);
 
-  const Replay flown = replay(field(), actions_);
+  const EpisodeRecord flown = replay(field(), actions_);
   TrainingRecord r;
   r.episode = static_cast<int>(records_.size()) + 1;
   r.steps = flown.metrics.steps;

@@ -24,9 +24,9 @@ RunResult row(std::string planner, std::string preset, double coverage, double s
   RunResult r;
   r.planner = std::move(planner);
   r.preset = std::move(preset);
-  r.metrics.coverage = coverage;
-  r.metrics.safety = safety;
-  r.metrics.energy = energy;
+  r.episode.metrics.coverage = coverage;
+  r.episode.metrics.safety = safety;
+  r.episode.metrics.energy = energy;
   return r;
 }
 
@@ -55,9 +55,9 @@ TEST(Comparison, MeasureRunFliesTheGreedyEpisodeAndReplaysIt) {
     EXPECT_EQ(r.seed, 5u);
     EXPECT_EQ(r.episodes, static_cast<int>(planner->records().size()));
     EXPECT_EQ(r.train_seconds, 0.5);
-    EXPECT_EQ(r.actions, greedy_actions(*planner));
-    EXPECT_FALSE(r.actions.empty());
-    EXPECT_EQ(r.metrics, replay(*field, r.actions).metrics);
+    EXPECT_EQ(r.episode, greedy_episode(*planner));
+    EXPECT_FALSE(r.episode.actions.empty());
+    EXPECT_EQ(r.episode, replay(*field, r.episode.actions));  // the record is the episode flown
     EXPECT_EQ(r.summary, planner->summary());
   }
 }
@@ -79,7 +79,7 @@ TEST(Comparison, ARunAgainReplacesItsRowInPlace) {
   c.add(row("qlearning", "paper", 0.2, 1, 0.1));
   c.add(row("qlearning", "tuned", 1, 0.9, 0.2));
   EXPECT_EQ(planners_of(c), (std::vector<std::string>{"qlearning/tuned", "oracle/exact", "qlearning/paper"}));
-  EXPECT_EQ(c.results()[0].metrics.coverage, 1);
+  EXPECT_EQ(c.results()[0].episode.metrics.coverage, 1);
   EXPECT_EQ(c.find("qlearning", "paper"), 2u);
   EXPECT_FALSE(c.find("ga", "paper"));
   c.clear();

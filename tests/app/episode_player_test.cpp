@@ -41,7 +41,7 @@ TEST(EpisodePlayer, StartsEmpty) {
   EXPECT_EQ(player.last_result(), nullptr);
   EXPECT_FALSE(player.last_action());
   EXPECT_EQ(player.metrics_so_far(), Metrics{});
-  EXPECT_EQ(player.replay().steps_taken(), 0u);
+  EXPECT_EQ(player.record().steps_taken(), 0u);
   EXPECT_EQ(player.speed(), 4.0);
   player.play();
   EXPECT_FALSE(player.playing());
@@ -72,8 +72,8 @@ TEST(EpisodePlayer, LoadStartsPausedAtStepZeroAndKeepsTheActionsFlown) {
   ASSERT_EQ(player.steps(), kFlown);
   EXPECT_EQ(std::vector<Action>(player.actions().begin(), player.actions().end()),
             std::vector<Action>(kFlight.begin(), kFlight.begin() + kFlown));
-  EXPECT_EQ(player.replay().steps_taken(), static_cast<std::size_t>(kFlown));
-  EXPECT_EQ(player.replay().final_state.end, EpisodeEnd::Landed);
+  EXPECT_EQ(player.record().steps_taken(), static_cast<std::size_t>(kFlown));
+  EXPECT_EQ(player.record().final_state.end, EpisodeEnd::Landed);
 }
 
 TEST(EpisodePlayer, DropsTheActionsAfterTheBatteryRunsOut) {
@@ -82,7 +82,7 @@ TEST(EpisodePlayer, DropsTheActionsAfterTheBatteryRunsOut) {
   EpisodePlayer player;
   player.load(small_field(params), {South, South, East, East, North}, "battery");
   EXPECT_EQ(player.steps(), 3);
-  EXPECT_EQ(player.replay().final_state.end, EpisodeEnd::BatteryExhausted);
+  EXPECT_EQ(player.record().final_state.end, EpisodeEnd::BatteryExhausted);
   player.to_end();
   EXPECT_LE(player.battery(), kEmptyBattery);
 }
@@ -248,13 +248,13 @@ TEST(EpisodePlayer, LoadAndClearKeepTheSpeed) {
   EXPECT_TRUE(player.empty());
   EXPECT_EQ(player.steps(), 0);
   EXPECT_EQ(player.source(), "");
-  EXPECT_EQ(player.replay().steps_taken(), 0u);
+  EXPECT_EQ(player.record().steps_taken(), 0u);
   EXPECT_EQ(player.speed(), 30.0);
 }
 
 TEST(EpisodePlayer, EachStepShowsWhatTheReplayDid) {
   const EpisodePlayer reference = loaded();
-  const Replay& r = reference.replay();
+  const EpisodeRecord& r = reference.record();
   EpisodePlayer player = loaded();
   const std::vector<Cell> cells = {{0, 0}, {1, 0}, {2, 0}, {2, 0}, {1, 0}, {0, 0}, {0, 0}};
   const std::vector<StepEvent> events = {StepEvent::Visit, StepEvent::Blind, StepEvent::Collision,
@@ -287,7 +287,7 @@ TEST(EpisodePlayer, BatteryDropsByEachStepsEnergy) {
     EXPECT_EQ(player.last_result()->energy, energy[k - 1]) << "step " << k;
     EXPECT_EQ(player.battery(), battery) << "step " << k;
   }
-  EXPECT_EQ(player.battery(), player.replay().final_state.battery);
+  EXPECT_EQ(player.battery(), player.record().final_state.battery);
 }
 
 TEST(EpisodePlayer, MetricsSoFarMatchAReplayOfTheStepsShown) {
@@ -301,7 +301,7 @@ TEST(EpisodePlayer, MetricsSoFarMatchAReplayOfTheStepsShown) {
     EXPECT_EQ(player.metrics_so_far(), replay(*field, std::span(kFlight).first(k)).metrics) << "step " << k;
   }
   EXPECT_EQ(player.metrics_so_far(), replay(*field, kFlight).metrics);
-  EXPECT_EQ(player.metrics_so_far(), player.replay().metrics);
+  EXPECT_EQ(player.metrics_so_far(), player.record().metrics);
   EXPECT_TRUE(player.metrics_so_far().returned);
   EXPECT_EQ(player.metrics_so_far().collisions, 1);
 }

@@ -39,7 +39,7 @@ bool eventually(Pred pred) {
 // What the UI would have drawn: every snapshot's records and the greedy flights handed over.
 struct Taken {
   std::vector<TrainingRecord> records;
-  std::optional<std::vector<Action>> greedy;
+  std::optional<EpisodeRecord> greedy;
   int greedy_count = 0;
   TrainingSnapshot last;
 
@@ -193,7 +193,7 @@ TEST(TrainingSession, TrainsToTheBudgetAndHandsOverEveryRecordAndTheGreedyFlight
   EXPECT_TRUE(session.with_planner([&](const Planner& p) {
     ran = true;
     EXPECT_EQ(p.records().size(), 300u);
-    EXPECT_EQ(greedy_actions(p), *taken.greedy) << "the last flight handed over is the trained planner's";
+    EXPECT_EQ(greedy_episode(p), *taken.greedy) << "the last flight handed over is the trained planner's";
   }));
   EXPECT_TRUE(ran);
   session.pause();
@@ -261,7 +261,7 @@ TEST(TrainingSession, StopWhileTrainingKeepsWhatWasLearned) {
   std::size_t learned = 0;
   EXPECT_TRUE(session.with_planner([&](const Planner& p) {
     learned = p.records().size();
-    EXPECT_EQ(greedy_actions(p), *taken.greedy);
+    EXPECT_EQ(greedy_episode(p), *taken.greedy);
   }));
   expect_numbered_from_one(taken.records, static_cast<int>(learned));
   EXPECT_LT(taken.last.episode, kEndless);

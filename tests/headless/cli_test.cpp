@@ -142,6 +142,105 @@ TEST_F(Cli, EvaluateBadFileExitsTwo) {
   EXPECT_EQ(run("evaluate").status, 2);
 }
 
+TEST_F(Cli, GenerateADynamicForest12FieldInOneCommand) {
+  const auto r =
+      run("generate --preset forest12 --seed 4 --every 10 --p-burn 0.3 --wind-to SE --wind-speed 5 "
+          "--fire-seed 18446744073709551615 --flee -o " +
+          path("f.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Scenario s = read_scenario_file(path("f.json"));
+  ASSERT_TRUE(s.dynamics.has_value());
+  EXPECT_EQ(*s.dynamics, (Dynamics{10, 0.3, Wind::SE, 5.0, 18446744073709551615u, true}));
+  Scenario plain = s;
+  plain.dynamics.reset();
+  EXPECT_EQ(plain, generate_preset_scenario(*find_preset("forest12"), {64, 32, 16}, 4));
+  // --dynamic alone: SPEC's defaults, the fire seed from --seed.
+  ASSERT_EQ(run("generate --preset forest8 --seed 9 --dynamic -o " + path("d.json")).status, 0);
+  EXPECT_EQ(read_scenario_file(path("d.json")).dynamics, (Dynamics{10, 0.2, Wind::E, 0.0, 9, false}));
+}
+
+TEST_F(Cli, GenerateBadDynamicsExitTwoAndWriteNothing) {
+  for (const std::string args : {"--every 0", "--p-burn 1.5", "--p-burn -0.1", "--wind-to NNE", "--wind-speed -2",
+                                 "--fire-seed -1", "--fire-seed 1.5", "--every x"}) {
+    const auto r = run("generate --preset forest8 " + args + " -o " + path("f.json"));
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(files_besides_stderr(), 0u) << args;
+  }
+  EXPECT_EQ(run("generate --preset forest8 --p-burn 2").err,
+            "farlab-headless: --p-burn: must be a number from 0 to 1\n");
+}
+
+// A dynamic field's flight written by sim, then tampered with: every change is exit 1.
+class CliDynamic : public Cli {
+ protected:
+  nlohmann::json flown() {
+    Scenario s = generate_preset_scenario(*find_preset("forest8"), {16, 8, 4}, 3);
+    s.dynamics = Dynamics{4, 0.1, Wind::S, 4.0, 11, true};
+    const Field field(s);
+    std::vector<Action> actions;  // along the top rows and back: 8 of the 16 PoIs are lost
+    for (char c : std::string("EEEEEEESWWWWWWSEEEEEESWWWWWWNNNL")) actions.push_back(*action_from_letter({&c, 1}));
+    write_trajectory_file(path("t.json"), make_trajectory(field, "hand", replay(field, actions)));
+    std::ifstream in(path("t.json"));
+    return nlohmann::json::parse(in);
+  }
+};
+
+TEST_F(CliDynamic, EvaluateChecksAndTamperingIsExitOne) {
+  const nlohmann::json t = flown();
+  EXPECT_EQ(t["format"], "farlab-trajectory/2");
+  const auto ok = run("evaluate --trajectory " + path("t.json"));
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(nlohmann::json::parse(ok.out)["lost"], t["metrics"]["lost"]);
+
+  auto cells = t;
+  cells["cells"][5] = {7, 7};
+  auto actions = t;
+  actions["actions"][3] = actions["actions"][3] == "N" ? "S" : "N";
+  auto lost = t;
+  lost["metrics"]["lost"] = t["metrics"]["lost"].get<int>() + 1;
+  auto fire = t;
+  fire["scenario"]["dynamics"]["p_burn"] = 1.0;  // a fire that spreads faster than the one flown
+  for (const auto& [name, tampered] : {std::pair<const char*, const nlohmann::json*>{"cells", &cells},
+                                       {"actions", &actions},
+                                       {"lost", &lost},
+                                       {"p_burn", &fire}}) {
+    write_json(path("t.json"), *tampered);
+    const auto r = run("evaluate --trajectory " + path("t.json"));
+    EXPECT_EQ(r.status, 1) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("disagrees with the replay"), std::string::npos) << name;
+  }
+  EXPECT_NE(run("evaluate --trajectory " + path("t.json")).err.find("metrics."), std::string::npos);
+}
+
+TEST_F(CliDynamic, EvaluateOverOtherRealisations) {
+  const nlohmann::json t = flown();
+  const auto r = run("evaluate --trajectory " + path("t.json") + " --realisations 20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out["metrics"], nlohmann::json::parse(run("evaluate --trajectory " + path("t.json")).out));
+  const auto& real = out["realisations"];
+  EXPECT_EQ(real["count"], 20);
+  EXPECT_EQ(real["seeds"], nlohmann::json::parse("[12, 31]"));
+  // The mean of seed 12 .. 31's losses, flown here one by one.
+  Trajectory read = read_trajectory_file(path("t.json"));
+  double sum = 0;
+  for (std::uint64_t seed = 12; seed <= 31; ++seed) {
+    read.scenario.dynamics->seed = seed;
+    sum += replay(Field(read.scenario), read.actions).metrics.lost;
+  }
+  EXPECT_DOUBLE_EQ(real["lost"]["mean"].get<double>(), sum / 20);
+  EXPECT_GE(real["coverage"]["std"].get<double>(), 0);
+  EXPECT_EQ(run("evaluate --trajectory " + path("t.json") + " --realisations 0").status, 2);
+}
+
+TEST_F(Cli, EvaluateRealisationsNeedADynamicField) {
+  write_json(path("t.json"), hand_built_trajectory());
+  const auto r = run("evaluate --trajectory " + path("t.json") + " --realisations 5");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("static field"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, HelpForEverySubcommand) {
   for (const std::string sub : {"generate", "evaluate", "bench", "demo"}) {
     const auto r = run(sub + " --help");

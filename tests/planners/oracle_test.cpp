@@ -76,7 +76,7 @@ TEST(Oracle, PriorityFirstTakesEveryHighRiskBeforeAnyOther) {
   const Scenario s = testing::ascii_field({"B..PF", ".....", "PP..."});
   OraclePlanner* oracle = nullptr;
   oracle_metrics(s, "priority", &oracle);
-  const Replay r = replay(oracle->field(), oracle->route());
+  const EpisodeRecord r = replay(oracle->field(), oracle->route());
   const Field& f = oracle->field();
   const int high = f.poi_at(f.index({3, 0}));
   for (int k = 0; k < f.poi_count(); ++k)

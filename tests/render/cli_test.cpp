@@ -31,7 +31,7 @@ class RenderCli : public testing::TempFolderTest {
     write_scenario_file(path("f.json"), scenario_);
     const Field field(scenario_);
     actions_ = testing::oracle_actions(scenario_);
-    write_trajectory_file(path("t.json"), make_trajectory(field, "oracle", actions_));
+    write_trajectory_file(path("t.json"), make_trajectory(field, "oracle", replay(field, actions_)));
     std::ofstream(path("curves.csv")) << "episode,steps,collisions,reward,visited,epsilon\n"
                                          "1,40,3,-1,1,1\n2,30,1,2,3,0.9\n3,20,0,4,5,0.8\n";
     std::ofstream(path("results.jsonl"))

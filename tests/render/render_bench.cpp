@@ -40,7 +40,7 @@ struct Fixture {
     planner.train({}, {}, {});
     actions = greedy_actions(planner);
     trajectory = dir / "trajectory.json";
-    write_trajectory_file(trajectory, make_trajectory(Field(scenario), "oracle", actions));
+    write_trajectory_file(trajectory, make_trajectory(Field(scenario), "oracle", replay(Field(scenario), actions)));
   }
   ~Fixture() { fs::remove_all(dir); }
 };
@@ -95,12 +95,13 @@ void video_process(benchmark::State& state, const char* name) {
 void frame_in_process(benchmark::State& state) {
   const Fixture& f = fixture();
   const Field field(f.scenario);
+  const EpisodeRecord episode = replay(field, f.actions);
   const int side = static_cast<int>(state.range(0));
   render::OffscreenRenderer renderer(side, side);
   int step = 0;
   int triangles = 0;
   for (auto _ : state) {
-    const render::SceneFigure figure = render::episode_frame(field, f.actions, "oracle", step);
+    const render::SceneFigure figure = render::episode_frame(field, episode, "oracle", step);
     const render::Image& image = renderer.render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
       render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
       triangles = dl->IdxBuffer.Size / 3;
@@ -125,7 +126,7 @@ void png_encoding(benchmark::State& state) {
   const Fixture& f = fixture();
   const Field field(f.scenario);
   render::OffscreenRenderer renderer(1024, 1024);
-  const render::SceneFigure figure = render::episode_figure(field, f.actions, "oracle");
+  const render::SceneFigure figure = render::episode_figure(field, replay(field, f.actions), "oracle");
   const render::Image image = renderer.render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
     render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
   });

@@ -73,7 +73,7 @@ TEST_F(ScenePixels, CellsArePaintedAsTheSceneSays) {
 
 TEST_F(ScenePixels, TrajectoryMarksThePathCollisionsAndRescues) {
   const Field field(small_scenario());
-  const auto [image, v] = render_figure(episode_figure(field, small_flight(), "hand"));
+  const auto [image, v] = render_figure(episode_figure(field, replay(field, small_flight()), "hand"));
   // The base after landing: no UAV on it; its pad shows between the ring and the H.
   EXPECT_TRUE(testing::near_color(at(image, v, {0, 0}, 0.5f, 0.22f), palette::kBase));
   // The LR PoI was rescued: its colour beside the step number, and the black ring around it.

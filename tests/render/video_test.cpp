@@ -23,8 +23,9 @@ class Video : public testing::TempFolderTest {
     EXPECT_TRUE(format.has_value());
     VideoWriter writer(output, *format, 320, 240, 10);
     OffscreenRenderer renderer(320, 240);
+    const EpisodeRecord episode = replay(field, actions);
     for (int step = 0; step <= static_cast<int>(actions.size()); ++step) {
-      const SceneFigure figure = episode_frame(field, actions, "oracle", step);
+      const SceneFigure figure = episode_frame(field, episode, "oracle", step);
       writer.add_frame(renderer.render([&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
         draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts);
       }));

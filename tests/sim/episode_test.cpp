@@ -204,7 +204,7 @@ TEST(Step, NlrFloorKeepsHighRiskVisitsWorthSomething) {
 
 TEST(Metrics, MixedRouteByHand) {
   const Field f(mixed_field());
-  const Replay r = replay(f, kMixedRoute);
+  const EpisodeRecord r = replay(f, kMixedRoute);
   const Metrics& m = r.metrics;
   EXPECT_EQ(m.steps, 38);
   EXPECT_EQ(m.collisions, 1);
@@ -237,7 +237,7 @@ TEST(Metrics, SpecTrajectoryExample) {
   // SPEC section 5: E, S, W, N, L on an 8x8 field.
   const Field f(
       ascii_field({"B.......", "........", "........", "........", "........", "........", "........", "........"}));
-  const Replay r = replay(f, std::vector<Action>{E, S, W, N, L});
+  const EpisodeRecord r = replay(f, std::vector<Action>{E, S, W, N, L});
   EXPECT_EQ(r.cells, (std::vector<Cell>{{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}, {0, 0}}));
   EXPECT_DOUBLE_EQ(r.metrics.energy, 0.9725);
   EXPECT_DOUBLE_EQ(r.metrics.reward, -0.009375);
@@ -248,7 +248,7 @@ TEST(Metrics, VisitOnTheLastBreathCountsAsCoverage) {
   Params p;
   p.CE = 0.055 + 0.011;  // exactly one visiting step
   const Field f(ascii_field({"BP", ".."}, p));
-  const Replay r = replay(f, std::vector<Action>{E, W});
+  const EpisodeRecord r = replay(f, std::vector<Action>{E, W});
   EXPECT_EQ(r.steps_taken(), 1u);
   EXPECT_EQ(r.final_state.end, EpisodeEnd::BatteryExhausted);
   EXPECT_DOUBLE_EQ(r.metrics.coverage, 1.0);

@@ -129,6 +129,34 @@ TEST(ScenarioFile, RoundTripsLargestField) {
   EXPECT_EQ(round_trip_through_file(s), s);
 }
 
+TEST(ScenarioFile, RoundTripsDynamicsAsV2AndStaticAsV1) {
+  Scenario s = spec_scenario();
+  EXPECT_EQ(scenario_to_json(s)["format"], "farlab-scenario/1");
+  s.dynamics = Dynamics{3, 0.45, Wind::SW, 2.5, 18446744073709551615u, true};
+  const nlohmann::ordered_json j = scenario_to_json(s);
+  EXPECT_EQ(j["format"], "farlab-scenario/2");
+  EXPECT_EQ(j["dynamics"].dump(),
+            R"({"every":3,"p_burn":0.45,"wind_to":"SW","wind_speed":2.5,"seed":18446744073709551615,"flee":true})");
+  EXPECT_EQ(round_trip_through_file(s), s);
+  for (std::uint64_t seed : {std::uint64_t{0}, (std::uint64_t{1} << 53) + 1, std::uint64_t{12345678901234567890u}}) {
+    s.dynamics->seed = seed;
+    EXPECT_EQ(round_trip_through_file(s).dynamics->seed, seed);
+  }
+}
+
+TEST(ScenarioFile, DynamicsTakeSpecDefaultsAndSeedsAsText) {
+  nlohmann::json doc = nlohmann::json::parse(kSpecScenario);
+  doc["format"] = "farlab-scenario/2";
+  doc["dynamics"] = nlohmann::json::object();
+  EXPECT_EQ(scenario_from_json(doc, "x").dynamics, Dynamics{});
+  EXPECT_EQ(scenario_from_json(doc, "x").dynamics->every, 10);
+  EXPECT_EQ(scenario_from_json(doc, "x").dynamics->p_burn, 0.2);
+  doc["dynamics"]["seed"] = "9007199254740993";  // 2^53 + 1, which a double cannot hold
+  EXPECT_EQ(scenario_from_json(doc, "x").dynamics->seed, 9007199254740993u);
+  doc.erase("dynamics");
+  EXPECT_FALSE(scenario_from_json(doc, "x").dynamics.has_value());  // a /2 file may use no v2 feature
+}
+
 TEST(ScenarioFile, WritesSpecOrderTwoSpaceIndentCellsOnOneLine) {
   EXPECT_EQ(to_file_text(scenario_to_json(spec_scenario())), R"({
   "format": "farlab-scenario/1",
@@ -301,10 +329,10 @@ std::string file_text(const BadInput& c) {
 // Kept unwrapped so each case stays one line.
 // clang-format off
 const BadInput kBadScenarios[] = {
-    {"WrongFormat", R"({"format": "farlab-scenario/9"})", R"(format: expected "farlab-scenario/1", got "farlab-scenario/9")"},
-    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-scenario/1"))"},
-    {"FormatNumber", R"({"format": 1})", R"(format: expected "farlab-scenario/1", got 1)"},
-    {"TrajectoryFormat", R"({"format": "farlab-trajectory/1"})", R"(format: expected "farlab-scenario/1", got "farlab-trajectory/1")"},
+    {"WrongFormat", R"({"format": "farlab-scenario/9"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-scenario/9")"},
+    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2"))"},
+    {"FormatNumber", R"({"format": 1})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got 1)"},
+    {"TrajectoryFormat", R"({"format": "farlab-trajectory/1"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-trajectory/1")"},
     {"UnknownField", R"({"colour": "red"})", "colour: unknown field"},
     {"UnknownOddKey", R"({"a b": 1})", R"(["a b"]: unknown field)"},
     {"NameNumber", R"({"name": 3})", "name: must be a string, got 3"},
@@ -371,6 +399,24 @@ const BadInput kBadScenarios[] = {
     {"OnlyWhitespace", " \n ", "not valid JSON: line 2, column 2: syntax error while parsing value - unexpected end of input", Text::Whole, Match::Prefix},
     {"NotObject", "[]", "must be an object, got array", Text::Whole},
     {"TopLevelString", R"("farlab-scenario/1")", "must be an object, got string", Text::Whole},
+    {"DynamicsInV1", R"({"dynamics": {"every": 5}})", "dynamics: needs format \"farlab-scenario/2\" (the file says \"farlab-scenario/1\")"},
+    {"DynamicsEveryZero", R"({"format": "farlab-scenario/2", "dynamics": {"every": 0}})", "dynamics.every: must be at least 1"},
+    {"DynamicsEveryFraction", R"({"format": "farlab-scenario/2", "dynamics": {"every": 2.5}})", "dynamics.every: must be an integer, got 2.5"},
+    {"DynamicsPBurnAboveOne", R"({"format": "farlab-scenario/2", "dynamics": {"p_burn": 1.5}})", "dynamics.p_burn: must be a number from 0 to 1"},
+    {"DynamicsPBurnNegative", R"({"format": "farlab-scenario/2", "dynamics": {"p_burn": -0.1}})", "dynamics.p_burn: must be a number from 0 to 1"},
+    {"DynamicsUnknownWind", R"({"format": "farlab-scenario/2", "dynamics": {"wind_to": "NNE"}})", "dynamics.wind_to: unknown direction \"NNE\" (expected N, NE, E, SE, S, SW, W or NW)"},
+    {"DynamicsWindLowercase", R"({"format": "farlab-scenario/2", "dynamics": {"wind_to": "se"}})", "dynamics.wind_to: unknown direction \"se\" (expected N, NE, E, SE, S, SW, W or NW)"},
+    {"DynamicsNegativeWindSpeed", R"({"format": "farlab-scenario/2", "dynamics": {"wind_speed": -1}})", "dynamics.wind_speed: must not be negative"},
+    {"DynamicsNegativeSeed", R"({"format": "farlab-scenario/2", "dynamics": {"seed": -1}})", "dynamics.seed: must be an integer from 0 to 18446744073709551615 (a number or a string), got -1"},
+    {"DynamicsFractionalSeed", R"({"format": "farlab-scenario/2", "dynamics": {"seed": 1.5}})", "dynamics.seed: must be an integer from 0 to 18446744073709551615 (a number or a string), got 1.5"},
+    {"DynamicsSeedBeyond64Bits", R"({"format": "farlab-scenario/2", "dynamics": {"seed": 18446744073709551616}})", "dynamics.seed: must be an integer from 0 to 18446744073709551615 (a number or a string), got 1.8446744073709552e+19"},
+    {"DynamicsSeedText", R"({"format": "farlab-scenario/2", "dynamics": {"seed": "12a"}})", "dynamics.seed: must be an integer from 0 to 18446744073709551615 (a number or a string), got \"12a\""},
+    {"DynamicsSeedTextBeyond64Bits", R"({"format": "farlab-scenario/2", "dynamics": {"seed": "18446744073709551616"}})", "dynamics.seed: must be an integer from 0 to 18446744073709551615 (a number or a string), got \"18446744073709551616\""},
+    {"DynamicsFleeNumber", R"({"format": "farlab-scenario/2", "dynamics": {"flee": 1}})", "dynamics.flee: must be true or false, got 1"},
+    {"DynamicsUnknownKey", R"({"format": "farlab-scenario/2", "dynamics": {"spread": 0.3}})", "dynamics.spread: unknown field"},
+    {"DynamicsNotObject", R"({"format": "farlab-scenario/2", "dynamics": 7})", "dynamics: must be an object, got 7"},
+    {"DynamicsTicksTooOften", R"({"format": "farlab-scenario/2", "params": {"E_base": 1e-6}, "dynamics": {"every": 1}})", "dynamics.every: the fire could tick 10000001 times in one episode, more than the 20000 supported: raise every or set params.max_steps"},
+    {"NoFly", R"({"format": "farlab-scenario/2", "no_fly": [[3, 3]]})", "no_fly: no_fly is not supported yet"},
 };
 // clang-format on
 

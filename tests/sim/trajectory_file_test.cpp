@@ -83,7 +83,7 @@ Trajectory detailed_trajectory() {
   s.obstacles = {{0, 1}};
   s.pois = {{1, 0}, {2, 0}, {0, 3}};  // MR, HR, LR
   s.params.nlr_floor = 0;
-  return make_trajectory(Field(s), "qlearning", letters("EEESWWSWSNNENNWL"));
+  return make_trajectory(Field(s), "qlearning", replay(Field(s), letters("EEESWWSWSNNENNWL")));
 }
 
 TEST(TrajectoryFile, ReadsSpecExample) {
@@ -108,6 +108,66 @@ TEST(TrajectoryFile, ReadsSpecExample) {
   // SPEC: replaying the actions on the scenario gives exactly the cells and metrics.
   EXPECT_EQ(trajectory_disagreements(t, replay(Field(t.scenario), t.actions)), std::vector<std::string>{});
   EXPECT_EQ(dir.names(), std::vector<std::string>{"spec.json"});
+}
+
+// SPEC section 7's vectors-a field and flight: the fire reaches all three PoIs.
+Trajectory dynamic_trajectory() {
+  Scenario s;
+  s.name = "vectors-a";
+  s.width = 6;
+  s.height = 5;
+  s.fires = {{2, 2}};
+  s.obstacles = {{3, 1}};
+  s.pois = {{4, 2}, {1, 3}, {5, 4}};
+  s.dynamics = Dynamics{1, 0.35, Wind::E, 6.0, 42, false};
+  return make_trajectory(Field(s), "hand", replay(Field(s), letters("EWEWEWEW")));
+}
+
+TEST(TrajectoryFile, DynamicTrajectoryIsV2WithLostAndRoundTrips) {
+  const Trajectory t = dynamic_trajectory();
+  EXPECT_EQ(t.metrics.lost, 3);
+  const nlohmann::ordered_json j = trajectory_to_json(t);
+  EXPECT_EQ(j["format"], "farlab-trajectory/2");
+  EXPECT_EQ(j["scenario"]["format"], "farlab-scenario/2");
+  EXPECT_EQ(j["metrics"]["lost"], 3);
+  EXPECT_EQ(j["metrics"]["visited"].dump(), R"({"HR":0,"MR":0,"LR":0})");
+  EXPECT_EQ(round_trip_through_file(t), t);
+  EXPECT_EQ(trajectory_disagreements(t, replay(Field(t.scenario), t.actions)), std::vector<std::string>{});
+  // A static one stays /1 without the new metrics.
+  const nlohmann::ordered_json plain = trajectory_to_json(detailed_trajectory());
+  EXPECT_EQ(plain["format"], "farlab-trajectory/1");
+  EXPECT_FALSE(plain["metrics"].contains("lost"));
+}
+
+TEST(TrajectoryFile, V2NeedsDynamicsAndLost) {
+  nlohmann::json j = nlohmann::json::parse(trajectory_to_json(dynamic_trajectory()).dump());
+  nlohmann::json v1 = j;
+  v1["format"] = "farlab-trajectory/1";
+  try {
+    trajectory_from_json(v1, "t.json");
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        R"(t.json: format: is "farlab-trajectory/1", but its scenario has dynamics (write "farlab-trajectory/2"))");
+  }
+  j["metrics"].erase("lost");
+  try {
+    trajectory_from_json(j, "t.json");
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()), "t.json: metrics.lost: is missing");
+  }
+}
+
+TEST(TrajectoryFile, TamperedDynamicTrajectoryDisagrees) {
+  Trajectory t = dynamic_trajectory();
+  t.metrics.lost = 2;
+  const auto lines = trajectory_disagreements(t, replay(Field(t.scenario), t.actions));
+  EXPECT_EQ(lines, std::vector<std::string>{"metrics.lost: file has 2, replay gives 3"});
+  t = dynamic_trajectory();
+  t.scenario.dynamics->seed = 43;  // another fire: other collisions, other losses
+  EXPECT_FALSE(trajectory_disagreements(t, replay(Field(t.scenario), t.actions)).empty());
 }
 
 TEST(TrajectoryFile, WritesCoreMetricsOnlyWhenNotDetailed) {
@@ -144,7 +204,7 @@ TEST(TrajectoryFile, RoundTripsDetailedMetrics) {
 
 TEST(TrajectoryFile, RoundTripsUnsetRescueSteps) {
   Trajectory t = detailed_trajectory();
-  t = make_trajectory(Field(t.scenario), "oracle", letters("SL"));
+  t = make_trajectory(Field(t.scenario), "oracle", replay(Field(t.scenario), letters("SL")));
   ASSERT_FALSE(t.metrics.rescue_step[0].has_value());
   EXPECT_EQ(round_trip_through_file(t), t);
 }
@@ -158,7 +218,7 @@ TEST(TrajectoryFile, RoundTripsOddField) {
   s.obstacles = {{6, 2}};
   s.pois = {{6, 0}, {1, 2}};
   s.params.max_steps = 9;
-  const Trajectory t = make_trajectory(Field(s), "ga", letters("EEENSSWWWWWLNL"));
+  const Trajectory t = make_trajectory(Field(s), "ga", replay(Field(s), letters("EEENSSWWWWWLNL")));
   ASSERT_EQ(t.actions.size(), 9u);  // the step cap ended it
   EXPECT_EQ(round_trip_through_file(t), t);
 }
@@ -175,7 +235,7 @@ TEST(TrajectoryFile, RoundTripsLongEpisodeOnLargestField) {
     snake.append(kMaxFieldSide - 1, row % 2 == 0 ? 'E' : 'W');
     if (row + 1 < kMaxFieldSide) snake += 'S';
   }
-  const Trajectory t = make_trajectory(Field(s), "a2c", letters(snake));
+  const Trajectory t = make_trajectory(Field(s), "a2c", replay(Field(s), letters(snake)));
   ASSERT_EQ(t.actions.size(), snake.size());
   EXPECT_EQ(round_trip_through_file(t), t);
 }
@@ -218,13 +278,13 @@ std::string file_text(const BadInput& c) {
 // Kept unwrapped so each case stays one line.
 // clang-format off
 const BadInput kBadTrajectories[] = {
-    {"WrongFormat", R"({"format": "farlab-scenario/1"})", R"(format: expected "farlab-trajectory/1", got "farlab-scenario/1")"},
-    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-trajectory/1"))"},
+    {"WrongFormat", R"({"format": "farlab-scenario/1"})", R"(format: expected "farlab-trajectory/1" or "farlab-trajectory/2", got "farlab-scenario/1")"},
+    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-trajectory/1" or "farlab-trajectory/2"))"},
     {"UnknownField", R"({"seed": 3})", "seed: unknown field"},
     {"MissingScenario", R"({"scenario": null})", "scenario: is missing"},
     {"ScenarioNotObject", R"({"scenario": "forest8"})", "scenario: must be an object, got string"},
-    {"SpecPlaceholderScenario", kSpecTrajectory, R"(scenario.format: is missing (expected "farlab-scenario/1"))", Text::Whole},
-    {"ScenarioWrongFormat", R"({"scenario": {"format": "farlab-scenario/2"}})", R"(scenario.format: expected "farlab-scenario/1", got "farlab-scenario/2")"},
+    {"SpecPlaceholderScenario", kSpecTrajectory, R"(scenario.format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2"))", Text::Whole},
+    {"ScenarioWrongFormat", R"({"scenario": {"format": "farlab-scenario/3"}})", R"(scenario.format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-scenario/3")"},
     {"ScenarioWidthString", R"({"scenario": {"width": "8"}})", "scenario.width: must be an integer, got string"},
     {"ScenarioFireOutside", R"({"scenario": {"fires": [[3, 4], [5, 1], [9, 1]]}})", "scenario.fires[2]: cell (9, 1) is outside the 8x8 field"},
     {"ScenarioPoiOnFire", R"({"scenario": {"pois": [[5, 1]]}})", "scenario.pois[0]: cell (5, 1) is already used by fires[1]"},

@@ -1,0 +1,97 @@
+#include <cmath>
+#include <limits>
+
+#include "sim/episode.h"
+#include "sim/world.h"
+
+namespace farlab {
+
+namespace {
+
+Risk risk_of(long fire_distance2, const Params& params) {
+  const double d = fire_distance2 == kNoFire ? std::numeric_limits<double>::infinity()
+                                             : std::sqrt(static_cast<double>(fire_distance2));
+  return classify_risk(d, params);
+}
+
+// The world of a dynamic field: the fire at the state's tick, the PoIs where they stand.
+struct DynamicWorld {
+  const Field& field;
+  const EpisodeState& state;
+
+  bool blocked(int cell) const { return field.blocked(cell) || field.fire().burning(cell, state.tick); }
+  int waiting_poi(int cell) const {
+    if (!field.flee()) {
+      const int poi = field.poi_at(cell);
+      return poi >= 0 && poi_waiting(state, poi) ? poi : -1;
+    }
+    for (int poi = 0; poi < field.poi_count(); ++poi)
+      if (state.poi_cells[poi] == cell) return poi_waiting(state, poi) ? poi : -1;
+    return -1;
+  }
+  Risk risk(int poi) const { return poi_risk(field, state, poi); }
+};
+
+// Each waiting PoI in index order moves to the 4-neighbour farthest from the fire (N, E, S, W
+// breaking ties) if that is strictly farther than where it stands.
+void flee(const Field& field, EpisodeState& s) {
+  const FireTimeline& fire = field.fire();
+  const auto taken = [&](int cell) {
+    for (std::int16_t c : s.poi_cells)
+      if (c == cell) return true;
+    return false;
+  };
+  for (int poi = 0; poi < field.poi_count(); ++poi) {
+    if (!poi_waiting(s, poi)) continue;
+    const int from = s.poi_cells[poi];
+    int best = from;
+    long farthest = fire.fire_distance2(from, s.tick);
+    for (Action a : {Action::North, Action::East, Action::South, Action::West}) {
+      const int to = field.target(from, a);
+      if (to < 0 || field.kind(to) != CellKind::Free || fire.burning(to, s.tick) || to == s.cell || taken(to)) continue;
+      if (const long d = fire.fire_distance2(to, s.tick); d > farthest) {
+        farthest = d;
+        best = to;
+      }
+    }
+    s.poi_cells[poi] = static_cast<std::int16_t>(best);
+  }
+}
+
+// The tick after a step: the fire spreads (compiled in the Field), PoIs on cells that ignite
+// are lost, risk classes and N_LR follow the new fire, and with flee the PoIs move.
+void fire_tick(const Field& field, EpisodeState& s) {
+  ++s.tick;
+  if (!field.flee()) {
+    s.lost = field.burnt_pois(s.tick).minus(s.visited);
+    s.lost_count = s.lost.size();
+    s.unvisited_low = field.low_pois(s.tick).minus(s.visited).minus(s.lost).size();
+    return;
+  }
+  for (int poi = 0; poi < field.poi_count(); ++poi)
+    if (poi_waiting(s, poi) && field.fire().burning(s.poi_cells[poi], s.tick)) {
+      s.lost.insert(poi);
+      ++s.lost_count;
+    }
+  flee(field, s);
+  s.unvisited_low = 0;
+  for (int poi = 0; poi < field.poi_count(); ++poi)
+    if (poi_waiting(s, poi) && poi_risk(field, s, poi) == Risk::Low) ++s.unvisited_low;
+}
+
+}  // namespace
+
+Risk poi_risk(const Field& field, const EpisodeState& state, int poi) {
+  if (!field.dynamic()) return field.pois()[poi].risk;
+  if (!field.flee()) return field.poi_risk(poi, state.tick);
+  return risk_of(field.fire().fire_distance2(state.poi_cells[poi], state.tick), field.params());
+}
+
+StepResult step_dynamic(const Field& field, EpisodeState& state, Action action) {
+  const StepResult r = detail::resolve_action(field, state, action, DynamicWorld{field, state});
+  // SPEC section 7's order: the action, the end checks, then the tick if one is due and the episode goes on.
+  if (!state.done() && state.steps == (state.tick + 1) * field.tick_every()) fire_tick(field, state);
+  return r;
+}
+
+}  // namespace farlab

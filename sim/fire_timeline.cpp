@@ -1,0 +1,96 @@
+#include "sim/fire_timeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sim/fire_random.h"
+
+namespace farlab {
+
+double spread_probability(const Dynamics& d, int dx, int dy) {
+  const int wx = kWindDx[static_cast<int>(d.wind_to)], wy = kWindDy[static_cast<int>(d.wind_to)];
+  const double cos_theta = (dx * wx + dy * wy) / (std::sqrt(static_cast<double>(dx * dx + dy * dy)) *
+                                                  std::sqrt(static_cast<double>(wx * wx + wy * wy)));
+  // Alexandridis et al. (2008): f_w = exp(V (c1 + c2 (cos theta - 1))), c1 = 0.045, c2 = 0.131.
+  return std::min(1.0, d.p_burn * std::exp(d.wind_speed * (0.045 + 0.131 * (cos_theta - 1))));
+}
+
+double fire_tick_bound(const Scenario& s) {
+  // The battery loses at least E_base a step, and an episode ends once it is empty: at most
+  // CE / E_base steps, plus one for the rounding of the sum.
+  double steps = std::floor(s.params.CE / s.params.E_base) + 1;
+  if (s.params.max_steps) steps = std::min(steps, static_cast<double>(*s.params.max_steps));
+  return std::floor(steps / s.dynamics->every);
+}
+
+FireTimeline::FireTimeline(const Scenario& s) : width_(s.width) {
+  const int n = s.width * s.height;
+  const Dynamics& d = *s.dynamics;
+  const auto index = [&](Cell c) { return c.y * s.width + c.x; };
+  arrival_.assign(n, kNeverBurns);
+  std::vector<char> burnable(n, 1);
+  for (Cell c : s.obstacles) burnable[index(c)] = 0;
+  burnable[index(s.base)] = 0;
+  for (Cell c : s.fires) arrival_[index(c)] = 0;
+
+  // The chance of not igniting from a neighbour at each offset (dx, dy) = (c - n), offsets in row-major order.
+  std::array<double, 9> keep{};
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (dx != 0 || dy != 0) keep[(dy + 1) * 3 + dx + 1] = 1 - spread_probability(d, dx, dy);
+
+  const int ticks = static_cast<int>(std::min(fire_tick_bound(s), static_cast<double>(kMaxFireTicks)));
+  std::vector<int> ignited;
+  for (int k = 1; k <= ticks && d.p_burn > 0; ++k) {
+    ignited.clear();
+    bool front = false;  // some burnable cell touches the fire: it may still spread
+    for (int c = 0; c < n; ++c) {
+      if (!burnable[c] || arrival_[c] < k) continue;
+      const int x = c % s.width, y = c / s.width;
+      double none = 1;
+      bool touches = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x - dx, ny = y - dy;  // the neighbour n, with c - n = (dx, dy)
+          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= s.width || ny >= s.height) continue;
+          if (arrival_[ny * s.width + nx] >= k) continue;  // decided on the map before the tick
+          touches = true;
+          none *= keep[(dy + 1) * 3 + dx + 1];
+        }
+      if (!touches) continue;
+      front = true;
+      if (fire_uniform(d.seed, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(c)) < 1 - none)
+        ignited.push_back(c);
+    }
+    if (!front) break;
+    for (int c : ignited) arrival_[c] = k;
+    if (!ignited.empty()) last_tick_ = k;
+  }
+
+  for (int c = 0; c < n; ++c)
+    if (arrival_[c] != kNeverBurns) order_.push_back(c);
+  std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return arrival_[a] < arrival_[b]; });
+  burning_until_.assign(last_tick_ + 1, 0);
+  for (int t = 0, i = 0; t <= last_tick_; ++t) {
+    while (i < static_cast<int>(order_.size()) && arrival_[order_[i]] <= t) ++i;
+    burning_until_[t] = i;
+  }
+}
+
+std::span<const int> FireTimeline::burning_cells(int tick) const {
+  if (burning_until_.empty()) return {};
+  return std::span(order_).first(burning_until_[std::min(tick, last_tick_)]);
+}
+
+long FireTimeline::fire_distance2(int cell, int tick) const {
+  const int x = cell % width_, y = cell / width_;
+  long best = kNoFire;
+  for (int c : burning_cells(tick)) {
+    const long dx = c % width_ - x, dy = c / width_ - y;
+    best = std::min(best, dx * dx + dy * dy);
+  }
+  return best;
+}
+
+}  // namespace farlab
