@@ -16,6 +16,9 @@ namespace farlab::headless {
 
 namespace {
 
+struct RenderOptions;
+void check_step_flags(const RenderOptions& o);
+
 struct RenderOptions {
   std::string scenario;
   std::string trajectory;
@@ -27,7 +30,18 @@ struct RenderOptions {
   std::string output;
 };
 
+void check_step_flags(const RenderOptions& o) {
+  if (o.step >= 0 && o.trajectory.empty())
+    throw UsageError(fmt::format("--step {}: counts steps of a trajectory: give --trajectory FILE", o.step));
+}
+
+bool planner_overlay_asked(const RenderOptions& o) { return o.overlay == "policy" || o.overlay == "value"; }
+
 void check_overlay_flags(const RenderOptions& o) {
+  if (o.overlay == "arrival" && !o.planner_state.empty())
+    throw UsageError(
+        fmt::format("--planner-state {}: --overlay arrival draws the fire, not a planner: drop one", o.planner_state));
+  if (o.overlay == "arrival") return check_step_flags(o);
   if (o.overlay.empty() && !o.planner_state.empty())
     throw UsageError(
         fmt::format("--planner-state {}: give --overlay policy or --overlay value to draw it", o.planner_state));
@@ -35,16 +49,11 @@ void check_overlay_flags(const RenderOptions& o) {
     throw UsageError(fmt::format(
         "--overlay {}: needs --planner-state FILE, a trained planner (train --save-planner writes planner.json)",
         o.overlay));
-  if (o.step >= 0 && o.overlay.empty())
-    throw UsageError(fmt::format("--step {}: picks the state --overlay draws: give --overlay", o.step));
-  if (o.step >= 0 && o.trajectory.empty())
-    throw UsageError(fmt::format("--step {}: counts steps of a trajectory: give --trajectory FILE", o.step));
+  check_step_flags(o);
 }
 
 // What the planner offers to draw for the visited set after `step` steps of the episode.
 render::CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in) {
-  const int steps = in.episode.steps();
-  if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
   const EpisodeState& state = in.episode.states[std::max(o.step, 0)];
   std::unique_ptr<Planner> planner;
   try {
@@ -72,11 +81,17 @@ int run_render(const RenderOptions& o) {
   check_overlay_flags(o);
   check_png_output("--output", o.output);
   const EpisodeInput in = read_episode_input(o.scenario, o.trajectory);
-  render::SceneFigure figure = render::episode_figure(*in.field, in.episode, in.planner);
-  if (!o.overlay.empty()) {
-    figure.scene.overlay = planner_overlay(o, in);
-    figure.legend = render::scene_legend(figure.scene);
-  }
+  const int steps = in.episode.steps();
+  if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
+  if (o.overlay == "arrival" && !in.field->dynamic())
+    throw UsageError("--overlay arrival: the scenario has no dynamics (SPEC section 7): nothing spreads");
+  // With --step, the episode as it stands then: the path so far and, on a dynamic field, the fire and the PoIs.
+  render::SceneFigure figure = o.step >= 0 ? render::episode_frame(*in.field, in.episode, in.planner, o.step)
+                                           : render::episode_figure(*in.field, in.episode, in.planner);
+  figure.status.reset();
+  if (planner_overlay_asked(o)) figure.scene.overlay = planner_overlay(o, in);
+  figure.scene.arrival = o.overlay == "arrival";
+  figure.legend = render::scene_legend(figure.scene);
   write_figure_png(o.output, figure, o.width, o.height);
   return 0;
 }
@@ -92,13 +107,15 @@ void add_render_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--trajectory", o->trajectory,
                   "trajectory file (farlab-trajectory/1); carries its scenario, so --scenario may be left out");
   sub->add_option("--overlay", o->overlay,
-                  "also draw the --planner-state planner's greedy action (policy) or value (value) in each cell")
-      ->check(CLI::IsMember({"policy", "value"}));
+                  "also draw the --planner-state planner's greedy action (policy) or value (value) in each cell, or, "
+                  "on a dynamic field, the step after which each cell catches fire (arrival)")
+      ->check(CLI::IsMember({"policy", "value", "arrival"}));
   sub->add_option("--planner-state", o->planner_state,
                   "a trained planner, as train --save-planner writes it (planner.json), trained on this scenario");
   sub->add_option("--step", o->step,
-                  "draw the overlay for the PoIs visited after this many steps of --trajectory (default 0: the "
-                  "start, none visited)")
+                  "draw the episode of --trajectory as it is after this many steps: the path so far, the fire and "
+                  "the PoIs then; a planner overlay for the PoIs visited by then (default: the whole episode, and "
+                  "the overlay for the start)")
       ->check(CLI::Range(0, 1 << 30));
   sub->add_option("--width", o->width, "image width in pixels (default 1024)")->check(CLI::Range(64, 8192));
   sub->add_option("--height", o->height, "image height in pixels (default 1024)")->check(CLI::Range(64, 8192));

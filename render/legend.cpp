@@ -7,6 +7,7 @@
 
 #include "render/marks.h"
 #include "render/text.h"
+#include "sim/world.h"
 
 namespace farlab::render {
 
@@ -31,6 +32,7 @@ float swatch_width(LegendSymbol s, const LegendMetrics& m) {
     case LegendSymbol::Path:
     case LegendSymbol::Line:
     case LegendSymbol::FaintLine:
+    case LegendSymbol::ArrivalHeat:
     case LegendSymbol::ValueHeat: return std::round(2.2f * m.swatch);
     default: return m.swatch;
   }
@@ -117,6 +119,12 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
                                   im(palette::kValueHigh), im(palette::kValueLow));
       dl->AddRect(min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
       break;
+    case LegendSymbol::LostPoi: draw_lost_poi(dl, min, s); break;
+    case LegendSymbol::ArrivalHeat:
+      dl->AddRectFilledMultiColor(min, ImVec2(min.x + w, min.y + s), im(palette::kArrivalSoon),
+                                  im(palette::kArrivalLate), im(palette::kArrivalLate), im(palette::kArrivalSoon));
+      dl->AddRect(min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
+      break;
     case LegendSymbol::Bar:
       dl->AddRectFilled(ImVec2(min.x, min.y + 0.1f * s), ImVec2(min.x + s, min.y + 0.9f * s), im(item.color));
       break;
@@ -139,10 +147,20 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
   items.push_back({LegendSymbol::Base, "Base station"});
   constexpr std::array<LegendSymbol, kRiskCount> symbol = {LegendSymbol::HighRiskPoi, LegendSymbol::ModerateRiskPoi,
                                                            LegendSymbol::LowRiskPoi};
+  // On a dynamic field the classes and losses of the state shown: they change as the fire spreads.
+  const bool now = scene.state && field.dynamic();
+  std::array<int, kRiskCount> count{};
+  int lost = 0;
+  for (int p = 0; p < field.poi_count(); ++p) {
+    if (now && scene.state->lost.contains(p))
+      ++lost;
+    else
+      ++count[static_cast<int>(now ? poi_risk(field, *scene.state, p) : field.pois()[p].risk)];
+  }
   for (Risk r : kAllRisks)
-    if (field.count(r) > 0)
-      items.push_back(
-          {symbol[static_cast<int>(r)], std::string(risk_name(r)) + " PoI (" + std::to_string(field.count(r)) + ")"});
+    if (const int n = count[static_cast<int>(r)]; n > 0)
+      items.push_back({symbol[static_cast<int>(r)], std::string(risk_name(r)) + " PoI (" + std::to_string(n) + ")"});
+  if (lost > 0) items.push_back({LegendSymbol::LostPoi, "Lost to the fire (" + std::to_string(lost) + ")"});
   if (std::any_of(scene.rescue_step.begin(), scene.rescue_step.end(), [](int s) { return s >= 0; }))
     items.push_back({LegendSymbol::Rescued, scene.number_rescues ? "Rescued (step n)" : "Rescued"});
   if (scene.path.size() > 1)
@@ -156,6 +174,10 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
       std::snprintf(text, sizeof text, "Value %.3g \u2013 %.3g", range->first, range->second);
       items.push_back({LegendSymbol::ValueHeat, text});
     }
+  if (scene.arrival)
+    if (const auto range = arrival_range(arrival_steps(field)))
+      items.push_back({LegendSymbol::ArrivalHeat, "Catches fire after step n (" + std::to_string(range->first) +
+                                                      " \u2192 " + std::to_string(range->second) + ")"});
   return items;
 }
 

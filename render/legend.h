@@ -26,6 +26,8 @@ enum class LegendSymbol {
   Uav,
   GreedyArrow,
   ValueHeat,
+  LostPoi,
+  ArrivalHeat,
   Bar,        // a filled block of `color`
   Line,       // a bold line of `color`
   FaintLine,  // a thin, pale line of `color`

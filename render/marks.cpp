@@ -73,6 +73,16 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
   draw_text(dl, fit, TextRole::Strong, c, white, label, Align::Centre, Align::Centre);
 }
 
+void draw_lost_poi(ImDrawList* dl, ImVec2 min, float size) {
+  const ImVec2 c = point(min, size, 0.5f, 0.5f);
+  dl->AddCircleFilled(c, 0.30f * size, im(palette::kLostPoi), 48);
+  dl->AddCircle(c, 0.30f * size, im(0xFFFFFF), 48, std::max(1.0f, 0.03f * size));
+  const ImU32 ash = im(0xD8D0C8);
+  const float t = std::max(1.5f, 0.06f * size);
+  dl->AddLine(point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), ash, t);
+  dl->AddLine(point(min, size, 0.62f, 0.38f), point(min, size, 0.38f, 0.62f), ash, t);
+}
+
 void draw_uav(ImDrawList* dl, ImVec2 min, float size) {
   const ImU32 body = im(palette::kUav);
   const float arm = std::max(1.5f, 0.07f * size);

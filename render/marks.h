@@ -19,6 +19,8 @@ void draw_base(ImDrawList* dl, ImVec2 min, float size);
 // reached at) or a check mark when `label` is empty.
 void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, std::string_view label,
               const Fonts& fonts);
+// A PoI lost to the fire: a charred disc, crossed.
+void draw_lost_poi(ImDrawList* dl, ImVec2 min, float size);
 void draw_uav(ImDrawList* dl, ImVec2 min, float size);
 // A cross centred on `centre` (a cell's side): where the UAV hit fire or an obstacle.
 void draw_collision(ImDrawList* dl, ImVec2 centre, float size);

@@ -48,6 +48,9 @@ inline constexpr Rgb kValueLow = 0xFFFFFF;   // value heat ramp ...
 inline constexpr Rgb kValueHigh = 0x2AA5A0;  // ... to teal
 inline constexpr Rgb kBatteryFull = 0x2E9E4F;
 inline constexpr Rgb kBatteryLow = 0xD7191C;
+inline constexpr Rgb kLostPoi = 0x3B2F2A;      // a PoI lost to the fire: charred
+inline constexpr Rgb kArrivalSoon = 0xF08A5D;  // arrival-time heat: cells the fire reaches first ...
+inline constexpr Rgb kArrivalLate = 0xFFF6E0;  // ... to those it reaches last (paler than fire)
 inline constexpr Rgb kChartGrid = 0xE3E3E3;
 inline constexpr Rgb kLegendBox = 0xA0A0A0;
 }  // namespace palette

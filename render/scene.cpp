@@ -6,6 +6,8 @@
 
 #include "render/marks.h"
 #include "render/palette.h"
+#include "render/text.h"
+#include "sim/world.h"
 
 namespace farlab::render {
 
@@ -135,6 +137,28 @@ void draw_path(ImDrawList* dl, const FieldView& v, const Scene& scene) {
   }
 }
 
+// Cells the fire reaches after the start, tinted from soon to late, each with its step when
+// the cell is large enough to read it; cells burning in the scene's state are left to the fire.
+void draw_arrival(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fonts& fonts) {
+  const Field& field = *scene.field;
+  const std::vector<int> steps = arrival_steps(field);
+  const auto range = arrival_range(steps);
+  if (!range) return;
+  const auto [first, last] = *range;
+  Fonts fit = fonts;
+  fit.size[static_cast<int>(TextRole::Label)] = std::min(fonts.px(TextRole::Label), 0.26f * v.cell);
+  for (int i = 0; i < field.cell_count(); ++i) {
+    if (steps[i] == kNeverBurns || steps[i] == 0) continue;
+    if (scene.state && burning(field, *scene.state, i)) continue;
+    const Cell c = field.cell(i);
+    const float t = last > first ? static_cast<float>(steps[i] - first) / static_cast<float>(last - first) : 0.0f;
+    dl->AddRectFilled(v.corner(c), v.at(c, 1, 1), im(mix(palette::kArrivalSoon, palette::kArrivalLate, t)));
+    if (v.cell >= 18)
+      draw_text(dl, fit, TextRole::Label, v.at(c, 0.06f, 0.17f), im(palette::kInk), std::to_string(steps[i]),
+                Align::Start, Align::Centre);  // a corner a PoI's disc leaves free
+  }
+}
+
 }  // namespace
 
 std::optional<std::pair<double, double>> value_range(const CellOverlay& overlay) {
@@ -144,6 +168,25 @@ std::optional<std::pair<double, double>> value_range(const CellOverlay& overlay)
     if (!r) r = {value, value};
     r->first = std::min(r->first, value);
     r->second = std::max(r->second, value);
+  }
+  return r;
+}
+
+std::vector<int> arrival_steps(const Field& field) {
+  std::vector<int> steps(field.cell_count(), kNeverBurns);
+  if (!field.dynamic()) return steps;
+  for (int i = 0; i < field.cell_count(); ++i)
+    if (const int t = field.fire().ignition_tick(i); t != kNeverBurns) steps[i] = t * field.tick_every();
+  return steps;
+}
+
+std::optional<std::pair<int, int>> arrival_range(std::span<const int> steps) {
+  std::optional<std::pair<int, int>> r;
+  for (int s : steps) {
+    if (s == kNeverBurns || s == 0) continue;
+    if (!r) r = {s, s};
+    r->first = std::min(r->first, s);
+    r->second = std::max(r->second, s);
   }
   return r;
 }
@@ -167,31 +210,41 @@ Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step) 
     s.collisions.push_back({from, Cell{from.x + kActionDx[a], from.y + kActionDy[a]}, i + 1});
   }
   s.uav = r.cells[k];
+  if (field.dynamic()) s.state = r.states[k];
   return s;
 }
 
 void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fonts& fonts, bool background) {
   const Field& field = *scene.field;
   if (background) dl->AddRectFilled(v.origin, v.max(), im(palette::kPaper));
+  const bool now = scene.state && field.dynamic();  // the world of the state shown
   for (int i = 0; i < field.cell_count(); ++i) {
     const ImVec2 min = v.corner(field.cell(i));
     switch (field.kind(i)) {
-      case CellKind::Free: break;
+      case CellKind::Free:
+        if (now && burning(field, *scene.state, i)) draw_fire(dl, min, v.cell);
+        break;
       case CellKind::Fire: draw_fire(dl, min, v.cell); break;
       case CellKind::Obstacle: draw_obstacle(dl, min, v.cell); break;
       case CellKind::Base: draw_base(dl, min, v.cell); break;
     }
   }
   if (scene.overlay) draw_value_heat(dl, v, field, *scene.overlay);
+  if (scene.arrival) draw_arrival(dl, v, scene, fonts);
   draw_grid(dl, v);
   draw_frame(dl, v);
   if (scene.overlay) draw_greedy_arrows(dl, v, field, *scene.overlay);
   draw_path(dl, v, scene);
   for (int p = 0; p < field.poi_count(); ++p) {
     const Poi& poi = field.pois()[p];
+    const Cell cell = now ? field.cell(poi_cell(field, *scene.state, p)) : poi.cell;
+    if (now && scene.state->lost.contains(p)) {
+      draw_lost_poi(dl, v.corner(cell), v.cell);
+      continue;
+    }
     const int at = p < static_cast<int>(scene.rescue_step.size()) ? scene.rescue_step[p] : -1;
     const std::string label = at >= 0 && scene.number_rescues ? std::to_string(at) : std::string();
-    draw_poi(dl, v.corner(poi.cell), v.cell, poi.risk, at >= 0, label, fonts);
+    draw_poi(dl, v.corner(cell), v.cell, now ? poi_risk(field, *scene.state, p) : poi.risk, at >= 0, label, fonts);
   }
   for (const CollisionMark& c : scene.collisions) {
     const ImVec2 a = v.centre(c.from), b = v.centre(c.into);

@@ -38,6 +38,12 @@ struct Scene {
   std::vector<int> rescue_step;  // per PoI: the step it was visited at, or -1; empty: none visited
   std::optional<Cell> uav;       // where the UAV is drawn; none: not drawn
   std::optional<CellOverlay> overlay;
+  // On a dynamic field (SPEC section 7), the state whose fire and PoIs are drawn: the fire of
+  // its tick, each PoI where it stands with its class then, lost PoIs burnt. None: as defined.
+  std::optional<EpisodeState> state;
+  // The arrival-time overlay of a dynamic field: each cell the fire reaches later, tinted by
+  // when and labelled with the step after which it ignites.
+  bool arrival = false;
   bool number_rescues = true;  // the step inside each visited PoI; false: a check mark
 };
 
@@ -49,6 +55,12 @@ Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step =
 // drawn on paper already), the other cells, value heat, grid, greedy arrows, path and
 // collisions, PoIs, UAV, in that order.
 void draw_scene(ImDrawList* dl, const FieldView& view, const Scene& scene, const Fonts& fonts, bool background = true);
+
+// The steps after which the cells of a dynamic field ignite: fire sources 0, kNeverBurns for
+// cells the fire never reaches (SPEC section 7: tick k follows step k * every).
+std::vector<int> arrival_steps(const Field& field);
+// The first and last of those steps after the start, if the fire spreads at all.
+std::optional<std::pair<int, int>> arrival_range(std::span<const int> steps);
 
 // The lowest and highest finite value of an overlay, if it has any.
 std::optional<std::pair<double, double>> value_range(const CellOverlay& overlay);

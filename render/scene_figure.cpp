@@ -55,7 +55,10 @@ void draw_status(ImDrawList* dl, ImVec2 min, ImVec2 max, float y, const Playback
   const std::string step = fmt::format("Step {} / {}", s.step, s.steps);
   draw_text(dl, fonts, TextRole::Strong, ImVec2(min.x, mid), im(palette::kInk), step, Align::Start, Align::Centre);
   draw_text(dl, fonts, TextRole::Label, ImVec2(min.x + text_size(fonts, TextRole::Strong, step).x + 1.5f * px, mid),
-            im(palette::kInk), fmt::format("Rescued {} / {}", s.rescued, s.pois), Align::Start, Align::Centre);
+            im(palette::kInk),
+            s.lost ? fmt::format("Rescued {} / {} \u00b7 Lost {}", s.rescued, s.pois, *s.lost)
+                   : fmt::format("Rescued {} / {}", s.rescued, s.pois),
+            Align::Start, Align::Centre);
   // A battery: a body with a terminal, filled to the charge left, green turning red below 30%.
   const float w = std::round(5 * px), h = std::round(0.95f * px), nub = std::round(0.25f * px);
   const ImVec2 body_max(max.x - nub, std::round(mid + 0.5f * h)), body_min(body_max.x - w, std::round(mid - 0.5f * h));
@@ -146,7 +149,12 @@ SceneFigure episode_frame(const Field& field, const EpisodeRecord& episode, std:
   f.subtitle = metrics_summary(episode.metrics_after[step], now.end, step == steps);
   // The legend of the whole episode, so that it does not change from frame to frame.
   f.legend = scene_legend(episode_scene(field, episode));
-  f.status = PlaybackStatus{step, steps, now.battery / field.params().CE, now.visited_count, field.poi_count()};
+  f.status = PlaybackStatus{step,
+                            steps,
+                            now.battery / field.params().CE,
+                            now.visited_count,
+                            field.poi_count(),
+                            field.dynamic() ? std::optional<int>(now.lost_count) : std::nullopt};
   return f;
 }
 

@@ -22,6 +22,7 @@ struct PlaybackStatus {
   double battery = 1;  // En_T / CE after `step` steps
   int rescued = 0;
   int pois = 0;
+  std::optional<int> lost;  // PoIs lost to the fire so far, on a dynamic field
 };
 
 // A picture in the style of the paper's Figure 6: a title, a line of metrics, the scene with its

@@ -228,8 +228,10 @@ TEST_F(RenderOverlayCli, StepPicksTheStateOfATrajectory) {
   expect_refused("render --scenario " + path("tiny.json") + " --overlay policy --planner-state " +
                      path("run/planner.json") + " --step 1 -o " + path("o.png"),
                  "give --trajectory FILE");
-  expect_refused("render --trajectory " + path("run/trajectory.json") + " --step 1 -o " + path("o.png"),
-                 "give --overlay");
+  // --step alone draws the episode as it stands after that step.
+  ASSERT_EQ(run("render --trajectory " + path("run/trajectory.json") + " --step 1 -o " + path("alone.png")).status, 0);
+  fs::remove(path("alone.png"));
+  expect_refused("render --scenario " + path("tiny.json") + " --overlay arrival -o " + path("o.png"), "no dynamics");
 }
 
 TEST_F(RenderOverlayCli, OverlayRefusesAMissingOrUnfitPlanner) {

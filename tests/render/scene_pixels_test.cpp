@@ -174,5 +174,40 @@ TEST_F(ScenePixels, OverlayShowsValueHeatAndGreedyArrows) {
   EXPECT_TRUE(testing::near_color(at({2, 3}, 0.5f, 0.35f), palette::kValueLow));
 }
 
+// "B.PF" / "....", the fire spreading every step with p_burn 1: the tick after step 1 ignites
+// (2, 0), (2, 1) and (3, 1) and the PoI on (2, 0) is lost; then (1, *) on tick 2, (0, 1) on tick 3.
+TEST_F(ScenePixels, ADynamicFieldShowsTheFireAndTheLostPoiOfTheStepShown) {
+  Scenario s;
+  s.name = "spreading";
+  s.width = 4;
+  s.height = 2;
+  s.fires = {{3, 0}};
+  s.pois = {{2, 0}};
+  s.dynamics = Dynamics{1, 1.0, Wind::E, 0.0, 7, false};
+  const Field field(s);
+  const EpisodeRecord flight = replay(field, std::vector<Action>{Action::East, Action::Land});
+  {
+    const auto [image, v] = render_figure(episode_frame(field, flight, "hand", 0));
+    EXPECT_TRUE(testing::near_color(at(image, v, {2, 0}, 0.5f, 0.5f), palette::kHighRisk));
+    EXPECT_TRUE(testing::near_color(at(image, v, {2, 1}, 0.1f, 0.1f), palette::kPaper));
+  }
+  {
+    const auto [image, v] = render_figure(episode_frame(field, flight, "hand", 1));
+    EXPECT_TRUE(testing::near_color(at(image, v, {2, 0}, 0.5f, 0.36f), palette::kLostPoi));  // off its cross
+    EXPECT_TRUE(testing::near_color(at(image, v, {2, 0}, 0.1f, 0.1f), palette::kFire));
+    EXPECT_TRUE(testing::near_color(at(image, v, {2, 1}, 0.1f, 0.1f), palette::kFire));
+    EXPECT_TRUE(testing::near_color(at(image, v, {1, 1}, 0.1f, 0.1f), palette::kPaper));
+  }
+  // The arrival-time overlay on the start: (3, 1) catches fire first (after step 1), (1, 1) halfway
+  // (after step 2), (0, 1) last (after step 3).
+  SceneFigure arrival = episode_figure(field, {}, "");
+  arrival.scene.arrival = true;
+  const auto [image, v] = render_figure(arrival);
+  EXPECT_TRUE(
+      testing::near_color(at(image, v, {1, 1}, 0.9f, 0.9f), mix(palette::kArrivalSoon, palette::kArrivalLate, 0.5f)));
+  EXPECT_TRUE(testing::near_color(at(image, v, {3, 1}, 0.9f, 0.9f), palette::kArrivalSoon));
+  EXPECT_TRUE(testing::near_color(at(image, v, {0, 1}, 0.9f, 0.9f), palette::kArrivalLate));
+}
+
 }  // namespace
 }  // namespace farlab
