@@ -40,11 +40,11 @@ struct TrainingSnapshot {
   std::vector<TrainingRecord> new_records;  // records finished since the previous take_snapshot()
   std::vector<std::string> extra_columns;   // the planner's Planner::extra_columns()
   int episode = 0;
-  int total_episodes = 0;                     // from TrainingProgress (the budget the planner works to)
-  double seconds = 0;                         // training wall time so far, pauses excluded
-  double episodes_per_second = 0;             // recent rate
-  std::optional<std::vector<Action>> greedy;  // set only when a greedy trajectory newer than the one last taken exists
-  std::string error;                          // what() of an exception thrown by the planner (state Failed)
+  int total_episodes = 0;               // from TrainingProgress (the budget the planner works to)
+  double seconds = 0;                   // training wall time so far, pauses excluded
+  double episodes_per_second = 0;       // recent rate
+  std::optional<EpisodeRecord> greedy;  // set only when a greedy trajectory newer than the one last taken exists
+  std::string error;                    // what() of an exception thrown by the planner (state Failed)
   // The answer to the newest request_inspection() not yet handed over, with the state it inspected.
   std::optional<std::pair<EpisodeState, CellOverlay>> inspection;
 };
@@ -127,7 +127,7 @@ class TrainingSession {
   int total_episodes_ = 0;
   double episodes_per_second_ = 0;
   Stopwatch watch_;
-  std::optional<std::vector<Action>> greedy_;
+  std::optional<EpisodeRecord> greedy_;
   std::string error_;
   std::optional<EpisodeState> inspect_at_;  // asked, not yet answered
   std::optional<std::pair<EpisodeState, CellOverlay>> inspection_;

@@ -14,6 +14,7 @@
 
 #include "planners/parameter_spec.h"
 #include "sim/cell_overlay.h"
+#include "sim/episode_record.h"
 #include "sim/metrics.h"
 
 namespace farlab {
@@ -96,7 +97,9 @@ class Planner {
   std::vector<TrainingRecord> records_;
 };
 
-// The actions of the planner's greedy episode from the start; the battery bounds its length.
+// The planner's greedy episode from the start, recorded; the battery bounds its length.
+EpisodeRecord greedy_episode(const Planner& planner);
+// Its actions.
 std::vector<Action> greedy_actions(const Planner& planner);
 
 // The inspection of a planner that knows actions but no values (routes, flights): per free cell

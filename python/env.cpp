@@ -56,12 +56,12 @@ py::tuple Env::step(py::handle action) {
 }
 
 py::object Env::trajectory(const std::string& planner) const {
-  return to_python(trajectory_to_json(make_trajectory(*field_, planner, actions_)));
+  return to_python(trajectory_to_json(make_trajectory(*field_, planner, replay(*field_, actions_))));
 }
 
 py::array_t<std::uint8_t> Env::render() {
   if (!renderer_) renderer_ = std::make_unique<render::OffscreenRenderer>(render_width_, render_height_);
-  const render::SceneFigure figure = render::episode_figure(*field_, actions_, "");
+  const render::SceneFigure figure = render::episode_figure(*field_, replay(*field_, actions_), "");
   const render::Image& image = renderer_->render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
     render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
   });
