@@ -138,10 +138,10 @@ bool Lab::command_button(std::string_view id, ImVec2 size, const char* text) {
   const bool pressed = ImGui::Button((label + "##" + c.id).c_str(), size);
   if (on) ImGui::PopStyleColor();
   ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && (label != c.label || !c.shortcuts.empty())) {
-    const std::string keys = c.keys();
-    ImGui::SetTooltip("%s%s%s%s", c.label.c_str(), keys.empty() ? "" : " (", keys.c_str(), keys.empty() ? "" : ")");
-  }
+  // The command's whole name and keys, when the button does not show them already.
+  const std::string keys = c.keys();
+  const std::string full = keys.empty() ? c.label : c.label + " (" + keys + ")";
+  if (label != full && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", full.c_str());
   return pressed && commands_.run(id);
 }
 
