@@ -9,7 +9,7 @@ std::optional<EpisodeState> OverlayCache::request(const EpisodeState& at, bool l
   return at;
 }
 
-void OverlayCache::receive(std::pair<EpisodeState, Inspection> answer) {
+void OverlayCache::receive(std::pair<EpisodeState, CellOverlay> answer) {
   if (answer.first == asked_) shown_ = std::move(answer.second);
 }
 

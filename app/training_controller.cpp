@@ -77,7 +77,7 @@ bool TrainingController::has_planner_to_save(const std::shared_ptr<const Field>&
 std::string TrainingController::planner_file_text() {
   std::string text;
   if (!session_.with_planner(
-          [&](const Planner& p) { text = farlab::planner_file_text(p, session_.request().preset); })) {
+          [&](const Planner& p) { text = farlab::planner_file_text(p); })) {
     throw std::logic_error("no trained planner to save while it trains");
   }
   return text;

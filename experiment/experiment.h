@@ -34,6 +34,7 @@ struct ExperimentHooks {
   // A job finished: `done` of `total` this session (called under a lock, one at a time).
   std::function<void(std::size_t done, std::size_t total)> progress;
   std::function<void(const std::string&)> warn;
+  FigurePainter paint_figure;  // draws the report's figures; none: the report has no figures
 };
 
 struct ExperimentOutcome {
@@ -51,6 +52,7 @@ struct ExperimentOutcome {
 // finished job's line to DIR/results.jsonl, then writes the report and DIR/manifest.json.
 // Throws std::invalid_argument for bad options (naming the flag), FileError for a bad
 // results.jsonl, std::runtime_error when a job fails (after the report of what finished).
-ExperimentOutcome run_experiment(const ExperimentOptions& options, const ExperimentHooks& hooks);
+ExperimentOutcome run_experiment(const ExperimentOptions& options, const PlannerRegistry& registry,
+                                 const ExperimentHooks& hooks);
 
 }  // namespace farlab::experiment

@@ -9,6 +9,7 @@
 #include "experiment/experiment.h"
 #include "headless/command.h"
 #include "headless/job_progress.h"
+#include "headless/result_figure_png.h"
 
 namespace farlab::headless {
 
@@ -42,21 +43,21 @@ std::string command_line() {
   return out.empty() ? "farlab-headless experiment" : out;
 }
 
-int run_report(const std::string& folder) {
-  PlannerRegistry registry;
-  register_builtin_planners(registry);
-  const experiment::ReportOutcome report = experiment::write_report(folder, registry);
+int run_report(const std::string& folder, const PlannerRegistry& registry) {
+  const experiment::ReportOutcome report = experiment::write_report(folder, registry, result_figure_painter());
   for (const std::string& w : report.warnings) fmt::print(stderr, "farlab-headless: warning: {}\n", w);
   for (const auto& f : report.files) fmt::print("wrote {}\n", f.string());
   return 0;
 }
 
 int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
   if (!flags.report.empty()) {
     for (const CLI::Option* o : sub.get_options())
       if (o->count() > 0 && o->get_name() != "--report")
         throw UsageError(fmt::format("--report DIR stands alone: drop {}", o->get_name()));
-    return run_report(flags.report);
+    return run_report(flags.report, registry);
   }
   experiment::ExperimentOptions o = flags.options;
   o.program = fmt::format("farlab-headless {}", FARLAB_VERSION);
@@ -78,9 +79,10 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
   hooks.stop = stop.get_token();
   hooks.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   hooks.warn = [&bar](const std::string& w) { bar.message("farlab-headless: warning: " + w); };
+  hooks.paint_figure = result_figure_painter();
   experiment::ExperimentOutcome outcome;
   try {
-    outcome = experiment::run_experiment(o, hooks);
+    outcome = experiment::run_experiment(o, registry, hooks);
   } catch (const std::invalid_argument& e) {
     bar.finish();
     throw UsageError(e.what());

@@ -182,7 +182,7 @@ void Lab::draw_field_view() {
     }
     if (figure.scene.overlay) {
       // The inspection as drawn holds both: the tooltip shows both.
-      const Inspection& inspection = *overlay_.inspection();
+      const CellOverlay& inspection = *overlay_.inspection();
       const int i = field->index(cell);
       if (i < static_cast<int>(inspection.greedy.size()) && inspection.greedy[i]) {
         ImGui::Text("greedy action: %s", kActionNames[static_cast<int>(*inspection.greedy[i])]);

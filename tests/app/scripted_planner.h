@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planners/planner.h"
+#include "planners/registry.h"
 #include "sim/field.h"
 
 namespace farlab::testing {
@@ -64,8 +64,9 @@ struct Gate {
 // Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them.
 class ScriptedPlanner final : public Planner {
  public:
-  ScriptedPlanner(std::shared_ptr<const Field> field, std::shared_ptr<Gate> gate, int fail_after)
-      : Planner(std::move(field), 0), gate_(std::move(gate)), fail_after_(fail_after) {}
+  ScriptedPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::shared_ptr<Gate> gate,
+                  int fail_after)
+      : Planner(std::move(field), values, 0), gate_(std::move(gate)), fail_after_(fail_after) {}
 
   std::string_view name() const override { return "scripted"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override {
@@ -81,8 +82,8 @@ class ScriptedPlanner final : public Planner {
   }
   Action act(const EpisodeState&) const override { return Action::Land; }
   // Every cell valued at the episodes trained so far; the greedy action Land on the UAV's cell.
-  Inspection inspect(const EpisodeState& at) const override {
-    Inspection i;
+  CellOverlay inspect(const EpisodeState& at) const override {
+    CellOverlay i;
     i.value.assign(static_cast<std::size_t>(field().cell_count()), static_cast<double>(records_.size()));
     i.greedy.assign(i.value.size(), std::nullopt);
     i.greedy[static_cast<std::size_t>(at.cell)] = Action::Land;
@@ -95,5 +96,17 @@ class ScriptedPlanner final : public Planner {
   std::shared_ptr<Gate> gate_;
   int fail_after_;
 };
+
+// A registry entry of scripted planners: no parameters, one preset "only".
+inline PlannerInfo scripted_planner(std::string name, std::string description, std::shared_ptr<Gate> gate,
+                                    int fail_after) {
+  return {std::move(name),
+          std::move(description),
+          std::make_shared<const ParameterSpecs>(),
+          {{"only", {}}},
+          [gate, fail_after](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
+            return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after);
+          }};
+}
 
 }  // namespace farlab::testing

@@ -130,9 +130,7 @@ PlannerRegistry scripted_planners(std::initializer_list<std::string> names) {
   PlannerRegistry planners;
   for (const std::string& name : names) {
     const bool fail = name == "failing";
-    planners.add({name, "lands", {"only"}, [fail](std::shared_ptr<const Field> f, auto, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), nullptr, fail ? 0 : kEndless);
-                  }});
+    planners.add(testing::scripted_planner(name, "lands", nullptr, fail ? 0 : kEndless));
   }
   return planners;
 }

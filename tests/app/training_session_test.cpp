@@ -64,12 +64,8 @@ struct Registry {
 
   Registry() {
     register_builtin_planners(planners);
-    planners.add({"gated", "waits for the test", {"only"}, [g = gate](std::shared_ptr<const Field> f, auto, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), g, kEndless);
-                  }});
-    planners.add({"failing", "throws", {"only"}, [](std::shared_ptr<const Field> f, auto, auto) {
-                    return std::make_unique<ScriptedPlanner>(std::move(f), nullptr, 2);
-                  }});
+    planners.add(testing::scripted_planner("gated", "waits for the test", gate, kEndless));
+    planners.add(testing::scripted_planner("failing", "throws", nullptr, 2));
   }
 };
 
@@ -318,13 +314,13 @@ TEST(TrainingSession, AnInspectionAskedDuringAnEpisodeComesAtItsEnd) {
   std::this_thread::sleep_for(20ms);
   EXPECT_FALSE(session.take_snapshot().inspection);
   registry.gate->let_through();
-  std::optional<std::pair<EpisodeState, Inspection>> answer;
+  std::optional<std::pair<EpisodeState, CellOverlay>> answer;
   ASSERT_TRUE(eventually([&] {
     answer = session.take_snapshot().inspection;
     return answer.has_value();
   }));
   EXPECT_EQ(answer->first, at);
-  const Inspection& inspection = answer->second;
+  const CellOverlay& inspection = answer->second;
   ASSERT_EQ(inspection.value.size(), static_cast<std::size_t>(field->cell_count()));
   EXPECT_GE(inspection.value[0], 1) << "asked before the first episode, answered after one at least";
   EXPECT_EQ(inspection.greedy[static_cast<std::size_t>(at.cell)], Action::Land);
@@ -341,7 +337,7 @@ TEST(TrainingSession, APausedOrEndedSessionAnswersAtOnce) {
   ASSERT_TRUE(eventually([&] { return session.state() == TrainingState::Paused; }));
   session.request_inspection(start_episode(*field));
   session.request_inspection(moved_east(*field));  // the first may be answered already, this one must be
-  std::optional<std::pair<EpisodeState, Inspection>> answer;
+  std::optional<std::pair<EpisodeState, CellOverlay>> answer;
   ASSERT_TRUE(eventually([&] {
     answer = session.take_snapshot().inspection;
     return answer && answer->first == moved_east(*field);
