@@ -15,17 +15,7 @@ command -v xwd >/dev/null || skip "xwd not found (Debian package x11-apps; scrip
 command -v convert >/dev/null || skip "ImageMagick's convert not found (Debian package imagemagick)"
 [[ -x $farlab ]] || fail "$farlab is not an executable"
 
-work=$(mktemp -d)
-farlab_pid=""
-cleanup() {
-  [[ -n $farlab_pid ]] && kill "$farlab_pid" 2>/dev/null || true
-  stop_xvfb
-  rm -rf "$work"
-}
-trap cleanup EXIT
-start_xvfb "$work"
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-export FARLAB_SETTINGS="$work/settings.json"
+start_window_test
 
 # An 8 x 8 field with the base in a corner, one PoI and nothing else.
 scenario="$work/field.json"

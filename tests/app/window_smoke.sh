@@ -15,20 +15,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 command -v identify >/dev/null || skip "ImageMagick's identify not found (Debian package imagemagick)"
 [[ -x $farlab ]] || fail "$farlab is not an executable"
 
-work=$(mktemp -d)
-cleanup() {
-  stop_xvfb
-  rm -rf "$work"
-}
-trap cleanup EXIT
-start_xvfb "$work"
-
-# In a sanitizer build, LeakSanitizer reports ~100 bytes that a system library (loaded by GLFW and
-# the GL driver, unloaded at exit) never frees; with the library unloaded it can be neither
-# attributed nor suppressed. Leaks in our own code are for the unit tests to find.
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-# The lab keeps its settings in the test's folder, not the user's.
-export FARLAB_SETTINGS="$work/settings.json"
+start_window_test
 
 shot="$work/shot.png"
 status=0

@@ -13,15 +13,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 
 [[ -x $farlab ]] || fail "$farlab is not an executable"
 
-work=$(mktemp -d)
-cleanup() {
-  stop_xvfb
-  rm -rf "$work"
-}
-trap cleanup EXIT
-start_xvfb "$work"
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-export FARLAB_SETTINGS="$work/settings.json"
+start_window_test
 
 status=0
 timeout 60 "$farlab" --width 1280 --height 720 --train ga --preset paper --quit-after-frames 20 \

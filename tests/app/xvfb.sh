@@ -1,6 +1,8 @@
 # Sourced by the window tests: skip/fail in ctest's terms, and a private Xvfb for the test.
-#   start_xvfb WORK   starts it (its display number in WORK/display), exports DISPLAY
-#   stop_xvfb         ends it (call from the test's EXIT trap)
+#   start_window_test  a work folder ($work), a private Xvfb and the lab's settings in $work, all
+#                      gone at exit, as is a farlab started in the background whose pid is in $farlab_pid
+#   start_xvfb WORK    starts Xvfb (its display number in WORK/display), exports DISPLAY
+#   stop_xvfb          ends it
 
 skip() {
   echo "SKIP: $*" >&2
@@ -36,4 +38,25 @@ stop_xvfb() {
     kill "$xvfb_pid" 2>/dev/null || true
     wait "$xvfb_pid" 2>/dev/null || true
   fi
+}
+
+work=""
+farlab_pid=""
+
+end_window_test() {
+  [[ -n $farlab_pid ]] && kill "$farlab_pid" 2>/dev/null || true
+  stop_xvfb
+  [[ -n $work ]] && rm -rf "$work"
+}
+
+start_window_test() {
+  work=$(mktemp -d)
+  trap end_window_test EXIT
+  start_xvfb "$work"
+  # In a sanitizer build, LeakSanitizer reports ~100 bytes that a system library (loaded by GLFW
+  # and the GL driver, unloaded at exit) never frees; with the library unloaded it can be neither
+  # attributed nor suppressed. Leaks in our own code are for the unit tests to find.
+  export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+  # The lab keeps its settings in the test's folder, not the user's.
+  export FARLAB_SETTINGS="$work/settings.json"
 }
