@@ -6,11 +6,13 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -89,6 +91,25 @@ class Experiment : public ::testing::Test {
     dir_ = root() / ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
+  }
+
+  // Starts farlab-headless with `args` without waiting for it, stderr to a file; -1 if it cannot.
+  static pid_t start(const std::string& args, const fs::path& stderr_file) {
+    const std::string program = FARLAB_HEADLESS;
+    std::vector<std::string> words = {program};
+    std::istringstream in(args);
+    for (std::string w; in >> w;) words.push_back(w);
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&files, 2, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    return error == 0 ? pid : -1;
   }
 
   testing::ProgramResult run(const std::string& args) {
@@ -192,21 +213,8 @@ TEST_F(Experiment, OneWorkerGivesTheSameTableAsTwo) {
 }
 
 TEST_F(Experiment, KilledThenResumedGivesTheSameTable) {
-  const std::string program = FARLAB_HEADLESS;
-  std::vector<std::string> args = {program};
-  std::istringstream words(kTiny + " --jobs 1 --out " + out().string());
-  for (std::string w; words >> w;) args.push_back(w);
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&files, 2, (dir_ / "killed.stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, program.c_str(), &files, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&files);
-
+  const pid_t pid = start(kTiny + " --jobs 1 --out " + out().string(), dir_ / "killed.stderr");
+  ASSERT_GT(pid, 0);
   // Kill it (SIGKILL: no chance to clean up) as soon as its first job is in the file.
   const fs::path results = out() / "results.jsonl";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -241,6 +249,63 @@ TEST_F(Experiment, KilledThenResumedGivesTheSameTable) {
   const auto again = run(kTiny + " --jobs 1 --resume --out " + out().string());
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(count_lines(results), kTinyJobs);
+  expect_reference_report(out());
+}
+
+// The lines of a results.jsonl, each without its train_seconds (a timing), sorted: two workers
+// finish their jobs in either order.
+std::vector<std::string> results_lines(const fs::path& file) {
+  std::vector<std::string> lines;
+  std::istringstream in(read_text(file));
+  for (std::string line; std::getline(in, line);) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(line);
+    j.erase("train_seconds");
+    lines.push_back(j.dump());
+  }
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+TEST_F(Experiment, KilledAtRandomMomentsAndResumedGivesTheSameResultsLines) {
+  const fs::path results = out() / "results.jsonl";
+  const std::string args = kTiny + " --jobs 2 --resume --out " + out().string();
+  // Seeded moments: once the file holds one or two more lines (short of the last), after a delay
+  // that lands inside a job or a line's write; the last round waits for every line, and so is
+  // killed inside the report.
+  std::mt19937 random(2017);
+  int killed = 0;
+  std::string kept;  // the lines in the file after each kill
+  constexpr int kRounds = 5;
+  for (int round = 0; round < kRounds; ++round) {
+    const std::size_t done = fs::exists(results) ? count_lines(results) : 0;
+    const std::size_t more = std::uniform_int_distribution<std::size_t>(1, 2)(random);
+    const std::size_t lines = round + 1 < kRounds ? std::min(done + more, kTinyJobs - 1) : kTinyJobs;
+    const auto delay = std::chrono::milliseconds(std::uniform_int_distribution(0, 150)(random));
+    const pid_t pid = start(args, dir_ / ("round" + std::to_string(round) + ".stderr"));
+    ASSERT_GT(pid, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    int status = 0;
+    pid_t ended = 0;
+    while (std::chrono::steady_clock::now() < deadline && (ended = ::waitpid(pid, &status, WNOHANG)) == 0 &&
+           !(fs::exists(results) && count_lines(results) >= lines))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (ended == 0) {
+      std::this_thread::sleep_for(delay);
+      ::kill(pid, SIGKILL);
+      ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    }
+    if (WIFSIGNALED(status)) {
+      ++killed;
+      kept += " " + std::to_string(count_lines(results));
+    } else {
+      ASSERT_EQ(WEXITSTATUS(status), 0) << read_text(dir_ / ("round" + std::to_string(round) + ".stderr"));
+    }
+  }
+  // Otherwise the runs ended before their kill and the test showed nothing.
+  EXPECT_GE(killed, 3) << "lines after each kill:" << kept;
+  const auto finished = run(args);
+  ASSERT_EQ(finished.status, 0) << finished.err;
+  EXPECT_EQ(results_lines(results), results_lines(reference() / "results.jsonl"));
   expect_reference_report(out());
 }
 

@@ -1,6 +1,8 @@
-// The results.jsonl reader: FileError, or records whose lines write back and read again the same.
+// The two readers of results.jsonl: the experiment's (FileError, or records whose lines write back
+// and read again the same) and the plot command's summary (FileError or rows of runs).
 #include "experiment/result_record.h"
 #include "experiment/results_log.h"
+#include "render/results_file.h"
 #include "sim/file_error.h"
 #include "tests/fuzz/fuzz_input.h"
 
@@ -24,6 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
               return twice;
             }(),
         "a line written reads back the same");
+  } catch (const FileError&) {
+  }
+  try {
+    for (const render::ResultRow& row : render::summarise_results(text, "results.jsonl").rows)
+      fuzz::require(row.runs > 0, "a row summarises at least one run");
   } catch (const FileError&) {
   }
   return 0;
