@@ -1,7 +1,6 @@
 #include "planners/a2c/a2c_planner.h"
 
 #include <chrono>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 

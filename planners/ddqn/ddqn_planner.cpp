@@ -1,14 +1,11 @@
 #include "planners/ddqn/ddqn_planner.h"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "planners/episode_record.h"
-#include "sim/observation.h"
 
 namespace farlab {
 
