@@ -8,9 +8,8 @@
 
 namespace farlab::app {
 
-void show_flight(EpisodePlayer& player, std::shared_ptr<const Field> field, std::vector<Action> actions,
-                 std::string source) {
-  player.load(std::move(field), std::move(actions), std::move(source));
+void show_flight(EpisodePlayer& player, std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source) {
+  player.load(std::move(field), std::move(episode), std::move(source));
   player.to_end();
 }
 
@@ -113,10 +112,10 @@ TrainingNews TrainingController::update(const std::shared_ptr<const Field>& fiel
     // Training has ended, so the planner is lent at once.
     session_.with_planner([&](const Planner& planner) {
       RunResult run = measure_run(planner, request, snapshot_.episode, snapshot_.seconds);
-      show_flight(player, field, run.actions, fmt::format("{} ({})", run.planner, run.preset));
+      show_flight(player, field, run.episode, fmt::format("{} ({})", run.planner, run.preset));
+      const Metrics& m = run.episode.metrics;
       news.message = fmt::format("{} ({}): CR {:.2f}  SR {:.2f}  EC {:.2f}  after {} episodes in {:.1f} s", run.planner,
-                                 run.preset, run.metrics.coverage, run.metrics.safety, run.metrics.energy, run.episodes,
-                                 run.train_seconds);
+                                 run.preset, m.coverage, m.safety, m.energy, run.episodes, run.train_seconds);
       comparison_.add(std::move(run));
     });
     news.ended = true;

@@ -70,7 +70,7 @@ Scenario generate(const std::optional<std::string>& preset_name, std::optional<i
   return generate_scenario(r);
 }
 
-py::dict replay_dict(const Replay& r) {
+py::dict replay_dict(const EpisodeRecord& r) {
   py::list cells, rewards, events, parts;
   for (Cell c : r.cells) cells.append(py::make_tuple(c.x, c.y));
   for (const StepResult& s : r.results) {

@@ -81,10 +81,10 @@ class PythonPlanner {
 
   py::object trajectory() const {
     return to_python(
-        trajectory_to_json(make_trajectory(*field_, std::string(planner_->name()), greedy_actions(*planner_))));
+        trajectory_to_json(make_trajectory(*field_, std::string(planner_->name()), greedy_episode(*planner_))));
   }
 
-  py::dict metrics() const { return metrics_dict(replay(*field_, greedy_actions(*planner_)).metrics); }
+  py::dict metrics() const { return metrics_dict(greedy_episode(*planner_).metrics); }
   py::object parameters() const { return to_python(planner_->values().to_json()); }
   std::string name() const { return std::string(planner_->name()); }
   int episodes_trained() const { return static_cast<int>(planner_->records().size()); }

@@ -184,9 +184,7 @@ void JsonField::require_object() const {
   if (!value_->is_object()) fail("must be an object, got " + describe_json(*value_));
 }
 
-void JsonField::require_format(std::string_view format) const { require_format_of({format}); }
-
-std::string_view JsonField::require_format_of(std::initializer_list<std::string_view> formats) const {
+std::string_view JsonField::require_format(std::initializer_list<std::string_view> formats) const {
   require_object();
   std::string expected;
   for (std::string_view f : formats) expected += (expected.empty() ? "" : " or ") + json_quoted(f);

@@ -10,7 +10,7 @@
 namespace farlab {
 
 inline constexpr std::string_view kScenarioFormat = "farlab-scenario/1";
-// With SPEC section 8's no_fly cells; written only for a scenario that has some.
+// With a v2 feature (SPEC section 7: dynamics; section 8: no_fly cells); readers take both.
 inline constexpr std::string_view kScenarioFormatV2 = "farlab-scenario/2";
 
 // The format a scenario is written in: /2 when it uses a v2 feature, else /1.
@@ -23,7 +23,8 @@ Scenario scenario_from_json(const nlohmann::json& json, std::string_view source_
 // Reads and checks the scenario held by `field`, naming its problems below the field's path.
 Scenario read_scenario_field(const JsonField& field);
 
-// The scenario as a file holds it, keys in SPEC order and params in full; throws
+// The scenario as a file holds it, keys in SPEC order, params (and dynamics) in full, as /1
+// unless it uses a v2 feature; throws
 // std::invalid_argument for a scenario find_scenario_problem rejects, so every file written reads back.
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 // Writes a scenario file atomically; std::invalid_argument if invalid, std::system_error on I/O failure.

@@ -5,6 +5,7 @@ file(GLOB_RECURSE FARLAB_SIM_TESTS CONFIGURE_DEPENDS sim/*_test.cpp)
 add_executable(sim_tests ${FARLAB_SIM_TESTS})
 farlab_defaults(sim_tests)
 target_link_libraries(sim_tests PRIVATE sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE FARLAB_SIM_VECTORS="${CMAKE_CURRENT_SOURCE_DIR}/sim/vectors")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB FARLAB_HEADLESS_TESTS CONFIGURE_DEPENDS headless/*_test.cpp)
@@ -35,6 +36,8 @@ if(TARGET farlab)
   set_tests_properties(app.window_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
   add_test(NAME app.window_paint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_paint.sh $<TARGET_FILE:farlab>)
   set_tests_properties(app.window_paint PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME app.window_train COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_train.sh $<TARGET_FILE:farlab>)
+  set_tests_properties(app.window_train PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
 # render: pixel checks on PNGs read back with stb_image, charts, videos, and the render, video and

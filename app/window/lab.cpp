@@ -66,7 +66,7 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
       document_.open(trajectory.scenario, {});
       sync();
       if (document_.field()) {
-        show_flight(player_, document_.field(), std::move(trajectory.actions),
+        show_flight(player_, document_.field(), replay(*document_.field(), trajectory.actions),
                     fmt::format("{} ({})", trajectory.planner, path.filename().string()));
       }
     } else {
@@ -165,7 +165,7 @@ void Lab::save_scenario(const std::filesystem::path& path) {
 void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
   write_out(path, [&] {
-    write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.actions()));
+    write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.record()));
   });
 }
 
@@ -193,9 +193,7 @@ void Lab::start_video(const std::filesystem::path& path) {
   write_out(
       path,
       [&] {
-        video_.emplace(path, player_.field_ptr(),
-                       std::vector<Action>(player_.actions().begin(), player_.actions().end()), player_.source(), 720,
-                       720, 10.0);
+        video_.emplace(path, player_.field_ptr(), player_.record(), player_.source(), 720, 720, 10.0);
       },
       false);
 }
@@ -258,7 +256,7 @@ void Lab::start_training() {
 void Lab::show_run(std::size_t index) {
   const std::span<const RunResult> runs = training_.comparison().results();
   if (index >= runs.size() || !document_.field()) return;
-  show_flight(player_, document_.field(), runs[index].actions,
+  show_flight(player_, document_.field(), runs[index].episode,
               fmt::format("{} ({})", runs[index].planner, runs[index].preset));
 }
 
@@ -276,7 +274,7 @@ void Lab::refresh_overlay() {
 render::SceneFigure Lab::current_figure() const {
   render::SceneFigure figure =
       player_.empty() ? render::episode_figure(*document_.field(), {}, "")
-                      : render::episode_frame(player_.field(), player_.actions(), player_.source(), player_.step());
+                      : render::episode_frame(player_.field(), player_.record(), player_.source(), player_.step());
   const CellOverlay* inspection = overlay_.inspection();
   if (inspection && overlay_mode_ != OverlayMode::None && training_.trained_on(document_.field())) {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).

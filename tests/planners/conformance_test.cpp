@@ -125,7 +125,7 @@ TEST_P(Conformance, FliesAnIrregularFieldBetterThanChance) {
   // A2C's policy gradient lands at once after 300 episodes on this wider field; by 1500 it flies.
   p->train({GetParam() == "a2c" ? 1500 : budget(GetParam()), 0}, {}, {});
   const Field& f = p->field();
-  const Replay flight = replay(f, greedy_actions(*p));
+  const EpisodeRecord flight = greedy_episode(*p);
   EXPECT_TRUE(flight.final_state.done());
   for (Cell c : flight.cells) EXPECT_NE(f.kind(f.index(c)), CellKind::NoFly) << to_string(c);
   EXPECT_GT(flight.metrics.reward, random_policy_reward(f));

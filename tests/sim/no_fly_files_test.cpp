@@ -43,7 +43,7 @@ TEST(NoFlyFiles, AScenarioWithoutIsStillVersion1) {
 TEST(NoFlyFiles, ReaderRejectsNoFlyInVersion1AndBadNoFlyCells) {
   nlohmann::json j = nlohmann::json::parse(scenario_to_json(shaped()).dump());
   j["format"] = "farlab-scenario/1";
-  EXPECT_EQ(rejection(j), "s.json: no_fly: needs format \"farlab-scenario/2\"");
+  EXPECT_EQ(rejection(j), "s.json: no_fly: needs format \"farlab-scenario/2\" (the file says \"farlab-scenario/1\")");
   j["format"] = "farlab-scenario/3";
   EXPECT_EQ(rejection(j),
             "s.json: format: expected \"farlab-scenario/1\" or \"farlab-scenario/2\", got \"farlab-scenario/3\"");
@@ -57,7 +57,7 @@ TEST(NoFlyFiles, ReaderRejectsNoFlyInVersion1AndBadNoFlyCells) {
 TEST(NoFlyFiles, ATrajectoryOnAShapedFieldIsVersion2AndReplays) {
   const Field field(shaped());
   const std::vector<Action> actions = {E, E, E, W, W, W, S, S, N, N, L};  // E into no-fly (3, 0): stays
-  const Trajectory t = make_trajectory(field, "hand", actions);
+  const Trajectory t = make_trajectory(field, "hand", replay(field, actions));
   EXPECT_EQ(t.cells[3], (Cell{2, 0}));
   const nlohmann::ordered_json j = trajectory_to_json(t);
   EXPECT_EQ(j["format"], "farlab-trajectory/2");
@@ -68,7 +68,7 @@ TEST(NoFlyFiles, ATrajectoryOnAShapedFieldIsVersion2AndReplays) {
   nlohmann::json v1 = nlohmann::json::parse(j.dump());
   v1["format"] = "farlab-trajectory/1";
   EXPECT_EQ(rejection(v1, true),
-            "t.json: format: \"farlab-trajectory/1\" cannot hold a \"farlab-scenario/2\" scenario (expected "
+            "t.json: format: is \"farlab-trajectory/1\", but its scenario has dynamics or no-fly cells (write "
             "\"farlab-trajectory/2\")");
 }
 
