@@ -11,7 +11,7 @@ endif()
 add_library(experiment STATIC ${FARLAB_EXPERIMENT_SOURCES})
 farlab_defaults(experiment)
 # The figures are data for render's results figure; the program that runs an experiment draws
-# them (FigurePainter), so this library makes no OpenGL context and links no OSMesa.
+# them through its FigurePainter, so this library needs only render's draw-list code.
 target_link_libraries(experiment PUBLIC sim planners render)
 if(FARLAB_MPI)
   # Only the C API is used (the C++ bindings are gone from MPI 3).

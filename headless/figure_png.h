@@ -1,10 +1,16 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
+
+#include "render/offscreen_renderer.h"
 
 #include "render/scene_figure.h"
 
 namespace farlab::headless {
+
+// An offscreen renderer of width x height; a fallback to ImGui's own font is warned about on stderr.
+std::unique_ptr<render::OffscreenRenderer> make_offscreen_renderer(int width, int height);
 
 // Draws a scene figure offscreen and writes it as a width x height PNG, atomically; a fallback
 // to ImGui's own font is warned about on stderr.

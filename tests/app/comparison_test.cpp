@@ -6,19 +6,12 @@
 
 #include "planners/registry.h"
 #include "sim/trajectory.h"
+#include "tests/app/scripted_planner.h"
 
 namespace farlab::app {
 namespace {
 
-std::shared_ptr<const Field> small_field() {
-  Scenario s;
-  s.name = "compare";
-  s.width = s.height = 5;
-  s.base = {0, 0};
-  s.pois = {{2, 2}, {4, 1}, {1, 4}};
-  s.fires = {{3, 2}};
-  return std::make_shared<const Field>(s);
-}
+using testing::small_field;
 
 RunResult row(std::string planner, std::string preset, double coverage, double safety, double energy) {
   RunResult r;
