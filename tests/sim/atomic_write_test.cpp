@@ -32,17 +32,20 @@ TEST(AtomicWrite, AWriterKilledAtRandomMomentsLeavesAWholeFile) {
   const auto file = dir.path() / "scenario.json";
   write_file_atomically(file, version(0));
   std::mt19937 random(17);  // the moments are seeded: the same on every run
+  // Where fsync is cheap (tmpfs) a kill often falls between two writes, so rounds go on until
+  // enough of them landed mid-write; every round must still leave a whole file.
   int killed_mid_write = 0;
-  for (int round = 0; round < 8; ++round) {
+  for (int round = 0; round < 200 && killed_mid_write < 4; ++round) {
     int started[2];
     ASSERT_EQ(::pipe(started), 0);
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       ::close(started[0]);
-      const std::string first = version(round + 1);
+      // Both versions are made before the start is signalled: the child's time goes to writing.
+      const std::string versions[2] = {version(round + 1), version(round + 2)};
       if (::write(started[1], "", 1) != 1) ::_exit(1);
-      for (int n = 1; n < 1000; ++n) write_file_atomically(file, n == 1 ? first : version(round + n));
+      for (int n = 0; n < 100000; ++n) write_file_atomically(file, versions[n % 2]);
       ::_exit(0);
     }
     // The moment counts from the writer's start, not from fork(), which a loaded machine can delay.
@@ -65,7 +68,7 @@ TEST(AtomicWrite, AWriterKilledAtRandomMomentsLeavesAWholeFile) {
     }
   }
   // Otherwise every kill fell between two writes and the test showed nothing.
-  EXPECT_GE(killed_mid_write, 4);
+  ASSERT_GE(killed_mid_write, 4);
 }
 
 }  // namespace
