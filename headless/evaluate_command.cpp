@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "headless/command.h"
+#include "sim/fire_realisation.h"
 #include "sim/json_writer.h"
 #include "sim/mean_std.h"
 #include "sim/trajectory_file.h"
@@ -21,10 +22,10 @@ struct EvaluateOptions {
 // seed + count): the mean and std of CR, lost, SR and EC, how robust the plan is to the fire.
 nlohmann::ordered_json realisations_json(const Trajectory& t, int count) {
   std::vector<double> coverage, lost, safety, energy;
-  Scenario other = t.scenario;
+  const Field field(t.scenario);
+  const std::uint64_t seed = t.scenario.dynamics->seed;
   for (int k = 1; k <= count; ++k) {
-    other.dynamics->seed = t.scenario.dynamics->seed + static_cast<std::uint64_t>(k);
-    const Metrics m = replay(Field(other), t.actions).metrics;
+    const Metrics m = replay(fire_realisation(field, seed + static_cast<std::uint64_t>(k)), t.actions).metrics;
     coverage.push_back(m.coverage);
     lost.push_back(m.lost);
     safety.push_back(m.safety);
@@ -32,7 +33,7 @@ nlohmann::ordered_json realisations_json(const Trajectory& t, int count) {
   }
   nlohmann::ordered_json j;
   j["count"] = count;
-  j["seeds"] = nlohmann::ordered_json::array({t.scenario.dynamics->seed + 1, other.dynamics->seed});
+  j["seeds"] = nlohmann::ordered_json::array({seed + 1, seed + static_cast<std::uint64_t>(count)});
   for (const auto& [name, values] : {std::pair<const char*, const std::vector<double>*>{"coverage", &coverage},
                                      {"lost", &lost},
                                      {"safety", &safety},
