@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/world.h"
+
 namespace farlab {
 
 int observation_size(const Field& field) { return kObservationPlanes * field.cell_count() + 1; }
@@ -11,16 +13,18 @@ void write_observation(const Field& field, const EpisodeState& state, std::span<
   std::fill(out.begin(), out.begin() + observation_size(field), 0.0f);
   const auto plane = [&](ObservationPlane p, int cell) -> float& { return out[static_cast<int>(p) * n + cell]; };
   for (int i = 0; i < n; ++i) {
-    if (field.kind(i) == CellKind::Fire) plane(ObservationPlane::Fire, i) = 1;
-    if (field.kind(i) == CellKind::Obstacle) plane(ObservationPlane::Obstacle, i) = 1;
+    if (burning(field, state, i)) plane(ObservationPlane::Fire, i) = 1;
+    // A no-fly cell is as closed to a flight as an obstacle, and a learner must see it to plan round it.
+    if (field.kind(i) == CellKind::Obstacle || field.kind(i) == CellKind::NoFly)
+      plane(ObservationPlane::Obstacle, i) = 1;
   }
   for (int k = 0; k < field.poi_count(); ++k) {
-    if (state.visited.contains(k)) continue;
-    const Poi& poi = field.pois()[k];
-    const ObservationPlane p = poi.risk == Risk::High       ? ObservationPlane::UnvisitedHigh
-                               : poi.risk == Risk::Moderate ? ObservationPlane::UnvisitedModerate
-                                                            : ObservationPlane::UnvisitedLow;
-    plane(p, field.index(poi.cell)) = 1;
+    if (!poi_waiting(state, k)) continue;
+    const Risk risk = field.dynamic() ? poi_risk(field, state, k) : field.pois()[k].risk;
+    const ObservationPlane p = risk == Risk::High       ? ObservationPlane::UnvisitedHigh
+                               : risk == Risk::Moderate ? ObservationPlane::UnvisitedModerate
+                                                        : ObservationPlane::UnvisitedLow;
+    plane(p, poi_cell(field, state, k)) = 1;
   }
   plane(ObservationPlane::Uav, state.cell) = 1;
   plane(ObservationPlane::Base, field.base_index()) = 1;
