@@ -11,6 +11,10 @@ EpisodeRecord greedy_episode(const Planner& planner) {
 
 std::vector<Action> greedy_actions(const Planner& planner) { return greedy_episode(planner).actions; }
 
+EpisodeRecord greedy_episode(const Planner& planner, const Field& world) {
+  return fly(world, [&](const EpisodeState& state) { return planner.act_in(world, state); });
+}
+
 CellOverlay inspect_actions(const Field& field, const EpisodeState& state,
                             const std::function<Action(const EpisodeState&)>& act) {
   CellOverlay out;

@@ -28,9 +28,11 @@ NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues
       best_return_(kNoReturn),
       one_obs_(1, observation_size(*field_)) {}
 
-Action NetworkPlanner::act(const EpisodeState& state) const {
-  nn::Matrix obs(1, observation_size(field()));
-  write_row(field(), obs, 0, state);
+Action NetworkPlanner::act(const EpisodeState& state) const { return act_in(field(), state); }
+
+Action NetworkPlanner::act_in(const Field& world, const EpisodeState& state) const {
+  nn::Matrix obs(1, observation_size(world));
+  write_row(world, obs, 0, state);
   nn::MlpWorkspace ws;
   return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(state.cell));
 }

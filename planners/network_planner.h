@@ -15,6 +15,8 @@ namespace farlab {
 class NetworkPlanner : public Planner {
  public:
   Action act(const EpisodeState& state) const override;
+  // Observes `world`'s fire.
+  Action act_in(const Field& world, const EpisodeState& state) const override;
   // Per free cell the acting network's greedy action and the value cell_values() gives.
   CellOverlay inspect(const EpisodeState& state) const override;
 

@@ -67,6 +67,13 @@ class Planner {
   virtual void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) = 0;
   // The greedy (no exploration) action in a state of this field.
   virtual Action act(const EpisodeState& state) const = 0;
+  // The greedy action in a state of `world`: this field with another realisation of its fire
+  // (fire_realisation), for flying a policy closed-loop on fires it never trained on. Planners
+  // that look at the fire override it to look at `world`'s; the default acts on the state alone.
+  virtual Action act_in(const Field& world, const EpisodeState& state) const {
+    static_cast<void>(world);
+    return act(state);
+  }
   // Values and greedy actions for drawing; empty vectors when the planner has none.
   virtual CellOverlay inspect(const EpisodeState& state) const = 0;
 
@@ -100,6 +107,8 @@ class Planner {
 EpisodeRecord greedy_episode(const Planner& planner);
 // Its actions.
 std::vector<Action> greedy_actions(const Planner& planner);
+// Its greedy episode flown closed-loop on `world`, another realisation of its field's fire.
+EpisodeRecord greedy_episode(const Planner& planner, const Field& world);
 
 // The inspection of a planner that knows actions but no values (routes, flights): per free cell
 // the action `act` takes with the UAV moved there and the same PoIs visited; values all NaN.
