@@ -75,7 +75,25 @@ ExperimentPlan make_plan(const ExperimentOptions& o, const PlannerRegistry& regi
     if (!used) throw std::invalid_argument(fmt::format("--budget {}=...: the experiment runs no {}", name, name));
   }
   std::tie(plan.first_seed, plan.last_seed) = parse_seeds(o.seeds);
+  plan.dynamics = o.dynamics;
+  if (o.fires != "one" && o.fires != "fresh" && o.fires != "both")
+    throw std::invalid_argument(fmt::format("--fires {}: expected one, fresh or both", o.fires));
+  if (o.fires != "one" && !o.dynamics)
+    throw std::invalid_argument(fmt::format("--fires {}: the fields' fire does not spread; add --dynamic", o.fires));
+  plan.on_one_fire = o.fires != "fresh";
+  plan.on_fresh_fires = o.fires != "one";
+  if (o.unseen < 0) throw std::invalid_argument(fmt::format("--unseen {}: must be 0 or more", o.unseen));
+  if (o.unseen > 0 && !o.dynamics)
+    throw std::invalid_argument(fmt::format("--unseen {}: the fields' fire does not spread; add --dynamic", o.unseen));
+  plan.unseen = o.unseen;
   return plan;
+}
+
+// "static" or the dynamics as the flags would give them, for a message.
+std::string describe_fire(const std::optional<Dynamics>& d) {
+  if (!d) return "a static";
+  return fmt::format("a spreading (every {}, p_burn {}, wind to {} at {} m/s{})", d->every, d->p_burn,
+                     wind_name(d->wind_to), d->wind_speed, d->flee ? ", flee" : "");
 }
 
 fs::path prepare_folder(const ExperimentOptions& o) {
@@ -141,6 +159,20 @@ std::unique_ptr<Prepared> prepare(const ExperimentOptions& o, const PlannerRegis
       throw std::invalid_argument(fmt::format(
           "--resume: {} ran {} with a budget of {}, this run asks for {}; give the same --budget, or another --out",
           results.string(), job.id.key(), describe_budget(before), describe_budget(job.budget)));
+    const auto same_fire = [](const std::optional<Dynamics>& a, const std::optional<Dynamics>& b) {
+      if (!a || !b) return a.has_value() == b.has_value();
+      Dynamics x = *a, y = *b;
+      x.seed = y.seed = 0;  // each job's own
+      return x == y;
+    };
+    if (!same_fire(it->second->dynamics, job.dynamics))
+      throw std::invalid_argument(fmt::format(
+          "--resume: {} ran {} with {} fire, this run asks for {}; give the same fire flags, or another --out",
+          results.string(), job.id.key(), describe_fire(it->second->dynamics), describe_fire(job.dynamics)));
+    if ((it->second->unseen ? it->second->unseen->count : 0) != job.unseen)
+      throw std::invalid_argument(
+          fmt::format("--resume: {} ran {} with another --unseen; give the same, or another --out", results.string(),
+                      job.id.key()));
     ++p->already_done;
   }
   p->pending = in_running_order(std::move(pending));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "experiment/report.h"
+#include "sim/dynamics.h"
 
 namespace farlab::experiment {
 
@@ -24,6 +25,10 @@ struct ExperimentOptions {
   int jobs = 0;                        // worker threads per process; 0: every core
   std::string out;                     // --out DIR
   bool resume = false;
+  // A dynamic experiment (SPEC section 7): every field's fire spreads so, the fire seed the job's.
+  std::optional<Dynamics> dynamics;
+  std::string fires = "one";  // --fires: train on the field's fire ("one"), a fresh one each episode, or "both"
+  int unseen = 0;             // --unseen N: fly each greedy policy on N realisations it never saw
   std::string program = "farlab-headless";  // with its version: written into every line and the manifest
   std::string command_line;
 };

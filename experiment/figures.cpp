@@ -33,7 +33,7 @@ std::vector<ResultFigure> result_figures(const Table4& table) {
     render::ResultRow row;
     row.group = r.preset.empty() ? "scenarios" : r.preset;
     row.configuration = configuration_label(r);
-    row.planner = several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.planner_preset) : r.planner;
+    row.planner = several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.preset_label()) : r.planner;
     row.coverage = r.coverage;
     row.safety = r.safety;
     row.energy = r.energy;

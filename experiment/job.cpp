@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "sim/file_error.h"
 #include "sim/generation.h"
 #include "sim/scenario_file.h"
 
@@ -13,14 +14,23 @@ std::string JobIdentity::key() const {
   const std::string field = preset.empty() ? scenario_file
                                            : fmt::format("{} {}-{}-{}", preset, configuration.pois, configuration.fires,
                                                          configuration.obstacles);
-  return fmt::format("{} seed {} {} ({})", field, seed, planner, planner_preset);
+  return fmt::format("{} seed {} {} ({}){}", field, seed, planner, planner_preset, fresh_fire ? " on fresh fires" : "");
 }
 
 Scenario job_scenario(const JobSpec& job) {
-  if (job.scenario) return *job.scenario;
-  const Preset* preset = find_preset(job.id.preset);
-  if (!preset) throw std::invalid_argument(fmt::format("unknown scenario preset {}", job.id.preset));
-  return generate_preset_scenario(*preset, job.id.configuration, job.id.seed);
+  Scenario s;
+  if (job.scenario) {
+    s = *job.scenario;
+  } else {
+    const Preset* preset = find_preset(job.id.preset);
+    if (!preset) throw std::invalid_argument(fmt::format("unknown scenario preset {}", job.id.preset));
+    s = generate_preset_scenario(*preset, job.id.configuration, job.id.seed);
+  }
+  if (job.dynamics) {
+    s.dynamics = job.dynamics;
+    s.dynamics->seed = job.id.seed;
+  }
+  return s;
 }
 
 nlohmann::ordered_json job_to_json(const JobSpec& job) {
@@ -38,6 +48,9 @@ nlohmann::ordered_json job_to_json(const JobSpec& job) {
   j["planner"] = id.planner;
   j["planner_preset"] = id.planner_preset;
   j["budget"] = {{"episodes", job.budget.episodes}, {"seconds", job.budget.seconds}};
+  j["fresh_fire"] = id.fresh_fire;
+  if (job.dynamics) j["dynamics"] = dynamics_to_json(*job.dynamics);
+  j["unseen"] = job.unseen;
   return j;
 }
 
@@ -57,7 +70,12 @@ JobSpec job_from_json(const nlohmann::json& j) {
     id.planner = j.at("planner").get<std::string>();
     id.planner_preset = j.at("planner_preset").get<std::string>();
     job.budget = {j.at("budget").at("episodes").get<int>(), j.at("budget").at("seconds").get<double>()};
+    id.fresh_fire = j.at("fresh_fire").get<bool>();
+    if (j.contains("dynamics")) job.dynamics = read_dynamics(JsonField(j.at("dynamics"), "job"));
+    job.unseen = j.at("unseen").get<int>();
     return job;
+  } catch (const FileError& e) {
+    throw std::invalid_argument(fmt::format("not a job: {}", e.what()));
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(fmt::format("not a job: {}", e.what()));
   }

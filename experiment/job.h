@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "planners/planner.h"
@@ -22,6 +23,7 @@ struct JobIdentity {
   std::uint64_t seed = 0;       // the field's seed (preset jobs) and always the planner's
   std::string planner;
   std::string planner_preset;  // always named, the default preset too
+  bool fresh_fire = false;     // trained on a fresh realisation of the fire every episode
 
   // One line naming the job, e.g. "forest8 16-8-4 seed 3 qlearning (tuned)".
   std::string key() const;
@@ -33,10 +35,14 @@ struct JobSpec {
   JobIdentity id;
   std::shared_ptr<const Scenario> scenario;  // scenario-file jobs: the file's scenario
   TrainingBudget budget;
+  // A dynamic experiment's fire (its seed is the job's), replacing the field's own; none: as drawn.
+  std::optional<Dynamics> dynamics;
+  int unseen = 0;  // the greedy policy is also flown on this many realisations it never saw
 };
 
 // The job's field: generated from (preset, configuration, seed) as `generate --preset P --pois N
-// --seed S` draws it, or the scenario file's.
+// --seed S --fire-seed S` draws it with the job's dynamics, or the scenario file's (its fire
+// replaced by the job's dynamics, if any, with the job's seed).
 Scenario job_scenario(const JobSpec& job);
 
 // The job as plain JSON (the scenario embedded), to send to another process, and back; the

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "experiment/budget.h"
+#include "sim/scenario_file.h"
 
 namespace farlab::experiment {
 
@@ -75,6 +76,13 @@ ordered_json experiment_manifest(const ManifestFacts& f, const nlohmann::ordered
                 {"rule",
                  "seed s draws the preset field as `farlab-headless generate --preset P --pois N --seed s`; the "
                  "planner is seeded with s too (scenario files: s is the planner's seed only)"}};
+  if (plan.dynamics) {
+    ordered_json fire = dynamics_to_json(*plan.dynamics);
+    fire["seed"] = "the job's seed s";
+    m["dynamics"] = std::move(fire);
+    m["fires"] = plan.on_one_fire && plan.on_fresh_fires ? "both" : plan.on_fresh_fires ? "fresh" : "one";
+    m["unseen"] = {{"count", plan.unseen}, {"rule", "fire seeds s + 1 ... s + count, flown closed-loop"}};
+  }
 
   ordered_json planners = ordered_json::array();
   for (const PlannerSetting& p : f.planners)

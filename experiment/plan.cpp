@@ -21,16 +21,21 @@ std::vector<JobSpec> plan_jobs(const ExperimentPlan& plan) {
   std::vector<JobSpec> jobs;
   const auto add = [&](JobIdentity field, std::shared_ptr<const Scenario> scenario) {
     for (std::uint64_t seed = plan.first_seed; seed <= plan.last_seed; ++seed)
-      for (const PlannerChoice& p : plan.planners) {
-        JobSpec job;
-        job.id = field;
-        job.id.seed = seed;
-        job.id.planner = p.planner;
-        job.id.planner_preset = p.preset;
-        job.scenario = scenario;
-        job.budget = plan.budgets.of(p.planner, p.preset);
-        jobs.push_back(std::move(job));
-      }
+      for (const PlannerChoice& p : plan.planners)
+        for (bool fresh : {false, true}) {
+          if (fresh ? !(plan.on_fresh_fires && p.has_fresh_fire) : !plan.on_one_fire && p.has_fresh_fire) continue;
+          JobSpec job;
+          job.id = field;
+          job.id.seed = seed;
+          job.id.planner = p.planner;
+          job.id.planner_preset = p.preset;
+          job.id.fresh_fire = fresh;
+          job.scenario = scenario;
+          job.budget = plan.budgets.of(p.planner, p.preset);
+          job.dynamics = plan.dynamics;
+          job.unseen = plan.unseen;
+          jobs.push_back(std::move(job));
+        }
   };
   for (const Preset* preset : plan.presets)
     for (const Configuration& c : plan.configurations(*preset)) {
@@ -110,6 +115,7 @@ std::vector<PlannerChoice> choose_planners(const PlannerRegistry& registry, cons
       }
     if (!any) out.push_back({name, registry.find(name)->presets.front().name});
   }
+  for (PlannerChoice& c : out) c.has_fresh_fire = registry.at(c.planner).values(c.preset).has("fresh_fire");
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,10 @@ namespace farlab::experiment {
 struct PlannerChoice {
   std::string planner;
   std::string preset;
-  friend bool operator==(const PlannerChoice&, const PlannerChoice&) = default;
+  bool has_fresh_fire = false;  // the preset has a fresh_fire parameter: it can train on many fires
+  friend bool operator==(const PlannerChoice& a, const PlannerChoice& b) {
+    return a.planner == b.planner && a.preset == b.preset;
+  }
 };
 
 // A user's scenario file, read.
@@ -34,6 +38,12 @@ struct ExperimentPlan {
   BudgetTable budgets;
   std::uint64_t first_seed = 1;
   std::uint64_t last_seed = 50;
+  // A dynamic experiment: every field's fire spreads so (the job's seed is the fire's), and each
+  // planner trains on the field's realisation, on a fresh one every episode, or both (--fires).
+  std::optional<Dynamics> dynamics;
+  bool on_one_fire = true;
+  bool on_fresh_fires = false;
+  int unseen = 0;  // realisations each greedy policy is flown on after training
 
   // The configurations of a preset the plan runs.
   std::vector<Configuration> configurations(const Preset& preset) const;

@@ -23,6 +23,10 @@ ReportOutcome write_report(const std::filesystem::path& folder, const PlannerReg
   out.files.push_back(folder / "table4.md");
   write_file_atomically(folder / "table4.csv", table4_csv(out.table));
   out.files.push_back(folder / "table4.csv");
+  if (const std::string dynamic = dynamic_markdown(out.table); !dynamic.empty()) {
+    write_file_atomically(folder / "dynamic.md", dynamic);
+    out.files.push_back(folder / "dynamic.md");
+  }
   if (paint)
     for (const ResultFigure& figure : result_figures(out.table)) {
       paint(folder / figure.file, figure);

@@ -18,10 +18,9 @@ struct ReportOutcome {
 };
 
 // Reads FOLDER/results.jsonl, without changing it (an experiment may be appending to it), and
-// writes FOLDER/table4.md, table4.csv and, through `paint` (none: no figures), the figures
-// (fig7.png, fig8.png, fig9.png for the presets present; scenarios.png for scenario files), each
-// atomically. Throws std::invalid_argument when there is no results.jsonl or no finished job in it,
-// FileError for a bad line.
+// writes FOLDER/table4.md, table4.csv, dynamic.md (on spreading fire) and, through `paint` (none: no figures), the
+// figures (fig7.png, fig8.png, fig9.png for the presets present; scenarios.png for scenario files), each atomically.
+// Throws std::invalid_argument when there is no results.jsonl or no finished job in it, FileError for a bad line.
 ReportOutcome write_report(const std::filesystem::path& folder, const PlannerRegistry& registry,
                            const FigurePainter& paint);
 

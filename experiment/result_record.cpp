@@ -6,6 +6,7 @@
 
 #include "sim/file_error.h"
 #include "sim/json_reader.h"
+#include "sim/scenario_file.h"
 #include "sim/trajectory_file.h"
 
 namespace farlab::experiment {
@@ -14,11 +15,12 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::string_view, 24> kKnownKeys = {
-    "format",     "program",        "preset", "configuration", "scenario_file", "scenario",         "seed",
-    "planner",    "planner_preset", "budget", "coverage",      "safety",        "energy",           "steps",
-    "collisions", "returned",       "reward", "reward_parts",  "rescue_step",   "episodes_trained", "train_seconds",
-    "host",       "rank",           "summary"};
+constexpr std::array<std::string_view, 30> kKnownKeys = {
+    "format",     "program",        "preset",  "configuration", "scenario_file", "scenario",         "seed",
+    "planner",    "planner_preset", "budget",  "coverage",      "safety",        "energy",           "steps",
+    "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",   "episodes_trained", "train_seconds",
+    "host",       "rank",           "summary", "lost",          "visited",       "dynamics",         "fresh_fire",
+    "start_risk", "unseen"};
 
 bool known_key(std::string_view key) {
   for (std::string_view k : kKnownKeys)
@@ -31,6 +33,30 @@ std::uint64_t read_seed(const JsonField& f) {
   if (j.is_number_unsigned()) return j.get<std::uint64_t>();
   if (j.is_number_integer() && j.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(j.get<std::int64_t>());
   f.fail("must be a whole number, 0 or more, got " + describe_json(j));
+}
+
+ordered_json mean_std_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+
+MeanStd read_mean_std(const JsonField& f) { return {f.member("mean").as_number(), f.member("std").as_number()}; }
+
+ordered_json unseen_json(const UnseenFlights& u) {
+  return {{"count", u.count},
+          {"coverage", mean_std_json(u.coverage)},
+          {"lost", mean_std_json(u.lost)},
+          {"safety", mean_std_json(u.safety)},
+          {"energy", mean_std_json(u.energy)},
+          {"returned", u.returned}};
+}
+
+UnseenFlights read_unseen(const JsonField& f) {
+  UnseenFlights u;
+  u.count = f.member("count").as_int();
+  u.coverage = read_mean_std(f.member("coverage"));
+  u.lost = read_mean_std(f.member("lost"));
+  u.safety = read_mean_std(f.member("safety"));
+  u.energy = read_mean_std(f.member("energy"));
+  u.returned = f.member("returned").as_int();
+  return u;
 }
 
 }  // namespace
@@ -52,8 +78,20 @@ std::string result_line(const ResultRecord& r) {
   j["planner"] = r.id.planner;
   j["planner_preset"] = r.id.planner_preset;
   j["budget"] = {{"episodes", r.budget.episodes}, {"seconds", r.budget.seconds}};
-  const ordered_json metrics = metrics_to_json(r.metrics, true);
+  const bool dynamic = r.dynamics.has_value();
+  const ordered_json metrics = metrics_to_json(r.metrics, true, dynamic);
   for (const auto& [key, value] : metrics.items()) j[key] = value;
+  if (dynamic) {
+    j["dynamics"] = dynamics_to_json(*r.dynamics);
+    ordered_json start = ordered_json::object();
+    for (Risk k : kAllRisks) {
+      const StartRiskOutcome& o = r.start_risk[static_cast<int>(k)];
+      start[std::string(risk_name(k))] = {{"pois", o.pois}, {"rescued", o.rescued}, {"lost", o.lost}};
+    }
+    j["start_risk"] = std::move(start);
+  }
+  if (r.id.fresh_fire) j["fresh_fire"] = true;
+  if (r.unseen) j["unseen"] = unseen_json(*r.unseen);
   j["episodes_trained"] = r.episodes_trained;
   j["train_seconds"] = r.train_seconds;
   j["host"] = r.host;
@@ -100,6 +138,18 @@ ResultRecord record_from_json(const nlohmann::json& line, std::string_view sourc
   if (const auto seconds = f.optional_member("train_seconds")) r.train_seconds = seconds->as_number();
   if (const auto host = f.optional_member("host")) r.host = host->as_string();
   if (const auto rank = f.optional_member("rank")) r.rank = rank->as_int();
+  if (const auto lost = f.optional_member("lost")) m.lost = lost->as_int();
+  if (const auto visited = f.optional_member("visited"))
+    for (Risk k : kAllRisks) m.visited[static_cast<int>(k)] = visited->member(risk_name(k)).as_int();
+  if (const auto dynamics = f.optional_member("dynamics")) r.dynamics = read_dynamics(*dynamics);
+  if (const auto start = f.optional_member("start_risk"))
+    for (Risk k : kAllRisks) {
+      const JsonField c = start->member(risk_name(k));
+      r.start_risk[static_cast<int>(k)] = {c.member("pois").as_int(), c.member("rescued").as_int(),
+                                           c.member("lost").as_int()};
+    }
+  if (const auto fresh = f.optional_member("fresh_fire")) r.id.fresh_fire = fresh->as_bool();
+  if (const auto unseen = f.optional_member("unseen")) r.unseen = read_unseen(*unseen);
   for (const auto& [key, value] : line.items())
     if (!known_key(key)) r.summary[key] = value;
   if (const auto nested = line.find("summary"); nested != line.end() && nested->is_object())

@@ -2,15 +2,35 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "experiment/job.h"
+#include "sim/dynamics.h"
+#include "sim/mean_std.h"
 #include "sim/metrics.h"
 
 namespace farlab::experiment {
 
 inline constexpr std::string_view kResultFormat = "farlab-result/1";
+
+// On a dynamic field: what became of the PoIs of one risk class, the class they had at the start.
+struct StartRiskOutcome {
+  int pois = 0;
+  int rescued = 0;
+  int lost = 0;
+  friend bool operator==(const StartRiskOutcome&, const StartRiskOutcome&) = default;
+};
+
+// The greedy policy flown closed-loop on realisations of the fire it never trained on (the
+// field's fire seed + 1 ... + count): the mean and std of its metrics there.
+struct UnseenFlights {
+  int count = 0;
+  MeanStd coverage, lost, safety, energy;
+  int returned = 0;  // flights that landed on the base
+};
 
 // One finished job, as a line of results.jsonl holds it.
 struct ResultRecord {
@@ -25,13 +45,19 @@ struct ResultRecord {
   int rank = 0;
   // What the planner reports beside its metrics (Planner::summary), e.g. {"exact": true} for the oracle.
   nlohmann::json summary = nlohmann::json::object();
+  // A dynamic field's fire (its seed the job's), each start class's PoIs, and the unseen flights.
+  std::optional<Dynamics> dynamics;
+  std::array<StartRiskOutcome, kRiskCount> start_risk{};
+  std::optional<UnseenFlights> unseen;
 };
 
 // The record as one line of results.jsonl: a JSON object on one line, then '\n'. Keys: format,
 // program, preset and configuration (or scenario_file), scenario, seed, planner, planner_preset,
 // budget, SPEC's metrics under their names (coverage, safety, energy, steps, collisions, returned,
 // reward, reward_parts, rescue_step {HR, MR, LR}), episodes_trained, train_seconds, host, rank,
-// and the planner's summary members (exact).
+// and the planner's summary members (exact). On a dynamic field also lost, visited {HR, MR, LR}
+// (the class at the visit), dynamics, start_risk {HR: {pois, rescued, lost}, ...}, fresh_fire (when
+// true) and unseen {count, coverage, lost, safety, energy as {mean, std}, returned} (when flown).
 std::string result_line(const ResultRecord& record);
 
 // Reads a line's object back; throws FileError naming `source` and the field.

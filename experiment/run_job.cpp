@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <memory>
+#include <vector>
 
+#include "sim/fire_realisation.h"
 #include "sim/trajectory.h"
 
 namespace farlab::experiment {
@@ -13,18 +15,57 @@ PlannerValues job_values(const PlannerRegistry& registry, std::string_view plann
   return values;
 }
 
+namespace {
+
+std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const EpisodeState& end) {
+  std::array<StartRiskOutcome, kRiskCount> out{};
+  for (int k = 0; k < field.poi_count(); ++k) {
+    StartRiskOutcome& o = out[static_cast<int>(field.pois()[k].risk)];
+    ++o.pois;
+    if (end.visited.contains(k)) ++o.rescued;
+    if (end.lost.contains(k)) ++o.lost;
+  }
+  return out;
+}
+
+// The seeds evaluate --realisations flies: the field's fire seed + 1 ... + count.
+UnseenFlights fly_unseen(const Planner& planner, int count) {
+  const Field& field = planner.field();
+  std::vector<double> coverage, lost, safety, energy;
+  UnseenFlights u;
+  u.count = count;
+  for (int k = 1; k <= count; ++k) {
+    const Field world = fire_realisation(field, field.scenario().dynamics->seed + static_cast<std::uint64_t>(k));
+    const Metrics m = greedy_episode(planner, world).metrics;
+    coverage.push_back(m.coverage);
+    lost.push_back(m.lost);
+    safety.push_back(m.safety);
+    energy.push_back(m.energy);
+    u.returned += m.returned ? 1 : 0;
+  }
+  u.coverage = mean_std(coverage);
+  u.lost = mean_std(lost);
+  u.safety = mean_std(safety);
+  u.energy = mean_std(energy);
+  return u;
+}
+
+}  // namespace
+
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
                                     std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
-  const std::unique_ptr<Planner> planner =
-      registry.make(field, job_values(registry, job.id.planner, job.id.planner_preset), job.id.seed);
+  PlannerValues values = job_values(registry, job.id.planner, job.id.planner_preset);
+  if (job.id.fresh_fire) values.set("fresh_fire", ParameterValue(true));
+  const std::unique_ptr<Planner> planner = registry.make(field, std::move(values), job.id.seed);
 
   const auto start = std::chrono::steady_clock::now();
   planner->train(job.budget, {}, stop);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (stop.stop_requested()) return std::nullopt;
 
-  const Trajectory flown = make_trajectory(*field, std::string(planner->name()), greedy_episode(*planner));
+  const EpisodeRecord episode = greedy_episode(*planner);
+  const Trajectory flown = make_trajectory(*field, std::string(planner->name()), episode);
   ResultRecord r;
   r.id = job.id;
   r.program = program;
@@ -34,6 +75,11 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   r.episodes_trained = static_cast<long>(planner->records().size());
   r.train_seconds = seconds;
   r.summary = planner->summary();
+  if (field->dynamic()) {
+    r.dynamics = field->scenario().dynamics;
+    r.start_risk = start_risk(*field, episode.final_state);
+    if (job.unseen > 0) r.unseen = fly_unseen(*planner, job.unseen);
+  }
   return r;
 }
 

@@ -16,7 +16,8 @@ namespace farlab::experiment {
 PlannerValues job_values(const PlannerRegistry& registry, std::string_view planner, std::string_view preset);
 
 // Runs one job: builds its field, makes its planner with job_values() seeded with the job's seed,
-// trains it within the budget, and flies one greedy episode. The same
+// trains it within the budget, and flies one greedy episode (and, on a dynamic field, job.unseen
+// more on other realisations of the fire: greedy_episode(planner, world)). The same
 // job gives the same record on every run, but for train_seconds. Nothing when `stop` was requested:
 // a planner cut short is not the job's result.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <tuple>
@@ -20,8 +21,10 @@ struct RowKey {
   std::string planner;
   int preset_rank;
   std::string planner_preset;
+  bool fresh_fire;
   auto tie() const {
-    return std::tie(group_rank, group, pois, fires, obstacles, planner_rank, planner, preset_rank, planner_preset);
+    return std::tie(group_rank, group, pois, fires, obstacles, planner_rank, planner, preset_rank, planner_preset,
+                    fresh_fire);
   }
   bool operator<(const RowKey& o) const { return tie() < o.tie(); }
 };
@@ -41,6 +44,7 @@ RowKey row_key(const ResultRecord& r, const PlannerRegistry& registry) {
   k.planner = r.id.planner;
   k.preset_rank = 1 << 20;
   k.planner_preset = r.id.planner_preset;
+  k.fresh_fire = r.id.fresh_fire;
   for (std::size_t i = 0; i < planners.size(); ++i) {
     if (planners[i].name != r.id.planner) continue;
     k.planner_rank = static_cast<int>(i);
@@ -59,7 +63,87 @@ std::string display_preset(const std::string& preset) {
   return fmt::format("Forest {} ({}x{})", p->side, p->side, p->side);
 }
 
+// A row's environment and configuration as the tables write them: "Forest 8 (8x8)", "16, 8, 4".
+std::string group_text(const Table4Row& r) { return r.preset.empty() ? r.scenario_file : display_preset(r.preset); }
+std::string configuration_text(const Table4Row& r) {
+  return r.configuration
+             ? fmt::format("{}, {}, {}", r.configuration->pois, r.configuration->fires, r.configuration->obstacles)
+             : "";
+}
+
 std::string cell(const MeanStd& m) { return fmt::format("{:.3f} ± {:.3f}", m.mean, m.std); }
+std::string count_cell(const MeanStd& m) { return fmt::format("{:.2f} ± {:.2f}", m.mean, m.std); }
+
+// Every flight of the seeds' unseen flights, pooled exactly from each seed's count, mean and std.
+MeanStd pooled(const std::vector<const ResultRecord*>& runs, MeanStd UnseenFlights::*metric) {
+  double n = 0, sum = 0;
+  for (const ResultRecord* r : runs) {
+    n += r->unseen->count;
+    sum += r->unseen->count * ((*r->unseen).*metric).mean;
+  }
+  const double mean = sum / n;
+  double squares = 0;
+  for (const ResultRecord* r : runs) {
+    const MeanStd& m = (*r->unseen).*metric;
+    squares += (r->unseen->count - 1) * m.std * m.std + r->unseen->count * (m.mean - mean) * (m.mean - mean);
+  }
+  return {mean, n > 1 ? std::sqrt(squares / (n - 1)) : 0.0};
+}
+
+DynamicColumns dynamic_columns(const std::vector<const ResultRecord*>& runs) {
+  DynamicColumns d;
+  d.dynamics = *runs.front()->dynamics;
+  d.dynamics.seed = 0;
+  std::vector<double> rescued, lost;
+  std::array<std::vector<double>, kRiskCount> rescued_by, lost_by;
+  for (const ResultRecord* r : runs) {
+    int visited = 0;
+    for (int v : r->metrics.visited) visited += v;
+    rescued.push_back(visited);
+    lost.push_back(r->metrics.lost);
+    d.rescued_by_seed.emplace_back(r->id.seed, visited);
+    for (int k = 0; k < kRiskCount; ++k) {
+      d.pois_by_start[k] += r->start_risk[k].pois / static_cast<double>(runs.size());
+      rescued_by[k].push_back(r->start_risk[k].rescued);
+      lost_by[k].push_back(r->start_risk[k].lost);
+    }
+  }
+  d.rescued = mean_std(rescued);
+  d.lost = mean_std(lost);
+  for (int k = 0; k < kRiskCount; ++k) {
+    d.rescued_by_start[k] = mean_std(rescued_by[k]);
+    d.lost_by_start[k] = mean_std(lost_by[k]);
+  }
+  if (std::all_of(runs.begin(), runs.end(), [](const ResultRecord* r) { return r->unseen.has_value(); })) {
+    UnseenColumns u;
+    for (const ResultRecord* r : runs) {
+      u.flights += r->unseen->count;
+      u.returned += r->unseen->returned;
+    }
+    u.coverage = pooled(runs, &UnseenFlights::coverage);
+    u.lost = pooled(runs, &UnseenFlights::lost);
+    u.safety = pooled(runs, &UnseenFlights::safety);
+    u.energy = pooled(runs, &UnseenFlights::energy);
+    d.unseen = u;
+  }
+  return d;
+}
+
+// Each row's gap to the oracle row of its field, seed by seed.
+void add_oracle_gaps(Table4& table) {
+  for (Table4Row& row : table.rows) {
+    if (!row.dynamic || row.planner == "oracle") continue;
+    const auto oracle = std::find_if(table.rows.begin(), table.rows.end(), [&](const Table4Row& o) {
+      return o.planner == "oracle" && o.dynamic && o.group() == row.group() && o.configuration == row.configuration;
+    });
+    if (oracle == table.rows.end()) continue;
+    std::vector<double> gaps;
+    for (const auto& [seed, rescued] : row.dynamic->rescued_by_seed)
+      for (const auto& [oracle_seed, oracle_rescued] : oracle->dynamic->rescued_by_seed)
+        if (seed == oracle_seed) gaps.push_back(oracle_rescued - rescued);
+    if (!gaps.empty()) row.dynamic->oracle_gap = mean_std(gaps);
+  }
+}
 
 }  // namespace
 
@@ -89,6 +173,7 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     row.scenario_file = id.scenario_file;
     row.planner = id.planner;
     row.planner_preset = id.planner_preset;
+    row.fresh_fire = id.fresh_fire;
     row.seeds = static_cast<int>(s.runs.size());
     std::vector<double> energy, safety, coverage;
     for (const ResultRecord* r : s.runs) {
@@ -102,15 +187,18 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     row.safety = mean_std(safety);
     row.coverage = mean_std(coverage);
     if (row.planner == "qlearning" && row.configuration) row.paper = paper_table4(row.preset, *row.configuration);
+    if (std::all_of(s.runs.begin(), s.runs.end(), [](const ResultRecord* r) { return r->dynamics.has_value(); }))
+      row.dynamic = dynamic_columns(s.runs);
     table.rows.push_back(std::move(row));
   }
+  add_oracle_gaps(table);
   return table;
 }
 
 bool several_presets(const Table4& table, const std::string& planner) {
   std::set<std::string> presets;
   for (const Table4Row& r : table.rows)
-    if (r.planner == planner) presets.insert(r.planner_preset);
+    if (r.planner == planner) presets.insert(r.preset_label());
   return presets.size() > 1;
 }
 
@@ -131,10 +219,8 @@ std::string table4_markdown(const Table4& table) {
   std::string last_group, last_configuration;
   for (const Table4Row& r : table.rows) {
     // As in the paper, a block names its environment and configuration once.
-    const std::string group = r.preset.empty() ? r.scenario_file : display_preset(r.preset);
-    const std::string configuration = r.configuration ? fmt::format("{}, {}, {}", r.configuration->pois,
-                                                                    r.configuration->fires, r.configuration->obstacles)
-                                                      : "";
+    const std::string group = group_text(r);
+    const std::string configuration = configuration_text(r);
     const bool new_group = group != last_group;
     const bool new_block = new_group || configuration != last_configuration;
     std::string note;
@@ -142,7 +228,7 @@ std::string table4_markdown(const Table4& table) {
     if (r.exact) note += fmt::format("{}exact {} of {}", note.empty() ? "" : "; ", *r.exact, r.seeds);
     const auto paper = [&](double PaperRow::*m) { return r.paper ? fmt::format("{:.2f}", (*r.paper).*m) : ""; };
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", new_group ? group : "",
-                       new_block ? configuration : "", r.planner, r.planner_preset, r.seeds, cell(r.energy),
+                       new_block ? configuration : "", r.planner, r.preset_label(), r.seeds, cell(r.energy),
                        cell(r.safety), cell(r.coverage), r.returned, paper(&PaperRow::energy), paper(&PaperRow::safety),
                        paper(&PaperRow::coverage), note);
     last_group = group;
@@ -151,10 +237,76 @@ std::string table4_markdown(const Table4& table) {
   return out;
 }
 
+std::string dynamic_markdown(const Table4& table) {
+  const auto first = std::find_if(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.dynamic; });
+  if (first == table.rows.end()) return "";
+  const Dynamics& d = first->dynamic->dynamics;
+  std::string out = fmt::format(
+      "# Table IV on spreading fire\n\n"
+      "The fire spreads every {} steps with p_burn {}, the wind blowing to {} at {} m/s{}; each field's fire seed is "
+      "its job's seed. Each cell is the mean ± the standard deviation over the seeds of one greedy flight after "
+      "training. Rescued and lost count PoIs; HR, MR and LR group the PoIs by the class they had at the start "
+      "(rescued / lost, of the mean number there were). The gap is the clairvoyant oracle's rescued minus the "
+      "row's, seed by seed: what knowing the fire's future is worth.\n\n",
+      d.every, d.p_burn, wind_name(d.wind_to), d.wind_speed, d.flee ? ", PoIs fleeing the fire" : "");
+  out +=
+      "| Environment | PoI, fires, obstacles | planner | preset | seeds | rescued | lost | CR | SR | EC | HR | MR | LR "
+      "| gap to oracle |\n"
+      "|---|---|---|---|---:|---|---|---|---|---|---|---|---|---|\n";
+  std::string last_block;
+  bool any_unseen = false;
+  for (const Table4Row& r : table.rows) {
+    if (!r.dynamic) continue;
+    const DynamicColumns& c = *r.dynamic;
+    any_unseen = any_unseen || c.unseen.has_value();
+    const std::string group = group_text(r);
+    const std::string configuration = configuration_text(r);
+    const bool new_block = group + configuration != last_block;
+    last_block = group + configuration;
+    const auto by_class = [&](Risk k) {
+      const int i = static_cast<int>(k);
+      return fmt::format("{:.1f} / {:.1f} of {:.1f}", c.rescued_by_start[i].mean, c.lost_by_start[i].mean,
+                         c.pois_by_start[i]);
+    };
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                       new_block ? group : "", new_block ? configuration : "", r.planner, r.preset_label(), r.seeds,
+                       count_cell(c.rescued), count_cell(c.lost), cell(r.coverage), cell(r.safety), cell(r.energy),
+                       by_class(Risk::High), by_class(Risk::Moderate), by_class(Risk::Low),
+                       r.planner == "oracle" ? "ceiling"
+                       : c.oracle_gap        ? count_cell(*c.oracle_gap)
+                                             : "");
+  }
+  if (!any_unseen) return out;
+  out +=
+      "\n## Robustness: the policies on fires they never saw\n\n"
+      "Each trained policy flown closed-loop on other realisations of its field's fire (fire seeds s + 1, s + 2, "
+      "...), none of which it trained on; mean ± std over every such flight of every seed. \"own\" is the flight on "
+      "the fire it trained on (or planned for).\n\n"
+      "| Environment | PoI, fires, obstacles | planner | preset | flights | CR own | CR unseen | lost unseen | SR "
+      "unseen | EC unseen | landed unseen |\n"
+      "|---|---|---|---|---:|---|---|---|---|---|---:|\n";
+  last_block.clear();
+  for (const Table4Row& r : table.rows) {
+    if (!r.dynamic || !r.dynamic->unseen) continue;
+    const UnseenColumns& u = *r.dynamic->unseen;
+    const std::string group = group_text(r);
+    const std::string configuration = configuration_text(r);
+    const bool new_block = group + configuration != last_block;
+    last_block = group + configuration;
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f} % |\n", new_block ? group : "",
+                       new_block ? configuration : "", r.planner, r.preset_label(), u.flights, cell(r.coverage),
+                       cell(u.coverage), count_cell(u.lost), cell(u.safety), cell(u.energy),
+                       100.0 * u.returned / std::max(1, u.flights));
+  }
+  return out;
+}
+
 std::string table4_csv(const Table4& table) {
   std::string out =
       "preset,pois,fires,obstacles,scenario_file,planner,planner_preset,seeds,energy_mean,energy_std,safety_mean,"
-      "safety_std,coverage_mean,coverage_std,returned,exact,paper_energy,paper_safety,paper_coverage\n";
+      "safety_std,coverage_mean,coverage_std,returned,exact,paper_energy,paper_safety,paper_coverage,fresh_fire,"
+      "rescued_mean,rescued_std,lost_mean,lost_std,oracle_gap_mean,oracle_gap_std,unseen_flights,"
+      "unseen_coverage_mean,unseen_coverage_std,unseen_lost_mean,unseen_lost_std\n";
   const auto quoted = [](const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string q = "\"";
@@ -166,12 +318,22 @@ std::string table4_csv(const Table4& table) {
       return r.configuration ? fmt::format("{}", (*r.configuration).*m) : "";
     };
     const auto paper = [&](double PaperRow::*m) { return r.paper ? fmt::format("{}", (*r.paper).*m) : ""; };
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(r.preset),
+    // The dynamic columns are empty on a static row.
+    std::string dynamic = r.fresh_fire ? "true" : "false";
+    const auto pair = [](const std::optional<MeanStd>& m) {
+      return m ? fmt::format(",{},{}", m->mean, m->std) : std::string(",,");
+    };
+    const DynamicColumns* c = r.dynamic ? &*r.dynamic : nullptr;
+    const UnseenColumns* u = c && c->unseen ? &*c->unseen : nullptr;
+    dynamic += pair(c ? std::optional(c->rescued) : std::nullopt) + pair(c ? std::optional(c->lost) : std::nullopt) +
+               pair(c ? c->oracle_gap : std::nullopt) + (u ? fmt::format(",{}", u->flights) : ",") +
+               pair(u ? std::optional(u->coverage) : std::nullopt) + pair(u ? std::optional(u->lost) : std::nullopt);
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(r.preset),
                        count(&Configuration::pois), count(&Configuration::fires), count(&Configuration::obstacles),
                        quoted(r.scenario_file), quoted(r.planner), quoted(r.planner_preset), r.seeds, r.energy.mean,
                        r.energy.std, r.safety.mean, r.safety.std, r.coverage.mean, r.coverage.std, r.returned,
                        r.exact ? fmt::format("{}", *r.exact) : "", paper(&PaperRow::energy), paper(&PaperRow::safety),
-                       paper(&PaperRow::coverage));
+                       paper(&PaperRow::coverage), dynamic);
   }
   return out;
 }

@@ -1,8 +1,11 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "experiment/paper_table4.h"
@@ -12,6 +15,26 @@
 
 namespace farlab::experiment {
 
+// The greedy policies of a row flown on realisations they never saw: every flight of every seed.
+struct UnseenColumns {
+  int flights = 0;
+  MeanStd coverage, lost, safety, energy;  // over all the flights
+  int returned = 0;
+};
+
+// A row on spreading fire (SPEC section 7): PoIs per flight, means over the seeds.
+struct DynamicColumns {
+  Dynamics dynamics;  // the row's fire; its seed is each job's
+  MeanStd rescued, lost;
+  // By the class a PoI had at the start: how many there were, were rescued and were lost.
+  std::array<double, kRiskCount> pois_by_start{};
+  std::array<MeanStd, kRiskCount> rescued_by_start, lost_by_start;
+  // The oracle's rescued minus this row's, paired by seed (the seeds both ran); none without an oracle row.
+  std::optional<MeanStd> oracle_gap;
+  std::optional<UnseenColumns> unseen;  // when the experiment flew them (--unseen)
+  std::vector<std::pair<std::uint64_t, int>> rescued_by_seed;
+};
+
 // One row of Table IV: a planner (with one preset) on one configuration, over its seeds.
 struct Table4Row {
   std::string preset;                          // the scenario preset; empty for a scenario file
@@ -19,11 +42,16 @@ struct Table4Row {
   std::string scenario_file;                   // scenario-file rows
   std::string planner;
   std::string planner_preset;
+  bool fresh_fire = false;  // trained on a fresh fire every episode
   int seeds = 0;
-  MeanStd energy, safety, coverage;  // EC, SR, CR
-  int returned = 0;                  // seeds whose UAV landed back on the base
-  std::optional<int> exact;          // seeds whose route was proven best, for a planner that says (the oracle)
-  std::optional<PaperRow> paper;     // the paper's Table IV, beside the qlearning rows
+  MeanStd energy, safety, coverage;       // EC, SR, CR
+  int returned = 0;                       // seeds whose UAV landed back on the base
+  std::optional<int> exact;               // seeds whose route was proven best, for a planner that says (the oracle)
+  std::optional<PaperRow> paper;          // the paper's Table IV, beside the qlearning rows
+  std::optional<DynamicColumns> dynamic;  // the row's fields spread their fire
+
+  // The preset as the tables name it: "tuned", or "tuned, fresh fires".
+  std::string preset_label() const { return fresh_fire ? planner_preset + ", fresh fires" : planner_preset; }
 
   // The row's field: "forest8" or the scenario file.
   const std::string& group() const { return preset.empty() ? scenario_file : preset; }
@@ -47,6 +75,11 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
 std::string table4_markdown(const Table4& table);
 // The same rows as CSV, numbers in full precision, one header line.
 std::string table4_csv(const Table4& table);
+
+// The dynamic rows as Markdown: PoIs rescued and lost (by the class they had at the start), CR,
+// SR, EC, and the gap to the clairvoyant oracle; then, where flown, the robustness table (the
+// policies on unseen fires). Empty when no row is dynamic.
+std::string dynamic_markdown(const Table4& table);
 
 // Whether the table shows several presets of this planner (then rows and bars name the preset).
 bool several_presets(const Table4& table, const std::string& planner);

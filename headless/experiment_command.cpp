@@ -8,6 +8,7 @@
 
 #include "experiment/experiment.h"
 #include "headless/command.h"
+#include "headless/dynamics_flags.h"
 #include "headless/job_progress.h"
 #include "headless/result_figure_png.h"
 
@@ -17,6 +18,7 @@ namespace {
 
 struct ExperimentFlags {
   experiment::ExperimentOptions options;
+  DynamicsFlags dynamics;
   std::string report;
 };
 
@@ -60,6 +62,7 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
     return run_report(flags.report, registry);
   }
   experiment::ExperimentOptions o = flags.options;
+  o.dynamics = requested_dynamics(flags.dynamics, 0);
   o.program = fmt::format("farlab-headless {}", FARLAB_VERSION);
   o.command_line = command_line();
 
@@ -147,6 +150,16 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--out", o.out, "the experiment's folder (created if missing; its parent must exist)");
   sub->add_flag("--resume", o.resume,
                 "continue the experiment in --out: skip the jobs results.jsonl holds, drop a line cut short");
+  add_dynamics_flags(*sub, f->dynamics, nullptr);
+  const char* fire = kDynamicsGroup;
+  sub->add_option("--fires", o.fires,
+                  "with spreading fire: train each planner on the field's own realisation (one; its seed is the "
+                  "job's), on a fresh one every episode (fresh: planners with a fresh_fire parameter), or both")
+      ->group(fire);
+  sub->add_option("--unseen", o.unseen,
+                  "with spreading fire: also fly each greedy policy closed-loop on N realisations it never saw "
+                  "(fire seeds s + 1 ... s + N); the report's robustness table")
+      ->group(fire);
   sub->add_option("--report", f->report,
                   "only (re)write the report of the experiment in this folder from its results.jsonl (safe while "
                   "it runs)");

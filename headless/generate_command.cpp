@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "headless/command.h"
+#include "headless/dynamics_flags.h"
 #include "headless/output_path.h"
 #include "render/map_file.h"
 #include "sim/field_check.h"
@@ -27,33 +28,8 @@ struct GenerateOptions {
   std::string name;
   std::string shape;
   std::string output;
-  // Spreading fire (SPEC section 7): on with --dynamic or any of its flags.
-  bool dynamic = false;
-  std::optional<int> every;
-  std::optional<double> p_burn, wind_speed;
-  std::optional<std::string> wind_to;
-  std::optional<std::uint64_t> fire_seed;
-  bool flee = false;
+  DynamicsFlags dynamics;
 };
-
-// The dynamics the flags ask for, SPEC's defaults for the rest; the fire seed defaults to --seed.
-std::optional<Dynamics> requested_dynamics(const GenerateOptions& o) {
-  if (!o.dynamic && !o.every && !o.p_burn && !o.wind_speed && !o.wind_to && !o.fire_seed && !o.flee)
-    return std::nullopt;
-  Dynamics d;
-  d.every = o.every.value_or(d.every);
-  d.p_burn = o.p_burn.value_or(d.p_burn);
-  d.wind_speed = o.wind_speed.value_or(d.wind_speed);
-  if (o.wind_to) d.wind_to = *wind_from_name(*o.wind_to);
-  d.seed = o.fire_seed.value_or(o.seed);
-  d.flee = o.flee;
-  if (auto problem = find_dynamics_problem(d)) {
-    std::string flag = problem->field;
-    std::replace(flag.begin(), flag.end(), '_', '-');
-    throw UsageError(fmt::format("--{}: {}", flag, problem->message));
-  }
-  return d;
-}
 
 std::string preset_rows(const Preset& p) {
   std::string out;
@@ -137,7 +113,7 @@ int run_generate(const GenerateOptions& o) {
   Scenario s = generate_scenario(!o.shape.empty()   ? shaped_request(o)
                                  : o.preset.empty() ? sized_request(o)
                                                     : preset_request(o));
-  s.dynamics = requested_dynamics(o);
+  s.dynamics = requested_dynamics(o.dynamics, o.seed);
   if (auto problem = find_scenario_problem(s))
     throw UsageError(fmt::format("{}: {}", problem->field, problem->message));
   for (const FieldIssue& issue : check_field(s)) fmt::print(stderr, "farlab-headless: warning: {}\n", issue.message);
@@ -164,19 +140,7 @@ void add_generate_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--seed", o->seed, "random seed (default 0)");
   sub->add_option("--name", o->name, "scenario name (default from the preset, counts and seed)");
   sub->add_option("-o,--output", o->output, "scenario file to write (default: standard output)");
-  const char* fire = "Spreading fire (SPEC section 7; any of these makes a farlab-scenario/2 field)";
-  sub->add_flag("--dynamic", o->dynamic, "spread the fire, with the defaults below for what is not given")->group(fire);
-  sub->add_option("--every", o->every, "the fire ticks after every this many steps (default 10)")->group(fire);
-  sub->add_option("--p-burn", o->p_burn, "chance a burning neighbour ignites a cell on a tick, 0..1 (default 0.2)")
-      ->group(fire);
-  sub->add_option("--wind-to", o->wind_to, "where the wind blows: N, NE, E, SE, S, SW, W or NW (default E)")
-      ->check(CLI::IsMember({"N", "NE", "E", "SE", "S", "SW", "W", "NW"}))
-      ->group(fire);
-  sub->add_option("--wind-speed", o->wind_speed, "wind speed in m/s, 0 or more (default 0)")->group(fire);
-  sub->add_option("--fire-seed", o->fire_seed, "the fire's realisation, 0..2^64-1 (default: --seed)")
-      ->check(CLI::NonNegativeNumber)
-      ->group(fire);
-  sub->add_flag("--flee", o->flee, "waiting PoIs move away from the fire after each tick")->group(fire);
+  add_dynamics_flags(*sub, o->dynamics, "the fire's realisation, 0..2^64-1 (default: --seed)");
   sub->callback([o, &run] { run = [o] { return run_generate(*o); }; });
 }
 

@@ -65,6 +65,8 @@ std::uint64_t read_seed(const JsonField& f) {
   f.fail(fmt::format("{}, got {}", expected, describe_json(v)));
 }
 
+}  // namespace
+
 Dynamics read_dynamics(const JsonField& f) {
   f.reject_unknown_members({"every", "p_burn", "wind_to", "wind_speed", "seed", "flee"}, "unknown field");
   Dynamics d;
@@ -92,8 +94,6 @@ nlohmann::ordered_json dynamics_to_json(const Dynamics& d) {
   j["flee"] = d.flee;
   return j;
 }
-
-}  // namespace
 
 std::string_view scenario_format(const Scenario& s) {
   return s.no_fly.empty() && !s.dynamics ? kScenarioFormat : kScenarioFormatV2;

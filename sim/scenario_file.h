@@ -23,6 +23,11 @@ Scenario scenario_from_json(const nlohmann::json& json, std::string_view source_
 // Reads and checks the scenario held by `field`, naming its problems below the field's path.
 Scenario read_scenario_field(const JsonField& field);
 
+// A scenario's "dynamics" object (SPEC section 7) and back; the reader rejects unknown keys and
+// wrong types, not out-of-range values (find_dynamics_problem).
+Dynamics read_dynamics(const JsonField& field);
+nlohmann::ordered_json dynamics_to_json(const Dynamics& dynamics);
+
 // The scenario as a file holds it, keys in SPEC order, params (and dynamics) in full, as /1
 // unless it uses a v2 feature; throws
 // std::invalid_argument for a scenario find_scenario_problem rejects, so every file written reads back.

@@ -1,0 +1,222 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiment/job.h"
+#include "experiment/plan.h"
+#include "experiment/table4.h"
+#include "tests/headless/run_program.h"
+
+namespace farlab::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+Dynamics spreading() {
+  Dynamics d;
+  d.every = 5;
+  d.p_burn = 0.3;
+  d.wind_to = Wind::SE;
+  d.wind_speed = 5;
+  return d;
+}
+
+// A record on forest8 (4, 2, 0) with `rescued` of its 4 PoIs (HR at the start the first of them) and `lost`.
+ResultRecord dynamic_record(std::uint64_t seed, const std::string& planner, int rescued, int lost) {
+  ResultRecord r;
+  r.id = {"forest8", {4, 2, 0}, "", seed, planner, planner == "oracle" ? "best" : "tuned"};
+  r.program = "farlab-headless test";
+  r.metrics.coverage = rescued / 4.0;
+  r.metrics.lost = lost;
+  r.metrics.visited = {1, 0, rescued - 1};
+  r.dynamics = spreading();
+  r.dynamics->seed = seed;
+  r.start_risk = {StartRiskOutcome{1, 1, 0}, StartRiskOutcome{}, StartRiskOutcome{3, rescued - 1, lost}};
+  return r;
+}
+
+class DynamicTable : public ::testing::Test {
+ protected:
+  void SetUp() override { register_builtin_planners(registry_); }
+  PlannerRegistry registry_;
+};
+
+TEST_F(DynamicTable, RescuedLostByStartClassAndTheGapToTheOracleSeedBySeed) {
+  const std::vector<ResultRecord> records = {
+      dynamic_record(1, "qlearning", 2, 2), dynamic_record(2, "qlearning", 4, 0), dynamic_record(3, "qlearning", 3, 1),
+      dynamic_record(1, "oracle", 4, 0),    dynamic_record(2, "oracle", 4, 0),
+  };
+  const Table4 t = make_table4(records, registry_);
+  ASSERT_EQ(t.rows.size(), 2u);
+  const Table4Row& q = t.rows[0];
+  ASSERT_TRUE(q.dynamic);
+  EXPECT_EQ(q.dynamic->dynamics.every, 5);
+  EXPECT_DOUBLE_EQ(q.dynamic->rescued.mean, 3.0);
+  EXPECT_DOUBLE_EQ(q.dynamic->rescued.std, 1.0);
+  EXPECT_DOUBLE_EQ(q.dynamic->lost.mean, 1.0);
+  EXPECT_DOUBLE_EQ(q.dynamic->pois_by_start[static_cast<int>(Risk::Low)], 3.0);
+  EXPECT_DOUBLE_EQ(q.dynamic->rescued_by_start[static_cast<int>(Risk::Low)].mean, 2.0);
+  EXPECT_DOUBLE_EQ(q.dynamic->lost_by_start[static_cast<int>(Risk::Low)].mean, 1.0);
+  // Seeds 1 and 2 have an oracle: gaps 4 - 2 and 4 - 4; seed 3 has none.
+  ASSERT_TRUE(q.dynamic->oracle_gap);
+  EXPECT_DOUBLE_EQ(q.dynamic->oracle_gap->mean, 1.0);
+  EXPECT_DOUBLE_EQ(q.dynamic->oracle_gap->std, std::sqrt(2.0));
+  EXPECT_FALSE(t.rows[1].dynamic->oracle_gap);
+
+  const std::string md = dynamic_markdown(t);
+  EXPECT_NE(md.find("every 5 steps with p_burn 0.3, the wind blowing to SE at 5 m/s"), std::string::npos) << md;
+  EXPECT_NE(md.find("| qlearning | tuned | 3 | 3.00 ± 1.00 | 1.00 ± 1.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2.0 / 1.0 of 3.0 | 1.00 ± 1.41 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ceiling |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Robustness"), std::string::npos) << "no unseen flights, no robustness table";
+}
+
+TEST_F(DynamicTable, UnseenFlightsArePooledOverEveryFlightOfEverySeed) {
+  std::vector<ResultRecord> records = {dynamic_record(1, "qlearning", 4, 0), dynamic_record(2, "qlearning", 4, 0)};
+  // Seed 1: two flights with CR 1 and 1; seed 2: two with 0.5 and 0.5. All four: mean 0.75, std sqrt(1/12).
+  records[0].unseen = UnseenFlights{2, {1.0, 0.0}, {0, 0}, {1, 0}, {0.5, 0}, 2};
+  records[1].unseen = UnseenFlights{2, {0.5, 0.0}, {2, 0}, {1, 0}, {0.5, 0}, 1};
+  const Table4 t = make_table4(records, registry_);
+  const UnseenColumns& u = *t.rows[0].dynamic->unseen;
+  EXPECT_EQ(u.flights, 4);
+  EXPECT_EQ(u.returned, 3);
+  EXPECT_DOUBLE_EQ(u.coverage.mean, 0.75);
+  EXPECT_DOUBLE_EQ(u.coverage.std, std::sqrt(1.0 / 12.0));
+  EXPECT_DOUBLE_EQ(u.lost.mean, 1.0);
+  const std::string md = dynamic_markdown(t);
+  EXPECT_NE(md.find("| qlearning | tuned | 4 | 1.000 ± 0.000 | 0.750 ± 0.289 | 1.00 ± 1.15 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| 75 % |"), std::string::npos) << md;
+}
+
+TEST_F(DynamicTable, FreshFireRowsStandApartAndStaticTablesHaveNoDynamicReport) {
+  std::vector<ResultRecord> records = {dynamic_record(1, "qlearning", 4, 0), dynamic_record(1, "qlearning", 2, 2)};
+  records[1].id.fresh_fire = true;
+  const Table4 t = make_table4(records, registry_);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[1].preset_label(), "tuned, fresh fires");
+  EXPECT_TRUE(several_presets(t, "qlearning"));
+
+  ResultRecord fixed;
+  fixed.id = {"forest8", {4, 2, 0}, "", 1, "qlearning", "tuned"};
+  EXPECT_EQ(dynamic_markdown(make_table4(std::vector<ResultRecord>{fixed}, registry_)), "");
+}
+
+TEST(DynamicRecord, ALineKeepsTheFireTheClassesAndTheUnseenFlights) {
+  ResultRecord r = dynamic_record(7, "qlearning", 3, 1);
+  r.id.fresh_fire = true;
+  r.unseen = UnseenFlights{5, {0.5, 0.1}, {1.5, 0.5}, {0.9, 0.05}, {0.2, 0.1}, 4};
+  const std::string line = result_line(r);
+  const ResultRecord back = record_from_json(nlohmann::json::parse(line), "results.jsonl");
+  EXPECT_EQ(back.dynamics, r.dynamics);
+  EXPECT_EQ(back.start_risk, r.start_risk);
+  EXPECT_EQ(back.metrics.lost, 1);
+  EXPECT_EQ(back.metrics.visited, r.metrics.visited);
+  EXPECT_TRUE(back.id.fresh_fire);
+  ASSERT_TRUE(back.unseen);
+  EXPECT_EQ(back.unseen->count, 5);
+  EXPECT_EQ(back.unseen->lost.mean, 1.5);
+  EXPECT_EQ(back.unseen->returned, 4);
+  EXPECT_EQ(result_line(back), line);
+  EXPECT_TRUE(back.summary.empty()) << back.summary.dump();
+}
+
+TEST(DynamicJob, TheFieldTakesTheExperimentsFireWithTheJobsSeedAndTravelsWhole) {
+  JobSpec job;
+  job.id = {"forest8", {4, 2, 0}, "", 9, "qlearning", "tuned", true};
+  job.dynamics = spreading();
+  job.dynamics->seed = 1234;  // replaced by the job's seed
+  job.unseen = 3;
+  const Scenario s = job_scenario(job);
+  ASSERT_TRUE(s.dynamics);
+  EXPECT_EQ(s.dynamics->seed, 9u);
+  EXPECT_EQ(s.dynamics->p_burn, 0.3);
+  const JobSpec back = job_from_json(nlohmann::json::parse(job_to_json(job).dump()));
+  EXPECT_EQ(back.id, job.id);
+  EXPECT_EQ(back.dynamics, job.dynamics);
+  EXPECT_EQ(back.unseen, 3);
+  EXPECT_EQ(job_scenario(back), s);
+}
+
+TEST(DynamicPlan, FreshFiresDoubleOnlyThePlannersThatCanTrainOnThem) {
+  ExperimentPlan plan;
+  plan.presets = {find_preset("forest8")};
+  plan.pois = {4};
+  plan.planners = {{"qlearning", "tuned", true}, {"oracle", "best", false}};
+  plan.first_seed = plan.last_seed = 1;
+  plan.dynamics = spreading();
+  plan.on_fresh_fires = true;
+  const std::vector<JobSpec> both = plan_jobs(plan);
+  ASSERT_EQ(both.size(), 3u);
+  EXPECT_FALSE(both[0].id.fresh_fire);
+  EXPECT_TRUE(both[1].id.fresh_fire);
+  EXPECT_EQ(both[2].id.planner, "oracle");
+  plan.on_one_fire = false;
+  const std::vector<JobSpec> fresh = plan_jobs(plan);
+  ASSERT_EQ(fresh.size(), 2u);
+  EXPECT_TRUE(fresh[0].id.fresh_fire);
+  EXPECT_FALSE(fresh[1].id.fresh_fire);  // the oracle plans for the field's own fire
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(DynamicExperiment, TinyGridOnSpreadingFireWritesTheDynamicReport) {
+  const fs::path dir = fs::temp_directory_path() / ("farlab-dynamic-experiment-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string grid =
+      "experiment --presets forest8 --pois 4 --planners qlearning,oracle --budget qlearning=2000 --seeds 2 "
+      "--every 5 --p-burn 0.3 --wind-to SE --wind-speed 5 --unseen 4 --jobs 2 --out " +
+      (dir / "out").string();
+  const auto r = testing::run_headless(grid, (dir / "stderr").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(read_text(dir / "out" / "results.jsonl"));
+  int count = 0;
+  for (std::string line; std::getline(lines, line); ++count) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["dynamics"]["seed"], j["seed"]) << line;
+    EXPECT_EQ(j["dynamics"]["wind_to"], "SE") << line;
+    int pois = 0, rescued = 0, lost = 0;
+    for (const char* k : {"HR", "MR", "LR"}) {
+      pois += j["start_risk"][k]["pois"].get<int>();
+      rescued += j["start_risk"][k]["rescued"].get<int>();
+      lost += j["start_risk"][k]["lost"].get<int>();
+    }
+    EXPECT_EQ(pois, 4) << line;
+    EXPECT_DOUBLE_EQ(rescued / 4.0, j["coverage"].get<double>()) << line;
+    EXPECT_EQ(lost, j["lost"].get<int>()) << line;
+    EXPECT_EQ(j["unseen"]["count"], 4) << line;
+  }
+  EXPECT_EQ(count, 4);
+  const std::string md = read_text(dir / "out" / "dynamic.md");
+  EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Robustness"), std::string::npos) << md;
+  const std::string manifest = read_text(dir / "out" / "manifest.json");
+  EXPECT_NE(manifest.find("\"unseen\""), std::string::npos) << manifest;
+
+  // Resuming with another fire would mix two experiments in one table.
+  std::string other = grid;
+  other.replace(other.find("--p-burn 0.3"), 12, "--p-burn 0.5");
+  const auto mixed = testing::run_headless(other + " --resume", (dir / "stderr2").string());
+  EXPECT_EQ(mixed.status, 2) << mixed.err;
+  EXPECT_NE(mixed.err.find("fire"), std::string::npos) << mixed.err;
+  // Fresh fires and unseen flights need a fire that spreads.
+  for (const char* args : {" --fires fresh", " --unseen 3", " --fires sometimes --dynamic"}) {
+    const auto bad = testing::run_headless(
+        std::string("experiment --presets forest8 --pois 4 --planners oracle --out ") + (dir / "bad").string() + args,
+        (dir / "stderr3").string());
+    EXPECT_EQ(bad.status, 2) << args << ": " << bad.err;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace farlab::experiment
