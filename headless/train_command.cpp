@@ -92,10 +92,12 @@ int run_train(const TrainOptions& o) {
     throw UsageError("train needs --scenario FILE and --out DIR (or --list, or --describe)");
   namespace fs = std::filesystem;
   const fs::path out = o.out;
-  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent))
-    throw UsageError(fmt::format("--out {}: folder {} does not exist", o.out, parent.string()));
-  if (fs::exists(out) && !fs::is_directory(out)) throw UsageError(fmt::format("--out {}: is not a folder", o.out));
+  // Missing folders are made after training, as `mkdir -p` would (README's `--out runs/q` in a
+  // fresh clone); the nearest one that exists must be a folder.
+  fs::path existing = out;
+  while (!existing.empty() && !fs::exists(existing)) existing = existing.parent_path();
+  if (!existing.empty() && !fs::is_directory(existing))
+    throw UsageError(fmt::format("--out {}: {} is not a folder", o.out, existing.string()));
 
   const auto field = std::make_shared<const Field>(read_scenario_file(o.scenario));
   const std::unique_ptr<Planner> planner = registry.make(field, values, o.seed);
@@ -167,7 +169,7 @@ void add_train_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--seconds", o->seconds, "stop after this much training time (default: no limit)");
   sub->add_option("--seed", o->seed, "random seed of the planner (default 0)");
   sub->add_option("--set", o->settings, "set a parameter, NAME=VALUE (repeatable)");
-  sub->add_option("--out", o->out, "run folder to write (created if missing)");
+  sub->add_option("--out", o->out, "run folder to write (created, with its parents, if missing)");
   sub->add_flag("--save-planner", o->save_planner, "also write planner.json, the trained planner (may be large)");
   sub->add_flag("--list", o->list, "list the planners and their presets");
   sub->add_flag("--describe", o->describe,

@@ -77,6 +77,17 @@ TEST_F(Cli, GenerateIntoAMissingFolderExitsTwo) {
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
 }
 
+TEST_F(Cli, TrainMakesTheMissingFoldersOfItsRunFolder) {
+  ASSERT_EQ(run("generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + path("f.json")).status, 0);
+  const auto made = run("train --scenario " + path("f.json") + " --planner oracle --out " + path("runs/oracle"));
+  EXPECT_EQ(made.status, 0) << made.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(path("runs/oracle/trajectory.json")));
+  const auto under_a_file =
+      run("train --scenario " + path("f.json") + " --planner oracle --out " + path("f.json/oracle"));
+  EXPECT_EQ(under_a_file.status, 2);
+  EXPECT_NE(under_a_file.err.find("is not a folder"), std::string::npos) << under_a_file.err;
+}
+
 TEST_F(Cli, GenerateNamesTheProblem) {
   EXPECT_EQ(run("generate --preset forest8 --pois 5").err,
             "farlab-headless: --pois 5: forest8 has configurations with 16, 8, 4 PoIs\n");
