@@ -99,11 +99,11 @@ std::string describe_fire(const std::optional<Dynamics>& d) {
 fs::path prepare_folder(const ExperimentOptions& o) {
   if (o.out.empty()) throw std::invalid_argument("give --out DIR, the experiment's folder");
   const fs::path out = o.out;
-  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent))
-    throw std::invalid_argument(fmt::format("--out {}: folder {} does not exist", o.out, parent.string()));
-  if (fs::exists(out) && !fs::is_directory(out))
-    throw std::invalid_argument(fmt::format("--out {}: is not a folder", o.out));
+  // Missing folders are made, as `mkdir -p` would; the nearest one that exists must be a folder.
+  fs::path existing = out;
+  while (!existing.empty() && !fs::exists(existing)) existing = existing.parent_path();
+  if (!existing.empty() && !fs::is_directory(existing))
+    throw std::invalid_argument(fmt::format("--out {}: {} is not a folder", o.out, existing.string()));
   const fs::path results = out / "results.jsonl";
   std::error_code ec;
   if (!o.resume && fs::exists(results) && fs::file_size(results, ec) > 0)

@@ -147,7 +147,7 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
                   "`generate --seed s` and seeds the planner");
   sub->add_option("--jobs", o.jobs, "worker threads per process, one job each (default: every core)")
       ->check(CLI::Range(0, 4096));
-  sub->add_option("--out", o.out, "the experiment's folder (created if missing; its parent must exist)");
+  sub->add_option("--out", o.out, "the experiment's folder (created, with its parents, if missing)");
   sub->add_flag("--resume", o.resume,
                 "continue the experiment in --out: skip the jobs results.jsonl holds, drop a line cut short");
   add_dynamics_flags(*sub, f->dynamics, nullptr);

@@ -362,14 +362,15 @@ TEST_F(Experiment, BadUsageExitsTwoWithOneLine) {
            "--presets forest8 --planners oracle --preset-of qlearning=paper --out " + out().string(),
            "--presets forest8 --planners oracle --budget oracle=ten --out " + out().string(),
            "--presets forest8 --planners oracle --budget qlearning=10 --out " + out().string(),
-           "--presets forest8 --seeds 0 --out " + out().string(), "--presets forest8 --out " + (dir_ / "a/b").string(),
+           "--presets forest8 --seeds 0 --out " + out().string(),
+           "--presets forest8 --planners oracle --out " + (dir_ / "stderr/b").string(),
            "--report " + (dir_ / "none").string(), "--report " + out().string() + " --seeds 3",
            "--scenarios " + (dir_ / "none").string() + " --out " + out().string()}) {
     const auto r = run("experiment " + args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
-  EXPECT_FALSE(fs::exists(dir_ / "a"));
+  EXPECT_FALSE(fs::exists(out()));
 }
 
 TEST_F(Experiment, ScenarioFilesAndSeveralPresetsOfOnePlanner) {
