@@ -10,10 +10,18 @@ const ParameterSchema<OracleParams>& oracle_parameters() {
       {"priority_first", "every HR before any MR before any LR", &P::priority_first},
       {"exact_limit", "exact search up to this many PoIs, heuristic beyond", &P::exact_limit, 0, kMaxExactPois},
       {"restarts", "perturbations the heuristic tries beyond exact_limit", &P::restarts, 0, 1000000},
+      {"forecast", "on a dynamic field, plan with the fire's realisation (else the fire of the moment)", &P::forecast},
+      {"replan", "on a dynamic field, plan again at every fire tick", &P::replan},
   };
   return schema;
 }
 
-std::vector<PlannerPreset> oracle_presets() { return {{"best", {}}, {"priority", {{"priority_first", true}}}}; }
+std::vector<PlannerPreset> oracle_presets() {
+  // On a static field priority and replan plan once, as there is no tick: priority is the
+  // static risk-first route and replan the best route.
+  return {{"best", {}},
+          {"priority", {{"priority_first", true}, {"forecast", false}, {"replan", true}}},
+          {"replan", {{"forecast", false}, {"replan", true}}}};
+}
 
 }  // namespace farlab

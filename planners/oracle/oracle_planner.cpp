@@ -1,27 +1,46 @@
 #include "planners/oracle/oracle_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
 #include "planners/oracle/exact_route.h"
 #include "planners/oracle/heuristic_route.h"
+#include "planners/oracle/timed_route.h"
 #include "sim/trajectory.h"
 
 namespace farlab {
+
+namespace {
+
+// A flight as trajectory files write it: one letter per action.
+nlohmann::json flight_letters(const std::vector<Action>& actions) {
+  nlohmann::json letters = nlohmann::json::array();
+  for (Action a : actions) letters.push_back(std::string(1, action_letter(a)));
+  return letters;
+}
+
+std::vector<Action> flight_of(const nlohmann::json& letters) {
+  std::vector<Action> actions;
+  for (const auto& letter : letters) {
+    const auto a = letter.is_string() ? action_from_letter(letter.get<std::string>()) : std::nullopt;
+    if (!a) throw std::invalid_argument("oracle: the saved flight holds something other than N, E, S, W or L");
+    actions.push_back(*a);
+  }
+  return actions;
+}
+
+}  // namespace
 
 OraclePlanner::OraclePlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : Planner(std::move(field), values, seed), params_(oracle_parameters().params(values_)), paths_(*field_) {}
 
 void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) {
   const auto start = std::chrono::steady_clock::now();
-  const RouteProblem problem(field());
-  const bool exact = static_cast<int>(problem.candidates.size()) <= params_.exact_limit;
-  Rng rng(seed_);
-  const Route route = exact ? exact_route(problem, params_.priority_first)
-                            : heuristic_route(problem, params_.priority_first, params_.restarts, rng);
-  std::vector<int> order;
-  for (int node : route.order) order.push_back(problem.candidates[node - 1]);
-  adopt(std::move(order), exact);
+  if (field().dynamic() && (params_.forecast || params_.replan))
+    fly_timed();
+  else
+    plan_static();
 
   const EpisodeRecord flown = replay(field(), actions_);
   TrainingRecord r;
@@ -37,20 +56,62 @@ void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progres
               &records_.back()});
 }
 
-void OraclePlanner::adopt(std::vector<int> poi_order, bool exact) {
-  for (int poi : poi_order)
-    if (poi < 0 || poi >= field().poi_count() || paths_.steps(field().base_index(), poi) < 0)
-      throw std::invalid_argument("oracle: the saved route does not fit this field");
-  poi_order_ = std::move(poi_order);
+void OraclePlanner::plan_static() {
+  const RouteProblem problem(field());
+  const bool exact = static_cast<int>(problem.candidates.size()) <= params_.exact_limit;
+  Rng rng(seed_);
+  const Route route = exact ? exact_route(problem, params_.priority_first)
+                            : heuristic_route(problem, params_.priority_first, params_.restarts, rng);
+  std::vector<int> order;
+  for (int node : route.order) order.push_back(problem.candidates[node - 1]);
+  // On a dynamic field this is the plan on the fire of the start, flown as it is: no ceiling.
+  adopt(order, exact && !field().dynamic());
+}
+
+void OraclePlanner::fly_timed() {
+  const Field& f = field();
+  const bool again = params_.replan || f.flee();  // fleeing PoIs go where the fire drives them
+  const int exact_limit = std::min(params_.exact_limit, kMaxTimedExactPois);
+  bool exact_all = params_.forecast && !f.flee();
+  std::vector<Action> flight;
+  EpisodeState s = start_episode(f);
+  while (!s.done()) {
+    const TimedProblem problem(f, s, params_.forecast);
+    const bool exact = problem.candidate_count() <= exact_limit;
+    exact_all = exact_all && exact;
+    const TimedRoute route = exact ? exact_timed_route(problem, params_.priority_first)
+                                   : heuristic_timed_route(problem, params_.priority_first);
+    // No way home (the fire of the moment has closed it): hover, and look again.
+    const std::vector<Action> plan =
+        route.end >= 0 ? timed_route_actions(problem, route) : std::vector<Action>{Action::Land};
+    const int tick = s.tick;
+    for (Action a : plan) {
+      flight.push_back(a);
+      step(f, s, a);
+      if (s.done() || (again && s.tick != tick)) break;
+    }
+  }
+  adopt_flight(std::move(flight), exact_all);
+}
+
+void OraclePlanner::adopt_flight(std::vector<Action> actions, bool exact) {
+  actions_ = std::move(actions);
   exact_ = exact;
-  actions_ = route_actions(field(), paths_, poi_order_);
+  poi_order_.clear();
   planned_states_.clear();
   EpisodeState s = start_episode(field());
   for (Action a : actions_) {
     planned_states_.push_back(s);
     if (s.done()) break;
-    step(field(), s, a);
+    if (const StepResult r = step(field(), s, a); r.poi >= 0) poi_order_.push_back(r.poi);
   }
+}
+
+void OraclePlanner::adopt(const std::vector<int>& poi_order, bool exact) {
+  for (int poi : poi_order)
+    if (poi < 0 || poi >= field().poi_count() || paths_.steps(field().base_index(), poi) < 0)
+      throw std::invalid_argument("oracle: the saved route does not fit this field");
+  adopt_flight(route_actions(field(), paths_, poi_order), exact);
 }
 
 Action OraclePlanner::act(const EpisodeState& state) const {
@@ -80,12 +141,20 @@ CellOverlay OraclePlanner::inspect(const EpisodeState& state) const {
 }
 
 nlohmann::json OraclePlanner::save() const {
-  return {{"planner", "oracle"}, {"parameters", values_.to_json()}, {"poi_order", poi_order_}, {"exact", exact_}};
+  return {{"planner", "oracle"},
+          {"parameters", values_.to_json()},
+          {"poi_order", poi_order_},
+          {"exact", exact_},
+          {"flight", flight_letters(actions_)}};
 }
 
 void OraclePlanner::load(const nlohmann::json& saved) {
   check_saved(saved);
-  adopt(saved.at("poi_order").get<std::vector<int>>(), saved.at("exact").get<bool>());
+  // Files from before spreading fire hold the route only; its flight follows from the field.
+  if (saved.contains("flight"))
+    adopt_flight(flight_of(saved.at("flight")), saved.at("exact").get<bool>());
+  else
+    adopt(saved.at("poi_order").get<std::vector<int>>(), saved.at("exact").get<bool>());
 }
 
 }  // namespace farlab

@@ -9,7 +9,9 @@
 namespace farlab {
 
 // A full-knowledge route planner: the reference ceiling. It sees the whole field, plans the
-// route that rescues the most PoIs and still lands (ties: least energy), and flies it.
+// route that rescues the most PoIs and still lands (ties: least energy), and flies it. On a
+// spreading fire it plans with the fire's realisation (exact without flee), or as a crew
+// without a forecast on the fire of the moment, planning again at every fire tick.
 class OraclePlanner final : public Planner {
  public:
   // `values` of oracle_parameters().
@@ -29,7 +31,13 @@ class OraclePlanner final : public Planner {
   const std::vector<Action>& route() const { return actions_; }
 
  private:
-  void adopt(std::vector<int> poi_order, bool exact);
+  // The static route on the field's fire sources (on a dynamic field: the fire of the start).
+  void plan_static();
+  // On a dynamic field: timed routes from the start and, with replan or flee, from each tick.
+  void fly_timed();
+  void adopt(const std::vector<int>& poi_order, bool exact);
+  // Takes a flight from the start: its states, and the PoIs it visits in order.
+  void adopt_flight(std::vector<Action> actions, bool exact);
   // Off the planned flight: head for the next planned PoI still in reach, else home.
   Action fallback(const EpisodeState& state) const;
 

@@ -1,0 +1,147 @@
+#include <algorithm>
+#include <array>
+
+#include "planners/oracle/timed_route.h"
+
+namespace farlab {
+
+namespace {
+
+// Routes timed on the fire: each leg starts where and when the previous one arrived.
+class TimedSearch {
+ public:
+  TimedSearch(const TimedProblem& problem, bool priority_first) : p_(problem), priority_(priority_first) {}
+
+  // The timed route flying `order`, or one with end -1 if some PoI is out of reach in time or
+  // the UAV cannot land after it.
+  TimedRoute fly(const std::vector<int>& order) const {
+    TimedRoute r;
+    if (priority_ && !respects_timed_priority(p_, order)) return r;
+    int cell = p_.start().cell, steps = p_.start().steps;
+    PoiSet routed;
+    for (int k : order) {
+      p_.earliest(cell, steps, routed, arrival_);
+      cell = p_.candidate_cell(k);
+      steps = arrival_[cell];
+      if (steps < 0) return r;
+      routed.insert(k);
+    }
+    p_.earliest(cell, steps, routed, arrival_);
+    const int home = arrival_[p_.field().base_index()];
+    if (home >= 0 && p_.lands(home, static_cast<int>(order.size()))) r.end = home;
+    r.order = order;
+    return r;
+  }
+
+  // The earliest reachable PoI that still lets the UAV home, again and again.
+  TimedRoute nearest_first() const {
+    std::vector<int> order;
+    TimedRoute best = fly(order);
+    for (bool grown = true; grown;) {
+      grown = false;
+      int cell = p_.start().cell, steps = p_.start().steps;
+      if (!order.empty()) {
+        steps = arrival_at(order);
+        cell = p_.candidate_cell(order.back());
+      }
+      PoiSet routed;
+      for (int k : order) routed.insert(k);
+      p_.earliest(cell, steps, routed, arrival_);
+      std::vector<std::pair<int, int>> reach;  // (arrival, candidate)
+      for (int k = 0; k < p_.candidate_count(); ++k)
+        if (!routed.contains(k) && arrival_[p_.candidate_cell(k)] >= 0)
+          reach.emplace_back(arrival_[p_.candidate_cell(k)], k);
+      std::sort(reach.begin(), reach.end());
+      for (auto [at, k] : reach) {
+        order.push_back(k);
+        if (TimedRoute r = fly(order); r.end >= 0) {
+          best = std::move(r);
+          grown = true;
+          break;
+        }
+        order.pop_back();
+      }
+    }
+    return best;
+  }
+
+  // First-improvement moves until none helps: insert a PoI left out, move one elsewhere,
+  // replace one by one left out.
+  void improve(TimedRoute& best) const {
+    for (bool improved = true; improved;) {
+      improved = false;
+      const auto take = [&](std::vector<int> order) {
+        TimedRoute r = fly(order);
+        if (r.end < 0 || !r.better_than(best)) return false;
+        best = std::move(r);
+        return improved = true;
+      };
+      std::vector<bool> in(p_.candidate_count(), false);
+      for (int k : best.order) in[k] = true;
+      const std::vector<int> order = best.order;
+      const int m = static_cast<int>(order.size());
+      for (int k = 0; k < p_.candidate_count() && !improved; ++k)
+        for (int at = 0; at <= m && !in[k] && !improved; ++at) {
+          std::vector<int> trial = order;
+          trial.insert(trial.begin() + at, k);
+          take(std::move(trial));
+        }
+      for (int i = 0; i < m && !improved; ++i)
+        for (int at = 0; at < m && !improved; ++at) {
+          if (at == i) continue;
+          std::vector<int> trial = order;
+          trial.erase(trial.begin() + i);
+          trial.insert(trial.begin() + at, order[i]);
+          take(std::move(trial));
+        }
+      for (int i = 0; i < m && !improved; ++i)
+        for (int k = 0; k < p_.candidate_count() && !improved; ++k) {
+          if (in[k]) continue;
+          std::vector<int> trial = order;
+          trial[i] = k;
+          take(std::move(trial));
+        }
+    }
+  }
+
+ private:
+  // The steps at which flying `order` reaches its last PoI. Precondition: it does.
+  int arrival_at(const std::vector<int>& order) const {
+    int cell = p_.start().cell, steps = p_.start().steps;
+    PoiSet routed;
+    for (int k : order) {
+      p_.earliest(cell, steps, routed, arrival_);
+      cell = p_.candidate_cell(k);
+      steps = arrival_[cell];
+      routed.insert(k);
+    }
+    return steps;
+  }
+
+  const TimedProblem& p_;
+  bool priority_;
+  mutable std::vector<int> arrival_;
+};
+
+}  // namespace
+
+bool respects_timed_priority(const TimedProblem& problem, const std::vector<int>& order) {
+  std::array<int, kRiskCount> left{};
+  for (int k = 0; k < problem.candidate_count(); ++k) ++left[static_cast<int>(problem.candidate_risk(k))];
+  for (int k : order) {
+    const int risk = static_cast<int>(problem.candidate_risk(k));
+    for (int higher = 0; higher < risk; ++higher)
+      if (left[higher] > 0) return false;
+    --left[risk];
+  }
+  return true;
+}
+
+TimedRoute heuristic_timed_route(const TimedProblem& problem, bool priority_first) {
+  const TimedSearch search(problem, priority_first);
+  TimedRoute best = search.nearest_first();
+  if (best.end >= 0) search.improve(best);
+  return best;
+}
+
+}  // namespace farlab

@@ -1,0 +1,112 @@
+#include "planners/oracle/timed_problem.h"
+
+#include <algorithm>
+
+#include "sim/world.h"
+
+namespace farlab {
+
+TimedProblem::TimedProblem(const Field& field, const EpisodeState& from, bool forecast)
+    : field_(&field), start_(from), forecast_(forecast), node_at_(field.cell_count(), -1) {
+  for (last_move_ = from.steps; lands(last_move_ + 1, 0);) ++last_move_;
+  std::vector<int> waiting;
+  for (int poi = 0; poi < field.poi_count(); ++poi)
+    if (poi_waiting(from, poi)) waiting.push_back(poi);
+  // A PoI no flight through all the others can take and bring home is in no route that lands.
+  std::vector<int> there, back;
+  earliest_through(from.cell, from.steps, there);
+  for (int poi : waiting) {
+    const int cell = poi_cell(field, from, poi);
+    if (there[cell] < 0) continue;
+    earliest_through(cell, there[cell], back);
+    const int home = back[field.base_index()];
+    if (home >= 0 && lands(home, 1)) {
+      cells_.push_back(cell);
+      risk_.push_back(poi_risk(field, from, poi));
+    }
+  }
+  for (int poi : waiting) node_at_[poi_cell(field, from, poi)] = kOtherPoi;
+  for (int k = 0; k < candidate_count(); ++k) node_at_[cells_[k]] = k;
+}
+
+bool TimedProblem::blocks(int cell, int steps) const {
+  if (field_->blocked(cell)) return true;
+  if (!field_->dynamic()) return false;
+  return field_->fire().burning(cell, forecast_ ? steps / field_->tick_every() : start_.tick);
+}
+
+bool TimedProblem::lands(int steps, int visits) const {
+  const Params& p = field_->params();
+  if (p.max_steps && steps + 1 > *p.max_steps) return false;
+  return start_.battery - ((steps - start_.steps) * p.E_base + visits * p.alpha) > kEmptyBattery;
+}
+
+void TimedProblem::earliest(int cell, int steps, const PoiSet& routed, std::vector<int>& arrival,
+                            std::vector<int>* from_cell) const {
+  search(cell, steps, &routed, arrival, from_cell);
+}
+
+void TimedProblem::earliest_through(int cell, int steps, std::vector<int>& arrival) const {
+  search(cell, steps, nullptr, arrival, nullptr);
+}
+
+// Without `routed`, through every PoI.
+void TimedProblem::search(int cell, int steps, const PoiSet* routed, std::vector<int>& arrival,
+                          std::vector<int>* from_cell) const {
+  const Field& f = *field_;
+  arrival.assign(f.cell_count(), -1);
+  if (from_cell) from_cell->assign(f.cell_count(), -1);
+  arrival[cell] = steps;
+  // Blocking only grows with time and hovering is safe, so the first arrival at a cell is the
+  // one to keep: a breadth-first search on the time-expanded grid, one layer per step.
+  std::vector<int> layer = {cell}, next;
+  for (int t = steps; !layer.empty() && t < last_move_; ++t) {
+    next.clear();
+    for (int at : layer)
+      for (Action a : {Action::North, Action::East, Action::South, Action::West}) {
+        const int to = f.target(at, a);
+        if (to < 0) continue;
+        const int k = routed ? node_at_[to] : -1;
+        if (arrival[to] >= 0 || k == kOtherPoi || blocks(to, t)) continue;
+        arrival[to] = t + 1;
+        if (from_cell) (*from_cell)[to] = at;
+        if (k < 0 || routed->contains(k)) next.push_back(to);
+      }
+    layer.swap(next);
+  }
+}
+
+std::vector<Action> TimedProblem::leg(int cell, int steps, const PoiSet& routed, int target) const {
+  std::vector<int> arrival, from;
+  earliest(cell, steps, routed, arrival, &from);
+  std::vector<Action> actions;
+  for (int at = target; at != cell; at = from[at])
+    for (Action a : {Action::North, Action::East, Action::South, Action::West})
+      if (field_->target(from[at], a) == at) {
+        actions.push_back(a);
+        break;
+      }
+  std::reverse(actions.begin(), actions.end());
+  return actions;
+}
+
+std::vector<Action> timed_route_actions(const TimedProblem& problem, const TimedRoute& route) {
+  std::vector<Action> actions;
+  int cell = problem.start().cell, steps = problem.start().steps;
+  PoiSet routed;
+  const auto fly_to = [&](int target) {
+    const std::vector<Action> leg = problem.leg(cell, steps, routed, target);
+    actions.insert(actions.end(), leg.begin(), leg.end());
+    steps += static_cast<int>(leg.size());
+    cell = target;
+  };
+  for (int k : route.order) {
+    fly_to(problem.candidate_cell(k));
+    routed.insert(k);
+  }
+  fly_to(problem.field().base_index());
+  actions.push_back(Action::Land);
+  return actions;
+}
+
+}  // namespace farlab

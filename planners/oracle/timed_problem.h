@@ -1,0 +1,75 @@
+#pragma once
+
+#include <vector>
+
+#include "sim/episode.h"
+
+namespace farlab {
+
+// The oracle's view of a dynamic field from an episode state (SPEC section 7): the PoIs waiting
+// then, where they stand, and the fire either as the realisation will spread it (`forecast`) or
+// frozen as it burns at the state's tick (a crew without a forecast).
+class TimedProblem {
+ public:
+  TimedProblem(const Field& field, const EpisodeState& from, bool forecast);
+
+  const Field& field() const { return *field_; }
+  const EpisodeState& start() const { return start_; }
+  // Candidates are the waiting PoIs a route that lands could take: reachable, and home again.
+  int candidate_count() const { return static_cast<int>(cells_.size()); }
+  int candidate_cell(int k) const { return cells_[k]; }
+  Risk candidate_risk(int k) const { return risk_[k]; }
+
+  // Whether a move into `cell` made after `steps` steps of the episode is a collision.
+  bool blocks(int cell, int steps) const;
+  // Whether a flight whose last move is its `steps`-th step of the episode, with `visits`
+  // visits since the start, still lands (the landing may use the last of the battery).
+  bool lands(int steps, int visits) const;
+
+  // Earliest arrival (the episode's steps) from `cell` after `steps` steps at every cell; -1
+  // where no flight that can still land arrives. The flight never enters a waiting PoI that is
+  // no candidate, and enters a candidate outside `routed` (by candidate) only as its last cell:
+  // a visit is a route's choice. With `from_cell`, the cell each arrival came from (a
+  // shortest flight; moves N, E, S, W in that order of preference).
+  void earliest(int cell, int steps, const PoiSet& routed, std::vector<int>& arrival,
+                std::vector<int>* from_cell = nullptr) const;
+  // Earliest arrival flying through every waiting PoI as if it were not there: a bound no
+  // route beats, as a visit costs no time.
+  void earliest_through(int cell, int steps, std::vector<int>& arrival) const;
+
+  // The flight from `cell` after `steps` steps to `target` as earliest() finds it.
+  // Precondition: earliest() reaches `target`.
+  std::vector<Action> leg(int cell, int steps, const PoiSet& routed, int target) const;
+
+ private:
+  static constexpr int kOtherPoi = -2;
+
+  void search(int cell, int steps, const PoiSet* routed, std::vector<int>& arrival, std::vector<int>* from_cell) const;
+
+  const Field* field_;
+  EpisodeState start_;
+  bool forecast_;
+  std::vector<int> cells_;
+  std::vector<Risk> risk_;
+  std::vector<int> node_at_;  // per cell: candidate k, kOtherPoi for another waiting PoI, or -1
+  int last_move_ = 0;         // the most steps an episode may have flown at its last move
+};
+
+// A timed route: candidates in visiting order, and the episode's steps at the last move home
+// (-1: no way home at all).
+struct TimedRoute {
+  std::vector<int> order;
+  int end = -1;
+  // More PoIs, then home sooner; any way home beats none.
+  bool better_than(const TimedRoute& other) const {
+    if ((end < 0) != (other.end < 0)) return end >= 0;
+    if (order.size() != other.order.size()) return order.size() > other.order.size();
+    return end < other.end;
+  }
+};
+
+// The flight of a timed route from the problem's start: the legs, then L on the base.
+// Precondition: route.end >= 0.
+std::vector<Action> timed_route_actions(const TimedProblem& problem, const TimedRoute& route);
+
+}  // namespace farlab
