@@ -33,9 +33,8 @@ class TimedSearch {
     return r;
   }
 
-  // The earliest reachable PoI that still lets the UAV home, again and again.
-  TimedRoute nearest_first() const {
-    std::vector<int> order;
+  // From `order`, the earliest reachable PoI that still lets the UAV home, again and again.
+  TimedRoute nearest_first(std::vector<int> order) const {
     TimedRoute best = fly(order);
     for (bool grown = true; grown;) {
       grown = false;
@@ -139,8 +138,15 @@ bool respects_timed_priority(const TimedProblem& problem, const std::vector<int>
 
 TimedRoute heuristic_timed_route(const TimedProblem& problem, bool priority_first) {
   const TimedSearch search(problem, priority_first);
-  TimedRoute best = search.nearest_first();
+  // One start from each first PoI (and one from the nearest), each to a local optimum.
+  TimedRoute best = search.nearest_first({});
   if (best.end >= 0) search.improve(best);
+  for (int first = 0; first < problem.candidate_count() && best.end >= 0; ++first) {
+    TimedRoute trial = search.nearest_first({first});
+    if (trial.end < 0) continue;
+    search.improve(trial);
+    if (trial.better_than(best)) best = std::move(trial);
+  }
   return best;
 }
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "planners/oracle/oracle_planner.h"
+#include "planners/oracle/timed_route.h"
 #include "sim/generation.h"
 #include "sim/random.h"
 #include "sim/trajectory.h"
@@ -77,6 +78,31 @@ TEST(OracleDynamic, EqualsTimeExpandedBruteForce) {
   EXPECT_GE(lost_fields, 30);
   EXPECT_GE(static_plan_worse, 20);
   EXPECT_EQ(windy, 60);
+}
+
+TEST(OracleDynamic, HeuristicNeverBeatsExactAndStaysClose) {
+  int total_exact = 0, total_heuristic = 0, worse = 0;
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    GenerationRequest r;
+    r.width = r.height = 10;
+    r.counts = {12 + static_cast<int>(seed % 5), 4, 6};
+    r.seed = seed;
+    Scenario s = generate_scenario(r);
+    s.dynamics = Dynamics{.every = 3 + static_cast<int>(seed % 4), .p_burn = 0.3, .seed = seed};
+    const Field field(s);
+    const TimedProblem problem(field, start_episode(field), true);
+    ASSERT_LE(problem.candidate_count(), kMaxTimedExactPois);
+    const TimedRoute exact = exact_timed_route(problem, false);
+    const TimedRoute heuristic = heuristic_timed_route(problem, false);
+    EXPECT_FALSE(heuristic.better_than(exact)) << seed;
+    total_exact += static_cast<int>(exact.order.size());
+    total_heuristic += static_cast<int>(heuristic.order.size());
+    worse += exact.better_than(heuristic);
+  }
+  EXPECT_GE(total_heuristic, 0.95 * total_exact);
+  RecordProperty("heuristic_worse_fields", worse);
+  RecordProperty("exact_visits", total_exact);
+  RecordProperty("heuristic_visits", total_heuristic);
 }
 
 TEST(OracleDynamic, ReplanAndPriorityNeverCollideAndNeverBeatTheForecast) {
