@@ -1,7 +1,6 @@
 #include "planners/oracle/route_problem.h"
 
-#include <array>
-
+#include "planners/oracle/priority_order.h"
 #include "sim/episode.h"
 #include "sim/grid_distances.h"
 
@@ -41,15 +40,7 @@ int RouteProblem::length(const std::vector<int>& order) const {
 }
 
 bool respects_priority(const RouteProblem& problem, const std::vector<int>& order) {
-  std::array<int, kRiskCount> left{};
-  for (int node = 1; node < problem.node_count(); ++node) ++left[static_cast<int>(problem.risk(node))];
-  for (int node : order) {
-    const int risk = static_cast<int>(problem.risk(node));
-    for (int higher = 0; higher < risk; ++higher)
-      if (left[higher] > 0) return false;
-    --left[risk];
-  }
-  return true;
+  return higher_classes_first(1, problem.node_count(), order, [&](int node) { return problem.risk(node); });
 }
 
 }  // namespace farlab

@@ -1,6 +1,6 @@
 #include <algorithm>
-#include <array>
 
+#include "planners/oracle/priority_order.h"
 #include "planners/oracle/timed_route.h"
 
 namespace farlab {
@@ -17,16 +17,9 @@ class TimedSearch {
   TimedRoute fly(const std::vector<int>& order) const {
     TimedRoute r;
     if (priority_ && !respects_timed_priority(p_, order)) return r;
-    int cell = p_.start().cell, steps = p_.start().steps;
-    PoiSet routed;
-    for (int k : order) {
-      p_.earliest(cell, steps, routed, arrival_);
-      cell = p_.candidate_cell(k);
-      steps = arrival_[cell];
-      if (steps < 0) return r;
-      routed.insert(k);
-    }
-    p_.earliest(cell, steps, routed, arrival_);
+    const Stand at = stand_after(order);
+    if (at.steps < 0) return r;
+    p_.earliest(at.cell, at.steps, at.routed, arrival_);
     const int home = arrival_[p_.field().base_index()];
     if (home >= 0 && p_.lands(home, static_cast<int>(order.size()))) r.end = home;
     r.order = order;
@@ -38,17 +31,11 @@ class TimedSearch {
     TimedRoute best = fly(order);
     for (bool grown = true; grown;) {
       grown = false;
-      int cell = p_.start().cell, steps = p_.start().steps;
-      if (!order.empty()) {
-        steps = arrival_at(order);
-        cell = p_.candidate_cell(order.back());
-      }
-      PoiSet routed;
-      for (int k : order) routed.insert(k);
-      p_.earliest(cell, steps, routed, arrival_);
+      const Stand at = stand_after(order);
+      p_.earliest(at.cell, at.steps, at.routed, arrival_);
       std::vector<std::pair<int, int>> reach;  // (arrival, candidate)
       for (int k = 0; k < p_.candidate_count(); ++k)
-        if (!routed.contains(k) && arrival_[p_.candidate_cell(k)] >= 0)
+        if (!at.routed.contains(k) && arrival_[p_.candidate_cell(k)] >= 0)
           reach.emplace_back(arrival_[p_.candidate_cell(k)], k);
       std::sort(reach.begin(), reach.end());
       for (auto [at, k] : reach) {
@@ -104,17 +91,22 @@ class TimedSearch {
   }
 
  private:
-  // The steps at which flying `order` reaches its last PoI. Precondition: it does.
-  int arrival_at(const std::vector<int>& order) const {
-    int cell = p_.start().cell, steps = p_.start().steps;
+  // Where and when flying `order` from the start ends, and what it has visited; steps -1 if
+  // some PoI of it is out of reach in time.
+  struct Stand {
+    int cell, steps;
     PoiSet routed;
+  };
+  Stand stand_after(const std::vector<int>& order) const {
+    Stand at{p_.start().cell, p_.start().steps, {}};
     for (int k : order) {
-      p_.earliest(cell, steps, routed, arrival_);
-      cell = p_.candidate_cell(k);
-      steps = arrival_[cell];
-      routed.insert(k);
+      p_.earliest(at.cell, at.steps, at.routed, arrival_);
+      at.cell = p_.candidate_cell(k);
+      at.steps = arrival_[at.cell];
+      if (at.steps < 0) return at;
+      at.routed.insert(k);
     }
-    return steps;
+    return at;
   }
 
   const TimedProblem& p_;
@@ -125,15 +117,7 @@ class TimedSearch {
 }  // namespace
 
 bool respects_timed_priority(const TimedProblem& problem, const std::vector<int>& order) {
-  std::array<int, kRiskCount> left{};
-  for (int k = 0; k < problem.candidate_count(); ++k) ++left[static_cast<int>(problem.candidate_risk(k))];
-  for (int k : order) {
-    const int risk = static_cast<int>(problem.candidate_risk(k));
-    for (int higher = 0; higher < risk; ++higher)
-      if (left[higher] > 0) return false;
-    --left[risk];
-  }
-  return true;
+  return higher_classes_first(0, problem.candidate_count(), order, [&](int k) { return problem.candidate_risk(k); });
 }
 
 TimedRoute heuristic_timed_route(const TimedProblem& problem, bool priority_first) {

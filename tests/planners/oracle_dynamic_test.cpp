@@ -75,9 +75,11 @@ TEST(OracleDynamic, EqualsTimeExpandedBruteForce) {
                          !blind.metrics.returned || blind.metrics.steps > best.steps;
   }
   // The fields put the fire at stake: PoIs lost, and a plan blind to the spread falls short.
-  EXPECT_GE(lost_fields, 30);
-  EXPECT_GE(static_plan_worse, 20);
+  EXPECT_GE(lost_fields, 45);
+  EXPECT_GE(static_plan_worse, 80);
   EXPECT_EQ(windy, 60);
+  RecordProperty("fields_with_lost_pois", lost_fields);
+  RecordProperty("static_plan_worse", static_plan_worse);
 }
 
 TEST(OracleDynamic, HeuristicNeverBeatsExactAndStaysClose) {
@@ -128,7 +130,8 @@ TEST(OracleDynamic, ReplanAndPriorityNeverCollideAndNeverBeatTheForecast) {
         replan_behind += visited(crew.metrics, field) < visited(oracle.metrics, field) || !crew.metrics.returned;
     }
   }
-  EXPECT_GE(replan_behind, 3);  // what the forecast is worth, on some fields at least
+  EXPECT_GE(replan_behind, 25);  // what the forecast is worth
+  RecordProperty("replan_behind", replan_behind);
 }
 
 TEST(OracleDynamic, ReplanOnAStaticFieldIsTheBestRoute) {
