@@ -121,6 +121,12 @@ Action OraclePlanner::act(const EpisodeState& state) const {
 }
 
 Action OraclePlanner::fallback(const EpisodeState& state) const {
+  if (field().dynamic() && (params_.forecast || params_.replan)) {
+    // On the fire as this oracle sees it: the first move of a quick route from here.
+    const TimedProblem problem(field(), state, params_.forecast);
+    const TimedRoute route = greedy_timed_route(problem, params_.priority_first);
+    return route.end < 0 ? Action::Land : timed_route_actions(problem, route).front();
+  }
   const Field& f = field();
   const Params& p = f.params();
   std::vector<bool> avoid(f.poi_count(), false);

@@ -38,7 +38,8 @@ class OraclePlanner final : public Planner {
   void adopt(const std::vector<int>& poi_order, bool exact);
   // Takes a flight from the start: its states, and the PoIs it visits in order.
   void adopt_flight(std::vector<Action> actions, bool exact);
-  // Off the planned flight: head for the next planned PoI still in reach, else home.
+  // Off the planned flight: head for the next planned PoI still in reach, else home; on a
+  // spreading fire, the first move of the earliest-PoI-first route from there.
   Action fallback(const EpisodeState& state) const;
 
   OracleParams params_;

@@ -120,6 +120,10 @@ bool respects_timed_priority(const TimedProblem& problem, const std::vector<int>
   return higher_classes_first(0, problem.candidate_count(), order, [&](int k) { return problem.candidate_risk(k); });
 }
 
+TimedRoute greedy_timed_route(const TimedProblem& problem, bool priority_first) {
+  return TimedSearch(problem, priority_first).nearest_first({});
+}
+
 TimedRoute heuristic_timed_route(const TimedProblem& problem, bool priority_first) {
   const TimedSearch search(problem, priority_first);
   // One start from each first PoI (and one from the nearest), each to a local optimum.

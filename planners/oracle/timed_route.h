@@ -20,6 +20,10 @@ TimedRoute exact_timed_route(const TimedProblem& problem, bool priority_first);
 // route timed on the fire.
 TimedRoute heuristic_timed_route(const TimedProblem& problem, bool priority_first);
 
+// The earliest reachable PoI that still lets the UAV home, again and again: quick, for acting
+// off the planned flight.
+TimedRoute greedy_timed_route(const TimedProblem& problem, bool priority_first);
+
 // Whether `order` (candidates) takes a PoI of a lower class only once every candidate of the
 // higher classes is in it.
 bool respects_timed_priority(const TimedProblem& problem, const std::vector<int>& order);

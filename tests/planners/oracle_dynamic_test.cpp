@@ -153,6 +153,29 @@ TEST(OracleDynamic, FleeingPoIsAreFlownSafelyButNotExactly) {
   }
 }
 
+TEST(OracleDynamic, OffRouteItStillFliesHomeSafely) {
+  Rng rng(11);
+  int knocked = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Scenario s = random_dynamic_field(trial, rng);
+    const auto field = std::make_shared<const Field>(s);
+    OraclePlanner oracle(field, testing::values_of("oracle", "best"), 1);
+    oracle.train({}, {}, {});
+    EpisodeState state = start_episode(*field);
+    // Knock it off the plan with a first move of our own that collides with nothing.
+    for (Action a : {Action::South, Action::East})
+      if (const int to = field->target(state.cell, a); a != oracle.route().front() && to >= 0 && !field->blocked(to)) {
+        step(*field, state, a);
+        ++knocked;
+        break;
+      }
+    while (!state.done()) step(*field, state, oracle.act(state));
+    EXPECT_EQ(state.end, EpisodeEnd::Landed) << s.name;
+    EXPECT_EQ(state.collisions, 0) << s.name;
+  }
+  EXPECT_GE(knocked, 20);
+}
+
 TEST(OracleDynamic, SaveLoadGivesTheSameFlight) {
   Rng rng(5);
   const Scenario s = random_dynamic_field(4, rng);
