@@ -8,8 +8,9 @@ const ParameterSchema<OracleParams>& oracle_parameters() {
   using P = OracleParams;
   static const ParameterSchema<OracleParams> schema{
       {"priority_first", "every HR before any MR before any LR", &P::priority_first},
-      {"exact_limit", "exact search up to this many PoIs, heuristic beyond", &P::exact_limit, 0, kMaxExactPois},
-      {"restarts", "perturbations the heuristic tries beyond exact_limit", &P::restarts, 0, 1000000},
+      {"exact_limit", "exact search up to this many PoIs (at most 16 on a dynamic field), heuristic beyond",
+       &P::exact_limit, 0, kMaxExactPois},
+      {"restarts", "perturbations the heuristic tries beyond exact_limit (static fields)", &P::restarts, 0, 1000000},
       {"forecast", "on a dynamic field, plan with the fire's realisation (else the fire of the moment)", &P::forecast},
       {"replan", "on a dynamic field, plan again at every fire tick", &P::replan},
   };
