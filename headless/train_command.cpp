@@ -123,7 +123,7 @@ int run_train(const TrainOptions& o) {
   fs::create_directories(out);
   write_trajectory_file(out / "trajectory.json", trajectory);
   write_file_atomically(out / "curves.csv", training_curves_csv(planner->records(), planner->extra_columns()));
-  nlohmann::ordered_json metrics = metrics_to_json(trajectory.metrics, true);
+  nlohmann::ordered_json metrics = metrics_to_json(trajectory.metrics, true, field->dynamic());
   const nlohmann::json summary = planner->summary();
   for (const auto& [key, value] : summary.items()) metrics[key] = value;
   write_file_atomically(out / "metrics.json", to_file_text(metrics));

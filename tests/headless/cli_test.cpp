@@ -247,6 +247,18 @@ TEST_F(CliDynamic, EvaluateOverOtherRealisations) {
   EXPECT_EQ(run("evaluate --trajectory " + path("t.json") + " --realisations 0").status, 2);
 }
 
+TEST_F(CliDynamic, TrainWritesTheLostPoisAndTheVisitsPerClass) {
+  const nlohmann::json t = flown();
+  write_json(path("s.json"), t["scenario"]);
+  ASSERT_EQ(run("train --scenario " + path("s.json") + " --planner oracle --out " + path("run")).status, 0);
+  std::ifstream in(path("run/metrics.json"));
+  const nlohmann::json m = nlohmann::json::parse(in);
+  const nlohmann::json flight = nlohmann::json::parse(run("evaluate --trajectory " + path("run/trajectory.json")).out);
+  ASSERT_TRUE(m.contains("lost")) << m.dump();
+  EXPECT_EQ(m["lost"], flight["lost"]);
+  EXPECT_TRUE(m.contains("visited")) << m.dump();
+}
+
 TEST_F(Cli, EvaluateRealisationsNeedADynamicField) {
   write_json(path("t.json"), hand_built_trajectory());
   const auto r = run("evaluate --trajectory " + path("t.json") + " --realisations 5");
