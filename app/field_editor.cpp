@@ -11,7 +11,8 @@ namespace {
 // Memory stays small (a scenario is a few cell lists) while a long session keeps its history.
 constexpr std::size_t kUndoDepth = 500;
 
-constexpr std::array<std::string_view, std::size(kTools)> kToolNames = {"fire", "obstacle", "poi", "base", "erase"};
+constexpr std::array<std::string_view, std::size(kTools)> kToolNames = {"fire", "obstacle", "poi",
+                                                                        "base", "no_fly",   "erase"};
 
 bool remove_cell(std::vector<Cell>& cells, Cell cell) {
   const auto it = std::find(cells.begin(), cells.end(), cell);
@@ -24,6 +25,7 @@ void clear_cell(Scenario& s, Cell cell) {
   remove_cell(s.fires, cell);
   remove_cell(s.obstacles, cell);
   remove_cell(s.pois, cell);
+  remove_cell(s.no_fly, cell);
 }
 
 }  // namespace
@@ -45,6 +47,7 @@ CellContent content_at(const Scenario& s, Cell cell) {
   if (holds(s.fires)) return CellContent::Fire;
   if (holds(s.obstacles)) return CellContent::Obstacle;
   if (holds(s.pois)) return CellContent::Poi;
+  if (holds(s.no_fly)) return CellContent::NoFly;
   return CellContent::Free;
 }
 
@@ -58,6 +61,7 @@ bool FieldEditor::paint(Cell cell, Tool tool) {
                              : tool == Tool::Obstacle ? CellContent::Obstacle
                              : tool == Tool::Poi      ? CellContent::Poi
                              : tool == Tool::Base     ? CellContent::Base
+                             : tool == Tool::NoFly    ? CellContent::NoFly
                                                       : CellContent::Free;
   if (before == wanted) return false;
   if (wanted == CellContent::Poi && before != CellContent::Poi && static_cast<int>(scenario_.pois.size()) >= kMaxPois) {
@@ -70,8 +74,22 @@ bool FieldEditor::paint(Cell cell, Tool tool) {
     case CellContent::Obstacle: next.obstacles.push_back(cell); break;
     case CellContent::Poi: next.pois.push_back(cell); break;
     case CellContent::Base: next.base = cell; break;
+    case CellContent::NoFly: next.no_fly.push_back(cell); break;
     case CellContent::Free: break;
   }
+  stroke_to(std::move(next));
+  return true;
+}
+
+bool FieldEditor::set_dynamics(const std::optional<Dynamics>& dynamics) {
+  if (scenario_.dynamics == dynamics) return false;
+  Scenario next = scenario_;
+  next.dynamics = dynamics;
+  stroke_to(std::move(next));
+  return true;
+}
+
+void FieldEditor::stroke_to(Scenario next) {
   if (!stroke_open_) {
     undo_.push_back(scenario_);
     if (undo_.size() > kUndoDepth) undo_.erase(undo_.begin());
@@ -80,7 +98,6 @@ bool FieldEditor::paint(Cell cell, Tool tool) {
   }
   scenario_ = std::move(next);
   changed();
-  return true;
 }
 
 void FieldEditor::end_stroke() { stroke_open_ = false; }

@@ -11,13 +11,14 @@
 namespace farlab::app {
 
 // What a click or drag paints.
-enum class Tool : std::uint8_t { Fire, Obstacle, Poi, Base, Erase };
-inline constexpr Tool kTools[] = {Tool::Fire, Tool::Obstacle, Tool::Poi, Tool::Base, Tool::Erase};
+// NoFly marks a cell outside the area the UAV may fly (SPEC section 8).
+enum class Tool : std::uint8_t { Fire, Obstacle, Poi, Base, NoFly, Erase };
+inline constexpr Tool kTools[] = {Tool::Fire, Tool::Obstacle, Tool::Poi, Tool::Base, Tool::NoFly, Tool::Erase};
 std::string_view to_string(Tool tool);
 std::optional<Tool> tool_from_string(std::string_view name);
 
 // What a cell of a scenario holds.
-enum class CellContent : std::uint8_t { Free, Fire, Obstacle, Poi, Base };
+enum class CellContent : std::uint8_t { Free, Fire, Obstacle, Poi, Base, NoFly };
 CellContent content_at(const Scenario& scenario, Cell cell);
 
 // The scenario being painted, with undo and redo. A drag is one stroke and one undo step;
@@ -43,6 +44,9 @@ class FieldEditor {
   void reset(Scenario scenario);
   void set_params(const Params& params);
   void set_name(std::string name);
+  // Sets the spreading fire (none: a static field) as part of the current stroke, so that a
+  // slider dragged is one undo step: end_stroke() when it is let go. Returns whether it changed.
+  bool set_dynamics(const std::optional<Dynamics>& dynamics);
 
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
@@ -56,6 +60,8 @@ class FieldEditor {
 
  private:
   void changed();
+  // Makes `next` the scenario as part of the current stroke (begun if none is open).
+  void stroke_to(Scenario next);
 
   Scenario scenario_;
   std::vector<Scenario> undo_;

@@ -58,6 +58,8 @@ void flee(const Field& field, EpisodeState& s) {
   }
 }
 
+}  // namespace
+
 // The tick after a step: the fire spreads (compiled in the Field), PoIs on cells that ignite
 // are lost, risk classes and N_LR follow the new fire, and with flee the PoIs move.
 void fire_tick(const Field& field, EpisodeState& s) {
@@ -78,8 +80,6 @@ void fire_tick(const Field& field, EpisodeState& s) {
   for (int poi = 0; poi < field.poi_count(); ++poi)
     if (poi_waiting(s, poi) && poi_risk(field, s, poi) == Risk::Low) ++s.unvisited_low;
 }
-
-}  // namespace
 
 Risk poi_risk(const Field& field, const EpisodeState& state, int poi) {
   if (!field.dynamic()) return field.pois()[poi].risk;

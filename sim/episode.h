@@ -157,6 +157,9 @@ StepResult resolve_action(const Field& field, EpisodeState& state, Action action
 
 // One step on a dynamic field (SPEC section 7): the action, the end checks, then the fire's tick if due.
 StepResult step_dynamic(const Field& field, EpisodeState& state, Action action);
+// The fire's next tick on a dynamic field (what step_dynamic does when one is due): the fire
+// spreads, PoIs on cells that ignite are lost, classes and N_LR follow, fleeing PoIs move.
+void fire_tick(const Field& field, EpisodeState& state);
 
 // One flight step of one second (SPEC section 2; section 7 on a dynamic field). Precondition: !state.done().
 inline StepResult step(const Field& field, EpisodeState& state, Action action) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planners/planner_file.h"
+#include "render/map_file.h"
 #include "render/png_file.h"
 #include "render/scene_figure.h"
 #include "sim/atomic_write.h"
@@ -25,7 +26,7 @@ namespace {
 bool is_trajectory_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
-  return json.is_object() && json.value("format", std::string()) == "farlab-trajectory/1";
+  return json.is_object() && json.value("format", std::string()).starts_with("farlab-trajectory/");
 }
 
 }  // namespace
@@ -108,6 +109,7 @@ void Lab::sync() {
   player_.clear();
   overlay_.clear();
   training_.field_changed();
+  preview_.show(document_.field());
 }
 
 bool Lab::may_edit() {
@@ -137,6 +139,31 @@ void Lab::random_field(int preset, int configuration, int seed) {
   document_.replace(generate_preset_scenario(p, p.configurations[configuration], static_cast<std::uint64_t>(seed)));
 }
 
+void Lab::shape_field(Stencil stencil) {
+  if (!may_edit()) return;
+  if (std::optional<Scenario> shaped = apply_stencil(document_.scenario(), stencil)) {
+    document_.editor().replace(std::move(*shaped));
+  } else {
+    message(fmt::format("the {} leaves no free cell for the base", to_string(stencil)), true);
+  }
+}
+
+void Lab::import_map(const std::filesystem::path& path) {
+  try {
+    Scenario scenario = render::read_map_file(path);
+    if (!may_edit()) return;
+    document_.replace(std::move(scenario));
+    remember_folder(path);
+    message(fmt::format("imported {}", path.string()));
+  } catch (const std::exception& e) {
+    message(e.what(), true);
+  }
+}
+
+void Lab::export_map(const std::filesystem::path& path) {
+  write_out(path, [&] { render::write_map_file(path, document_.scenario()); });
+}
+
 void Lab::save_or_ask() {
   if (document_.path().empty()) {
     open_dialog(DialogPurpose::SaveScenario);
@@ -164,9 +191,8 @@ void Lab::save_scenario(const std::filesystem::path& path) {
 
 void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
-  write_out(path, [&] {
-    write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.record()));
-  });
+  write_out(path,
+            [&] { write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.record())); });
 }
 
 void Lab::save_planner(const std::filesystem::path& path) {
@@ -191,10 +217,7 @@ void Lab::start_video(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to record: train a planner or open a trajectory", true);
   // Announced when the last frame is in.
   write_out(
-      path,
-      [&] {
-        video_.emplace(path, player_.field_ptr(), player_.record(), player_.source(), 720, 720, 10.0);
-      },
+      path, [&] { video_.emplace(path, player_.field_ptr(), player_.record(), player_.source(), 720, 720, 10.0); },
       false);
 }
 
@@ -275,6 +298,12 @@ render::SceneFigure Lab::current_figure() const {
   render::SceneFigure figure =
       player_.empty() ? render::episode_figure(*document_.field(), {}, "")
                       : render::episode_frame(player_.field(), player_.record(), player_.source(), player_.step());
+  if (player_.empty() && !preview_.empty() && preview_.tick() > 0) {
+    figure.scene.state = preview_.state();
+    figure.subtitle += fmt::format("{}fire after step {} (tick {}), {} PoIs lost", figure.subtitle.empty() ? "" : "; ",
+                                   preview_.step(), preview_.tick(), preview_.state().lost_count);
+  }
+  figure.scene.arrival = arrival_overlay_ && document_.field()->dynamic();
   const CellOverlay* inspection = overlay_.inspection();
   if (inspection && overlay_mode_ != OverlayMode::None && training_.trained_on(document_.field())) {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
@@ -343,6 +372,10 @@ void Lab::frame() {
     }
     if (ImGui::BeginTabItem("Parameters")) {
       draw_parameters_panel();
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Dynamics")) {
+      draw_dynamics_panel();
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

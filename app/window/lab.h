@@ -13,10 +13,13 @@
 #include "app/command_table.h"
 #include "app/document.h"
 #include "app/episode_player.h"
+#include "app/fire_preview.h"
 #include "app/frame_times.h"
 #include "app/overlay_cache.h"
 #include "app/settings.h"
+#include "app/stencil.h"
 #include "app/training_controller.h"
+#include "app/view_zoom.h"
 #include "app/window/cached_drawing.h"
 #include "app/window/figure_export.h"
 #include "app/window/file_dialog.h"
@@ -82,11 +85,14 @@ class Lab {
   void menu_item(std::string_view id);
   // A button running the command; `text` replaces its button text (a label that changes).
   bool command_button(std::string_view id, ImVec2 size = ImVec2(0, 0), const char* text = nullptr);
+  // A checkbox running a toggle command.
+  void command_checkbox(std::string_view id);
 
   // Panels.
   void draw_menu_bar();
   void draw_edit_panel();
   void draw_parameters_panel();
+  void draw_dynamics_panel();
   void draw_training_panel();
   void draw_player_panel();
   void draw_compare_panel();
@@ -98,7 +104,16 @@ class Lab {
   void handle_shortcuts();
 
   // Actions.
-  enum class DialogPurpose { OpenScenario, SaveScenario, SaveTrajectory, SavePlanner, ExportPng, ExportVideo };
+  enum class DialogPurpose {
+    OpenScenario,
+    SaveScenario,
+    SaveTrajectory,
+    SavePlanner,
+    ExportPng,
+    ExportVideo,
+    ImportMap,
+    ExportMap
+  };
   void open_dialog(DialogPurpose purpose);
   void save_or_ask();
   // Runs `write` for a file the user chose: its folder is remembered, "wrote PATH" said (unless
@@ -106,6 +121,11 @@ class Lab {
   void write_out(const std::filesystem::path& path, const std::function<void()>& write, bool announce = true);
   void new_field(int width, int height);
   void random_field(int preset, int configuration, int seed);
+  // The field's area made the stencil's shape (apply_stencil), as one undo step.
+  void shape_field(Stencil stencil);
+  // A text or PNG map (SPEC section 8) as the scenario, one undo step; it has no file yet.
+  void import_map(const std::filesystem::path& path);
+  void export_map(const std::filesystem::path& path);
   void save_scenario(const std::filesystem::path& path);
   void save_trajectory(const std::filesystem::path& path);
   void save_planner(const std::filesystem::path& path);
@@ -147,6 +167,10 @@ class Lab {
   CachedDrawing curves_drawing_;
 
   EpisodePlayer player_;
+  FirePreview preview_;
+  bool arrival_overlay_ = false;
+  ViewZoom zoom_;
+  ViewPoint field_pane_{}, field_scroll_{};  // the field view's size and scroll in the last frame
   OverlayMode overlay_mode_ = OverlayMode::None;
   OverlayCache overlay_;
 

@@ -18,7 +18,9 @@ const Key kF = key(GLFW_KEY_F, "F"), kO = key(GLFW_KEY_O, "O"), kP = key(GLFW_KE
           kE = key(GLFW_KEY_E, "E"), kS = key(GLFW_KEY_S, "S"), kQ = key(GLFW_KEY_Q, "Q"), kT = key(GLFW_KEY_T, "T"),
           kY = key(GLFW_KEY_Y, "Y"), kZ = key(GLFW_KEY_Z, "Z"), kSpace = key(GLFW_KEY_SPACE, "Space"),
           kLeft = key(GLFW_KEY_LEFT, "Left"), kRight = key(GLFW_KEY_RIGHT, "Right"), kHome = key(GLFW_KEY_HOME, "Home"),
-          kEnd = key(GLFW_KEY_END, "End"), kF1 = key(GLFW_KEY_F1, "F1");
+          kEnd = key(GLFW_KEY_END, "End"), kF1 = key(GLFW_KEY_F1, "F1"), kX = key(GLFW_KEY_X, "X"),
+          kA = key(GLFW_KEY_A, "A"), kPlus = key(GLFW_KEY_EQUAL, "+"), kMinus = key(GLFW_KEY_MINUS, "-"),
+          k0 = key(GLFW_KEY_0, "0");
 
 Shortcut ctrl(Key k, bool shift = false) { return {k, true, shift}; }
 Shortcut held(Key k) { return {k, false, false, true}; }
@@ -43,6 +45,8 @@ void Lab::add_commands() {
   c.add("export_video", "Export video (MP4, GIF)...", [this] {
      open_dialog(DialogPurpose::ExportVideo);
    }).when([this, episode] { return episode() && !video_; });
+  c.add("import_map", "Import map (text, PNG)...", [this] { open_dialog(DialogPurpose::ImportMap); });
+  c.add("export_map", "Export map (text, PNG)...", [this] { open_dialog(DialogPurpose::ExportMap); }).when(field);
   c.add("quit", "Quit", [] { glfwSetWindowShouldClose(glfwGetCurrentContext(), GLFW_TRUE); }).on({ctrl(kQ)});
 
   c.add("undo", "Undo",
@@ -57,8 +61,8 @@ void Lab::add_commands() {
         })
       .on({ctrl(kY), ctrl(kZ, true)})
       .when([this] { return document_.editor().can_redo(); });
-  const Key tool_keys[] = {kF, kO, kP, kB, kE};
-  const char* tool_labels[] = {"Fire", "Obstacle", "PoI", "Base", "Erase"};
+  const Key tool_keys[] = {kF, kO, kP, kB, kX, kE};
+  const char* tool_labels[] = {"Fire", "Obstacle", "PoI", "Base", "No-fly", "Erase"};
   for (std::size_t i = 0; i < std::size(kTools); ++i) {
     const Tool tool = kTools[i];
     c.add("tool_" + std::string(to_string(tool)), tool_labels[i], [this, tool] { tool_ = tool; })
@@ -74,6 +78,35 @@ void Lab::add_commands() {
       return overlay_mode_ == mode;
     });
   }
+  c.add("overlay_arrival", "Fire arrival times", [this] { arrival_overlay_ = !arrival_overlay_; })
+      .on({{kA}})
+      .checked_when([this] { return arrival_overlay_; })
+      .when([this] { return document_.field() && document_.field()->dynamic(); });
+  // From the menu or the keys the view zooms about the pane's centre.
+  const auto zoom = [this](float factor) {
+    zoom_.zoom_by(factor, {field_pane_.x / 2, field_pane_.y / 2}, field_scroll_);
+  };
+  c.add("zoom_in", "Zoom in", [zoom] { zoom(1.5f); }).on({ctrl(kPlus)}).when([this] {
+    return zoom_.zoom() < ViewZoom::kMax;
+  });
+  c.add("zoom_out", "Zoom out", [zoom] { zoom(1 / 1.5f); }).on({ctrl(kMinus)}).when([this] {
+    return zoom_.zoom() > 1;
+  });
+  c.add("zoom_fit", "Fit the field", [this, zoom] { zoom(1 / zoom_.zoom()); }).on({ctrl(k0)}).when([this] {
+    return zoom_.zoom() > 1;
+  });
+  for (Stencil stencil : kStencils) {
+    const std::string name(to_string(stencil));
+    c.add("shape_" + name, "Shape: " + name, [this, stencil] { shape_field(stencil); }).with_button(name).when([this] {
+      return !training_.running();
+    });
+  }
+  c.add("clear_no_fly", "Clear the no-fly cells", [this] {
+     if (!may_edit()) return;
+     Scenario s = document_.scenario();
+     s.no_fly.clear();
+     document_.editor().replace(std::move(s));
+   }).when([this] { return !document_.scenario().no_fly.empty(); });
   c.add("curves", "Training curves", [this] { show_curves_ = !show_curves_; }).checked_when([this] {
     return show_curves_;
   });
@@ -129,6 +162,17 @@ void Lab::menu_item(std::string_view id) {
   }
 }
 
+void Lab::command_checkbox(std::string_view id) {
+  const Command& c = commands_.get(id);
+  bool on = c.checked && c.checked();
+  ImGui::BeginDisabled(!c.enabled());
+  if (ImGui::Checkbox((c.label + "##" + c.id).c_str(), &on)) commands_.run(id);
+  ImGui::EndDisabled();
+  if (!c.keys().empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("%s (%s)", c.label.c_str(), c.keys().c_str());
+  }
+}
+
 bool Lab::command_button(std::string_view id, ImVec2 size, const char* text) {
   const Command& c = commands_.get(id);
   const std::string label = text ? text : c.button.empty() ? c.label : c.button;
@@ -172,6 +216,11 @@ void Lab::open_dialog(DialogPurpose purpose) {
     case DialogPurpose::ExportVideo:
       return dialog_.open(FileDialog::Mode::Save, "Export video", settings_.last_directory, name + ".mp4",
                           {".mp4", ".gif"});
+    case DialogPurpose::ImportMap:
+      return dialog_.open(FileDialog::Mode::Open, "Import map", settings_.last_directory, "", {".txt", ".png"});
+    case DialogPurpose::ExportMap:
+      return dialog_.open(FileDialog::Mode::Save, "Export map", settings_.last_directory, name + ".txt",
+                          {".txt", ".png"});
   }
 }
 

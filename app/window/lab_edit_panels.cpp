@@ -99,6 +99,21 @@ void Lab::draw_edit_panel() {
     help_marker("Draws the preset's configuration as farlab-headless generate --preset P --pois N --seed S does.");
   }
 
+  if (ImGui::CollapsingHeader("Shape", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("Cells outside the shape become no-fly (outside the area); paint more with the no-fly tool.");
+    ImGui::PopTextWrapPos();
+    for (std::size_t i = 0; i < std::size(kStencils); ++i) {
+      if (i > 0) ImGui::SameLine();
+      command_button("shape_" + std::string(to_string(kStencils[i])));
+    }
+    ImGui::SameLine();
+    command_button("clear_no_fly", ImVec2(0, 0), "none");
+    if (!s.no_fly.empty())
+      ImGui::Text("%zu no-fly cells, %zu to fly", s.no_fly.size(),
+                  static_cast<std::size_t>(s.width * s.height) - s.no_fly.size());
+  }
+
   if (ImGui::CollapsingHeader("Field check", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::PushTextWrapPos(0);
     if (!document_.problem().empty()) {

@@ -10,7 +10,7 @@ namespace farlab::app {
 
 namespace {
 
-std::filesystem::path asset_dir() { return std::filesystem::path(FARLAB_ASSET_DIR) / "scenarios"; }
+std::filesystem::path asset_dir(const char* kind) { return std::filesystem::path(FARLAB_ASSET_DIR) / kind; }
 
 }  // namespace
 
@@ -21,9 +21,16 @@ void Lab::draw_menu_bar() {
     menu_item("open");
     if (ImGui::BeginMenu("Open preset")) {
       std::string error;
-      const std::vector<std::string> json = {".json"};
-      for (const DirectoryEntry& e : list_directory(asset_dir(), json, &error)) {
-        if (!e.directory && ImGui::MenuItem(e.name.c_str())) open_file(asset_dir() / e.name, OpenAs::Template);
+      const std::vector<std::string> json = {".json"}, text = {".txt"};
+      for (const DirectoryEntry& e : list_directory(asset_dir("scenarios"), json, &error)) {
+        if (!e.directory && ImGui::MenuItem(e.name.c_str()))
+          open_file(asset_dir("scenarios") / e.name, OpenAs::Template);
+      }
+      ImGui::Separator();
+      ImGui::TextDisabled("maps (SPEC section 8)");
+      // Each map is there as text and as the PNG exported from it: the text stands for both.
+      for (const DirectoryEntry& e : list_directory(asset_dir("maps"), text, &error)) {
+        if (!e.directory && ImGui::MenuItem(e.name.c_str())) import_map(asset_dir("maps") / e.name);
       }
       if (!error.empty()) ImGui::TextDisabled("%s", error.c_str());
       ImGui::EndMenu();
@@ -38,6 +45,9 @@ void Lab::draw_menu_bar() {
     ImGui::Separator();
     for (const char* id : {"save", "save_as", "save_trajectory", "save_planner"}) menu_item(id);
     ImGui::Separator();
+    menu_item("import_map");
+    menu_item("export_map");
+    ImGui::Separator();
     menu_item("export_png");
     menu_item("export_video");
     ImGui::Separator();
@@ -49,10 +59,16 @@ void Lab::draw_menu_bar() {
     menu_item("redo");
     ImGui::Separator();
     for (Tool tool : kTools) menu_item("tool_" + std::string(to_string(tool)));
+    ImGui::Separator();
+    for (Stencil stencil : kStencils) menu_item("shape_" + std::string(to_string(stencil)));
+    menu_item("clear_no_fly");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
     for (const char* id : {"overlay_none", "overlay_policy", "overlay_value"}) menu_item(id);
+    menu_item("overlay_arrival");
+    ImGui::Separator();
+    for (const char* id : {"zoom_in", "zoom_out", "zoom_fit"}) menu_item(id);
     ImGui::Separator();
     menu_item("curves");
     ImGui::EndMenu();
@@ -83,6 +99,8 @@ void Lab::draw_popups() {
       case DialogPurpose::SavePlanner: save_planner(*path); break;
       case DialogPurpose::ExportPng: export_png(*path); break;
       case DialogPurpose::ExportVideo: start_video(*path); break;
+      case DialogPurpose::ImportMap: import_map(*path); break;
+      case DialogPurpose::ExportMap: export_map(*path); break;
     }
   }
 

@@ -183,6 +183,10 @@ void Lab::draw_player_panel() {
     ImGui::EndTable();
   }
   ImGui::Text("collisions %d   %s", m.collisions, m.returned ? "landed on the base" : "not home");
+  if (player_.field().dynamic()) {
+    const EpisodeState& s = player_.state();
+    ImGui::Text("lost to the fire so far %d of %d   fire tick %d", s.lost_count, player_.field().poi_count(), s.tick);
+  }
 
   const char* overlays[] = {"no overlay", "greedy actions", "value heat"};
   int mode = static_cast<int>(overlay_mode_);

@@ -33,6 +33,7 @@ const char* content_name(CellContent content) {
     case CellContent::Obstacle: return "obstacle";
     case CellContent::Poi: return "PoI";
     case CellContent::Base: return "base station";
+    case CellContent::NoFly: return "no-fly (outside the area)";
   }
   return "";
 }
@@ -92,7 +93,10 @@ void Lab::draw_centre(ImVec2 min, ImVec2 size) {
   const bool curves = show_curves_ && training_.curves().rows() > 1;
   const float curves_height = curves ? std::round(size.y * curves_share_) : 0;
   const float field_height = size.y - curves_height - (curves ? kSplitter : 0);
-  ImGui::BeginChild("##field_view", ImVec2(size.x, field_height), false, flags);
+  // Zoomed in, the field scrolls (the wheel, Shift+wheel sideways); Ctrl+wheel zooms.
+  const ImGuiWindowFlags field_flags =
+      zoom_.zoom() > 1 ? (flags & ~ImGuiWindowFlags_NoScrollbar) | ImGuiWindowFlags_HorizontalScrollbar : flags;
+  ImGui::BeginChild("##field_view", ImVec2(size.x, field_height), false, field_flags);
   draw_field_view();
   ImGui::EndChild();
   if (curves) {
@@ -114,8 +118,18 @@ void Lab::draw_centre(ImVec2 min, ImVec2 size) {
 }
 
 void Lab::draw_field_view() {
+  if (const std::optional<ViewPoint> scroll = zoom_.take_scroll()) {
+    ImGui::SetScrollX(scroll->x);
+    ImGui::SetScrollY(scroll->y);
+  }
+  const ImVec2 pane = ImGui::GetWindowPos();
+  field_scroll_ = {ImGui::GetScrollX(), ImGui::GetScrollY()};
   const ImVec2 min = ImGui::GetCursorScreenPos();
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  // The pane without its scrollbars (both show once zoomed in: the figure is larger both ways).
+  const float bars = zoom_.zoom() > 1 ? ImGui::GetStyle().ScrollbarSize : 0;
+  const ImVec2 pane_size(ImGui::GetWindowSize().x - bars, ImGui::GetWindowSize().y - bars);
+  field_pane_ = {pane_size.x, pane_size.y};
+  const ImVec2 avail(pane_size.x * zoom_.zoom(), pane_size.y * zoom_.zoom());
   const ImVec2 max(min.x + avail.x, min.y + avail.y);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(min, max, render::im(render::palette::kPaper));
@@ -154,6 +168,18 @@ void Lab::draw_field_view() {
   ImGui::InvisibleButton("##field", ImVec2(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f)));
   const bool hovered = ImGui::IsItemHovered();
   const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (hovered && io.MouseWheel != 0) {
+    if (io.KeyCtrl) {
+      zoom_.zoom_by(std::pow(1.25f, io.MouseWheel), {mouse.x - pane.x, mouse.y - pane.y}, field_scroll_);
+    } else if (zoom_.zoom() > 1) {
+      const float step = 3 * ImGui::GetFontSize() * io.MouseWheel;
+      if (io.KeyShift)
+        ImGui::SetScrollX(field_scroll_.x - step);
+      else
+        ImGui::SetScrollY(field_scroll_.y - step);
+    }
+  }
   const Cell cell{static_cast<int>(std::floor((mouse.x - view.origin.x) / view.cell)),
                   static_cast<int>(std::floor((mouse.y - view.origin.y) / view.cell))};
   const bool on_field = view.cell > 0 && field->inside(cell);

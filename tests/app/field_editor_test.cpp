@@ -155,6 +155,58 @@ TEST(FieldEditor, PoisStopAtTheLimit) {
   EXPECT_TRUE(editor.paint({1, 7}, Tool::Poi));
 }
 
+TEST(FieldEditor, NoFlyCellsArePaintedLikeTheOthers) {
+  FieldEditor editor = small_editor();
+  EXPECT_TRUE(editor.paint({2, 2}, Tool::NoFly)) << "over the PoI";
+  EXPECT_EQ(content_at(editor.scenario(), {2, 2}), CellContent::NoFly);
+  EXPECT_TRUE(editor.scenario().pois.empty());
+  EXPECT_EQ(editor.scenario().no_fly, (std::vector<Cell>{{2, 2}}));
+  EXPECT_TRUE(editor.valid()) << "nothing else stands on the no-fly cell";
+  EXPECT_FALSE(editor.paint({0, 0}, Tool::NoFly)) << "the base stays in the area";
+  EXPECT_TRUE(editor.paint({2, 2}, Tool::Fire));
+  EXPECT_TRUE(editor.scenario().no_fly.empty());
+  EXPECT_TRUE(editor.paint({1, 1}, Tool::NoFly));
+  EXPECT_TRUE(editor.paint({1, 1}, Tool::Erase));
+  EXPECT_EQ(content_at(editor.scenario(), {1, 1}), CellContent::Free);
+}
+
+TEST(FieldEditor, NoFlyCellsWallingAPoiInAreFound) {
+  FieldEditor editor = small_editor();
+  editor.paint({1, 2}, Tool::NoFly);
+  editor.paint({2, 1}, Tool::NoFly);
+  editor.paint({3, 2}, Tool::NoFly);
+  ASSERT_EQ(editor.issues().size(), 1u);
+  EXPECT_EQ(editor.issues()[0].kind, FieldIssueKind::UnreachablePoi);
+  EXPECT_EQ(editor.issues()[0].cells, (std::vector<Cell>{{2, 2}}));
+}
+
+TEST(FieldEditor, ADraggedDynamicsSliderIsOneUndoStep) {
+  FieldEditor editor = small_editor();
+  const Scenario original = editor.scenario();
+  Dynamics d;
+  EXPECT_TRUE(editor.set_dynamics(d));
+  for (double p : {0.3, 0.4, 0.5}) {
+    d.p_burn = p;
+    EXPECT_TRUE(editor.set_dynamics(d));
+  }
+  EXPECT_FALSE(editor.set_dynamics(d)) << "the same dynamics again is no change";
+  editor.end_stroke();
+  ASSERT_TRUE(editor.scenario().dynamics);
+  EXPECT_EQ(editor.scenario().dynamics->p_burn, 0.5);
+  d.wind_to = Wind::SE;
+  editor.set_dynamics(d);
+  editor.end_stroke();
+  editor.undo();
+  EXPECT_EQ(editor.scenario().dynamics->wind_to, Wind::E);
+  EXPECT_EQ(editor.scenario().dynamics->p_burn, 0.5);
+  editor.undo();
+  EXPECT_EQ(editor.scenario(), original) << "the whole drag went in one step";
+  editor.redo();
+  editor.set_dynamics(std::nullopt);
+  EXPECT_FALSE(editor.scenario().dynamics) << "a static field again";
+  EXPECT_FALSE(editor.can_redo());
+}
+
 TEST(Tool, NamesRoundTrip) {
   for (Tool tool : kTools) EXPECT_EQ(tool_from_string(to_string(tool)), tool);
   EXPECT_FALSE(tool_from_string("brush"));
