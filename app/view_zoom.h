@@ -1,7 +1,5 @@
 #pragma once
 
-#include <optional>
-
 namespace farlab::app {
 
 // A point or an extent in the field view's pixels.
@@ -11,24 +9,32 @@ struct ViewPoint {
   friend bool operator==(ViewPoint, ViewPoint) = default;
 };
 
-// The field view's zoom: at 1 the field fits its pane, above it the figure is that many times
-// the pane and scrolls. Zooming keeps the point under the mouse (or the pane's centre) in place.
+// The field view's zoom and scroll: at zoom 1 the figure fits its pane; above it the figure is
+// that many times the pane, of which the pane shows the part at `scroll`. Zooming keeps the
+// point under the mouse (or the pane's centre) in place; the scroll never leaves the figure.
 class ViewZoom {
  public:
   // A 64 x 64 field at this zoom has cells of about 80 px in a 700 px pane.
   static constexpr float kMax = 8;
 
   float zoom() const { return zoom_; }
-  // Scales the zoom by `factor` (kept within 1 to kMax) about `at`, a point of the pane (from
-  // its top-left corner) while the pane is scrolled by `scroll`; the scroll that keeps `at` on
-  // the same point of the figure is then pending.
-  void zoom_by(float factor, ViewPoint at, ViewPoint scroll);
-  // The scroll to set, once, after a zoom.
-  std::optional<ViewPoint> take_scroll();
+  // The figure's top-left corner is this far up and left of the pane's.
+  ViewPoint scroll() const { return scroll_; }
+  ViewPoint pane() const { return pane_; }
+  // The pane's size this frame (a resized window keeps the scroll within the figure).
+  void set_pane(ViewPoint size);
+  // Scales the zoom by `factor` (kept within 1 to kMax) about `at`, a point of the pane from
+  // its top-left corner.
+  void zoom_by(float factor, ViewPoint at);
+  // Moves the figure by (dx, dy) pixels in the pane (a drag; the wheel).
+  void pan(float dx, float dy);
 
  private:
+  void clamp();
+
   float zoom_ = 1;
-  std::optional<ViewPoint> scroll_;
+  ViewPoint scroll_{};
+  ViewPoint pane_{};
 };
 
 }  // namespace farlab::app

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planners/planner_file.h"
+#include "render/legend.h"
 #include "render/map_file.h"
 #include "render/png_file.h"
 #include "render/scene_figure.h"
@@ -310,6 +311,13 @@ render::SceneFigure Lab::current_figure() const {
     figure.scene.overlay = *inspection;
     if (overlay_mode_ == OverlayMode::Policy) figure.scene.overlay->value.clear();
     if (overlay_mode_ == OverlayMode::Value) figure.scene.overlay->greedy.clear();
+  }
+  // The legend is the episode's (steady from step to step): what the preview, the overlays or a
+  // PoI lost later add to the scene shown is added to it.
+  for (render::LegendItem& item : render::scene_legend(figure.scene)) {
+    const bool listed = std::any_of(figure.legend.begin(), figure.legend.end(),
+                                    [&](const render::LegendItem& i) { return i.symbol == item.symbol; });
+    if (!listed) figure.legend.push_back(std::move(item));
   }
   return figure;
 }

@@ -170,7 +170,6 @@ class Lab {
   FirePreview preview_;
   bool arrival_overlay_ = false;
   ViewZoom zoom_;
-  ViewPoint field_pane_{}, field_scroll_{};  // the field view's size and scroll in the last frame
   OverlayMode overlay_mode_ = OverlayMode::None;
   OverlayCache overlay_;
 

@@ -83,9 +83,7 @@ void Lab::add_commands() {
       .checked_when([this] { return arrival_overlay_; })
       .when([this] { return document_.field() && document_.field()->dynamic(); });
   // From the menu or the keys the view zooms about the pane's centre.
-  const auto zoom = [this](float factor) {
-    zoom_.zoom_by(factor, {field_pane_.x / 2, field_pane_.y / 2}, field_scroll_);
-  };
+  const auto zoom = [this](float factor) { zoom_.zoom_by(factor, {zoom_.pane().x / 2, zoom_.pane().y / 2}); };
   c.add("zoom_in", "Zoom in", [zoom] { zoom(1.5f); }).on({ctrl(kPlus)}).when([this] {
     return zoom_.zoom() < ViewZoom::kMax;
   });

@@ -93,10 +93,7 @@ void Lab::draw_centre(ImVec2 min, ImVec2 size) {
   const bool curves = show_curves_ && training_.curves().rows() > 1;
   const float curves_height = curves ? std::round(size.y * curves_share_) : 0;
   const float field_height = size.y - curves_height - (curves ? kSplitter : 0);
-  // Zoomed in, the field scrolls (the wheel, Shift+wheel sideways); Ctrl+wheel zooms.
-  const ImGuiWindowFlags field_flags =
-      zoom_.zoom() > 1 ? (flags & ~ImGuiWindowFlags_NoScrollbar) | ImGuiWindowFlags_HorizontalScrollbar : flags;
-  ImGui::BeginChild("##field_view", ImVec2(size.x, field_height), false, field_flags);
+  ImGui::BeginChild("##field_view", ImVec2(size.x, field_height), false, flags);
   draw_field_view();
   ImGui::EndChild();
   if (curves) {
@@ -118,24 +115,18 @@ void Lab::draw_centre(ImVec2 min, ImVec2 size) {
 }
 
 void Lab::draw_field_view() {
-  if (const std::optional<ViewPoint> scroll = zoom_.take_scroll()) {
-    ImGui::SetScrollX(scroll->x);
-    ImGui::SetScrollY(scroll->y);
-  }
-  const ImVec2 pane = ImGui::GetWindowPos();
-  field_scroll_ = {ImGui::GetScrollX(), ImGui::GetScrollY()};
-  const ImVec2 min = ImGui::GetCursorScreenPos();
-  // The pane without its scrollbars (both show once zoomed in: the figure is larger both ways).
-  const float bars = zoom_.zoom() > 1 ? ImGui::GetStyle().ScrollbarSize : 0;
-  const ImVec2 pane_size(ImGui::GetWindowSize().x - bars, ImGui::GetWindowSize().y - bars);
-  field_pane_ = {pane_size.x, pane_size.y};
+  // Zoomed in, the figure is larger than the pane, which shows the part at the zoom's scroll.
+  const ImVec2 pane = ImGui::GetCursorScreenPos();
+  const ImVec2 pane_size = ImGui::GetContentRegionAvail();
+  zoom_.set_pane({pane_size.x, pane_size.y});
+  const ImVec2 min(pane.x - zoom_.scroll().x, pane.y - zoom_.scroll().y);
   const ImVec2 avail(pane_size.x * zoom_.zoom(), pane_size.y * zoom_.zoom());
   const ImVec2 max(min.x + avail.x, min.y + avail.y);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(min, max, render::im(render::palette::kPaper));
+  dl->AddRectFilled(pane, ImVec2(pane.x + pane_size.x, pane.y + pane_size.y), render::im(render::palette::kPaper));
   const std::shared_ptr<const Field>& field = document_.field();
   if (!field) {
-    ImGui::SetCursorScreenPos(ImVec2(min.x + 20, min.y + 20));
+    ImGui::SetCursorScreenPos(ImVec2(pane.x + 20, pane.y + 20));
     ImGui::PushStyleColor(ImGuiCol_Text, render::im(render::palette::kHighRisk));
     ImGui::TextUnformatted(("The field is not valid: " + document_.problem()).c_str());
     ImGui::PopStyleColor();
@@ -163,23 +154,35 @@ void Lab::draw_field_view() {
     }
   }
 
+  if (zoom_.zoom() > 1) {
+    const std::string note =
+        fmt::format("zoom {:.1f}x: Ctrl+wheel zooms, the wheel or a right drag scrolls, Ctrl+0 fits", zoom_.zoom());
+    const ImVec2 at(pane.x + 6, pane.y + pane_size.y - ImGui::GetFontSize() - 6);
+    const ImVec2 extent = ImGui::CalcTextSize(note.c_str());
+    dl->AddRectFilled(ImVec2(at.x - 3, at.y - 2), ImVec2(at.x + extent.x + 3, at.y + extent.y + 2),
+                      IM_COL32(255, 255, 255, 220));
+    dl->AddText(at, IM_COL32(60, 60, 60, 255), note.c_str());
+  }
+
   // Painting: the whole view is one button so ImGui gives it the mouse.
-  ImGui::SetCursorScreenPos(min);
-  ImGui::InvisibleButton("##field", ImVec2(std::max(avail.x, 1.0f), std::max(avail.y, 1.0f)));
+  ImGui::SetCursorScreenPos(pane);
+  ImGui::InvisibleButton("##field", ImVec2(std::max(pane_size.x, 1.0f), std::max(pane_size.y, 1.0f)));
   const bool hovered = ImGui::IsItemHovered();
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   const ImGuiIO& io = ImGui::GetIO();
+  // Ctrl+wheel zooms about the mouse; the wheel scrolls (Shift+wheel sideways), as does a drag
+  // with the right button.
   if (hovered && io.MouseWheel != 0) {
+    const float step = 3 * ImGui::GetFontSize() * io.MouseWheel;
     if (io.KeyCtrl) {
-      zoom_.zoom_by(std::pow(1.25f, io.MouseWheel), {mouse.x - pane.x, mouse.y - pane.y}, field_scroll_);
-    } else if (zoom_.zoom() > 1) {
-      const float step = 3 * ImGui::GetFontSize() * io.MouseWheel;
-      if (io.KeyShift)
-        ImGui::SetScrollX(field_scroll_.x - step);
-      else
-        ImGui::SetScrollY(field_scroll_.y - step);
+      zoom_.zoom_by(std::pow(1.25f, io.MouseWheel), {mouse.x - pane.x, mouse.y - pane.y});
+    } else if (io.KeyShift) {
+      zoom_.pan(step, 0);
+    } else {
+      zoom_.pan(0, step);
     }
   }
+  if (hovered && ImGui::IsMouseDragging(ImGuiMouseButton_Right)) zoom_.pan(io.MouseDelta.x, io.MouseDelta.y);
   const Cell cell{static_cast<int>(std::floor((mouse.x - view.origin.x) / view.cell)),
                   static_cast<int>(std::floor((mouse.y - view.origin.y) / view.cell))};
   const bool on_field = view.cell > 0 && field->inside(cell);

@@ -5,28 +5,41 @@
 namespace farlab::app {
 namespace {
 
-TEST(ViewZoom, KeepsThePointUnderTheMouseInPlace) {
+ViewZoom pane(float width, float height) {
   ViewZoom zoom;
-  EXPECT_EQ(zoom.zoom(), 1);
-  EXPECT_FALSE(zoom.take_scroll());
-  // The pane's point (100, 50) is the figure's (100, 50); at zoom 2 that is (200, 100).
-  zoom.zoom_by(2, {100, 50}, {0, 0});
-  EXPECT_EQ(zoom.zoom(), 2);
-  EXPECT_EQ(zoom.take_scroll(), (ViewPoint{100, 50}));
-  EXPECT_FALSE(zoom.take_scroll()) << "set once";
-  // Scrolled to (100, 50), the pane's corner is the figure's (100, 50): at zoom 8 (kept at the
-  // most, a factor of 4) it is (400, 200).
-  zoom.zoom_by(10, {0, 0}, {100, 50});
-  EXPECT_EQ(zoom.zoom(), ViewZoom::kMax);
-  EXPECT_EQ(zoom.take_scroll(), (ViewPoint{400, 200}));
+  zoom.set_pane({width, height});
+  return zoom;
 }
 
-TEST(ViewZoom, ZoomingOutStopsAtTheFieldThatFits) {
-  ViewZoom zoom;
-  zoom.zoom_by(4, {0, 0}, {0, 0});
-  zoom.zoom_by(0.1f, {200, 100}, {600, 300});
+TEST(ViewZoom, KeepsThePointUnderTheMouseInPlace) {
+  ViewZoom zoom = pane(400, 300);
   EXPECT_EQ(zoom.zoom(), 1);
-  EXPECT_EQ(zoom.take_scroll(), (ViewPoint{0, 0})) << "(800, 400) / 4 - (200, 100)";
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{0, 0}));
+  // The pane's point (100, 50) is the figure's (100, 50); at zoom 2 that is (200, 100).
+  zoom.zoom_by(2, {100, 50});
+  EXPECT_EQ(zoom.zoom(), 2);
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{100, 50}));
+  // Zoom kept at the most: a factor of 4 about the pane's corner, the figure's (100, 50).
+  zoom.zoom_by(10, {0, 0});
+  EXPECT_EQ(zoom.zoom(), ViewZoom::kMax);
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{400, 200}));
+}
+
+TEST(ViewZoom, TheScrollStaysOnTheFigure) {
+  ViewZoom zoom = pane(400, 300);
+  zoom.pan(-50, -50);
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{0, 0})) << "at zoom 1 the figure fits: nothing to scroll";
+  zoom.zoom_by(2, {400, 300});  // about the bottom-right corner: the figure's bottom-right quarter
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{400, 300}));
+  zoom.pan(-100, 0);
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{400, 300})) << "the figure's right edge is at the pane's";
+  zoom.pan(150, 100);
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{250, 200}));
+  zoom.set_pane({200, 100});
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{200, 100})) << "a smaller pane: a smaller figure";
+  zoom.zoom_by(0.1f, {100, 50});
+  EXPECT_EQ(zoom.zoom(), 1);
+  EXPECT_EQ(zoom.scroll(), (ViewPoint{0, 0}));
 }
 
 }  // namespace
