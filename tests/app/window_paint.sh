@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The window driven as a user would: under a private Xvfb, xdotool drags the fire tool across the
-# field, saves with Ctrl+S and quits with Ctrl+Q; the saved scenario must hold the painted fires.
+# field and the no-fly tool along a row below, saves with Ctrl+S and quits with Ctrl+Q; the saved
+# scenario must hold the painted fires and no-fly cells (a farlab-scenario/2 file).
 #
 # Usage: window_paint.sh PATH/TO/farlab
 # Exit status: 0 pass, 1 fail, 77 skipped (no Xvfb or xdotool; ctest's SKIP_RETURN_CODE).
@@ -66,6 +67,16 @@ for dx in 10 20 30 40 50 60; do
 done
 xdotool mouseup 1
 sleep 0.3
+press x
+xdotool mousemove "$cx" $((cy + 80))
+sleep 0.3
+xdotool mousedown 1
+for dx in 10 20 30 40 50 60; do
+  xdotool mousemove $((cx + dx)) $((cy + 80))
+  sleep 0.1
+done
+xdotool mouseup 1
+sleep 0.3
 press ctrl+s
 press ctrl+q
 for _ in $(seq 100); do
@@ -80,5 +91,7 @@ farlab_pid=""
 
 fires=$(tr -d ' \n' <"$scenario" | sed -n 's/.*"fires":\[\(.*\)\],"obstacles".*/\1/p' | { grep -o "\[" || true; } | wc -l)
 ((fires >= 1)) || { cat "$scenario" >&2; fail "the saved scenario holds no fire"; }
-grep -q '"format": "farlab-scenario/1"' "$scenario" || fail "the saved file is not a scenario file"
-echo "PASS: painted and saved $fires fire cell(s) through the window on $DISPLAY"
+no_fly=$(tr -d ' \n' <"$scenario" | sed -n 's/.*"no_fly":\[\(.*\)\],"params".*/\1/p' | { grep -o "\[" || true; } | wc -l)
+((no_fly >= 1)) || { cat "$scenario" >&2; fail "the saved scenario holds no no-fly cell"; }
+grep -q '"format": "farlab-scenario/2"' "$scenario" || fail "the saved file is not a farlab-scenario/2 file"
+echo "PASS: painted and saved $fires fire and $no_fly no-fly cell(s) through the window on $DISPLAY"
