@@ -24,14 +24,15 @@ std::shared_ptr<const Field> forest8_field() {
 }
 
 // Transitions of uniformly random masked flights, as the first DDQN episodes store them.
-void fill_memory(const Field& field, const ActionMask& mask, DoubleQLearner& learner, int count, Rng& rng) {
-  EpisodeState s = start_episode(field);
+void fill_memory(const std::shared_ptr<const Field>& field, const ActionMask& mask, DoubleQLearner& learner, int count,
+                 Rng& rng) {
+  EpisodeState s = start_episode(*field);
   for (int i = 0; i < count; ++i) {
     const EpisodeState before = s;
     const Action a = random_allowed_action(mask, s.cell, rng);
-    const StepResult r = step(field, s, a);
-    learner.remember({before, s, a, static_cast<float>(r.reward), r.done()});
-    if (s.done()) s = start_episode(field);
+    const StepResult r = step(*field, s, a);
+    learner.remember({field, before, s, a, static_cast<float>(r.reward), r.done()});
+    if (s.done()) s = start_episode(*field);
   }
 }
 
@@ -41,21 +42,21 @@ void ddqn_updates(benchmark::State& bench, int batch) {
   DdqnParams p;
   p.batch_size = batch;
   const ActionMask mask(*field, true);
+  const NetworkInput input(*field, p.distance_features);
   Rng rng(1);
-  DoubleQLearner learner(*field, mask, p, rng);
-  fill_memory(*field, mask, learner, p.memory_capacity, rng);
+  DoubleQLearner learner(input, mask, p, rng);
+  fill_memory(field, mask, learner, p.memory_capacity, rng);
   for (auto _ : bench) benchmark::DoNotOptimize(learner.update(0.5, rng));
   bench.counters["updates/s"] =
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
-  bench.SetLabel(
-      fmt::format("network {}-{}-{}-{}", observation_size(*field), p.hidden_units, p.hidden_units, kActionCount));
+  bench.SetLabel(fmt::format("network {}-{}-{}-{}", input.size(), p.hidden_units, p.hidden_units, kActionCount));
 }
 
 // One forward and one backward pass of a batch of observations through the tuned Q-network.
 void mlp_forward_backward(benchmark::State& bench, int batch) {
   const auto field = forest8_field();
   const int d = observation_size(*field);
-  nn::Mlp mlp(q_network_sizes(*field, 2, 64));
+  nn::Mlp mlp(q_network_sizes(NetworkInput(*field, false), 2, 64));
   Rng rng(2);
   mlp.initialize(rng);
   nn::Matrix input(batch, d), grad(batch, kActionCount);

@@ -2,9 +2,11 @@
 
 #include <bit>
 
+#include "sim/world.h"
+
 namespace farlab {
 
-ActionMask::ActionMask(const Field& field, bool enabled) : bits_(field.cell_count(), 0) {
+ActionMask::ActionMask(const Field& field, bool enabled) : enabled_(enabled), bits_(field.cell_count(), 0) {
   for (int cell = 0; cell < field.cell_count(); ++cell) {
     for (Action a : kAllActions) {
       bool helps = true;
@@ -26,6 +28,16 @@ ActionMask::ActionMask(const Field& field, bool enabled) : bits_(field.cell_coun
 
 int ActionMask::count(int cell) const { return std::popcount(static_cast<unsigned>(bits_[cell])); }
 
+std::uint8_t ActionMask::bits(const Field& world, const EpisodeState& state) const {
+  std::uint8_t allowed = bits_[state.cell];
+  if (!enabled_ || !world.dynamic()) return allowed;
+  for (Action a : kAllActions) {
+    const int to = a == Action::Land ? -1 : world.target(state.cell, a);
+    if (to >= 0 && burning(world, state, to)) allowed &= static_cast<std::uint8_t>(~(1u << static_cast<int>(a)));
+  }
+  return allowed != 0 ? allowed : static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
+}
+
 namespace {
 
 template <typename Real>
@@ -43,10 +55,14 @@ Action best_allowed(const float* values, std::uint8_t allowed) { return best_of(
 Action best_allowed(const double* values, std::uint8_t allowed) { return best_of(values, allowed); }
 
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng) {
-  auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(mask.count(cell))));
+  return random_allowed_action(mask.bits(cell), rng);
+}
+
+Action random_allowed_action(std::uint8_t allowed, Rng& rng) {
+  auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(std::popcount(static_cast<unsigned>(allowed)))));
   for (int a = 0; a < kActionCount; ++a)
-    if (mask.allows(cell, static_cast<Action>(a)) && k-- == 0) return static_cast<Action>(a);
-  return Action::Land;  // unreachable: count() bits are set
+    if (((allowed >> a) & 1u) && k-- == 0) return static_cast<Action>(a);
+  return Action::Land;  // unreachable: the bits are set
 }
 
 }  // namespace farlab

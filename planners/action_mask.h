@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "sim/field.h"
+#include "sim/episode.h"
 #include "sim/random.h"
 
 namespace farlab {
@@ -20,9 +20,14 @@ class ActionMask {
   bool allows(int cell, Action a) const { return (bits_[cell] >> static_cast<int>(a)) & 1u; }
   // Bit a set where action a is allowed.
   std::uint8_t bits(int cell) const { return bits_[cell]; }
+  // The allowed actions of a state on `world` (the field or another realisation of its fire):
+  // on a dynamic field, enabled, also no move into a cell burning at that moment; L when
+  // nothing is left (the UAV walled in by fire hovers).
+  std::uint8_t bits(const Field& world, const EpisodeState& state) const;
   int count(int cell) const;
 
  private:
+  bool enabled_;
   std::vector<std::uint8_t> bits_;
 };
 
@@ -32,5 +37,7 @@ Action best_allowed(const double* values, std::uint8_t allowed);
 
 // One of the allowed actions of a cell, uniformly (one Rng draw).
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng);
+// One of the actions whose bits are set, uniformly (one Rng draw). Precondition: allowed != 0.
+Action random_allowed_action(std::uint8_t allowed, Rng& rng);
 
 }  // namespace farlab

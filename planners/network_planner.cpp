@@ -6,7 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sim/observation.h"
+#include "planners/shaping_potential.h"
+#include "sim/fire_realisation.h"
 
 namespace farlab {
 
@@ -14,35 +15,50 @@ namespace {
 
 constexpr double kNoReturn = -std::numeric_limits<double>::infinity();
 
-void write_row(const Field& field, nn::Matrix& m, int row, const EpisodeState& s) {
-  write_observation(field, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
-}
-
 }  // namespace
 
 NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed)
     : Planner(std::move(field), std::move(values), seed),
       keep_best_{std::get<bool>(values_.value("keep_best")), std::get<int>(values_.value("eval_interval"))},
+      fresh_fire_(std::get<bool>(values_.value("fresh_fire"))),
+      shaping_(std::get<double>(values_.value("shaping"))),
       rng_(seed),
       mask_(*field_, std::get<bool>(values_.value("mask_actions"))),
+      input_(*field_, std::get<bool>(values_.value("distance_features"))),
       best_return_(kNoReturn),
-      one_obs_(1, observation_size(*field_)) {}
+      one_obs_(1, input_.size()) {}
+
+std::shared_ptr<const Field> NetworkPlanner::episode_world(int episode) const {
+  if (!fresh_fire_ || !field_->dynamic()) return field_;
+  return std::make_shared<const Field>(
+      fire_realisation(*field_, training_fire_seed(seed_, static_cast<std::uint64_t>(episode))));
+}
+
+void NetworkPlanner::write_input(const Field& world, nn::Matrix& m, int row, const EpisodeState& s) const {
+  input_.write(world, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
+}
+
+double NetworkPlanner::potential(const Field& world, const EpisodeState& s) const {
+  return shaping_potential(world, s, shaping_);
+}
 
 Action NetworkPlanner::act(const EpisodeState& state) const {
-  nn::Matrix obs(1, observation_size(field()));
-  write_row(field(), obs, 0, state);
+  nn::Matrix obs(1, input_.size());
+  write_input(field(), obs, 0, state);
   nn::MlpWorkspace ws;
-  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(state.cell));
+  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(field(), state));
 }
 
 CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
   const Field& f = field();
   const int cells = f.cell_count();
-  nn::Matrix obs(cells, observation_size(f));
+  nn::Matrix obs(cells, input_.size());
+  std::vector<std::uint8_t> allowed(static_cast<std::size_t>(cells));
   for (int cell = 0; cell < cells; ++cell) {
     EpisodeState there = state;
     there.cell = cell;
-    write_row(f, obs, cell, there);
+    write_input(f, obs, cell, there);
+    allowed[cell] = mask_.bits(f, there);
   }
   nn::MlpWorkspace ws;
   const nn::Matrix& scores = policy_.forward(obs, ws);
@@ -50,7 +66,7 @@ CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
   out.greedy.resize(cells);
   out.value.assign(cells, std::numeric_limits<double>::quiet_NaN());
   for (int cell = 0; cell < cells; ++cell)
-    if (!f.blocked(cell)) out.greedy[cell] = best_allowed(scores.data() + cell * kActionCount, mask_.bits(cell));
+    if (!f.blocked(cell)) out.greedy[cell] = best_allowed(scores.data() + cell * kActionCount, allowed[cell]);
   cell_values(obs, scores, out);
   return out;
 }
@@ -59,8 +75,8 @@ double NetworkPlanner::evaluate_greedy() {
   EpisodeState s = start_episode(field());
   double total = 0;
   while (!s.done()) {
-    write_row(field(), one_obs_, 0, s);
-    const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(s.cell));
+    write_input(field(), one_obs_, 0, s);
+    const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(field(), s));
     total += step(field(), s, a).reward;
   }
   if (keep_best_.enabled && total >= best_return_) {

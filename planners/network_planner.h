@@ -1,6 +1,7 @@
 #pragma once
 
 #include "planners/action_mask.h"
+#include "planners/network_input.h"
 #include "planners/nn/mlp.h"
 #include "planners/planner.h"
 #include "sim/random.h"
@@ -8,10 +9,11 @@
 namespace farlab {
 
 // What the network learners (DDQN, A2C) share. A network scores the five actions of a state
-// from its observation planes (sim/observation.h): Q-values or policy logits. act() takes the
-// best action the mask allows under the acting network, which is the trained network as it ended
+// from its input (planners/network_input.h): Q-values or policy logits. act() takes the best
+// action the mask allows under the acting network, which is the trained network as it ended
 // training or, with keep_best, the one whose greedy episode earned the most so far. Both
-// learners' parameters include mask_actions, keep_best and eval_interval, read here.
+// learners' parameters include mask_actions, keep_best, eval_interval, distance_features,
+// fresh_fire and shaping, read here.
 class NetworkPlanner : public Planner {
  public:
   Action act(const EpisodeState& state) const override;
@@ -23,6 +25,14 @@ class NetworkPlanner : public Planner {
 
  protected:
   NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed);
+
+  // The field a training episode (from 1) flies: with fresh_fire on a dynamic field another
+  // realisation of its fire, fire_realisation(field, training_fire_seed(seed, episode)); else the field.
+  std::shared_ptr<const Field> episode_world(int episode) const;
+  // Writes the network input of `s` on `world` into row `row` of `m`.
+  void write_input(const Field& world, nn::Matrix& m, int row, const EpisodeState& s) const;
+  // The shaping potential (planners/shaping_potential.h) of `s` at the preset's weight; 0 without shaping.
+  double potential(const Field& world, const EpisodeState& s) const;
 
   // The network being trained, whose scores pick actions.
   virtual const nn::Mlp& trained() const = 0;
@@ -50,8 +60,11 @@ class NetworkPlanner : public Planner {
     int eval_interval;
   };
   const KeepBest keep_best_;
+  const bool fresh_fire_;
+  const double shaping_;
   Rng rng_;
   ActionMask mask_;
+  NetworkInput input_;
   nn::Mlp policy_;  // the network act() uses
   double best_return_;
   int episodes_done_ = 0;

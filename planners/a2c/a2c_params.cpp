@@ -19,6 +19,11 @@ const ParameterSchema<A2cParams>& a2c_parameters() {
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the policy whose greedy episode earned the most", &P::keep_best},
+      {"distance_features", "add flight distances to the waiting PoIs and home to the network input",
+       &P::distance_features},
+      {"fresh_fire", "dynamic field: train each episode on another realisation of the fire", &P::fresh_fire},
+      {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
+       0, 1000},
   };
   return schema;
 }

@@ -22,6 +22,9 @@ struct A2cParams {
   bool mask_actions = true;            // choose only moves that stay in the field off fire and obstacles, L on the base
   int eval_interval = 10;              // episodes between greedy evaluations for keep_best
   bool keep_best = true;               // act with the policy whose greedy episode earned the most so far
+  bool distance_features = false;      // add flight distances to the waiting PoIs and home to the input
+  bool fresh_fire = false;             // dynamic field: each training episode on another realisation of the fire
+  double shaping = 0;                  // weight of the potential-based shaping (planners/shaping_potential.h)
 };
 
 // The A2C parameters by name, with their ranges and docs.

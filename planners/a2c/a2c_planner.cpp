@@ -7,7 +7,6 @@
 #include "planners/a2c/masked_softmax.h"
 #include "planners/episode_record.h"
 #include "planners/nn/gradient_clipping.h"
-#include "sim/observation.h"
 
 namespace farlab {
 
@@ -15,15 +14,11 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<int> network_sizes(const Field& field, const A2cParams& p, int outputs) {
-  std::vector<int> sizes{observation_size(field)};
+std::vector<int> network_sizes(const NetworkInput& input, const A2cParams& p, int outputs) {
+  std::vector<int> sizes{input.size()};
   for (int i = 0; i < p.hidden_layers; ++i) sizes.push_back(p.hidden_units);
   sizes.push_back(outputs);
   return sizes;
-}
-
-void write_row(const Field& field, nn::Matrix& m, int row, const EpisodeState& s) {
-  write_observation(field, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
 }
 
 // Draws an action from the masked policy with one Rng draw.
@@ -45,8 +40,8 @@ Action sample(const MaskedSoftmax& pi, std::uint8_t allowed, Rng& rng) {
 A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : NetworkPlanner(std::move(field), values, seed),
       params_(a2c_parameters().params(values_)),
-      actor_(network_sizes(*field_, params_, kActionCount)),
-      critic_(network_sizes(*field_, params_, 1)) {
+      actor_(network_sizes(input_, params_, kActionCount)),
+      critic_(network_sizes(input_, params_, 1)) {
   // Small last layers: a near-uniform first policy and values near 0.
   actor_.initialize(rng_, 0.01f);
   critic_.initialize(rng_, 0.01f);
@@ -54,7 +49,7 @@ A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& 
   critic_adam_ =
       nn::Adam(critic_.parameter_count(), {.learning_rate = static_cast<float>(params_.critic_learning_rate)});
   policy_ = actor_;
-  const int d = observation_size(*field_), envs = params_.environments, batch = envs * params_.n_steps;
+  const int d = input_.size(), envs = params_.environments, batch = envs * params_.n_steps;
   step_obs_.resize(envs, d);
   rollout_obs_.resize(batch, d);
   actor_grad_.resize(batch, kActionCount);
@@ -63,7 +58,7 @@ A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& 
   rewards_.assign(batch, 0);
   returns_.assign(batch, 0);
   dones_.assign(batch, 0);
-  cells_.assign(batch, 0);
+  allowed_.assign(batch, 0);
 }
 
 void A2cPlanner::learn() {
@@ -75,7 +70,7 @@ void A2cPlanner::learn() {
   actor_grad_.setZero();
   float actor_loss = 0, critic_loss = 0, entropy = 0;
   for (int i = 0; i < batch; ++i) {
-    const std::uint8_t allowed = mask_.bits(cells_[i]);
+    const std::uint8_t allowed = allowed_[i];
     const MaskedSoftmax pi(logits.data() + i * kActionCount, allowed);
     const float advantage = returns_[i] - value(i, 0);  // delta_t, n-step
     const int taken = static_cast<int>(actions_[i]);
@@ -110,8 +105,19 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
 
   const int envs = params_.environments, n = params_.n_steps;
   const int horizon = episodes_done_ + (budget.episodes > 0 ? budget.episodes : params_.episodes);
-  std::vector<EpisodeState> states(envs, start_episode(field()));
+  // Episodes are numbered from 1 as they start: fresh_fire gives each its own realisation.
+  int started = episodes_done_;
+  std::vector<std::shared_ptr<const Field>> worlds(envs);
+  std::vector<EpisodeState> states(envs);
+  std::vector<double> potentials(envs);
+  const auto begin_episode = [&](int e) {
+    worlds[e] = episode_world(++started);
+    states[e] = start_episode(*worlds[e]);
+    potentials[e] = potential(*worlds[e], states[e]);
+  };
+  for (int e = 0; e < envs; ++e) begin_episode(e);
   std::vector<TrainingRecord> running(envs);
+  const auto gamma = static_cast<float>(params_.gamma);
   int trained = 0;
   bool evaluated_last = false;
   while (episodes_done_ < horizon) {
@@ -121,19 +127,22 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         cut = true;  // the unfinished rollout is not learnt from, unfinished episodes leave no record
         break;
       }
-      for (int e = 0; e < envs; ++e) write_row(field(), step_obs_, e, states[e]);
+      for (int e = 0; e < envs; ++e) write_input(*worlds[e], step_obs_, e, states[e]);
       const nn::Matrix& logits = actor_.forward(step_obs_, ws_step_);
       rollout_obs_.middleRows(t * envs, envs) = step_obs_;
       for (int e = 0; e < envs; ++e) {
         const int i = t * envs + e;
         EpisodeState& s = states[e];
-        const std::uint8_t allowed = mask_.bits(s.cell);
+        const Field& world = *worlds[e];
+        const std::uint8_t allowed = mask_.bits(world, s);
         const Action a = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
-        cells_[i] = s.cell;
+        allowed_[i] = allowed;
         actions_[i] = a;
-        const StepResult r = step(field(), s, a);
+        const StepResult r = step(world, s, a);
         ++steps_;
-        rewards_[i] = static_cast<float>(r.reward);
+        const double phi = potential(world, s);  // shaping: F = gamma Phi(s') - Phi(s)
+        rewards_[i] = static_cast<float>(r.reward + gamma * phi - potentials[e]);
+        potentials[e] = phi;
         dones_[i] = r.done();
         record_step(running[e], r);
         if (!r.done()) continue;
@@ -150,7 +159,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
           if (progress) progress({episodes_done_, horizon, elapsed(), &records_.back()});
         }
         running[e] = TrainingRecord{};
-        s = start_episode(field());
+        begin_episode(e);
         if (stop.stop_requested()) {  // asked for after this episode: no more records from this step
           cut = true;
           break;
@@ -159,9 +168,8 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
     }
     if (cut) break;
     // Bootstrap from V(s_{t+n}) where the episode goes on; a finished one contributes nothing.
-    for (int e = 0; e < envs; ++e) write_row(field(), step_obs_, e, states[e]);
+    for (int e = 0; e < envs; ++e) write_input(*worlds[e], step_obs_, e, states[e]);
     const nn::Matrix& bootstrap = critic_.forward(step_obs_, ws_bootstrap_);
-    const auto gamma = static_cast<float>(params_.gamma);
     for (int e = 0; e < envs; ++e) {
       float ret = bootstrap(e, 0);
       for (int t = n - 1; t >= 0; --t) {

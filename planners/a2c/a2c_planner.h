@@ -11,7 +11,7 @@ namespace farlab {
 // from the batch, the actor along delta_t * grad log pi (Eq. 20) plus an entropy bonus and the
 // critic V(s; omega) toward the n-step return (Eq. 21), delta_t being the n-step advantage
 // R_t - V(s_t). Separate actor and critic networks, each with its own Adam and learning rate.
-// Input: the observation planes of SPEC section 4 (sim/observation.h), nothing else.
+// Input: planners/network_input.h; rewards learnt from may be shaped (planners/shaping_potential.h).
 // act() is the argmax of the policy over the allowed actions (ActionMask).
 class A2cPlanner final : public NetworkPlanner {
  public:
@@ -44,7 +44,7 @@ class A2cPlanner final : public NetworkPlanner {
   std::vector<Action> actions_;
   std::vector<float> rewards_, returns_;
   std::vector<std::uint8_t> dones_;
-  std::vector<int> cells_;
+  std::vector<std::uint8_t> allowed_;  // the mask of each row's state
   nn::MlpWorkspace ws_step_, ws_bootstrap_, ws_actor_, ws_critic_;
   nn::Vector actor_gradient_, critic_gradient_;
   float actor_loss_ = 0, critic_loss_ = 0, entropy_ = 0;

@@ -16,15 +16,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : NetworkPlanner(std::move(field), values, seed),
       params_(ddqn_parameters().params(values_)),
-      learner_(*field_, mask_, params_, rng_) {
+      learner_(input_, mask_, params_, rng_) {
   policy_ = learner_.online();
 }
 
-Action DdqnPlanner::explore_or_exploit(const EpisodeState& state, double epsilon) {
-  if (rng_.uniform() < epsilon) return random_allowed_action(mask_, state.cell, rng_);
+Action DdqnPlanner::explore_or_exploit(const Field& world, const EpisodeState& state, double epsilon) {
+  if (rng_.uniform() < epsilon) return random_allowed_action(mask_.bits(world, state), rng_);
   std::array<float, kActionCount> q;
-  learner_.q_values(state, q);
-  return learner_.best_action(state.cell, q.data());
+  learner_.q_values(world, state, q);
+  return learner_.best_action(world, state, q.data());
 }
 
 void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
@@ -51,17 +51,22 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     double loss_sum = 0;
     int updates = 0;
     bool cut = false;
-    EpisodeState s = start_episode(field());
+    const std::shared_ptr<const Field> world = episode_world(e + 1);
+    EpisodeState s = start_episode(*world);
+    double phi = potential(*world, s);
     while (!s.done()) {
       if (must_stop()) {
         cut = true;  // an unfinished episode leaves no record; its transitions stay in memory
         break;
       }
       const EpisodeState before = s;
-      const Action a = explore_or_exploit(s, epsilon);
-      const StepResult r = step(field(), s, a);
+      const Action a = explore_or_exploit(*world, s, epsilon);
+      const StepResult r = step(*world, s, a);
       record_step(rec, r);
-      learner_.remember({before, s, a, static_cast<float>(r.reward), r.done()});
+      const double phi_next = potential(*world, s);
+      const double learnt = r.reward + params_.gamma * phi_next - phi;  // shaping: F = gamma Phi(s') - Phi(s)
+      phi = phi_next;
+      learner_.remember({world, before, s, a, static_cast<float>(learnt), r.done()});
       ++steps_;
       if (learner_.memory_size() >= params_.learn_start && steps_ % params_.train_every == 0) {
         loss_sum += learner_.update(beta, rng_);

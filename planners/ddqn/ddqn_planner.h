@@ -9,7 +9,7 @@ namespace farlab {
 // Double DQN with prioritized experience replay (Sec. IV-D, Algorithm 2, Eqs. 16-19, Table V):
 // epsilon-greedy episodes from the base, every step stored in the replay memory and followed by
 // a gradient step on a prioritized batch; the target network is copied after each episode.
-// Input: the observation planes of SPEC section 4 (sim/observation.h), nothing else.
+// Input: planners/network_input.h; rewards learnt from may be shaped (planners/shaping_potential.h).
 // act() is the greedy argmax of Q over the allowed actions (ActionMask).
 class DdqnPlanner final : public NetworkPlanner {
  public:
@@ -28,7 +28,7 @@ class DdqnPlanner final : public NetworkPlanner {
   const nn::Mlp& trained() const override { return learner_.online(); }
   // The Q-value of each free cell's greedy action.
   void cell_values(const nn::Matrix& observations, const nn::Matrix& scores, CellOverlay& overlay) const override;
-  Action explore_or_exploit(const EpisodeState& state, double epsilon);
+  Action explore_or_exploit(const Field& world, const EpisodeState& state, double epsilon);
 
   DdqnParams params_;
   DoubleQLearner learner_;

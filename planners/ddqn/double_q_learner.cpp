@@ -4,24 +4,23 @@
 
 #include "planners/nn/gradient_clipping.h"
 #include "planners/nn/loss.h"
-#include "sim/observation.h"
 
 namespace farlab {
 
-std::vector<int> q_network_sizes(const Field& field, int hidden_layers, int hidden_units) {
-  std::vector<int> sizes{observation_size(field)};
+std::vector<int> q_network_sizes(const NetworkInput& input, int hidden_layers, int hidden_units) {
+  std::vector<int> sizes{input.size()};
   for (int i = 0; i < hidden_layers; ++i) sizes.push_back(hidden_units);
   sizes.push_back(kActionCount);
   return sizes;
 }
 
-DoubleQLearner::DoubleQLearner(const Field& field, const ActionMask& mask, const DdqnParams& p, Rng& rng)
-    : field_(&field),
+DoubleQLearner::DoubleQLearner(const NetworkInput& input, const ActionMask& mask, const DdqnParams& p, Rng& rng)
+    : input_(&input),
       mask_(&mask),
       gamma_(static_cast<float>(p.gamma)),
       huber_delta_(static_cast<float>(p.huber_delta)),
       gradient_clip_(static_cast<float>(p.gradient_clip)),
-      online_(q_network_sizes(field, p.hidden_layers, p.hidden_units)),
+      online_(q_network_sizes(input, p.hidden_layers, p.hidden_units)),
       replay_(p.memory_capacity, p.per_alpha, p.per_epsilon),
       memory_(static_cast<std::size_t>(p.memory_capacity)),
       slots_(static_cast<std::size_t>(p.batch_size)),
@@ -29,23 +28,25 @@ DoubleQLearner::DoubleQLearner(const Field& field, const ActionMask& mask, const
   online_.initialize(rng);  // Algorithm 2 line 1
   target_ = online_;        // line 2
   adam_ = nn::Adam(online_.parameter_count(), {.learning_rate = static_cast<float>(p.learning_rate)});
-  const int d = observation_size(field);
+  const int d = input.size();
   obs_.resize(p.batch_size, d);
   next_obs_.resize(p.batch_size, d);
   q_gradient_.resize(p.batch_size, kActionCount);
   one_obs_.resize(1, d);
 }
 
-void DoubleQLearner::write_row(nn::Matrix& m, int row, const EpisodeState& s) const {
-  write_observation(*field_, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
+void DoubleQLearner::write_row(nn::Matrix& m, int row, const Field& world, const EpisodeState& s) const {
+  input_->write(world, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
 }
 
 void DoubleQLearner::remember(const Transition& t) { memory_[static_cast<std::size_t>(replay_.add())] = t; }
 
-Action DoubleQLearner::best_action(int cell, const float* q) const { return best_allowed(q, mask_->bits(cell)); }
+Action DoubleQLearner::best_action(const Field& world, const EpisodeState& state, const float* q) const {
+  return best_allowed(q, mask_->bits(world, state));
+}
 
-void DoubleQLearner::q_values(const EpisodeState& state, std::span<float> q) {
-  write_row(one_obs_, 0, state);
+void DoubleQLearner::q_values(const Field& world, const EpisodeState& state, std::span<float> q) {
+  write_row(one_obs_, 0, world, state);
   const nn::Matrix& out = online_.forward(one_obs_, ws_one_);
   for (int a = 0; a < kActionCount; ++a) q[a] = out(0, a);
 }
@@ -55,8 +56,8 @@ float DoubleQLearner::update(double beta, Rng& rng) {
   replay_.sample(beta, rng, slots_, weights_);  // line 13, Eq. 17
   for (int i = 0; i < batch; ++i) {
     const Transition& t = memory_[static_cast<std::size_t>(slots_[i])];
-    write_row(obs_, i, t.state);
-    write_row(next_obs_, i, t.next);
+    write_row(obs_, i, *t.world, t.state);
+    write_row(next_obs_, i, *t.world, t.next);
   }
   const nn::Matrix& q_next_online = online_.forward(next_obs_, ws_next_online_);
   const nn::Matrix& q_next_target = target_.forward(next_obs_, ws_next_target_);
@@ -68,7 +69,7 @@ float DoubleQLearner::update(double beta, Rng& rng) {
     // Eq. 19: the online network picks a', the target network values it; y = r when terminal (line 15).
     float y = t.reward;
     if (!t.terminal) {
-      const Action a_next = best_action(t.next.cell, q_next_online.data() + i * kActionCount);
+      const Action a_next = best_action(*t.world, t.next, q_next_online.data() + i * kActionCount);
       y += gamma_ * q_next_target(i, static_cast<int>(a_next));
     }
     const int a = static_cast<int>(t.action);

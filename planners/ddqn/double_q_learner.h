@@ -1,10 +1,12 @@
 #pragma once
 
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "planners/action_mask.h"
 #include "planners/ddqn/ddqn_params.h"
+#include "planners/network_input.h"
 #include "planners/nn/adam.h"
 #include "planners/nn/mlp.h"
 #include "planners/replay/prioritized_replay.h"
@@ -13,9 +15,11 @@
 namespace farlab {
 
 // One stored step (Algorithm 2 line 12). States, not observations, are kept: an EpisodeState
-// is a few dozen bytes and its observation planes are rewritten into the batch when drawn,
-// so a memory of 100000 costs megabytes, not gigabytes.
+// is a few dozen bytes and its network input is rewritten into the batch when drawn, so a
+// memory of 100000 costs megabytes, not gigabytes. `world` is the field it was flown on (another
+// realisation of the fire with fresh_fire), shared by the steps of its episode.
 struct Transition {
+  std::shared_ptr<const Field> world;
   EpisodeState state;
   EpisodeState next;
   Action action = Action::Land;
@@ -27,7 +31,7 @@ struct Transition {
 // the prioritized replay memory and the Double-DQN gradient step (Eqs. 16-19).
 class DoubleQLearner {
  public:
-  DoubleQLearner(const Field& field, const ActionMask& mask, const DdqnParams& params, Rng& rng);
+  DoubleQLearner(const NetworkInput& input, const ActionMask& mask, const DdqnParams& params, Rng& rng);
 
   // Stores a transition at the largest priority so far (Algorithm 2 line 12).
   void remember(const Transition& t);
@@ -39,10 +43,10 @@ class DoubleQLearner {
   // Q' = Q (line 21).
   void sync_target() { target_.parameters() = online_.parameters(); }
 
-  // The online network's Q-values of one state, into `q` (kActionCount values).
-  void q_values(const EpisodeState& state, std::span<float> q);
-  // Argmax over the allowed actions of a row of Q-values.
-  Action best_action(int cell, const float* q) const;
+  // The online network's Q-values of one state on `world`, into `q` (kActionCount values).
+  void q_values(const Field& world, const EpisodeState& state, std::span<float> q);
+  // Argmax over the actions allowed in `state` on `world` of a row of Q-values.
+  Action best_action(const Field& world, const EpisodeState& state, const float* q) const;
 
   nn::Mlp& online() { return online_; }
   const nn::Mlp& online() const { return online_; }
@@ -52,9 +56,9 @@ class DoubleQLearner {
   const nn::Adam& optimizer() const { return adam_; }
 
  private:
-  void write_row(nn::Matrix& m, int row, const EpisodeState& s) const;
+  void write_row(nn::Matrix& m, int row, const Field& world, const EpisodeState& s) const;
 
-  const Field* field_;
+  const NetworkInput* input_;
   const ActionMask* mask_;
   float gamma_, huber_delta_, gradient_clip_;
   nn::Mlp online_, target_;
@@ -70,7 +74,7 @@ class DoubleQLearner {
   nn::Vector gradient_;
 };
 
-// Layer widths of a Q-network for a field: observation, hidden layers, one Q-value per action.
-std::vector<int> q_network_sizes(const Field& field, int hidden_layers, int hidden_units);
+// Layer widths of a Q-network: the input, hidden layers, one Q-value per action.
+std::vector<int> q_network_sizes(const NetworkInput& input, int hidden_layers, int hidden_units);
 
 }  // namespace farlab

@@ -1,0 +1,24 @@
+#include "planners/shaping_potential.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "planners/network_input.h"
+#include "sim/world.h"
+
+namespace farlab {
+
+double shaping_potential(const Field& world, const EpisodeState& state, double weight) {
+  if (weight == 0 || state.done()) return 0;
+  thread_local std::vector<int> d;
+  distances_now(world, state, d);
+  int nearest = std::numeric_limits<int>::max();
+  for (int k = 0; k < world.poi_count(); ++k) {
+    const int to = d[poi_cell(world, state, k)];
+    if (poi_waiting(state, k) && to >= 0) nearest = std::min(nearest, to);
+  }
+  if (nearest == std::numeric_limits<int>::max()) nearest = std::max(0, d[world.base_index()]);
+  return weight * (state.visited_count - static_cast<double>(nearest) / world.cell_count());
+}
+
+}  // namespace farlab
