@@ -31,7 +31,8 @@ void fill_memory(const std::shared_ptr<const Field>& field, const ActionMask& ma
     const EpisodeState before = s;
     const Action a = random_allowed_action(mask, s.cell, rng);
     const StepResult r = step(*field, s, a);
-    learner.remember({field, before, s, a, static_cast<float>(r.reward), r.done()});
+    learner.remember(
+        {field, before, s, a, static_cast<float>(r.reward), r.done(), static_cast<float>(DdqnParams{}.gamma)});
     if (s.done()) s = start_episode(*field);
   }
 }

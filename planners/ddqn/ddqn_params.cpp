@@ -10,6 +10,7 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
       {"learning_rate", "Adam step size (Table V: 0.6, which diverges)", &P::learning_rate, 0, 10},
       {"gamma", "discount factor of Eq. 19", &P::gamma, 0, 1},
+      {"n_steps", "steps folded into one transition: n-step returns (1: Algorithm 2)", &P::n_steps, 1, 1000},
       {"memory_capacity", "replay memory size (Table V: 5000)", &P::memory_capacity, 1, 2000000},
       {"batch_size", "transitions per gradient step (Table V: 512)", &P::batch_size, 1, 65536},
       {"learn_start", "transitions stored before the first gradient step", &P::learn_start, 1, 2000000},

@@ -13,6 +13,7 @@ struct DdqnParams {
   int hidden_layers = 2;           // ReLU layers between the observation and the five Q-values
   int hidden_units = 64;           // width of each hidden layer
   double learning_rate = 1e-3;     // Adam step size (Table V's 0.6 diverges; kept in `paper`)
+  int n_steps = 1;                 // steps per transition: n-step returns (1: Algorithm 2)
   double gamma = 0.99;             // discount of Eq. 19
   int memory_capacity = 5000;      // Table V: max memory
   int batch_size = 64;             // Table V: 512

@@ -16,7 +16,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : NetworkPlanner(std::move(field), values, seed),
       params_(ddqn_parameters().params(values_)),
-      learner_(input_, mask_, params_, rng_) {
+      learner_(input_, mask_, params_, rng_),
+      n_step_(params_.n_steps, params_.gamma) {
   policy_ = learner_.online();
 }
 
@@ -57,6 +58,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     while (!s.done()) {
       if (must_stop()) {
         cut = true;  // an unfinished episode leaves no record; its transitions stay in memory
+        n_step_.clear();
         break;
       }
       const EpisodeState before = s;
@@ -66,7 +68,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
       const double phi_next = potential(*world, s);
       const double learnt = r.reward + params_.gamma * phi_next - phi;  // shaping: F = gamma Phi(s') - Phi(s)
       phi = phi_next;
-      learner_.remember({world, before, s, a, static_cast<float>(learnt), r.done()});
+      n_step_.push(world, before, a, learnt, s, r.done(), [&](const Transition& t) { learner_.remember(t); });
       ++steps_;
       if (learner_.memory_size() >= params_.learn_start && steps_ % params_.train_every == 0) {
         loss_sum += learner_.update(beta, rng_);

@@ -2,6 +2,7 @@
 
 #include "planners/ddqn/ddqn_params.h"
 #include "planners/ddqn/double_q_learner.h"
+#include "planners/ddqn/n_step_buffer.h"
 #include "planners/network_planner.h"
 
 namespace farlab {
@@ -32,6 +33,7 @@ class DdqnPlanner final : public NetworkPlanner {
 
   DdqnParams params_;
   DoubleQLearner learner_;
+  NStepBuffer n_step_;
 };
 
 }  // namespace farlab

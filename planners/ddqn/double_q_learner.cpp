@@ -17,7 +17,6 @@ std::vector<int> q_network_sizes(const NetworkInput& input, int hidden_layers, i
 DoubleQLearner::DoubleQLearner(const NetworkInput& input, const ActionMask& mask, const DdqnParams& p, Rng& rng)
     : input_(&input),
       mask_(&mask),
-      gamma_(static_cast<float>(p.gamma)),
       huber_delta_(static_cast<float>(p.huber_delta)),
       gradient_clip_(static_cast<float>(p.gradient_clip)),
       online_(q_network_sizes(input, p.hidden_layers, p.hidden_units)),
@@ -67,10 +66,11 @@ float DoubleQLearner::update(double beta, Rng& rng) {
   for (int i = 0; i < batch; ++i) {
     const Transition& t = memory_[static_cast<std::size_t>(slots_[i])];
     // Eq. 19: the online network picks a', the target network values it; y = r when terminal (line 15).
+    // With n-step transitions r is the discounted sum and the discount gamma^n.
     float y = t.reward;
     if (!t.terminal) {
       const Action a_next = best_action(*t.world, t.next, q_next_online.data() + i * kActionCount);
-      y += gamma_ * q_next_target(i, static_cast<int>(a_next));
+      y += t.discount * q_next_target(i, static_cast<int>(a_next));
     }
     const int a = static_cast<int>(t.action);
     const float td_error = q(i, a) - y;

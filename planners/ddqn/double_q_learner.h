@@ -23,8 +23,9 @@ struct Transition {
   EpisodeState state;
   EpisodeState next;
   Action action = Action::Land;
-  float reward = 0;
+  float reward = 0;  // n-step: the discounted sum of the rewards up to `next`
   bool terminal = false;
+  float discount = 0;  // what the target's Q-value of `next` is weighted by: gamma^n
 };
 
 // The learning half of DDQN: the online network Q(.; theta), the target network Q'(.; theta'),
@@ -60,7 +61,7 @@ class DoubleQLearner {
 
   const NetworkInput* input_;
   const ActionMask* mask_;
-  float gamma_, huber_delta_, gradient_clip_;
+  float huber_delta_, gradient_clip_;
   nn::Mlp online_, target_;
   nn::Adam adam_;
   PrioritizedReplay replay_;
