@@ -42,11 +42,13 @@ double NetworkPlanner::potential(const Field& world, const EpisodeState& s) cons
   return shaping_potential(world, s, shaping_);
 }
 
-Action NetworkPlanner::act(const EpisodeState& state) const {
+Action NetworkPlanner::act(const EpisodeState& state) const { return act_in(field(), state); }
+
+Action NetworkPlanner::act_in(const Field& world, const EpisodeState& state) const {
   nn::Matrix obs(1, input_.size());
-  write_input(field(), obs, 0, state);
+  write_input(world, obs, 0, state);
   nn::MlpWorkspace ws;
-  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(field(), state));
+  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(world, state));
 }
 
 CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
