@@ -43,7 +43,9 @@ std::vector<PlannerPreset> a2c_presets() {
             {"entropy_coef", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}}};
+            {"keep_best", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping.
+          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}}}};
 }
 
 }  // namespace farlab

@@ -29,7 +29,7 @@ struct A2cParams {
 
 // The A2C parameters by name, with their ranges and docs.
 const ParameterSchema<A2cParams>& a2c_parameters();
-// tuned (the default) and paper.
+// tuned (the default), paper and dynamic (for spreading fire).
 std::vector<PlannerPreset> a2c_presets();
 
 }  // namespace farlab

@@ -53,7 +53,9 @@ std::vector<PlannerPreset> ddqn_presets() {
             {"huber_delta", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}}};
+            {"keep_best", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping, 5-step targets.
+          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}, {"n_steps", 5}}}};
 }
 
 }  // namespace farlab

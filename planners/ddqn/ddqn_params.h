@@ -38,7 +38,7 @@ struct DdqnParams {
 
 // The DDQN parameters by name, with their ranges and docs.
 const ParameterSchema<DdqnParams>& ddqn_parameters();
-// tuned (the default) and paper.
+// tuned (the default), paper and dynamic (for spreading fire).
 std::vector<PlannerPreset> ddqn_presets();
 
 }  // namespace farlab
