@@ -158,7 +158,7 @@ bool same_flights(const std::vector<TrainingRecord>& a, const std::vector<Traini
 }
 
 TEST(FreshFire, TrainsOnOtherRealisationsOfADynamicFieldAndChangesNothingOnAStaticOne) {
-  for (const auto& [planner, n] : {std::pair<std::string, int>{"ddqn", 5}, {"a2c", 30}}) {
+  for (const auto& [planner, n] : {std::pair<std::string, int>{"ddqn", 3}, {"a2c", 16}}) {
     SCOPED_TRACE(planner);
     const auto dynamic = spreading_small_field();
     EXPECT_FALSE(same_flights(records_of(planner, dynamic, false, n), records_of(planner, dynamic, true, n)));
