@@ -10,6 +10,7 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
       {"learning_rate", "Adam step size (Table V: 0.6, which diverges)", &P::learning_rate, 0, 10},
       {"gamma", "discount factor of Eq. 19", &P::gamma, 0, 1},
+      {"n_steps", "steps folded into one transition: n-step returns (1: Algorithm 2)", &P::n_steps, 1, 1000},
       {"memory_capacity", "replay memory size (Table V: 5000)", &P::memory_capacity, 1, 2000000},
       {"batch_size", "transitions per gradient step (Table V: 512)", &P::batch_size, 1, 65536},
       {"learn_start", "transitions stored before the first gradient step", &P::learn_start, 1, 2000000},
@@ -28,6 +29,11 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the network whose greedy episode earned the most", &P::keep_best},
+      {"distance_features", "add flight distances to the waiting PoIs and home to the network input",
+       &P::distance_features},
+      {"fresh_fire", "dynamic field: train each episode on another realisation of the fire", &P::fresh_fire},
+      {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
+       0, 1000},
   };
   return schema;
 }
@@ -47,7 +53,9 @@ std::vector<PlannerPreset> ddqn_presets() {
             {"huber_delta", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}}};
+            {"keep_best", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping, 5-step targets.
+          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}, {"n_steps", 5}}}};
 }
 
 }  // namespace farlab
