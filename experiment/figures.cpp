@@ -22,23 +22,83 @@ std::string figure_file(const std::string& preset) {
   return "scenarios.png";
 }
 
+ResultFigure& figure_named(std::vector<ResultFigure>& figures, const std::string& file) {
+  auto figure = std::find_if(figures.begin(), figures.end(), [&](const ResultFigure& f) { return f.file == file; });
+  if (figure == figures.end()) figure = figures.insert(figures.end(), ResultFigure{file, {}, {}});
+  return *figure;
+}
+
+render::ResultRow result_row(const Table4& table, const Table4Row& r) {
+  render::ResultRow row;
+  row.group = r.preset.empty() ? "scenarios" : r.preset;
+  row.configuration = configuration_label(r);
+  row.planner = several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.preset_label()) : r.planner;
+  row.coverage = r.coverage;
+  row.safety = r.safety;
+  row.energy = r.energy;
+  row.runs = r.seeds;
+  return row;
+}
+
+// The charts on spreading fire, a value per row of `rows`: rescued by class, lost by class, then
+// the gap to the oracle and the robustness pair.
+render::ResultsCharts dynamic_charts(const std::vector<const Table4Row*>& rows, const std::string& preset) {
+  using render::ChartScale;
+  render::ResultsCharts out;
+  out.title = fmt::format("Spreading fire on {}: PoIs per flight, by their class at the start", preset);
+  const auto chart = [&](std::string title, ChartScale scale, std::string y_label, auto value) {
+    render::ResultsChart& c = out.charts.emplace_back();
+    c.title = std::move(title);
+    c.scale = scale;
+    c.y_label = std::move(y_label);
+    for (const Table4Row* r : rows) c.values.push_back(value(*r->dynamic, *r));
+  };
+  using ByClass = std::array<MeanStd, kRiskCount> DynamicColumns::*;
+  for (const auto& [what, field] : {std::pair<const char*, ByClass>{"rescued", &DynamicColumns::rescued_by_start},
+                                    std::pair<const char*, ByClass>{"lost", &DynamicColumns::lost_by_start}})
+    for (Risk k : kAllRisks)
+      chart(fmt::format("{} PoIs {}", risk_name(k), what), ChartScale::Count, "PoIs",
+            [&](const DynamicColumns& c, const Table4Row&) -> std::optional<MeanStd> {
+              return (c.*field)[static_cast<std::size_t>(k)];
+            });
+  chart("Rescued: gap to the oracle", ChartScale::Count, "PoIs",
+        [](const DynamicColumns& c, const Table4Row&) { return c.oracle_gap; });
+  if (std::none_of(rows.begin(), rows.end(), [](const Table4Row* r) { return r->dynamic->unseen.has_value(); }))
+    return out;
+  chart("CR on its own fire", ChartScale::Ratio, "",
+        [](const DynamicColumns& c, const Table4Row& r) -> std::optional<MeanStd> {
+          if (!c.unseen) return std::nullopt;
+          return r.coverage;
+        });
+  chart("CR on unseen fires", ChartScale::Ratio, "",
+        [](const DynamicColumns& c, const Table4Row&) -> std::optional<MeanStd> {
+          if (!c.unseen) return std::nullopt;
+          return c.unseen->coverage;
+        });
+  return out;
+}
+
 }  // namespace
 
 std::vector<ResultFigure> result_figures(const Table4& table) {
   std::vector<ResultFigure> figures;
+  for (const Table4Row& r : table.rows)
+    figure_named(figures, figure_file(r.preset)).rows.push_back(result_row(table, r));
+  for (ResultFigure& f : figures) f.charts = render::paper_charts(f.rows);
+  // The rows on spreading fire by figure, in the table's order.
+  std::vector<std::pair<std::string, std::vector<const Table4Row*>>> dynamic;
   for (const Table4Row& r : table.rows) {
-    const std::string file = figure_file(r.preset);
-    auto figure = std::find_if(figures.begin(), figures.end(), [&](const ResultFigure& f) { return f.file == file; });
-    if (figure == figures.end()) figure = figures.insert(figures.end(), ResultFigure{file, {}});
-    render::ResultRow row;
-    row.group = r.preset.empty() ? "scenarios" : r.preset;
-    row.configuration = configuration_label(r);
-    row.planner = several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.preset_label()) : r.planner;
-    row.coverage = r.coverage;
-    row.safety = r.safety;
-    row.energy = r.energy;
-    row.runs = r.seeds;
-    figure->rows.push_back(std::move(row));
+    if (!r.dynamic) continue;
+    const std::string file = "fire_" + (r.preset.empty() ? std::string("scenarios") : r.preset) + ".png";
+    auto at = std::find_if(dynamic.begin(), dynamic.end(), [&](const auto& d) { return d.first == file; });
+    if (at == dynamic.end()) at = dynamic.insert(dynamic.end(), {file, {}});
+    at->second.push_back(&r);
+  }
+  for (const auto& [file, rows] : dynamic) {
+    ResultFigure& figure = figure_named(figures, file);
+    for (const Table4Row* r : rows) figure.rows.push_back(result_row(table, *r));
+    figure.charts = dynamic_charts(rows, render::display_group(figure.rows.front().group));
+    figure.height = kDynamicFigureHeight;
   }
   return figures;
 }

@@ -8,8 +8,8 @@
 
 namespace farlab::headless {
 
-std::unique_ptr<render::OffscreenRenderer> make_offscreen_renderer(int width, int height) {
-  auto renderer = std::make_unique<render::OffscreenRenderer>(width, height);
+std::unique_ptr<render::OffscreenRenderer> make_offscreen_renderer(int width, int height, float label_px) {
+  auto renderer = std::make_unique<render::OffscreenRenderer>(width, height, label_px);
   if (!renderer->font_warning().empty()) fmt::print(stderr, "farlab-headless: warning: {}\n", renderer->font_warning());
   return renderer;
 }

@@ -67,7 +67,8 @@ int run_plot(const PlotOptions& o) {
   const float label_px = render::label_px_for(width, std::min(height, 740));
   const render::Image image =
       draw(width, height, label_px, [&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
-        render::draw_results_figure(dl, ImVec2(0, 0), size, summary.rows, fonts, false);
+        render::draw_results_figure(dl, ImVec2(0, 0), size, summary.rows, render::paper_charts(summary.rows), fonts,
+                                    false);
       });
   render::write_png_file(o.output, image);
   return 0;

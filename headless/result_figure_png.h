@@ -4,8 +4,8 @@
 
 namespace farlab::headless {
 
-// Draws an experiment's result figures offscreen into PNGs, atomically, all through one OpenGL
-// context and font atlas made at the first figure; a fallback to ImGui's own font is warned about
+// Draws an experiment's result figures offscreen into PNGs, atomically, through one OpenGL context
+// and font atlas per figure size, made at its first figure; a fallback to ImGui's own font is warned about
 // on stderr.
 experiment::FigurePainter result_figure_painter();
 

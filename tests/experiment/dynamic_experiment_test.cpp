@@ -10,6 +10,7 @@
 #include "experiment/job.h"
 #include "experiment/plan.h"
 #include "experiment/table4.h"
+#include "tests/experiment/dynamic_records.h"
 #include "tests/headless/run_program.h"
 
 namespace farlab::experiment {
@@ -17,28 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Dynamics spreading() {
-  Dynamics d;
-  d.every = 5;
-  d.p_burn = 0.3;
-  d.wind_to = Wind::SE;
-  d.wind_speed = 5;
-  return d;
-}
-
-// A record on forest8 (4, 2, 0) with `rescued` of its 4 PoIs (HR at the start the first of them) and `lost`.
-ResultRecord dynamic_record(std::uint64_t seed, const std::string& planner, int rescued, int lost) {
-  ResultRecord r;
-  r.id = {"forest8", {4, 2, 0}, "", seed, planner, planner == "oracle" ? "best" : "tuned"};
-  r.program = "farlab-headless test";
-  r.metrics.coverage = rescued / 4.0;
-  r.metrics.lost = lost;
-  r.metrics.visited = {1, 0, rescued - 1};
-  r.dynamics = spreading();
-  r.dynamics->seed = seed;
-  r.start_risk = {StartRiskOutcome{1, 1, 0}, StartRiskOutcome{}, StartRiskOutcome{3, rescued - 1, lost}};
-  return r;
-}
+using testing::dynamic_record;
+using testing::spreading;
 
 class DynamicTable : public ::testing::Test {
  protected:

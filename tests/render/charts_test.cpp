@@ -40,9 +40,10 @@ TEST_F(Charts, BarHeightsFollowTheDataRange) {
   for (double top : {0.4, 0.8}) {
     const auto rows = two_planners(top);
     OffscreenRenderer renderer(1200, 600);
-    const ResultsLayout l = layout_results_figure(ImVec2(0, 0), ImVec2(1200, 600), rows, renderer.fonts());
+    const ResultsLayout l =
+        layout_results_figure(ImVec2(0, 0), ImVec2(1200, 600), rows, paper_charts(rows), renderer.fonts());
     write_png_file(path("bars.png"), renderer.render([&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
-      draw_results_figure(dl, ImVec2(0, 0), size, rows, fonts);
+      draw_results_figure(dl, ImVec2(0, 0), size, rows, paper_charts(rows), fonts);
     }));
     const Image image = testing::load_png(path("bars.png"));
     ASSERT_EQ(image.width, 1200);
@@ -52,7 +53,7 @@ TEST_F(Charts, BarHeightsFollowTheDataRange) {
     EXPECT_NEAR(cr.y.hi, top, 1e-12);
     // The qlearning bar on 16 PoIs (row 0) is 0.2: its share of the plot's height.
     const auto bar =
-        std::find_if(l.bars.begin(), l.bars.end(), [](const BarPlacement& b) { return b.row == 0 && b.metric == 0; });
+        std::find_if(l.bars.begin(), l.bars.end(), [](const BarPlacement& b) { return b.row == 0 && b.chart == 0; });
     ASSERT_NE(bar, l.bars.end());
     const double expected = 0.2 / top * (cr.max.y - cr.min.y);
     const int measured = measured_height(image, *bar, planner_color("qlearning", 0));
@@ -66,9 +67,10 @@ TEST_F(Charts, ErrorBarsAreDrawnAboveTheBars) {
   std::vector<ResultRow> rows = two_planners(0.6);
   rows[0].coverage.std = 0.1;
   OffscreenRenderer renderer(1200, 600);
-  const ResultsLayout l = layout_results_figure(ImVec2(0, 0), ImVec2(1200, 600), rows, renderer.fonts());
+  const ResultsLayout l =
+      layout_results_figure(ImVec2(0, 0), ImVec2(1200, 600), rows, paper_charts(rows), renderer.fonts());
   const Image& image = renderer.render([&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
-    draw_results_figure(dl, ImVec2(0, 0), size, rows, fonts);
+    draw_results_figure(dl, ImVec2(0, 0), size, rows, paper_charts(rows), fonts);
   });
   const BarPlacement& bar = l.bars[0];
   ASSERT_EQ(bar.row, 0u);
