@@ -61,10 +61,10 @@ void oracle_heuristic_forest12_64(benchmark::State& bench) {
 }
 
 // The clairvoyant oracle on a spreading fire (every 10, p_burn 0.2, no wind) on forest12 with
-// `pois` PoIs, half as many fires and a quarter as many obstacles: exact up to 16 PoIs, the
-// heuristic beyond.
+// `pois` PoIs, 6 fires and 3 obstacles, seed 1: exact up to 16 candidates (12 PoIs), the heuristic
+// beyond (24: with more fires most PoIs burn before the UAV can reach them, and the search is exact).
 void oracle_dynamic_forest12(benchmark::State& bench, int pois) {
-  Scenario s = generate_preset_scenario(*find_preset("forest12"), {pois, pois / 2, pois / 4}, 1);
+  Scenario s = generate_preset_scenario(*find_preset("forest12"), {pois, 6, 3}, 1);
   s.dynamics = Dynamics{.every = 10, .p_burn = 0.2, .seed = 1};
   const auto field = std::make_shared<const Field>(s);
   for (auto _ : bench) {
@@ -77,9 +77,9 @@ void oracle_dynamic_forest12(benchmark::State& bench, int pois) {
 }  // namespace
 
 void register_qlearning_and_oracle_benchmarks() {
-  benchmark::RegisterBenchmark("oracle_exact/forest12-dynamic-12-pois", oracle_dynamic_forest12, 12)
+  benchmark::RegisterBenchmark("oracle_exact/forest12-dynamic-12-6-3", oracle_dynamic_forest12, 12)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("oracle_heuristic/forest12-dynamic-24-pois", oracle_dynamic_forest12, 24)
+  benchmark::RegisterBenchmark("oracle_heuristic/forest12-dynamic-24-6-3", oracle_dynamic_forest12, 24)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("oracle_exact/10x10-20-pois", oracle_exact_20_pois)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("oracle_heuristic/forest12-64-32-16", oracle_heuristic_forest12_64)
