@@ -247,7 +247,9 @@ std::string dynamic_markdown(const Table4& table) {
       "its job's seed. Each cell is the mean ± the standard deviation over the seeds of one greedy flight after "
       "training. Rescued and lost count PoIs; HR, MR and LR group the PoIs by the class they had at the start "
       "(rescued / lost, of the mean number there were). The gap is the clairvoyant oracle's rescued minus the "
-      "row's, seed by seed: what knowing the fire's future is worth.\n\n",
+      "row's, seed by seed: what knowing the fire's future is worth. The oracle's flight is the best one that "
+      "lands on the base, so a flight that never comes back may rescue more (a negative gap); its lost count "
+      "covers the whole flight, so a long flight loses more to the fire.\n\n",
       d.every, d.p_burn, wind_name(d.wind_to), d.wind_speed, d.flee ? ", PoIs fleeing the fire" : "");
   out +=
       "| Environment | PoI, fires, obstacles | planner | preset | seeds | rescued | lost | CR | SR | EC | HR | MR | LR "
