@@ -4,7 +4,7 @@
 
 namespace farlab {
 
-ActionMask::ActionMask(const Field& field, bool enabled) : bits_(field.cell_count(), 0) {
+ActionMask::ActionMask(const Field& field, bool enabled) : bits_(field.cell_count(), 0), enabled_(enabled) {
   for (int cell = 0; cell < field.cell_count(); ++cell) {
     for (Action a : kAllActions) {
       bool helps = true;
@@ -43,10 +43,23 @@ Action best_allowed(const float* values, std::uint8_t allowed) { return best_of(
 Action best_allowed(const double* values, std::uint8_t allowed) { return best_of(values, allowed); }
 
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng) {
-  auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(mask.count(cell))));
+  return random_action_of(mask.bits(cell), rng);
+}
+
+Action random_action_of(std::uint8_t allowed, Rng& rng) {
+  auto k = static_cast<int>(rng.below(static_cast<std::uint64_t>(std::popcount(static_cast<unsigned>(allowed)))));
   for (int a = 0; a < kActionCount; ++a)
-    if (mask.allows(cell, static_cast<Action>(a)) && k-- == 0) return static_cast<Action>(a);
-  return Action::Land;  // unreachable: count() bits are set
+    if (((allowed >> a) & 1u) && k-- == 0) return static_cast<Action>(a);
+  return Action::Land;  // unreachable: `allowed` has a bit set
+}
+
+std::uint8_t allowed_at_tick(const ActionMask& mask, const Field& field, int cell, int tick) {
+  std::uint8_t bits = mask.bits(cell);
+  if (!field.dynamic() || !mask.enabled()) return bits;
+  for (Action a : {Action::North, Action::East, Action::South, Action::West})
+    if (const int to = field.target(cell, a); to >= 0 && field.fire().burning(to, tick))
+      bits &= static_cast<std::uint8_t>(~(1u << static_cast<int>(a)));
+  return bits != 0 ? bits : static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
 }
 
 }  // namespace farlab

@@ -21,9 +21,11 @@ class ActionMask {
   // Bit a set where action a is allowed.
   std::uint8_t bits(int cell) const { return bits_[cell]; }
   int count(int cell) const;
+  bool enabled() const { return enabled_; }
 
  private:
   std::vector<std::uint8_t> bits_;
+  bool enabled_;
 };
 
 // The allowed action with the largest value (the first on ties): greedy Q or policy.
@@ -32,5 +34,11 @@ Action best_allowed(const double* values, std::uint8_t allowed);
 
 // One of the allowed actions of a cell, uniformly (one Rng draw).
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng);
+// One of the actions whose bit `allowed` (non-zero) sets, uniformly (one Rng draw).
+Action random_action_of(std::uint8_t allowed, Rng& rng);
+
+// The allowed actions of a cell at fire tick `tick`: on a dynamic field an enabled mask also
+// leaves out moves into cells burning then (SPEC section 7), keeping L (a hover) if none is left.
+std::uint8_t allowed_at_tick(const ActionMask& mask, const Field& field, int cell, int tick);
 
 }  // namespace farlab

@@ -9,6 +9,7 @@
 
 #include "planners/episode_record.h"
 #include "planners/ga/parallel_for.h"
+#include "sim/fire_realisation.h"
 
 namespace farlab {
 
@@ -75,6 +76,11 @@ void GaPlanner::adopt_best(int i) {
   best_flight_ = genome_flight(decoder(), best_);
 }
 
+const Field& GaPlanner::generation_fire(int generation, std::optional<Field>& fresh) const {
+  if (!params_.fresh_fire || !field().dynamic()) return field();
+  return fresh.emplace(fire_realisation(field(), training_fire_seed(seed_, static_cast<std::uint64_t>(generation))));
+}
+
 void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -87,8 +93,11 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
   const auto length = static_cast<std::size_t>(genome_length());
   const auto gene_count = static_cast<std::size_t>(pop) * length;
   ParallelFor workers(params_.threads);
-  const GenomeDecoder dec = decoder();
+  const bool fresh_fire = params_.fresh_fire && field().dynamic();
+  std::optional<Field> fresh;
+  GenomeDecoder dec = decoder();
   const auto evaluate = [&](const std::vector<Gene>& pool, std::vector<double>& out) {
+    dec.field = &generation_fire(generations_done_, fresh);
     out.resize(static_cast<std::size_t>(pop));
     workers.run(pop, [&](int i) { out[static_cast<std::size_t>(i)] = genome_fitness(dec, genome(pool, i)); });
   };
@@ -131,11 +140,16 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
       }
     }
     population_.swap(next);
-    evaluate(population_, fitness_);
     ++generations_done_;
+    evaluate(population_, fitness_);
 
     const int fittest = static_cast<int>(std::max_element(fitness_.begin(), fitness_.end()) - fitness_.begin());
-    if (fitness_[fittest] > best_fitness_) {
+    // On fresh fires fitness of one generation does not compare with another's: the fittest of
+    // the last generation (the elites flown again on each new fire) is the best, and only the
+    // budget ends training.
+    if (fresh_fire) {
+      adopt_best(fittest);
+    } else if (fitness_[fittest] > best_fitness_) {
       adopt_best(fittest);
       stagnant_ = 0;
     } else {
@@ -144,13 +158,13 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
     const GenomeFlight flight = genome_flight(dec, genome(population_, fittest));
     TrainingRecord rec;
     rec.episode = generations_done_;
-    EpisodeState s = start_episode(field());
-    for (Action a : flight.actions) record_step(rec, step(field(), s, a));
+    EpisodeState s = start_episode(*dec.field);
+    for (Action a : flight.actions) record_step(rec, step(*dec.field, s, a));
     rec.visited = s.visited_count;
     rec.extra = {fitness_[fittest], std::accumulate(fitness_.begin(), fitness_.end(), 0.0) / pop};
     records_.push_back(std::move(rec));
     if (progress) progress({generations_done_, horizon, elapsed(), &records_.back()});
-    if (stagnant_ >= params_.patience) {
+    if (!fresh_fire && stagnant_ >= params_.patience) {
       converged_ = true;  // Sec. IV-D: no improvement of the maximum fitness for a run of generations
       break;
     }
@@ -160,7 +174,7 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
 Action GaPlanner::act(const EpisodeState& state) const {
   const auto at = static_cast<std::size_t>(state.steps);
   if (at < best_flight_.states.size() && best_flight_.states[at] == state) return best_flight_.actions[at];
-  return home_.act(state);
+  return home_.act(state, field());
 }
 
 CellOverlay GaPlanner::inspect(const EpisodeState& state) const {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include "planners/action_mask.h"
 #include "planners/ga/ga_params.h"
 #include "planners/ga/genome_flight.h"
@@ -13,7 +15,8 @@ namespace farlab {
 // crossover, per-gene mutation and elitism; training stops when the best fitness has not
 // improved for `patience` generations. Fitness evaluation runs on `threads` threads.
 // act() replays the best genome's flight; off it, HomePolicy (an adjacent unvisited PoI, else
-// the shortest way home, then L).
+// the shortest way home, then L). With fresh_fire each generation's fitness is its reward on a
+// realisation of the fire of its own, and the best genome is the fittest of the last generation.
 class GaPlanner final : public Planner {
  public:
   // `values` of ga_parameters().
@@ -35,6 +38,8 @@ class GaPlanner final : public Planner {
 
  private:
   GenomeDecoder decoder() const { return {&field(), &mask_, &home_}; }
+  // The fire generation `generation` is evaluated on: the field's, or with fresh_fire its own realisation.
+  const Field& generation_fire(int generation, std::optional<Field>& fresh) const;
   std::span<const Gene> genome(const std::vector<Gene>& pool, int i) const;
   int tournament();
   void adopt_best(int i);

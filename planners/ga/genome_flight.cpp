@@ -16,9 +16,9 @@ double fly(const GenomeDecoder& d, std::span<const Gene> genes, OnStep on_step) 
   };
   for (std::size_t g = 0; g < genes.size() && !s.done(); ++g) {
     const auto a = static_cast<Action>(genes[g]);
-    if (d.mask->allows(s.cell, a)) take(a);
+    if ((allowed_at_tick(*d.mask, f, s.cell, s.tick) >> static_cast<int>(a)) & 1u) take(a);
   }
-  while (!s.done()) take(d.home->act(s));
+  while (!s.done()) take(d.home->act(s, f));
   return reward;
 }
 

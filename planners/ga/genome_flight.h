@@ -13,8 +13,9 @@ namespace farlab {
 // A genome: one action per gene, flown in order from the base.
 using Gene = std::uint8_t;
 
-// How genes become a flight: with the mask, a gene naming an action that cannot help there is
-// skipped (no step is flown), so a gene keeps its meaning (N is north) wherever it lands;
+// How genes become a flight on `field` (or a realisation of its fire): with the mask, a gene
+// naming an action that cannot help there (on a dynamic field: a move into the fire of the
+// moment too) is skipped (no step is flown), so a gene keeps its meaning (N is north) wherever it lands;
 // without it every gene is one step, collisions and hovering included. A genome that runs out
 // of genes in the air finishes with the home policy.
 struct GenomeDecoder {
@@ -24,7 +25,7 @@ struct GenomeDecoder {
 };
 
 // The fitness of a genome: the total reward of its episode under the paper's reward (Sec. IV-D).
-// Allocation-free; safe to call from several threads at once.
+// Allocation-free on a static field; safe to call from several threads at once.
 double genome_fitness(const GenomeDecoder& decoder, std::span<const Gene> genes);
 
 // The flight a genome decodes to: the actions and the state before each.

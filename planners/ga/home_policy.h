@@ -8,13 +8,15 @@
 namespace farlab {
 
 // A safe default flight for states the evolved flight never reached (and for a genome that
-// runs out of genes in the air): step into an unvisited PoI next door if there is one, else
-// take a shortest fire- and obstacle-free path home, and land on the base.
+// runs out of genes in the air): step into a waiting PoI next door if there is one, else take a
+// shortest fire- and obstacle-free path home, and land on the base. On a dynamic field it keeps
+// out of the fire of the moment, taking the shortest way round when the fire cuts the usual one.
 class HomePolicy {
  public:
   explicit HomePolicy(const Field& field);
 
-  Action act(const EpisodeState& state) const;
+  // The action at a state flown on `fire`: the field or another realisation of its fire.
+  Action act(const EpisodeState& state, const Field& fire) const;
   // Steps from a cell to the base avoiding fire and obstacles; -1 if cut off.
   int steps_home(int cell) const { return home_[cell]; }
 

@@ -10,15 +10,18 @@
 
 namespace farlab {
 
-// The tabular learner's state (SPEC section 4): the UAV's cell and the set of visited PoIs.
+// The tabular learner's state (SPEC section 4): the UAV's cell and the set of visited PoIs, and
+// on a dynamic field the fire tick (with a fixed realisation the fire, and so the PoIs lost,
+// follow from it: the problem is Markov again up to the step within a tick).
 struct QState {
   PoiSet visited;
   std::int32_t cell = 0;
+  std::int32_t tick = 0;
 
   friend bool operator==(const QState&, const QState&) = default;
   template <typename H>
   friend H AbslHashValue(H h, const QState& s) {
-    return H::combine(std::move(h), s.cell, s.visited.words());
+    return H::combine(std::move(h), s.cell, s.tick, s.visited.words());
   }
 };
 

@@ -20,6 +20,9 @@ struct QLearningParams {
   bool backward_replay = false;   // after each episode, apply Eq. 15 again from its last step to its first
   double homing = 0;         // per exploring step, the chance to fly straight home and land for the rest of the episode
   bool replay_best = false;  // after each episode, also replay the best episode so far backwards
+  bool fire_tick = true;     // on a dynamic field the state holds the fire tick
+  bool fresh_fire = false;   // on a dynamic field each episode flies another realisation of the fire
+  int fire_pool = 0;         // with fresh_fire: 0, a new realisation every episode; k, episode e flies the (e mod k)-th
 };
 
 // The Q-learning parameters by name, with their ranges and docs.

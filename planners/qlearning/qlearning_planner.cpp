@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planners/qlearning/table_memory.h"
+#include "sim/fire_realisation.h"
 
 namespace farlab {
 
@@ -13,15 +14,22 @@ QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, const Pla
       params_(qlearning_parameters().params(values_)),
       paths_(*field_),
       mask_(*field_, params_.mask_useless),
+      time_in_state_(field_->dynamic() && params_.fire_tick),
+      fire_mask_(field_->dynamic() && params_.mask_useless),
       rng_(seed),
       epsilon_(params_.epsilon_start) {
   avoid_none_.assign(this->field().poi_count(), false);
 }
 
-QRow QLearningPlanner::initial_row(const QState& s) const {
+QRow QLearningPlanner::initial_row(const QState& s, const Field& fire) const {
   const Field& f = field();
   // Steps from `cell` to the nearest PoI not in `visited`, or to landing when none is left:
   // a map-informed start (Q-value initialisation, Wiewiora 2003) that Eq. 15 then corrects.
+  // PoIs lost to the fire by the state's tick count as gone (fleeing PoIs: where they started).
+  PoiSet gone = s.visited;
+  if (time_in_state_ && !fire.flee())
+    for (int k = 0; k < f.poi_count(); ++k)
+      if (fire.burnt_pois(s.tick).contains(k)) gone.insert(k);
   const auto to_go = [&](int cell, const PoiSet& visited) {
     int nearest = -1;
     for (int k = 0; k < f.poi_count() && params_.guide != 0; ++k) {
@@ -32,18 +40,19 @@ QRow QLearningPlanner::initial_row(const QState& s) const {
   };
   // Optimism: every action looks as if it led to landing with one PoI more (Eq. 11), so what
   // has not been tried looks better than what has; landing itself is worth what it gives.
-  const int k = s.visited.size();
+  const int k = s.visited.size(), left = f.poi_count() - gone.size();
   QRow q;
   for (Action a : kAllActions) {
-    int visits = std::min(k + 1, f.poi_count()), steps;
+    int visits = k + std::min(1, left), steps;
     if (a == Action::Land) {
       const bool landing = s.cell == f.base_index();
       if (landing) visits = k;
-      steps = landing && k == f.poi_count() ? 0 : to_go(s.cell, s.visited) + 1;
-    } else if (const int to = f.target(s.cell, a); to < 0 || f.blocked(to)) {
-      steps = to_go(s.cell, s.visited) + 1;
+      steps = landing && left == 0 ? 0 : to_go(s.cell, gone) + 1;
+    } else if (const int to = f.target(s.cell, a);
+               to < 0 || f.blocked(to) || (time_in_state_ && fire.fire().burning(to, s.tick))) {
+      steps = to_go(s.cell, gone) + 1;
     } else {
-      PoiSet after = s.visited;
+      PoiSet after = gone;
       if (f.poi_at(to) >= 0) after.insert(f.poi_at(to));
       steps = 1 + to_go(to, after);
     }
@@ -52,30 +61,45 @@ QRow QLearningPlanner::initial_row(const QState& s) const {
   return q;
 }
 
-std::pair<Action, double> QLearningPlanner::best(const QRow& q, int cell) const {
-  const Action a = best_allowed(q.data(), mask_.bits(cell));
+std::pair<Action, double> QLearningPlanner::best(const QRow& q, std::uint8_t allowed) {
+  const Action a = best_allowed(q.data(), allowed);
   return {a, q[static_cast<int>(a)]};
 }
 
-void QLearningPlanner::update(int row, Action a, double reward, int next_row, int cell_after) {
+void QLearningPlanner::update(int row, Action a, double reward, int next_row, std::uint8_t allowed_next) {
   // Eq. 15; a last step has no successor to bootstrap from.
-  const double future = next_row < 0 ? 0.0 : params_.discount * best(table_.values(next_row), cell_after).second;
+  const double future = next_row < 0 ? 0.0 : params_.discount * best(table_.values(next_row), allowed_next).second;
   ++updates_;
   double& q = table_.values(row)[static_cast<int>(a)];
   q += params_.learning_rate * (reward + future - q);
 }
 
+const Field& QLearningPlanner::episode_fire(std::optional<Field>& fresh) {
+  if (!params_.fresh_fire || !field().dynamic()) return field();
+  const std::uint64_t episode = records_.size();
+  if (params_.fire_pool == 0) return fresh.emplace(fire_realisation(field(), training_fire_seed(seed_, episode)));
+  // Compiling a realisation costs several episodes' worth of flight (its fire timeline): a pool
+  // of them, each compiled once, keeps the cost per episode that of the flight.
+  const auto k = static_cast<std::size_t>(episode % static_cast<std::uint64_t>(params_.fire_pool));
+  if (fire_pool_.size() <= k) fire_pool_.resize(k + 1);
+  if (!fire_pool_[k]) fire_pool_[k].emplace(fire_realisation(field(), training_fire_seed(seed_, k)));
+  return *fire_pool_[k];
+}
+
 void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
-  const Field& f = field();
+  const Field& home = field();
   const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
-  check_q_table_fits(f, episodes);
+  check_q_table_fits(home, episodes, time_in_state_);
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::optional<Field> fresh;
   for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
     if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
+    const Field& f = episode_fire(fresh);
     EpisodeState s = start_episode(f);
-    const auto initial = [this](const QState& q) { return initial_row(q); };
-    int row = table_.row({s.visited, s.cell}, initial);
+    const auto initial = [this, &f](const QState& q) { return initial_row(q, f); };
+    int row = table_.row(key(s), initial);
+    std::uint8_t allowed_now = allowed(f, s.cell, s.tick);
     TrainingRecord record;
     record.episode = static_cast<int>(records_.size()) + 1;
     record.epsilon = epsilon_;
@@ -89,15 +113,21 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
       if (homing) {
         a = s.cell == f.base_index() || paths_.steps(s.cell, -1) < 0 ? Action::Land
                                                                      : paths_.toward(s.cell, -1, avoid_none_);
+        // The way home on the field's map may run into the fire of the moment: no flight home then.
+        if (!((allowed_now >> static_cast<int>(a)) & 1u)) {
+          homing = false;
+          a = best(table_.values(row), allowed_now).first;
+        }
       } else if (rng_.uniform() < epsilon_) {
-        a = random_allowed_action(mask_, s.cell, rng_);
+        a = random_action_of(allowed_now, rng_);
       } else {
-        a = best(table_.values(row), s.cell).first;
+        a = best(table_.values(row), allowed_now).first;
       }
       const StepResult r = step(f, s, a);
-      const int next_row = r.done() ? -1 : table_.row({s.visited, s.cell}, initial);
-      update(row, a, r.reward, next_row, s.cell);
-      if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row});
+      const int next_row = r.done() ? -1 : table_.row(key(s), initial);
+      allowed_now = allowed(f, s.cell, s.tick);
+      update(row, a, r.reward, next_row, allowed_now);
+      if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row, allowed_now});
       record.reward += r.reward;
       record.reward_parts.add(r);
       row = next_row;
@@ -126,13 +156,13 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
 
 void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitions) {
   for (auto t = transitions.rbegin(); t != transitions.rend(); ++t)
-    update(t->row, t->action, t->reward, t->next_row, t->next_row < 0 ? 0 : table_.state(t->next_row).cell);
+    update(t->row, t->action, t->reward, t->next_row, t->allowed_next);
 }
 
 Action QLearningPlanner::act(const EpisodeState& state) const {
-  const QState key{state.visited, state.cell};
-  const int row = table_.find(key);
-  return best(row < 0 ? initial_row(key) : table_.values(row), state.cell).first;
+  const QState k = key(state);
+  const int row = table_.find(k);
+  return best(row < 0 ? initial_row(k, field()) : table_.values(row), allowed(field(), state.cell, state.tick)).first;
 }
 
 CellOverlay QLearningPlanner::inspect(const EpisodeState& state) const {
@@ -141,9 +171,11 @@ CellOverlay QLearningPlanner::inspect(const EpisodeState& state) const {
   out.greedy.resize(f.cell_count());
   out.value.assign(f.cell_count(), std::numeric_limits<double>::quiet_NaN());
   for (int cell = 0; cell < f.cell_count(); ++cell) {
-    const int row = table_.find({state.visited, cell});
+    EpisodeState there = state;
+    there.cell = cell;
+    const int row = table_.find(key(there));
     if (row < 0) continue;
-    const auto [a, v] = best(table_.values(row), cell);
+    const auto [a, v] = best(table_.values(row), allowed(f, cell, state.tick));
     out.greedy[cell] = a;
     out.value[cell] = v;
   }
@@ -154,7 +186,9 @@ nlohmann::json QLearningPlanner::save() const {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < table_.size(); ++r) {
     const QState& s = table_.state(r);
-    rows.push_back({s.cell, s.visited.words(), table_.values(r)});
+    nlohmann::json saved_row = {s.cell, s.visited.words(), table_.values(r)};
+    if (time_in_state_) saved_row.push_back(s.tick);
+    rows.push_back(std::move(saved_row));
   }
   return {{"planner", "qlearning"},
           {"parameters", values_.to_json()},
@@ -176,6 +210,7 @@ void QLearningPlanner::load(const nlohmann::json& saved) {
     for (int w = 0; w < PoiSet::kWords; ++w)
       for (int b = 0; b < 64; ++b)
         if (words[w] >> b & 1) s.visited.insert(w * 64 + b);
+    if (time_in_state_) s.tick = r.at(3).get<int>();
     table_.values(table_.row(s, [](const QState&) { return QRow{}; })) = r.at(2).get<QRow>();
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "planners/action_mask.h"
 #include "planners/flight_paths.h"
@@ -11,8 +12,8 @@
 
 namespace farlab {
 
-// The paper's method: tabular Q-learning over (UAV cell, visited PoIs) on one field,
-// epsilon-greedy with per-episode decay (Eq. 1), Bellman update of Eq. 15.
+// The paper's method: tabular Q-learning over (UAV cell, visited PoIs) on one field, and the
+// fire tick on a dynamic one, epsilon-greedy with per-episode decay (Eq. 1), Bellman update of Eq. 15.
 class QLearningPlanner final : public Planner {
  public:
   // `values` of qlearning_parameters().
@@ -37,19 +38,30 @@ class QLearningPlanner final : public Planner {
     int row;
     Action action;
     double reward;
-    int next_row;  // -1 after the last step
+    int next_row;               // -1 after the last step
+    std::uint8_t allowed_next;  // the actions allowed after the step
   };
 
-  // The greedy action of a row among the allowed actions at a cell, and its value.
-  std::pair<Action, double> best(const QRow& q, int cell) const;
-  void update(int row, Action a, double reward, int next_row, int cell_after);
-  // Q of a state's actions when first met (see QLearningParams::optimism and guide).
-  QRow initial_row(const QState& state) const;
+  // The state of the table an episode state is.
+  QState key(const EpisodeState& s) const { return {s.visited, s.cell, time_in_state_ ? s.tick : 0}; }
+  // The actions allowed at a state on the fire of `fire` (the field or a training realisation).
+  std::uint8_t allowed(const Field& fire, int cell, int tick) const {
+    return fire_mask_ ? allowed_at_tick(mask_, fire, cell, tick) : mask_.bits(cell);
+  }
+  // The greedy action of a row among the allowed actions, and its value.
+  static std::pair<Action, double> best(const QRow& q, std::uint8_t allowed);
+  void update(int row, Action a, double reward, int next_row, std::uint8_t allowed_next);
+  // Q of a state's actions when first met on the fire of `fire` (see QLearningParams::optimism and guide).
+  QRow initial_row(const QState& state, const Field& fire) const;
+  // The fire one training episode flies: the field's, or with fresh_fire a realisation of its own.
+  const Field& episode_fire(std::optional<Field>& fresh);
 
   QLearningParams params_;
   QTable table_;
   FlightPaths paths_;
   ActionMask mask_;  // with mask_useless
+  bool time_in_state_;
+  bool fire_mask_;  // the mask also keeps out of the fire of the moment
   Rng rng_;
   double epsilon_;
   // Eq. 15 applied from the last transition to the first.
@@ -60,6 +72,7 @@ class QLearningPlanner final : public Planner {
   double best_return_ = -std::numeric_limits<double>::infinity();
   long updates_ = 0;
   std::vector<bool> avoid_none_;
+  std::vector<std::optional<Field>> fire_pool_;  // with fire_pool: the realisations compiled so far
 };
 
 }  // namespace farlab

@@ -5,8 +5,9 @@
 namespace farlab {
 
 // The most states a Q-table can hold after `episodes` episodes on the field: every step of every
-// episode a new state, but never more than the field's (cell, visited set) pairs.
-double q_table_state_bound(const Field& field, int episodes);
+// episode a new state, but never more than the field's (cell, visited set) pairs, times the fire
+// ticks an episode can reach when the state holds the tick.
+double q_table_state_bound(const Field& field, int episodes, bool with_tick = false);
 
 // Bytes one state takes in a QTable: its values, its key twice (map and list) and a hash slot.
 double q_table_bytes_per_state();
@@ -16,6 +17,6 @@ double available_memory_bytes();
 
 // Throws std::invalid_argument, one line, before any training when the Q-table could grow past
 // the memory available, instead of failing hours later.
-void check_q_table_fits(const Field& field, int episodes);
+void check_q_table_fits(const Field& field, int episodes, bool with_tick);
 
 }  // namespace farlab
