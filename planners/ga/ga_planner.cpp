@@ -177,6 +177,18 @@ Action GaPlanner::act(const EpisodeState& state) const {
   return home_.act(state, field());
 }
 
+Action GaPlanner::act_in(const Field& world, const EpisodeState& state) const {
+  const auto at = static_cast<std::size_t>(state.steps);
+  if (at < best_flight_.states.size()) {
+    const EpisodeState& planned = best_flight_.states[at];
+    const Action a = best_flight_.actions[at];
+    if (planned.cell == state.cell && planned.visited == state.visited &&
+        ((allowed_at_tick(mask_, world, state.cell, state.tick) >> static_cast<int>(a)) & 1u))
+      return a;
+  }
+  return home_.act(state, world);
+}
+
 CellOverlay GaPlanner::inspect(const EpisodeState& state) const {
   return inspect_actions(field(), state, [this](const EpisodeState& there) { return act(there); });
 }

@@ -159,10 +159,12 @@ void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitio
     update(t->row, t->action, t->reward, t->next_row, t->allowed_next);
 }
 
-Action QLearningPlanner::act(const EpisodeState& state) const {
+Action QLearningPlanner::act(const EpisodeState& state) const { return act_in(field(), state); }
+
+Action QLearningPlanner::act_in(const Field& world, const EpisodeState& state) const {
   const QState k = key(state);
   const int row = table_.find(k);
-  return best(row < 0 ? initial_row(k, field()) : table_.values(row), allowed(field(), state.cell, state.tick)).first;
+  return best(row < 0 ? initial_row(k, world) : table_.values(row), allowed(world, state.cell, state.tick)).first;
 }
 
 CellOverlay QLearningPlanner::inspect(const EpisodeState& state) const {

@@ -22,6 +22,8 @@ class QLearningPlanner final : public Planner {
   std::string_view name() const override { return "qlearning"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
   Action act(const EpisodeState& state) const override;
+  // Keeps out of `world`'s fire, and meets its states as states of `world`.
+  Action act_in(const Field& world, const EpisodeState& state) const override;
   CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;

@@ -192,3 +192,50 @@ TEST(GaDynamic, FreshFireEvaluatesEachGenerationOnAnotherFire) {
 
 }  // namespace
 }  // namespace farlab
+
+namespace farlab {
+namespace {
+
+// Closed-loop on fires they never trained on, the learners keep out of the fire of that world.
+TEST(LearnersDynamic, FlownOnAnotherFireTheyKeepOutOfIt) {
+  const auto field = forest8_fire(16, 6);
+  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
+  q.train({20000, 0}, {}, {});
+  GaPlanner ga(field, testing::values_of("ga", "tuned"), 1);
+  ga.train({100, 0}, {}, {});
+  for (std::uint64_t k = 1; k <= 10; ++k) {
+    const Field world = fire_realisation(*field, field->scenario().dynamics->seed + k);
+    for (const Planner* p : {static_cast<const Planner*>(&q), static_cast<const Planner*>(&ga)}) {
+      const EpisodeRecord flight = greedy_episode(*p, world);
+      EXPECT_EQ(flight.metrics.collisions, 0) << p->name() << " on realisation +" << k;
+      EXPECT_EQ(replay(world, flight.actions).metrics, flight.metrics);
+    }
+  }
+}
+
+// The robustness measurement of docs/planners.md: trained on the field's fire or on fresh fires,
+// flown closed-loop on 50 realisations it never saw (the field's fire seed + 1 .. + 50).
+TEST(LearnersDynamic, DISABLED_FreshFireAgainstOneFireOnUnseenFires) {
+  for (const char* fresh : {"false", "true"}) {
+    double coverage = 0, lost = 0, returned = 0;
+    int flights = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const auto field = forest8_fire(16, seed);
+      QLearningPlanner q(
+          field, with(testing::values_of("qlearning", "tuned"), {{"fresh_fire", fresh}, {"fire_pool", "1000"}}), seed);
+      q.train({}, {}, {});
+      for (std::uint64_t k = 1; k <= 50; ++k) {
+        const Metrics m = greedy_episode(q, fire_realisation(*field, field->scenario().dynamics->seed + k)).metrics;
+        coverage += m.coverage;
+        lost += m.lost;
+        returned += m.returned;
+        ++flights;
+      }
+    }
+    std::printf("fresh_fire=%s: %d flights, coverage %.4f, lost %.3f, returned %.3f\n", fresh, flights,
+                coverage / flights, lost / flights, returned / flights);
+  }
+}
+
+}  // namespace
+}  // namespace farlab
