@@ -16,7 +16,7 @@ namespace farlab {
 struct QState {
   PoiSet visited;
   std::int32_t cell = 0;
-  std::int32_t tick = 0;
+  std::int32_t tick = 0;  // the fire tick, or with QLearningParams::time_bucket the steps' bucket
 
   friend bool operator==(const QState&, const QState&) = default;
   template <typename H>

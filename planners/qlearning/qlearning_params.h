@@ -21,6 +21,7 @@ struct QLearningParams {
   double homing = 0;         // per exploring step, the chance to fly straight home and land for the rest of the episode
   bool replay_best = false;  // after each episode, also replay the best episode so far backwards
   bool fire_tick = true;     // on a dynamic field the state holds the fire tick
+  int time_bucket = 0;       // elsewhere, k > 0: the state holds steps / k, a bucket of the battery spent
   bool fresh_fire = false;   // on a dynamic field each episode flies another realisation of the fire
   int fire_pool = 0;         // with fresh_fire: 0, a new realisation every episode; k, episode e flies the (e mod k)-th
 };

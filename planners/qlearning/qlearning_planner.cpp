@@ -89,7 +89,7 @@ const Field& QLearningPlanner::episode_fire(std::optional<Field>& fresh) {
 void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   const Field& home = field();
   const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
-  check_q_table_fits(home, episodes, time_in_state_);
+  check_q_table_fits(home, episodes, time_in_state_ ? home.tick_every() : params_.time_bucket);
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::optional<Field> fresh;
@@ -189,7 +189,7 @@ nlohmann::json QLearningPlanner::save() const {
   for (int r = 0; r < table_.size(); ++r) {
     const QState& s = table_.state(r);
     nlohmann::json saved_row = {s.cell, s.visited.words(), table_.values(r)};
-    if (time_in_state_) saved_row.push_back(s.tick);
+    if (time_in_state_ || params_.time_bucket > 0) saved_row.push_back(s.tick);
     rows.push_back(std::move(saved_row));
   }
   return {{"planner", "qlearning"},
@@ -212,7 +212,7 @@ void QLearningPlanner::load(const nlohmann::json& saved) {
     for (int w = 0; w < PoiSet::kWords; ++w)
       for (int b = 0; b < 64; ++b)
         if (words[w] >> b & 1) s.visited.insert(w * 64 + b);
-    if (time_in_state_) s.tick = r.at(3).get<int>();
+    if (time_in_state_ || params_.time_bucket > 0) s.tick = r.at(3).get<int>();
     table_.values(table_.row(s, [](const QState&) { return QRow{}; })) = r.at(2).get<QRow>();
   }
 }

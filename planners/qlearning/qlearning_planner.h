@@ -45,7 +45,9 @@ class QLearningPlanner final : public Planner {
   };
 
   // The state of the table an episode state is.
-  QState key(const EpisodeState& s) const { return {s.visited, s.cell, time_in_state_ ? s.tick : 0}; }
+  QState key(const EpisodeState& s) const {
+    return {s.visited, s.cell, time_in_state_ ? s.tick : params_.time_bucket > 0 ? s.steps / params_.time_bucket : 0};
+  }
   // The actions allowed at a state on the fire of `fire` (the field or a training realisation).
   std::uint8_t allowed(const Field& fire, int cell, int tick) const {
     return fire_mask_ ? allowed_at_tick(mask_, fire, cell, tick) : mask_.bits(cell);
@@ -61,9 +63,9 @@ class QLearningPlanner final : public Planner {
   QLearningParams params_;
   QTable table_;
   FlightPaths paths_;
-  ActionMask mask_;  // with mask_useless
-  bool time_in_state_;
-  bool fire_mask_;  // the mask also keeps out of the fire of the moment
+  ActionMask mask_;     // with mask_useless
+  bool time_in_state_;  // the fire tick
+  bool fire_mask_;      // the mask also keeps out of the fire of the moment
   Rng rng_;
   double epsilon_;
   // Eq. 15 applied from the last transition to the first.

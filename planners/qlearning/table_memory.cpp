@@ -13,14 +13,14 @@
 
 namespace farlab {
 
-double q_table_state_bound(const Field& f, int episodes, bool with_tick) {
+double q_table_state_bound(const Field& f, int episodes, int steps_per_time) {
   const Params& p = f.params();
   // Every step costs at least E_base, and the episode ends once the battery is spent.
   double steps = std::floor(p.CE / p.E_base) + 1;
   if (p.max_steps) steps = std::min<double>(steps, *p.max_steps);
   int cells = 0;
   for (int i = 0; i < f.cell_count(); ++i) cells += !f.closed()[i];
-  const double ticks = with_tick && f.dynamic() ? std::floor(steps / f.tick_every()) + 1 : 1;
+  const double ticks = steps_per_time > 0 ? std::floor(steps / steps_per_time) + 1 : 1;
   const double space = cells * std::ldexp(1.0, f.poi_count()) * ticks;
   return std::min(space, static_cast<double>(episodes) * (steps + 1));
 }
@@ -42,8 +42,8 @@ double available_memory_bytes() {
   return static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
 }
 
-void check_q_table_fits(const Field& f, int episodes, bool with_tick) {
-  const double states = q_table_state_bound(f, episodes, with_tick);
+void check_q_table_fits(const Field& f, int episodes, int steps_per_time) {
+  const double states = q_table_state_bound(f, episodes, steps_per_time);
   const double bytes = states * q_table_bytes_per_state(), available = available_memory_bytes();
   if (bytes <= available) return;
   throw std::invalid_argument(fmt::format(

@@ -5,9 +5,9 @@
 namespace farlab {
 
 // The most states a Q-table can hold after `episodes` episodes on the field: every step of every
-// episode a new state, but never more than the field's (cell, visited set) pairs, times the fire
-// ticks an episode can reach when the state holds the tick.
-double q_table_state_bound(const Field& field, int episodes, bool with_tick = false);
+// episode a new state, but never more than the field's (cell, visited set) pairs, times the times
+// an episode can reach when the state holds steps / `steps_per_time` (the fire tick: every).
+double q_table_state_bound(const Field& field, int episodes, int steps_per_time = 0);
 
 // Bytes one state takes in a QTable: its values, its key twice (map and list) and a hash slot.
 double q_table_bytes_per_state();
@@ -17,6 +17,6 @@ double available_memory_bytes();
 
 // Throws std::invalid_argument, one line, before any training when the Q-table could grow past
 // the memory available, instead of failing hours later.
-void check_q_table_fits(const Field& field, int episodes, bool with_tick);
+void check_q_table_fits(const Field& field, int episodes, int steps_per_time);
 
 }  // namespace farlab

@@ -239,3 +239,23 @@ TEST(LearnersDynamic, DISABLED_FreshFireAgainstOneFireOnUnseenFires) {
 
 }  // namespace
 }  // namespace farlab
+
+namespace farlab {
+namespace {
+
+// On a static field time_bucket k puts steps / k in the state, saved and loaded with it.
+TEST(QLearningTimeBucket, StatesHoldTheBucketOfStepsAndRoundTrip) {
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3));
+  const PlannerValues values = with(testing::values_of("qlearning", "tuned"), {{"time_bucket", "10"}});
+  QLearningPlanner q(field, values, 1);
+  q.train({300, 0}, {}, {});
+  int most = 0;
+  for (int r = 0; r < q.table().size(); ++r) most = std::max(most, q.table().state(r).tick);
+  EXPECT_GE(most, 3);
+  EXPECT_LE(most, 182 / 10);
+  testing::expect_deterministic_and_round_trip(
+      [&](std::uint64_t seed) { return std::make_unique<QLearningPlanner>(field, values, seed); }, 300);
+}
+
+}  // namespace
+}  // namespace farlab
