@@ -9,9 +9,6 @@ namespace farlab::testing {
 // The best any flight can do, by breadth-first search over every (cell, visited set) reachable
 // step by step, never colliding or idling: the most PoIs visited in a flight that lands,
 // then the fewest steps (landing included). Exponential in PoIs: small fields only.
-// On a dynamic field without fleeing PoIs it is exact too: step `length + 1` meets the fire of
-// tick `length / every`, and as the fire only grows, a state reached earlier is never worse
-// than the same (cell, visited set) reached later (the UAV could hover until then).
 struct BruteForceBest {
   int visited = 0;
   int steps = 1;  // landing at once
@@ -36,7 +33,6 @@ inline BruteForceBest brute_force_best(const Field& field) {
       for (int a = 0; a < 4; ++a) {
         const int to = field.target(cell, static_cast<Action>(a));
         if (to < 0 || field.blocked(to)) continue;
-        if (field.dynamic() && field.fire().burning(to, length / field.tick_every())) continue;
         const int poi = field.poi_at(to);
         const unsigned m = poi >= 0 ? mask | (1u << poi) : mask;
         char& s = seen[(static_cast<std::size_t>(to) << pois) | m];

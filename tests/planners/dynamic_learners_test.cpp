@@ -9,7 +9,7 @@
 #include "sim/fire_realisation.h"
 #include "sim/generation.h"
 #include "sim/trajectory.h"
-#include "tests/planners/brute_force.h"
+#include "tests/planners/timed_brute_force.h"
 #include "tests/planners/builtin_values.h"
 #include "tests/planners/planner_checks.h"
 
@@ -78,7 +78,7 @@ AgainstBest against_best(std::uint64_t first, std::uint64_t last, const MakePlan
     const std::unique_ptr<Planner> planner = make(field, seed);
     planner->train({}, {}, {});
     const Metrics m = replay(*field, greedy_actions(*planner)).metrics;
-    const testing::BruteForceBest b = testing::brute_force_best(*field);
+    const testing::BruteForceBest b = testing::timed_brute_force_best(*field);
     const int v = visited(*field, *planner);
     std::printf("field %llu: %d visited (steps %d, lost %d, SR %.3f, returned %d), best %d (steps %d)\n",
                 static_cast<unsigned long long>(seed), v, m.steps, m.lost, m.safety, m.returned, b.visited, b.steps);
@@ -168,7 +168,7 @@ TEST(GaDynamic, FliesClearOfTheFireAndRescuesMostOfTheBest) {
     EXPECT_TRUE(m.returned);
     for (const TrainingRecord& r : ga.records()) ASSERT_EQ(r.collisions, 0);
     learnt += visited(*field, ga);
-    best += testing::brute_force_best(*field).visited;
+    best += testing::timed_brute_force_best(*field).visited;
   }
   EXPECT_GE(learnt, 0.8 * best) << learnt << " of " << best;
 }
