@@ -2,8 +2,6 @@
 
 #include <bit>
 
-#include "sim/world.h"
-
 namespace farlab {
 
 ActionMask::ActionMask(const Field& field, bool enabled) : enabled_(enabled), bits_(field.cell_count(), 0) {
@@ -28,12 +26,12 @@ ActionMask::ActionMask(const Field& field, bool enabled) : enabled_(enabled), bi
 
 int ActionMask::count(int cell) const { return std::popcount(static_cast<unsigned>(bits_[cell])); }
 
-std::uint8_t ActionMask::bits(const Field& world, const EpisodeState& state) const {
-  std::uint8_t allowed = bits_[state.cell];
+std::uint8_t ActionMask::bits(const Field& world, int cell, int tick) const {
+  std::uint8_t allowed = bits_[cell];
   if (!enabled_ || !world.dynamic()) return allowed;
   for (Action a : kAllActions) {
-    const int to = a == Action::Land ? -1 : world.target(state.cell, a);
-    if (to >= 0 && burning(world, state, to)) allowed &= static_cast<std::uint8_t>(~(1u << static_cast<int>(a)));
+    const int to = a == Action::Land ? -1 : world.target(cell, a);
+    if (to >= 0 && world.fire().burning(to, tick)) allowed &= static_cast<std::uint8_t>(~(1u << static_cast<int>(a)));
   }
   return allowed != 0 ? allowed : static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
 }

@@ -23,7 +23,9 @@ class ActionMask {
   // The allowed actions of a state on `world` (the field or another realisation of its fire):
   // on a dynamic field, enabled, also no move into a cell burning at that moment; L when
   // nothing is left (the UAV walled in by fire hovers).
-  std::uint8_t bits(const Field& world, const EpisodeState& state) const;
+  std::uint8_t bits(const Field& world, const EpisodeState& state) const { return bits(world, state.cell, state.tick); }
+  // The same for the UAV on `cell` at fire tick `tick`.
+  std::uint8_t bits(const Field& world, int cell, int tick) const;
   int count(int cell) const;
 
  private:
