@@ -28,7 +28,7 @@ class Env {
   // (observation, reward, terminated, truncated, info) for an action 0..4 = N, E, S, W, L.
   py::tuple step(py::handle action);
   // The metrics of the episode so far.
-  py::dict metrics() const { return metrics_dict(episode_.metrics()); }
+  py::dict metrics() const { return metrics_dict(episode_.metrics(), *field_); }
   // The episode so far as a trajectory file holds it.
   py::object trajectory(const std::string& planner) const;
   // The scene figure of the episode so far, as farlab-headless render draws it: uint8 (height, width, 3).

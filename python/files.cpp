@@ -1,7 +1,9 @@
 #include <fmt/format.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +12,7 @@
 #include "python/python_values.h"
 #include "python/step_names.h"
 #include "sim/generation.h"
+#include "sim/observation.h"
 #include "sim/scenario_file.h"
 #include "sim/trajectory_file.h"
 
@@ -70,7 +73,7 @@ Scenario generate(const std::optional<std::string>& preset_name, std::optional<i
   return generate_scenario(r);
 }
 
-py::dict replay_dict(const EpisodeRecord& r) {
+py::dict replay_dict(const Field& field, const EpisodeRecord& r) {
   py::list cells, rewards, events, parts;
   for (Cell c : r.cells) cells.append(py::make_tuple(c.x, c.y));
   for (const StepResult& s : r.results) {
@@ -83,8 +86,18 @@ py::dict replay_dict(const EpisodeRecord& r) {
   out["rewards"] = rewards;
   out["events"] = events;
   out["reward_parts"] = parts;
-  out["metrics"] = metrics_dict(r.metrics);
+  out["metrics"] = metrics_dict(r.metrics, field);
   out["returned"] = r.final_state.end == EpisodeEnd::Landed;
+  return out;
+}
+
+// The observation of every state of the record as sim's write_observation writes it: float32
+// (steps + 1, observation_size), SPEC section 4's planes flattened, then the battery fraction.
+py::array_t<float> record_observations(const Field& field, const EpisodeRecord& r) {
+  const auto size = static_cast<std::size_t>(observation_size(field));
+  py::array_t<float> out({r.states.size(), size});
+  for (std::size_t k = 0; k < r.states.size(); ++k)
+    write_observation(field, r.states[k], std::span<float>(out.mutable_data() + k * size, size));
   return out;
 }
 
@@ -122,13 +135,17 @@ void bind_files(py::module_& m) {
       "cells and metrics disagree with the replay, one line each (empty: it checks out).");
   m.def(
       "replay",
-      [](py::handle scenario, const std::vector<long>& actions) {
+      [](py::handle scenario, const std::vector<long>& actions, bool observations) {
         const Field field(scenario_argument(scenario));
-        return replay_dict(replay(field, action_list(actions)));
+        const EpisodeRecord record = replay(field, action_list(actions));
+        py::dict out = replay_dict(field, record);
+        if (observations) out["observations"] = record_observations(field, record);
+        return out;
       },
-      py::arg("scenario"), py::arg("actions"),
+      py::arg("scenario"), py::arg("actions"), py::kw_only(), py::arg("observations") = false,
       "Replays actions 0..4 from the start by the sim in C++ (stopping where the episode ends): the cells, each "
-      "step's reward, event and reward part, and the metrics.");
+      "step's reward, event and reward part, and the metrics; with observations=True also the observation of "
+      "every state as sim writes it, float32 (steps + 1, 7 * width * height + 1): the planes, then the battery.");
   m.def(
       "generate",
       [](const std::optional<std::string>& preset, std::optional<int> pois,

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/world.h"
+
 namespace farlab::python {
 
 namespace {
@@ -29,14 +31,20 @@ void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
 
 StepResult ObservedEpisode::step(const Field& field, Action action, std::span<float> obs) {
   const int from = state_.cell;
+  const int tick = state_.tick;
   const StepResult r = farlab::step(field, state_, action);
   tracker_.record(state_, r);
+  if (state_.tick != tick) {  // the fire spread: fire, PoIs lost, their classes and cells all change
+    write_observation(field, state_, obs);
+    write_battery_plane(field, state_, obs);
+    return r;
+  }
   if (state_.cell != from) {
     at(obs, field, static_cast<int>(ObservationPlane::Uav), from) = 0;
     at(obs, field, static_cast<int>(ObservationPlane::Uav), state_.cell) = 1;
   }
   if (r.event == StepEvent::Visit) {
-    const int cell = field.index(field.pois()[r.poi].cell);
+    const int cell = poi_cell(field, state_, r.poi);
     for (ObservationPlane p :
          {ObservationPlane::UnvisitedHigh, ObservationPlane::UnvisitedModerate, ObservationPlane::UnvisitedLow})
       at(obs, field, static_cast<int>(p), cell) = 0;

@@ -18,7 +18,8 @@ inline constexpr int kBatteryPlane = kObservationPlanes;
 inline int observation_floats(const Field& field) { return kPlanes * field.cell_count(); }
 
 // One episode with its observation kept current in a caller's buffer: a step changes a few cells
-// of it (the UAV, a visited PoI) and the battery plane, so nothing is rewritten in full but at reset.
+// of it (the UAV, a visited PoI) and the battery plane; only a reset and, on a dynamic field, a
+// fire tick rewrite it in full (by sim's write_observation).
 class ObservedEpisode {
  public:
   explicit ObservedEpisode(const Field& field) : state_(start_episode(field)), tracker_(field) {}

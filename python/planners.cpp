@@ -84,7 +84,7 @@ class PythonPlanner {
         trajectory_to_json(make_trajectory(*field_, std::string(planner_->name()), greedy_episode(*planner_))));
   }
 
-  py::dict metrics() const { return metrics_dict(greedy_episode(*planner_).metrics); }
+  py::dict metrics() const { return metrics_dict(greedy_episode(*planner_).metrics, *field_); }
   py::object parameters() const { return to_python(planner_->values().to_json()); }
   std::string name() const { return std::string(planner_->name()); }
   int episodes_trained() const { return static_cast<int>(planner_->records().size()); }

@@ -79,6 +79,8 @@ Action action_argument(py::handle value) {
   return static_cast<Action>(action);
 }
 
-py::dict metrics_dict(const Metrics& metrics) { return to_python(metrics_to_json(metrics, true)); }
+py::dict metrics_dict(const Metrics& metrics, const Field& field) {
+  return to_python(metrics_to_json(metrics, true, field.dynamic()));
+}
 
 }  // namespace farlab::python

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "sim/cell.h"
+#include "sim/field.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 
@@ -35,7 +36,8 @@ std::optional<std::uint64_t> optional_seed_argument(py::handle value);
 // An action: an int (or NumPy integer) 0..4 = N, E, S, W, L; ValueError or TypeError otherwise.
 Action action_argument(py::handle value);
 
-// The metrics under the names a trajectory file gives them (SPEC sections 3 and 7).
-py::dict metrics_dict(const Metrics& metrics);
+// The metrics under the names a trajectory file of the field gives them (SPEC sections 3 and 7:
+// `lost` and the visits per class on a dynamic field).
+py::dict metrics_dict(const Metrics& metrics, const Field& field);
 
 }  // namespace farlab::python

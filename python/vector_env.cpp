@@ -132,7 +132,7 @@ py::tuple VectorEnv::step(py::handle actions) {
 
 py::list VectorEnv::metrics() const {
   py::list out;
-  for (const auto& m : last_metrics_) out.append(m ? py::object(metrics_dict(*m)) : py::none());
+  for (const auto& m : last_metrics_) out.append(m ? py::object(metrics_dict(*m, *field_)) : py::none());
   return out;
 }
 

@@ -54,3 +54,26 @@ def scenario_variants():
     short["params"]["CE"] = 0.5
     return {"forest8": farlab.generate(preset="forest8", pois=16, seed=3), "capped": capped, "harsh": harsh,
             "short": short}
+
+
+def with_dynamics(scenario, **dynamics):
+    """The scenario with spreading fire (SPEC section 7): `dynamics` over SPEC's defaults."""
+    dynamic = dict(scenario, format="farlab-scenario/2")
+    dynamic["dynamics"] = dict({"every": 10, "p_burn": 0.2, "wind_to": "E", "wind_speed": 0.0, "seed": 0,
+                                "flee": False}, **dynamics)
+    return dynamic
+
+
+def dynamic_variants():
+    """Dynamic fields that reach every rule of section 7: fire ticking often without wind, with wind,
+    with fleeing PoIs (also under a step cap and ending on collision), on a Table IV field and small ones."""
+    forest8 = farlab.generate(preset="forest8", pois=16, seed=3)
+    small = farlab.generate(size=(7, 6), pois=6, fires=2, obstacles=2, seed=2)
+    harsh = farlab.generate(size=(6, 6), pois=6, fires=3, obstacles=2, seed=4)
+    harsh["params"].update(terminate_on_collision=True, max_steps=60)
+    return {
+        "spread": with_dynamics(forest8, every=3, p_burn=0.25),
+        "wind": with_dynamics(small, every=2, p_burn=0.15, wind_to="NE", wind_speed=6.0),
+        "flee": with_dynamics(forest8, every=2, p_burn=0.2, flee=True),
+        "flee_wind_harsh": with_dynamics(harsh, every=1, p_burn=0.3, wind_to="W", wind_speed=3.0, flee=True),
+    }
