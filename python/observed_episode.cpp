@@ -1,6 +1,8 @@
 #include "python/observed_episode.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "sim/world.h"
 
@@ -19,21 +21,53 @@ void write_battery_plane(const Field& field, const EpisodeState& state, std::spa
   std::fill(plane.begin(), plane.end(), battery);
 }
 
+// A PoI's cell in the unvisited planes, after its visit.
+void clear_poi(const Field& field, int cell, std::span<float> obs) {
+  for (ObservationPlane p :
+       {ObservationPlane::UnvisitedHigh, ObservationPlane::UnvisitedModerate, ObservationPlane::UnvisitedLow})
+    at(obs, field, static_cast<int>(p), cell) = 0;
+}
+
 }  // namespace
 
-void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
+void ObservedEpisode::restart(const Field& field) {
   state_ = start_episode(field);
   tracker_ = MetricsTracker(field);
+}
+
+void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
+  restart(field);
   // sim's layout ends in one battery float where our battery plane starts: the plane overwrites it.
   write_observation(field, state_, obs);
+  write_battery_plane(field, state_, obs);
+}
+
+StepResult ObservedEpisode::step(const Field& field, Action action) {
+  const StepResult r = farlab::step(field, state_, action);
+  tracker_.record(state_, r);
+  return r;
+}
+
+void ObservedEpisode::observe(const Field& field, std::span<const float> start, std::span<float> obs) const {
+  if (state_.tick > 0) {  // the fire, the PoIs lost, their classes and cells are no longer the start's
+    write_observation(field, state_, obs);
+    write_battery_plane(field, state_, obs);
+    return;
+  }
+  std::copy(start.begin(), start.end(), obs.begin());
+  at(obs, field, static_cast<int>(ObservationPlane::Uav), field.base_index()) = 0;
+  at(obs, field, static_cast<int>(ObservationPlane::Uav), state_.cell) = 1;
+  const auto& words = state_.visited.words();
+  for (std::size_t w = 0; w < words.size(); ++w)
+    for (std::uint64_t bits = words[w]; bits; bits &= bits - 1)
+      clear_poi(field, poi_cell(field, state_, static_cast<int>(64 * w) + std::countr_zero(bits)), obs);
   write_battery_plane(field, state_, obs);
 }
 
 StepResult ObservedEpisode::step(const Field& field, Action action, std::span<float> obs) {
   const int from = state_.cell;
   const int tick = state_.tick;
-  const StepResult r = farlab::step(field, state_, action);
-  tracker_.record(state_, r);
+  const StepResult r = step(field, action);
   if (state_.tick != tick) {  // the fire spread: fire, PoIs lost, their classes and cells all change
     write_observation(field, state_, obs);
     write_battery_plane(field, state_, obs);
@@ -43,12 +77,7 @@ StepResult ObservedEpisode::step(const Field& field, Action action, std::span<fl
     at(obs, field, static_cast<int>(ObservationPlane::Uav), from) = 0;
     at(obs, field, static_cast<int>(ObservationPlane::Uav), state_.cell) = 1;
   }
-  if (r.event == StepEvent::Visit) {
-    const int cell = poi_cell(field, state_, r.poi);
-    for (ObservationPlane p :
-         {ObservationPlane::UnvisitedHigh, ObservationPlane::UnvisitedModerate, ObservationPlane::UnvisitedLow})
-      at(obs, field, static_cast<int>(p), cell) = 0;
-  }
+  if (r.event == StepEvent::Visit) clear_poi(field, poi_cell(field, state_, r.poi), obs);
   write_battery_plane(field, state_, obs);
   return r;
 }

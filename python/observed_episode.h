@@ -26,8 +26,17 @@ class ObservedEpisode {
 
   // Starts a new episode and writes its whole observation into `obs` (observation_floats(field)).
   void reset(const Field& field, std::span<float> obs);
+  // Starts a new episode whose observation the caller writes: every episode of a field starts
+  // with the same one, which a caller keeps and copies.
+  void restart(const Field& field);
   // Flies one step and updates `obs` to the state after it. Precondition: !state().done().
   StepResult step(const Field& field, Action action, std::span<float> obs);
+  // Flies one step; the caller writes its observation with observe(). Precondition: !state().done().
+  StepResult step(const Field& field, Action action);
+  // Writes the observation of the state into `obs`, given `start`, the first observation of every
+  // episode on the field: until the fire first ticks, that is the start with the UAV moved, the
+  // visited PoIs gone and the battery plane, writes far fewer cells than write_observation does.
+  void observe(const Field& field, std::span<const float> start, std::span<float> obs) const;
 
   const EpisodeState& state() const { return state_; }
   Metrics metrics() const { return tracker_.metrics(state_); }

@@ -49,10 +49,11 @@ py::array_t<std::int64_t> checked_actions(py::handle given, int n) {
 VectorEnv::VectorEnv(py::handle scenario, int n, py::handle seed, bool copy)
     : field_(std::make_shared<const Field>(scenario_argument(scenario))), seed_(seed_argument(seed)), copy_(copy) {
   if (n < 1 || n > (1 << 20)) throw py::value_error(fmt::format("n: {} is outside 1..1048576", n));
-  const std::vector<py::ssize_t> obs_shape = {n, kPlanes, field_->height(), field_->width()};
-  obs_ = read_only_buffer<float>(obs_shape);
+  obs_shape_ = {n, kPlanes, field_->height(), field_->width()};
+  if (!copy_) obs_ = read_only_buffer<float>(obs_shape_);
   final_obs_.resize(static_cast<std::size_t>(n) * observation_floats(*field_));
-  numpy_full_ = py::module_::import("numpy").attr("full");
+  numpy_empty_ = py::module_::import("numpy").attr("empty");  // an object array of None
+  object_dtype_ = py::dtype("O");
   reward_ = read_only_buffer<double>({n});
   terminated_ = read_only_buffer<bool>({n});
   truncated_ = read_only_buffer<bool>({n});
@@ -61,13 +62,19 @@ VectorEnv::VectorEnv(py::handle scenario, int n, py::handle seed, bool copy)
   reward_part_ = read_only_buffer<std::int8_t>({n});
   episodes_.assign(static_cast<std::size_t>(n), ObservedEpisode(*field_));
   last_metrics_.resize(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) episodes_[i].reset(*field_, observation_row(obs_, i));
+  start_obs_.resize(final_obs_.size() / n);
+  episodes_.front().reset(*field_, start_obs_);
+  if (!copy_) restart_all(writable(obs_));
 }
 
-std::span<float> VectorEnv::observation_row(py::array_t<float>& buffer, int i) {
-  const std::size_t floats = static_cast<std::size_t>(observation_floats(*field_));
-  return {writable(buffer) + floats * i, floats};
+void VectorEnv::restart_all(float* obs) {
+  for (std::size_t i = 0; i < episodes_.size(); ++i) {
+    episodes_[i].restart(*field_);
+    std::copy(start_obs_.begin(), start_obs_.end(), obs + start_obs_.size() * i);
+  }
 }
+
+py::array_t<float> VectorEnv::observations() const { return copy_ ? py::array_t<float>(obs_shape_) : obs_; }
 
 py::object VectorEnv::out(const py::array& buffer) const {
   if (!copy_) return buffer;
@@ -77,16 +84,21 @@ py::object VectorEnv::out(const py::array& buffer) const {
 
 py::tuple VectorEnv::reset(py::handle seed) {
   if (const auto given = optional_seed_argument(seed)) seed_ = *given;
-  for (int i = 0; i < size(); ++i) episodes_[i].reset(*field_, observation_row(obs_, i));
-  return py::make_tuple(out(obs_), py::dict());
+  py::array_t<float> obs = observations();
+  restart_all(writable(obs));
+  return py::make_tuple(obs, py::dict());
 }
 
 py::tuple VectorEnv::step(py::handle actions) {
   const int n = size();
   const py::array_t<std::int64_t> checked = checked_actions(actions, n);
   const std::int64_t* a = checked.data();
-  const std::size_t floats = static_cast<std::size_t>(observation_floats(*field_));
-  float* obs = writable(obs_);
+  const std::size_t floats = start_obs_.size();
+  // Without copy, the kept observations are updated in place, a few cells each. With copy, each
+  // call's are a new array, written from each episode's state (ObservedEpisode::observe) rather than
+  // copied from kept ones: half the memory traffic.
+  py::array_t<float> observations = this->observations();
+  float* obs = writable(observations);
   double* reward = writable(reward_);
   bool* term = writable(terminated_);
   bool* trunc = writable(truncated_);
@@ -99,7 +111,8 @@ py::tuple VectorEnv::step(py::handle actions) {
     for (int i = 0; i < n; ++i) {
       const std::span<float> row(obs + floats * i, floats);
       ObservedEpisode& e = episodes_[i];
-      const StepResult r = e.step(*field_, static_cast<Action>(a[i]), row);
+      const Action action = static_cast<Action>(a[i]);
+      const StepResult r = copy_ ? e.step(*field_, action) : e.step(*field_, action, row);
       reward[i] = r.reward;
       term[i] = terminated(r.end);
       trunc[i] = truncated(r.end);
@@ -108,9 +121,16 @@ py::tuple VectorEnv::step(py::handle actions) {
       part[i] = static_cast<std::int8_t>(r.part);
       if (r.done()) {
         ended_rows_.push_back(i);
-        std::copy(row.begin(), row.end(), final_obs_.begin() + static_cast<std::ptrdiff_t>(floats * i));
+        const std::span<float> last(final_obs_.data() + floats * i, floats);
+        if (copy_)
+          e.observe(*field_, start_obs_, last);
+        else
+          std::copy(row.begin(), row.end(), last.begin());
         last_metrics_[i] = e.metrics();
-        e.reset(*field_, row);
+        e.restart(*field_);
+        std::copy(start_obs_.begin(), start_obs_.end(), row.begin());
+      } else if (copy_) {
+        e.observe(*field_, start_obs_, row);
       }
     }
   }
@@ -118,7 +138,7 @@ py::tuple VectorEnv::step(py::handle actions) {
   info[event_key()] = out(event_);
   info[reward_part_key()] = out(reward_part_);
   if (!ended_rows_.empty()) {
-    py::object final_obs = numpy_full_(n, py::none(), "object");
+    py::object final_obs = numpy_empty_(n, object_dtype_);
     for (int i : ended_rows_) {
       py::array_t<float> last({kPlanes, field_->height(), field_->width()});
       std::copy_n(final_obs_.begin() + static_cast<std::ptrdiff_t>(floats * i), floats, last.mutable_data());
@@ -127,7 +147,7 @@ py::tuple VectorEnv::step(py::handle actions) {
     info["final_obs"] = final_obs;
     info["_final_obs"] = out(ended_);
   }
-  return py::make_tuple(out(obs_), out(reward_), out(terminated_), out(truncated_), std::move(info));
+  return py::make_tuple(observations, out(reward_), out(terminated_), out(truncated_), std::move(info));
 }
 
 py::list VectorEnv::metrics() const {

@@ -37,17 +37,22 @@ class VectorEnv {
 
  private:
   py::object out(const py::array& buffer) const;
-  std::span<float> observation_row(py::array_t<float>& buffer, int i);
+  // The array a call's observations go into: a new one with copy, else the kept one.
+  py::array_t<float> observations() const;
+  // Starts a new episode in every slot, writing the first observations into `obs`.
+  void restart_all(float* obs);
 
   std::shared_ptr<const Field> field_;
   std::vector<ObservedEpisode> episodes_;
   std::vector<std::optional<Metrics>> last_metrics_;
   std::uint64_t seed_;
   bool copy_;
-  py::array_t<float> obs_;
+  std::vector<py::ssize_t> obs_shape_;
+  py::array_t<float> obs_;        // without copy: the observations, kept current
+  std::vector<float> start_obs_;  // the first observation of every episode
   std::vector<float> final_obs_;  // the last observations of the episodes that ended on this step
   std::vector<int> ended_rows_;
-  py::object numpy_full_;
+  py::object numpy_empty_, object_dtype_;
   py::array_t<double> reward_;
   py::array_t<bool> terminated_, truncated_, ended_;
   py::array_t<std::int8_t> event_, reward_part_;

@@ -7,6 +7,7 @@ and the plain-Python environment a user would otherwise write (plain_env.py).
 """
 
 import argparse
+import itertools
 import os
 import pathlib
 import sys
@@ -30,13 +31,17 @@ def timed(seconds, run):
     return steps / (time.process_time() - cpu), steps / (time.perf_counter() - wall)
 
 
-def vector_env(scenario, n, copy, seconds):
+def vector_env(scenario, n, copy, seconds, draw_each_call=False):
+    """Random actions drawn beforehand, a row per call, as the Python loop below does: what is timed is
+    the environment and the NumPy round trip. With draw_each_call, the policy also draws them each call
+    (NumPy's generator then takes about 5 us of a call)."""
     envs = farlab.VectorEnv(scenario, n, copy=copy)
     rng = np.random.default_rng(0)
+    rows = itertools.cycle(rng.integers(0, 5, (1000, n)))
 
     def run():
         for _ in range(100):
-            envs.step(rng.integers(0, 5, n))  # the policy's actions and every output array each call
+            envs.step(rng.integers(0, 5, n) if draw_each_call else next(rows))  # every output array each call
         return 100 * n
 
     return timed(seconds, run)
@@ -68,6 +73,7 @@ def main():
     rows = [
         (f"VectorEnv n={args.n}, copy=False", vector_env(scenario, args.n, False, args.seconds), 10e6),
         (f"VectorEnv n={args.n}, copy=True", vector_env(scenario, args.n, True, args.seconds), 10e6),
+        ("  the same, actions drawn per call", vector_env(scenario, args.n, True, args.seconds, True), None),
         ("Env.step, Python loop", python_loop(farlab.Env(scenario), args.seconds), 1e6),
         ("plain-Python env, Python loop", python_loop(PlainEnv(scenario), args.seconds), None),
     ]
