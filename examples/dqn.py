@@ -24,13 +24,14 @@ def network(inputs, hidden=128):
                                torch.nn.Linear(hidden, hidden), torch.nn.ReLU(), torch.nn.Linear(hidden, 5))
 
 
-def train(scenario, steps, n=32, batch=128, discount=0.97, lr=1e-3, seed=0):
-    """Trains for `steps` calls of VectorEnv.step (n transitions each); returns the online network."""
+def train(scenario, steps, n=32, batch=128, hidden=128, sync=250, discount=0.97, lr=1e-3, seed=0):
+    """Trains for `steps` calls of VectorEnv.step (n transitions each), a gradient step of `batch` after each
+    and the target network synced every `sync` calls; returns the online network."""
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     envs = farlab.VectorEnv(scenario, n, seed=seed, copy=False)
     shape = envs.single_observation_space.shape
-    online, target = network(int(np.prod(shape))), network(int(np.prod(shape)))
+    online, target = network(int(np.prod(shape)), hidden), network(int(np.prod(shape)), hidden)
     target.load_state_dict(online.state_dict())
     optimiser = torch.optim.Adam(online.parameters(), lr=lr)
     capacity = 100_000
@@ -74,7 +75,7 @@ def train(scenario, steps, n=32, batch=128, discount=0.97, lr=1e-3, seed=0):
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
-        if t % 250 == 0:
+        if t % sync == 0:
             target.load_state_dict(online.state_dict())
     return online
 
