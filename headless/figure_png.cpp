@@ -16,10 +16,7 @@ std::unique_ptr<render::OffscreenRenderer> make_offscreen_renderer(int width, in
 
 void write_figure_png(const std::filesystem::path& path, const render::SceneFigure& figure, int width, int height) {
   const std::unique_ptr<render::OffscreenRenderer> renderer = make_offscreen_renderer(width, height);
-  const render::Image& image = renderer->render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
-    render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
-  });
-  render::write_png_file(path, image);
+  render::write_png_file(path, render::render_scene_figure(*renderer, figure));
 }
 
 }  // namespace farlab::headless

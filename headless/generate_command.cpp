@@ -55,16 +55,10 @@ std::optional<Dynamics> requested_dynamics(const GenerateOptions& o) {
   return d;
 }
 
-std::string preset_rows(const Preset& p) {
-  std::string out;
-  for (const Configuration& c : p.configurations) out += fmt::format("{}{}", out.empty() ? "" : ", ", c.pois);
-  return out;
-}
-
 // With `shaped`, the preset gives the counts only.
 GenerationRequest preset_request(const GenerateOptions& o, bool shaped = false) {
   const Preset* preset = find_preset(o.preset);
-  if (!preset) throw UsageError(fmt::format("--preset {}: unknown preset (forest8, forest10 or forest12)", o.preset));
+  if (!preset) throw UsageError(fmt::format("--preset {}: unknown preset ({})", o.preset, preset_names()));
   if (!o.size.empty() || o.fires || o.obstacles)
     throw UsageError(shaped ? "--preset sets the fires and obstacles: drop --fires and --obstacles"
                             : "--preset sets the size, fires and obstacles: drop --size, --fires and --obstacles");
@@ -72,7 +66,7 @@ GenerationRequest preset_request(const GenerateOptions& o, bool shaped = false) 
   const auto row = find_configuration(*preset, pois);
   if (!row)
     throw UsageError(
-        fmt::format("--pois {}: {} has configurations with {} PoIs", pois, o.preset, preset_rows(*preset)));
+        fmt::format("--pois {}: {} has configurations with {} PoIs", pois, o.preset, preset_poi_counts(*preset)));
   GenerationRequest r;
   r.width = r.height = preset->side;
   r.counts = *row;

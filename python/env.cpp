@@ -60,11 +60,14 @@ py::object Env::trajectory(const std::string& planner) const {
 }
 
 py::array_t<std::uint8_t> Env::render() {
-  if (!renderer_) renderer_ = std::make_unique<render::OffscreenRenderer>(render_width_, render_height_);
-  const render::SceneFigure figure = render::episode_figure(*field_, replay(*field_, actions_), "");
-  const render::Image& image = renderer_->render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
-    render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
-  });
+  if (!renderer_) {
+    renderer_ = std::make_unique<render::OffscreenRenderer>(render_width_, render_height_);
+    // farlab-headless prints this warning on stderr; Python's way is a warning.
+    if (const std::string& warning = renderer_->font_warning(); !warning.empty())
+      if (PyErr_WarnEx(PyExc_RuntimeWarning, warning.c_str(), 1) != 0) throw py::error_already_set();
+  }
+  const render::Image& image =
+      render::render_scene_figure(*renderer_, render::episode_figure(*field_, replay(*field_, actions_), ""));
   py::array_t<std::uint8_t> out({image.height, image.width, 3});
   std::uint8_t* rgb = out.mutable_data();
   for (std::size_t i = 0, n = static_cast<std::size_t>(image.width) * image.height; i < n; ++i)

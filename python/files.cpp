@@ -36,12 +36,6 @@ std::vector<Action> action_list(const std::vector<long>& actions) {
   return out;
 }
 
-std::string preset_rows(const Preset& p) {
-  std::string out;
-  for (const Configuration& c : p.configurations) out += fmt::format("{}{}", out.empty() ? "" : ", ", c.pois);
-  return out;
-}
-
 // generate's arguments, checked with farlab-headless generate's messages (its flags named as
 // the arguments are here).
 Scenario generate(const std::optional<std::string>& preset_name, std::optional<int> pois,
@@ -50,15 +44,14 @@ Scenario generate(const std::optional<std::string>& preset_name, std::optional<i
   if (!preset_name && !size) throw py::value_error("give preset=NAME or size=(WIDTH, HEIGHT)");
   if (preset_name) {
     const Preset* preset = find_preset(*preset_name);
-    if (!preset)
-      throw py::value_error(fmt::format("preset={}: unknown preset (forest8, forest10 or forest12)", *preset_name));
+    if (!preset) throw py::value_error(fmt::format("preset={}: unknown preset ({})", *preset_name, preset_names()));
     if (size || fires || obstacles)
       throw py::value_error("preset sets the size, fires and obstacles: drop size, fires and obstacles");
     const int rows_pois = pois.value_or(preset->configurations.front().pois);
     const auto row = find_configuration(*preset, rows_pois);
     if (!row)
-      throw py::value_error(
-          fmt::format("pois={}: {} has configurations with {} PoIs", rows_pois, *preset_name, preset_rows(*preset)));
+      throw py::value_error(fmt::format("pois={}: {} has configurations with {} PoIs", rows_pois, *preset_name,
+                                        preset_poi_counts(*preset)));
     Scenario s = generate_preset_scenario(*preset, *row, seed);
     if (name) s.name = *name;
     return s;

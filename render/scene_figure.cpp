@@ -124,6 +124,12 @@ void draw_scene_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const SceneFigure
   draw_legend(dl, l.legend_min, max.x - min.x - 2 * margin_of(min, max), figure.legend, fonts);
 }
 
+const Image& render_scene_figure(FrameRenderer& renderer, const SceneFigure& figure) {
+  return renderer.render([&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
+    draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
+  });
+}
+
 SceneFigure episode_figure(const Field& field, const EpisodeRecord& episode, std::string_view planner) {
   SceneFigure f;
   f.scene = episode_scene(field, episode);

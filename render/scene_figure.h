@@ -10,6 +10,7 @@
 
 #include "render/field_view.h"
 #include "render/fonts.h"
+#include "render/frame_renderer.h"
 #include "render/legend.h"
 #include "render/scene.h"
 
@@ -51,6 +52,9 @@ SceneFigureLayout layout_scene_figure(ImVec2 min, ImVec2 max, const SceneFigure&
 // renderer's time).
 void draw_scene_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const SceneFigure& figure, const Fonts& fonts,
                        bool background = true);
+// The figure drawn over a whole frame of `renderer` (cleared to paper): what farlab-headless render
+// writes and farlab.Env.render returns.
+const Image& render_scene_figure(FrameRenderer& renderer, const SceneFigure& figure);
 
 // The figure of a field and a whole recorded episode on it (an empty record: the field alone),
 // titled with the scenario's name and the planner's, with CR, SR and EC. After a landing the UAV

@@ -33,4 +33,17 @@ std::optional<Configuration> find_configuration(const Preset& preset, int pois) 
   return std::nullopt;
 }
 
+std::string preset_names() {
+  std::string out;
+  for (std::size_t i = 0; i < kPresets.size(); ++i)
+    out += std::string(i == 0 ? "" : i + 1 == kPresets.size() ? " or " : ", ") + std::string(kPresets[i].name);
+  return out;
+}
+
+std::string preset_poi_counts(const Preset& preset) {
+  std::string out;
+  for (const Configuration& c : preset.configurations) out += (out.empty() ? "" : ", ") + std::to_string(c.pois);
+  return out;
+}
+
 }  // namespace farlab

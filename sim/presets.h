@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace farlab {
@@ -27,5 +28,9 @@ std::span<const Preset> presets();
 const Preset* find_preset(std::string_view name);
 // The preset's configuration with that many PoIs, if any.
 std::optional<Configuration> find_configuration(const Preset& preset, int pois);
+// The presets' names as a message lists them: "forest8, forest10 or forest12".
+std::string preset_names();
+// A preset's PoI counts, row by row, as a message lists them: "16, 8, 4".
+std::string preset_poi_counts(const Preset& preset);
 
 }  // namespace farlab
