@@ -43,6 +43,22 @@ def forest8():
     return farlab.generate(preset="forest8", pois=16, seed=3)
 
 
+def fly(env, actions):
+    """Steps env through actions until the episode ends: its observations (the first before any step),
+    cells, rewards, events and reward parts."""
+    observations, cells, rewards, events, parts = [env.observation], [env.cell], [], [], []
+    for a in actions:
+        obs, reward, terminated, truncated, info = env.step(a)
+        observations.append(obs)
+        cells.append(env.cell)
+        rewards.append(reward)
+        events.append(info["event"])
+        parts.append(info["reward_part"])
+        if terminated or truncated:
+            break
+    return observations, cells, rewards, events, parts
+
+
 def scenario_variants():
     """Fields that reach every rule: a Table IV field, a non-square one with a step cap, one that
     ends on collision with nlr_floor raised, and one whose battery lasts a few steps."""

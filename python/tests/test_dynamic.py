@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import farlab
-from conftest import dynamic_variants
+from conftest import dynamic_variants, fly
 
 VARIANTS = dynamic_variants()
 FIRE_SEEDS = (0, 1, 7, 2**63 + 5)
@@ -36,18 +36,8 @@ def test_env_equals_the_cpp_replay_at_every_step(name, fire_seed):
     lost = 0
     for _ in range(6):
         env = farlab.Env(scenario)
-        obs, _ = env.reset()
         actions = rng.integers(0, 5, 300).tolist()
-        observations, cells, rewards, events, parts = [obs], [env.cell], [], [], []
-        for a in actions:
-            obs, reward, terminated, truncated, info = env.step(a)
-            observations.append(obs)
-            cells.append(env.cell)
-            rewards.append(reward)
-            events.append(info["event"])
-            parts.append(info["reward_part"])
-            if terminated or truncated:
-                break
+        observations, cells, rewards, events, parts = fly(env, actions)
         replayed = farlab.replay(scenario, actions, observations=True)
         assert cells == replayed["cells"]
         assert rewards == replayed["rewards"]  # exact

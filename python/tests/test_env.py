@@ -6,24 +6,10 @@ import numpy as np
 import pytest
 
 import farlab
-from conftest import scenario_variants
+from conftest import fly, scenario_variants
 from plain_env import PlainEnv
 
 VARIANTS = scenario_variants()
-
-
-def fly(env, actions):
-    """Steps env through actions until the episode ends: cells, rewards, events, parts, flags."""
-    cells, rewards, events, parts = [env.cell], [], [], []
-    for a in actions:
-        _, reward, terminated, truncated, info = env.step(a)
-        cells.append(env.cell)
-        rewards.append(reward)
-        events.append(info["event"])
-        parts.append(info["reward_part"])
-        if terminated or truncated:
-            break
-    return cells, rewards, events, parts
 
 
 @pytest.mark.parametrize("name", sorted(VARIANTS))
@@ -33,7 +19,7 @@ def test_episode_equals_the_cpp_replay_exactly(name):
     for _ in range(20):
         env = farlab.Env(scenario)
         actions = rng.integers(0, 5, 400).tolist()
-        cells, rewards, events, parts = fly(env, actions)
+        _, cells, rewards, events, parts = fly(env, actions)
         replayed = farlab.replay(scenario, actions)
         assert cells == replayed["cells"]
         assert rewards == replayed["rewards"]  # exact, not approximate
