@@ -17,9 +17,9 @@ namespace py = pybind11;
 // farlab.VectorEnv's C++ side: n episodes on one field, stepped together in one call, each reset as
 // soon as it ends (Gymnasium's same-step autoreset: the observation returned for an ended episode
 // is its successor's first, the last one is in info["final_obs"], an object array as Gymnasium's
-// own vector environments give it, holding an observation where the episode ended, else None). The outputs live in
-// arrays kept from step to step; with `copy` each call returns copies of them, without it the arrays themselves,
-// read-only and overwritten by the next call.
+// own vector environments give it, holding an observation where the episode ended, else None).
+// Without `copy` each call returns the same arrays, kept from step to step, read-only and
+// overwritten by the next call; with it new ones (the observations written straight into theirs).
 class VectorEnv {
  public:
   VectorEnv(py::handle scenario, int n, py::handle seed, bool copy);
