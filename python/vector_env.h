@@ -17,9 +17,9 @@ namespace py = pybind11;
 // farlab.VectorEnv's C++ side: n episodes on one field, stepped together in one call, each reset as
 // soon as it ends (Gymnasium's same-step autoreset: the observation returned for an ended episode
 // is its successor's first, the last one is in info["final_obs"], an object array as Gymnasium's
-// own vector environments give it, holding an observation where the episode ended, else None). The outputs live in arrays kept
-// from step to step; with `copy` each call returns copies of them, without it the arrays
-// themselves, read-only and overwritten by the next call.
+// own vector environments give it, holding an observation where the episode ended, else None).
+// Without `copy` each call returns the same arrays, kept from step to step, read-only and
+// overwritten by the next call; with it new ones (the observations written straight into theirs).
 class VectorEnv {
  public:
   VectorEnv(py::handle scenario, int n, py::handle seed, bool copy);
@@ -37,17 +37,22 @@ class VectorEnv {
 
  private:
   py::object out(const py::array& buffer) const;
-  std::span<float> observation_row(py::array_t<float>& buffer, int i);
+  // The array a call's observations go into: a new one with copy, else the kept one.
+  py::array_t<float> observations() const;
+  // Starts a new episode in every slot, writing the first observations into `obs`.
+  void restart_all(float* obs);
 
   std::shared_ptr<const Field> field_;
   std::vector<ObservedEpisode> episodes_;
   std::vector<std::optional<Metrics>> last_metrics_;
   std::uint64_t seed_;
   bool copy_;
-  py::array_t<float> obs_;
+  std::vector<py::ssize_t> obs_shape_;
+  py::array_t<float> obs_;        // without copy: the observations, kept current
+  std::vector<float> start_obs_;  // the first observation of every episode
   std::vector<float> final_obs_;  // the last observations of the episodes that ended on this step
   std::vector<int> ended_rows_;
-  py::object numpy_full_;
+  py::object numpy_empty_, object_dtype_;
   py::array_t<double> reward_;
   py::array_t<bool> terminated_, truncated_, ended_;
   py::array_t<std::int8_t> event_, reward_part_;
