@@ -93,6 +93,7 @@ Settings read_settings(const JsonField& document, std::vector<std::string>& prob
     if (speed <= 0) m.fail(fmt::format("must be greater than 0, got {}", speed));
     s.playback_speed = speed;
   });
+  read_member(document, "keep_training", problems, [&](const JsonField& m) { s.keep_training = m.as_bool(); });
   string_member("layout", s.layout);
   return s;
 }
@@ -160,6 +161,7 @@ void save_settings(const fs::path& path, const Settings& s) {
   document["planner_preset"] = s.planner_preset;
   document["overlay"] = s.overlay;
   document["playback_speed"] = s.playback_speed;
+  document["keep_training"] = s.keep_training;
   // Last: the longest value, and the one a reader of the file cares least about.
   document["layout"] = s.layout;
   write_file_atomically(path, to_file_text(document));

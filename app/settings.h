@@ -18,6 +18,7 @@ struct Settings {
   std::string planner = "qlearning", planner_preset;  // last chosen
   std::string overlay = "none";                       // none|policy|value
   double playback_speed = 4;
+  bool keep_training = false;  // an edit while a planner trains goes on training on the edited field
 
   // Puts `path`, made absolute and normalized, first in recent_files, dropping its older entry and any beyond
   // kMaxRecentFiles. An empty path is ignored.

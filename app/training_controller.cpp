@@ -75,8 +75,7 @@ bool TrainingController::has_planner_to_save(const std::shared_ptr<const Field>&
 
 std::string TrainingController::planner_file_text() {
   std::string text;
-  if (!session_.with_planner(
-          [&](const Planner& p) { text = farlab::planner_file_text(p); })) {
+  if (!session_.with_planner([&](const Planner& p) { text = farlab::planner_file_text(p); })) {
     throw std::logic_error("no trained planner to save while it trains");
   }
   return text;
@@ -99,7 +98,12 @@ TrainingNews TrainingController::update(const std::shared_ptr<const Field>& fiel
     news.curves_grew = true;
   }
   const TrainingRequest& request = session_.request();
-  const bool ours = trained_on(field);
+  // The snapshot's own field: the session may have gone on with an edited one since.
+  const bool ours = field && snapshot.field == field;
+  if (snapshot.field_change) {
+    news.message = fmt::format("{} goes on with the edited field after {} episodes: {}", request.planner,
+                               snapshot.field_change->episode, snapshot.field_change->carried);
+  }
   if (snapshot.greedy && running() && follow_live_ && ours) {
     show_flight(player, field, std::move(*snapshot.greedy),
                 fmt::format("{} ({}) after {} episodes", request.planner, request.preset, snapshot.episode));

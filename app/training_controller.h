@@ -42,6 +42,8 @@ class TrainingController {
   std::optional<std::string> start_all(std::shared_ptr<const Field> field, std::uint64_t seed, double seconds);
   void pause() { session_.pause(); }
   void resume() { session_.resume(); }
+  // Training goes on with the edited `field` (TrainingSession::continue_on); update() says what it carried over.
+  void continue_on(std::shared_ptr<const Field> field) { session_.continue_on(std::move(field)); }
   // Stops the training (keeping what it learned) and forgets the queue.
   void stop();
 

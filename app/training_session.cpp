@@ -3,8 +3,11 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace farlab::app {
 
@@ -14,6 +17,15 @@ namespace {
 // thread (and a software GL driver's), the window keeps drawing on time on a machine with few
 // cores. Only this thread is lowered; where that fails nothing else changes.
 void yield_to_the_window() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
+
+// Why what a planner learned on `from` means nothing on `to`, whatever its load() would take: a
+// state's cell and visited PoIs are numbered on the field, so the size and the PoIs must be the same.
+std::optional<std::string> why_not_carried(const Field& from, const Field& to) {
+  if (from.width() != to.width() || from.height() != to.height()) return "the field's size changed";
+  const auto same_cell = [](const Poi& a, const Poi& b) { return a.cell == b.cell; };
+  if (!std::ranges::equal(from.pois(), to.pois(), same_cell)) return "the PoIs changed";
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -55,6 +67,7 @@ void TrainingSession::start(std::shared_ptr<const Field> field, const TrainingRe
   discard();
   {
     std::lock_guard lock(mutex_);
+    field_ = std::move(field);
     state_ = TrainingState::Training;
     running_ = true;
     parked_ = false;
@@ -69,13 +82,16 @@ void TrainingSession::start(std::shared_ptr<const Field> field, const TrainingRe
     error_.clear();
     inspect_at_.reset();
     inspection_.reset();
+    next_field_.reset();
+    field_change_.reset();
   }
   planner_ = std::move(planner);
-  field_ = std::move(field);
   request_ = std::move(started);
   last_greedy_ = {};
   rate_episode_ = 0;
   rate_seconds_ = 0;
+  episode_offset_ = 0;
+  episodes_before_.reset();
   thread_ = std::jthread([this](std::stop_token stop, TrainingBudget budget) { train(stop, budget); }, request_.budget);
 }
 
@@ -124,6 +140,7 @@ TrainingSnapshot TrainingSession::take_snapshot() {
   if (planner_ && !running_) answer_inspection(lock);
   TrainingSnapshot s;
   s.state = state_;
+  s.field = field_;
   s.new_records = std::exchange(pending_, {});
   s.extra_columns = extra_columns_;
   s.episode = episode_;
@@ -133,6 +150,7 @@ TrainingSnapshot TrainingSession::take_snapshot() {
   s.greedy = std::exchange(greedy_, std::nullopt);
   s.error = error_;
   s.inspection = std::exchange(inspection_, std::nullopt);
+  s.field_change = std::exchange(field_change_, std::nullopt);
   return s;
 }
 
@@ -176,7 +194,19 @@ bool TrainingSession::with_planner(const std::function<void(const Planner&)>& fn
   return true;
 }
 
-std::shared_ptr<const Field> TrainingSession::field() const { return field_; }
+void TrainingSession::continue_on(std::shared_ptr<const Field> field) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!running_ || !field) return;
+    next_field_ = std::move(field);
+  }
+  changed_.notify_all();  // a paused training thread goes on with it at once
+}
+
+std::shared_ptr<const Field> TrainingSession::field() const {
+  std::lock_guard lock(mutex_);
+  return field_;
+}
 
 const TrainingRequest& TrainingSession::request() const { return request_; }
 
@@ -190,8 +220,13 @@ void TrainingSession::train(std::stop_token stop, TrainingBudget budget) {
   TrainingState end = TrainingState::Finished;
   std::string error;
   try {
-    planner_->train(
-        budget, [&](const TrainingProgress& p) { on_episode(p, stop); }, stop);
+    do {
+      // Stopped by stop() or, at an episode boundary, for a field to go on with.
+      std::stop_source planner_stop;
+      const std::stop_callback forward(stop, [&planner_stop] { planner_stop.request_stop(); });
+      planner_->train(
+          budget, [&](const TrainingProgress& p) { on_episode(p, stop, planner_stop); }, planner_stop.get_token());
+    } while (go_on_edited(stop, budget));
     bool cut_short;
     {
       std::lock_guard lock(mutex_);
@@ -220,7 +255,8 @@ void TrainingSession::train(std::stop_token stop, TrainingBudget budget) {
   changed_.notify_all();
 }
 
-void TrainingSession::on_episode(const TrainingProgress& progress, const std::stop_token& stop) {
+void TrainingSession::on_episode(const TrainingProgress& progress, const std::stop_token& stop,
+                                 std::stop_source& planner_stop) {
   // Flown outside the lock (the planner is this thread's until it parks), and seldom: Q-learning's episodes take
   // microseconds, a greedy flight about as long.
   const Clock::time_point now = Clock::now();
@@ -231,10 +267,14 @@ void TrainingSession::on_episode(const TrainingProgress& progress, const std::st
     last_greedy_ = now;
   }
 
+  if (episodes_before_) episode_offset_ = *std::exchange(episodes_before_, std::nullopt) - (progress.episode - 1);
   std::unique_lock lock(mutex_);
-  if (progress.last) pending_.push_back(*progress.last);
-  episode_ = progress.episode;
-  total_episodes_ = progress.total_episodes;
+  if (progress.last) {
+    pending_.push_back(*progress.last);
+    pending_.back().episode += episode_offset_;
+  }
+  episode_ = episode_offset_ + progress.episode;
+  total_episodes_ = episode_offset_ + progress.total_episodes;
   if (refresh) {
     greedy_ = std::move(greedy);
     const double seconds = watch_.seconds();
@@ -244,7 +284,12 @@ void TrainingSession::on_episode(const TrainingProgress& progress, const std::st
   }
 
   answer_inspection(lock);
-  const auto may_go_on = [&] { return borrowers_ == 0 && (!pause_requested_ || stop.stop_requested()); };
+  park(lock, stop);
+  if (next_field_) planner_stop.request_stop();
+}
+
+void TrainingSession::park(std::unique_lock<std::mutex>& lock, const std::stop_token& stop) {
+  const auto may_go_on = [&] { return borrowers_ == 0 && (!pause_requested_ || stop.stop_requested() || next_field_); };
   if (may_go_on()) return;
   parked_ = true;
   while (!may_go_on()) {
@@ -262,10 +307,60 @@ void TrainingSession::on_episode(const TrainingProgress& progress, const std::st
     changed_.wait(lock);
   }
   parked_ = false;
-  if (state_ == TrainingState::Paused) {
+  if (state_ == TrainingState::Paused && (!pause_requested_ || stop.stop_requested())) {
     state_ = TrainingState::Training;
     watch_.run();
   }
+}
+
+bool TrainingSession::go_on_edited(const std::stop_token& stop, TrainingBudget& budget) {
+  std::unique_lock lock(mutex_);
+  if (!next_field_ || stop.stop_requested()) return false;
+  while (next_field_ && !stop.stop_requested()) {
+    const double seconds_left = request_.budget.seconds - watch_.seconds();
+    // The old planner's train() may have ended with its budget rather than for the field.
+    if ((total_episodes_ > 0 && episode_ >= total_episodes_) || (request_.budget.seconds > 0 && seconds_left <= 0)) {
+      next_field_.reset();
+      return false;
+    }
+    budget.episodes = total_episodes_ > 0 ? total_episodes_ - episode_ : request_.budget.episodes;
+    budget.seconds = request_.budget.seconds > 0 ? seconds_left : 0;
+    std::shared_ptr<const Field> field = std::exchange(next_field_, nullptr);
+    lock.unlock();
+    switch_to(std::move(field));
+    lock.lock();
+    park(lock, stop);  // a paused training stays paused on the new field
+  }
+  return !stop.stop_requested();
+}
+
+void TrainingSession::switch_to(std::shared_ptr<const Field> field) {
+  std::unique_ptr<Planner> next = registry_->make(field, planner_->values(), request_.seed);
+  std::string carried = "carried over";
+  if (std::optional<std::string> why = why_not_carried(planner_->field(), *field)) {
+    carried = "started afresh: " + *why;
+  } else {
+    try {
+      next->load(planner_->save());
+    } catch (const std::invalid_argument& e) {
+      carried = fmt::format("started afresh: {}", e.what());
+      next = registry_->make(field, planner_->values(), request_.seed);  // a refused load may have left half
+    }
+  }
+  EpisodeRecord greedy = greedy_episode(*next);
+  last_greedy_ = Clock::now();
+  {
+    std::lock_guard lock(mutex_);
+    planner_.swap(next);
+    field_ = std::move(field);
+    episodes_before_ = episode_;
+    field_change_ = FieldChange{episode_, std::move(carried)};
+    greedy_ = std::move(greedy);
+    // Asked of the old field's states: the UI asks again of the new field.
+    inspect_at_.reset();
+    inspection_.reset();
+  }
+  // The old planner goes outside the lock.
 }
 
 }  // namespace farlab::app

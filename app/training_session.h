@@ -34,9 +34,16 @@ struct TrainingRequest {
   TrainingBudget budget;  // episodes 0: the planner's own default; seconds 0: no limit
 };
 
+// Training went on with an edited field (TrainingSession::continue_on).
+struct FieldChange {
+  int episode = 0;      // episodes trained before it
+  std::string carried;  // "carried over", or "started afresh: <why>"
+};
+
 // What the UI thread takes from the training thread each frame, under a short lock.
 struct TrainingSnapshot {
   TrainingState state = TrainingState::Idle;
+  std::shared_ptr<const Field> field;       // the field trained on: the greedy flight and inspection are of it
   std::vector<TrainingRecord> new_records;  // records finished since the previous take_snapshot()
   std::vector<std::string> extra_columns;   // the planner's Planner::extra_columns()
   int episode = 0;
@@ -47,6 +54,7 @@ struct TrainingSnapshot {
   std::string error;                    // what() of an exception thrown by the planner (state Failed)
   // The answer to the newest request_inspection() not yet handed over, with the state it inspected.
   std::optional<std::pair<EpisodeState, CellOverlay>> inspection;
+  std::optional<FieldChange> field_change;  // the newest since the previous take_snapshot()
 };
 
 // Trains one planner at a time on its own thread for the window (MuJoCo simulate's split): the
@@ -81,6 +89,11 @@ class TrainingSession {
   // Runs fn on the planner on this thread when training is not changing it (paused, finished, stopped, failed) and
   // returns true; returns false (fn not run) while it trains or when there is no planner. Never waits.
   bool with_planner(const std::function<void(const Planner&)>& fn);
+  // Asks training to go on with `field` (the field edited) at its next episode boundary, on the training thread: a
+  // planner of the same kind, values and seed for it, loaded with what the old one saved when that fits (else
+  // fresh), trains for what is left of the budget. Never waits; a newer request replaces one not yet taken.
+  // Ignored unless training or paused.
+  void continue_on(std::shared_ptr<const Field> field);
   std::shared_ptr<const Field> field() const;  // the field being trained on (null before start)
   // The request started, its preset resolved to the planner's default when it was empty.
   const TrainingRequest& request() const;
@@ -100,19 +113,32 @@ class TrainingSession {
 
   void discard();
   void train(std::stop_token stop, TrainingBudget budget);
-  void on_episode(const TrainingProgress& progress, const std::stop_token& stop);
+  void on_episode(const TrainingProgress& progress, const std::stop_token& stop, std::stop_source& planner_stop);
+  // Waits at an episode boundary while paused or while the planner is lent out, answering inspections; a field to go
+  // on with ends a pause's wait, not a loan's. Holds the lock on entry and on return.
+  void park(std::unique_lock<std::mutex>& lock, const std::stop_token& stop);
+  // After the planner's train() returned: switches to each field asked for (continue_on) and sets the budget left;
+  // false when training ends instead.
+  bool go_on_edited(const std::stop_token& stop, TrainingBudget& budget);
+  // Replaces the planner by one of the same kind for `field`, carrying over what fits.
+  void switch_to(std::shared_ptr<const Field> field);
   // Answers the pending inspection request, if any, outside the lock (held on entry and on return).
   void answer_inspection(std::unique_lock<std::mutex>& lock);
 
   const PlannerRegistry* registry_;
-  std::shared_ptr<const Field> field_;
   TrainingRequest request_;
+  // Changed by the training thread under mutex_ when it goes on with an edited field.
+  std::shared_ptr<const Field> field_;
   std::unique_ptr<Planner> planner_;
 
   // Touched only by the training thread.
   Clock::time_point last_greedy_{};
   int rate_episode_ = 0;
   double rate_seconds_ = 0;
+  // Added to the planner's episode numbers: the episodes of the planners before it (field edits), less those it
+  // counts itself (a network planner loaded goes on counting from the episodes saved).
+  int episode_offset_ = 0;
+  std::optional<int> episodes_before_;  // set by a switch until the new planner's first episode fixes the offset
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;  // any of the below changed
@@ -131,6 +157,8 @@ class TrainingSession {
   std::string error_;
   std::optional<EpisodeState> inspect_at_;  // asked, not yet answered
   std::optional<std::pair<EpisodeState, CellOverlay>> inspection_;
+  std::shared_ptr<const Field> next_field_;  // asked by continue_on, not yet taken
+  std::optional<FieldChange> field_change_;
 
   std::jthread thread_;  // last: joined before everything it uses is destroyed
 };

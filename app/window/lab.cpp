@@ -110,11 +110,12 @@ void Lab::sync() {
   player_.clear();
   overlay_.clear();
   training_.field_changed();
+  if (settings_.keep_training && training_.running() && document_.field()) training_.continue_on(document_.field());
   preview_.show(document_.field());
 }
 
 bool Lab::may_edit() {
-  if (!training_.running()) return true;
+  if (!training_.running() || settings_.keep_training) return true;
   ask_stop_training_ = true;
   return false;
 }

@@ -111,6 +111,7 @@ void Lab::draw_popups() {
   if (ImGui::BeginPopupModal("Stop training?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("A planner is training on this field.");
     ImGui::TextUnformatted("What it learned belongs to the field as it is: stop training to edit it?");
+    ImGui::TextDisabled("(Keep training while I edit, in the Train panel, goes on with the edited field instead.)");
     if (ImGui::Button("Stop training", ImVec2(140, 0))) {
       training_.stop();
       ImGui::CloseCurrentPopup();

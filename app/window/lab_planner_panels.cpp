@@ -110,6 +110,12 @@ void Lab::draw_training_panel() {
     ImGui::SameLine();
     command_button("stop", button);
   }
+  if (ImGui::Checkbox("Keep training while I edit", &settings_.keep_training)) save_settings_now();
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip(
+        "An edit of the field does not stop the planner: at its next episode it goes on\n"
+        "with the edited field, keeping what it learned where that still fits");
+  }
 
   const TrainingSnapshot& s = training_.snapshot();
   const TrainingRequest& request = training_.request();

@@ -61,12 +61,16 @@ struct Gate {
   }
 };
 
-// Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them.
+// Trivial episodes (it always lands), waiting at `gate` before its first and throwing after `fail_after` of them;
+// its load() refuses everything when `refuses_load`.
 class ScriptedPlanner final : public Planner {
  public:
   ScriptedPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::shared_ptr<Gate> gate,
-                  int fail_after)
-      : Planner(std::move(field), values, 0), gate_(std::move(gate)), fail_after_(fail_after) {}
+                  int fail_after, bool refuses_load = false)
+      : Planner(std::move(field), values, 0),
+        gate_(std::move(gate)),
+        fail_after_(fail_after),
+        refuses_load_(refuses_load) {}
 
   std::string_view name() const override { return "scripted"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override {
@@ -90,22 +94,25 @@ class ScriptedPlanner final : public Planner {
     return i;
   }
   nlohmann::json save() const override { return {}; }
-  void load(const nlohmann::json&) override {}
+  void load(const nlohmann::json&) override {
+    if (refuses_load_) throw std::invalid_argument("scripted: refuses what it saved");
+  }
 
  private:
   std::shared_ptr<Gate> gate_;
   int fail_after_;
+  bool refuses_load_;
 };
 
 // A registry entry of scripted planners: no parameters, one preset "only".
 inline PlannerInfo scripted_planner(std::string name, std::string description, std::shared_ptr<Gate> gate,
-                                    int fail_after) {
+                                    int fail_after, bool refuses_load = false) {
   return {std::move(name),
           std::move(description),
           std::make_shared<const ParameterSpecs>(),
           {{"only", {}}},
-          [gate, fail_after](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
-            return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after);
+          [gate, fail_after, refuses_load](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
+            return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after, refuses_load);
           }};
 }
 

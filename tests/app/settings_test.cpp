@@ -62,6 +62,7 @@ Settings non_default_settings() {
   s.planner_preset = "paper";
   s.overlay = "value";
   s.playback_speed = 12.5;
+  s.keep_training = true;
   return s;
 }
 
@@ -81,6 +82,7 @@ TEST(Settings, Defaults) {
   EXPECT_EQ(s.planner_preset, "");
   EXPECT_EQ(s.overlay, "none");
   EXPECT_EQ(s.playback_speed, 4.0);
+  EXPECT_FALSE(s.keep_training);
 }
 
 TEST(Settings, RoundTrip) {

@@ -93,6 +93,31 @@ TEST_F(Controlled, ATrainingOfAnotherFieldIsNeitherShownNorCompared) {
   EXPECT_FALSE(c.has_planner_to_save(edited));
 }
 
+TEST_F(Controlled, TrainingThatGoesOnWithTheEditedFieldIsShownAndComparedForIt) {
+  ASSERT_FALSE(c.start(field, qlearning(100000000)));
+  Scenario s = field->scenario();
+  s.obstacles = {{4, 4}};
+  const auto edited = std::make_shared<const Field>(std::move(s));
+  c.continue_on(edited);
+  std::string said;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while ((said.empty() || player.empty()) && std::chrono::steady_clock::now() < deadline) {
+    const TrainingNews news = c.update(edited, player);
+    if (!news.message.empty()) said = news.message;
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_TRUE(said.starts_with("qlearning goes on with the edited field after ")) << said;
+  EXPECT_TRUE(said.ends_with(" episodes: carried over")) << said;
+  ASSERT_FALSE(player.empty()) << "the live flight is the edited field's";
+  EXPECT_EQ(&player.field(), edited.get());
+  EXPECT_TRUE(c.trained_on(edited));
+  c.stop();
+  Updates u;
+  ASSERT_TRUE(u.until_reported(c, edited, player));
+  EXPECT_TRUE(u.news.back().ended);
+  EXPECT_EQ(c.comparison().results().size(), 1u);
+}
+
 TEST_F(Controlled, APlayerDrivenByTheUserNoLongerFollowsTheLiveFlight) {
   ASSERT_FALSE(c.start(field, qlearning(100000000)));
   const auto deadline = std::chrono::steady_clock::now() + 60s;

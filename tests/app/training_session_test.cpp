@@ -19,16 +19,23 @@ using testing::kEndless;
 using testing::ScriptedPlanner;
 using testing::small_field;
 
+void expect_numbered_from_one(const std::vector<TrainingRecord>& records, int count) {
+  ASSERT_EQ(static_cast<int>(records.size()), count);
+  for (int i = 0; i < count; ++i) ASSERT_EQ(records[i].episode, i + 1) << "record " << i;
+}
+
 // What the UI would have drawn: every snapshot's records and the greedy flights handed over.
 struct Taken {
   std::vector<TrainingRecord> records;
   std::optional<EpisodeRecord> greedy;
   int greedy_count = 0;
+  std::vector<FieldChange> changes;
   TrainingSnapshot last;
 
   void take(TrainingSession& session) {
     last = session.take_snapshot();
     for (TrainingRecord& r : last.new_records) records.push_back(std::move(r));
+    if (last.field_change) changes.push_back(*last.field_change);
     if (last.greedy) {
       greedy = last.greedy;
       ++greedy_count;
@@ -41,12 +48,21 @@ struct Taken {
       return last.state == state;
     });
   }
+  // Takes snapshots until `done` holds of what was taken.
+  template <typename Done>
+  bool until_taken(TrainingSession& session, Done done) {
+    return eventually([&] {
+      take(session);
+      return done();
+    });
+  }
+  // Stops the session and checks that every episode trained was handed over, numbered once.
+  void stop_and_expect_every_record(TrainingSession& session) {
+    session.stop();
+    ASSERT_TRUE(until(session, TrainingState::Stopped));
+    expect_numbered_from_one(records, last.episode);
+  }
 };
-
-void expect_numbered_from_one(const std::vector<TrainingRecord>& records, int count) {
-  ASSERT_EQ(static_cast<int>(records.size()), count);
-  for (int i = 0; i < count; ++i) ASSERT_EQ(records[i].episode, i + 1) << "record " << i;
-}
 
 TrainingRequest qlearning(int episodes, std::string preset = "paper") {
   TrainingRequest r;
@@ -57,7 +73,8 @@ TrainingRequest qlearning(int episodes, std::string preset = "paper") {
   return r;
 }
 
-// The builtin planners, and "gated" (waits at gate) and "failing" (throws after 2 episodes) scripted ones.
+// The builtin planners, and "gated" (waits at gate), "refusing" (gated, its load() refuses) and "failing" (throws
+// after 2 episodes) scripted ones.
 struct Registry {
   std::shared_ptr<Gate> gate = std::make_shared<Gate>();
   PlannerRegistry planners;
@@ -65,6 +82,7 @@ struct Registry {
   Registry() {
     register_builtin_planners(planners);
     planners.add(testing::scripted_planner("gated", "waits for the test", gate, kEndless));
+    planners.add(testing::scripted_planner("refusing", "refuses to load", gate, kEndless, true));
     planners.add(testing::scripted_planner("failing", "throws", nullptr, 2));
   }
 };
@@ -351,6 +369,142 @@ TEST(TrainingSession, APausedOrEndedSessionAnswersAtOnce) {
   answer = session.take_snapshot().inspection;
   ASSERT_TRUE(answer) << "the snapshot right after the request answers it";
   EXPECT_EQ(answer->first, start_episode(*field));
+}
+
+// small_field with one obstacle, at `obstacle`.
+std::shared_ptr<const Field> field_with_obstacle(Cell obstacle) {
+  Scenario s = small_field()->scenario();
+  s.obstacles = {obstacle};
+  return std::make_shared<const Field>(std::move(s));
+}
+
+TEST(TrainingSession, GoingOnWhereAnObstacleMovedCarriesTheQTableOver) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(field_with_obstacle({4, 4}), qlearning(kEndless));
+  Taken taken;
+  ASSERT_TRUE(taken.until_taken(session, [&] { return taken.records.size() >= 50; }));
+  session.pause();
+  ASSERT_TRUE(taken.until(session, TrainingState::Paused));
+  nlohmann::json learned;
+  ASSERT_TRUE(session.with_planner([&](const Planner& p) { learned = p.save(); }));
+  ASSERT_FALSE(learned.at("q").empty());
+
+  const std::shared_ptr<const Field> edited = field_with_obstacle({3, 4});
+  session.continue_on(edited);
+  ASSERT_TRUE(taken.until_taken(session, [&] { return !taken.changes.empty(); }))
+      << "a paused training goes on with the field at once";
+  EXPECT_EQ(taken.last.state, TrainingState::Paused) << "and stays paused";
+  ASSERT_EQ(taken.changes.size(), 1u);
+  EXPECT_EQ(taken.changes[0].carried, "carried over");
+  EXPECT_EQ(taken.changes[0].episode, taken.last.episode);
+  EXPECT_EQ(taken.last.field, edited);
+  EXPECT_EQ(session.field(), edited);
+  ASSERT_TRUE(session.with_planner([&](const Planner& p) {
+    EXPECT_EQ(&p.field(), edited.get());
+    EXPECT_EQ(p.values(), registry.planners.at("qlearning").values("paper"));
+    const nlohmann::json carried = p.save();
+    EXPECT_EQ(carried.at("q"), learned.at("q")) << "every state's values as learned";
+    EXPECT_EQ(carried.at("epsilon"), learned.at("epsilon"));
+    ASSERT_TRUE(taken.greedy);
+    EXPECT_EQ(greedy_episode(p), *taken.greedy) << "the flight shown is of the edited field";
+  }));
+
+  const int before = taken.last.episode;
+  session.resume();
+  ASSERT_TRUE(taken.until_taken(session, [&] { return taken.last.episode >= before + 20; }));
+  EXPECT_EQ(taken.last.total_episodes, kEndless) << "the budget is the one asked for, not another";
+  taken.stop_and_expect_every_record(session);
+}
+
+TEST(TrainingSession, GoingOnWithANetworkPlannerThatCountsTheEpisodesItLoadedNumbersThemOnce) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  TrainingRequest small = scripted("ddqn", kEndless);
+  small.parameters = {{"hidden_units", "8"}, {"batch_size", "8"}, {"learn_start", "8"}};  // quick under TSan
+  session.start(field_with_obstacle({4, 4}), small);
+  Taken taken;
+  ASSERT_TRUE(taken.until_taken(session, [&] { return taken.records.size() >= 3; }));
+  session.continue_on(field_with_obstacle({3, 4}));
+  ASSERT_TRUE(taken.until_taken(
+      session, [&] { return !taken.changes.empty() && taken.last.episode >= taken.changes[0].episode + 3; }));
+  EXPECT_EQ(taken.changes[0].carried, "carried over") << "the networks fit a field of the same size";
+  EXPECT_EQ(taken.last.total_episodes, kEndless);
+  taken.stop_and_expect_every_record(session);
+}
+
+TEST(TrainingSession, GoingOnWhereThePoisChangedStartsAfreshAndSaysWhy) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), qlearning(kEndless));
+  Taken taken;
+  ASSERT_TRUE(taken.until_taken(session, [&] { return taken.records.size() >= 20; }));
+  session.pause();
+  ASSERT_TRUE(taken.until(session, TrainingState::Paused));
+  Scenario s = small_field()->scenario();
+  s.pois[1] = {4, 3};
+  const auto edited = std::make_shared<const Field>(std::move(s));
+  session.continue_on(edited);
+  ASSERT_TRUE(taken.until_taken(session, [&] { return !taken.changes.empty(); }));
+  EXPECT_EQ(taken.changes[0].carried, "started afresh: the PoIs changed");
+  ASSERT_TRUE(session.with_planner([&](const Planner& p) {
+    EXPECT_EQ(&p.field(), edited.get());
+    EXPECT_TRUE(p.save().at("q").empty());
+  }));
+  session.resume();
+  ASSERT_TRUE(taken.until_taken(session, [&] { return taken.last.episode >= taken.changes[0].episode + 5; }));
+  taken.stop_and_expect_every_record(session);
+}
+
+TEST(TrainingSession, APlannerRefusingWhatWasSavedStartsAfreshWithItsReason) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), scripted("refusing", 30));
+  session.continue_on(field_with_obstacle({4, 4}));
+  registry.gate->let_through();
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  ASSERT_EQ(taken.changes.size(), 1u);
+  EXPECT_EQ(taken.changes[0].carried, "started afresh: scripted: refuses what it saved");
+  expect_numbered_from_one(taken.records, 30);
+}
+
+TEST(TrainingSession, RequestsToGoOnCollapseIntoTheNewest) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  session.start(small_field(), scripted("gated", 50));
+  const auto newest = field_with_obstacle({2, 4});
+  for (const Cell obstacle : {Cell{4, 4}, Cell{3, 4}}) session.continue_on(field_with_obstacle(obstacle));
+  session.continue_on(newest);
+  registry.gate->let_through();  // the first episode boundary comes after all three
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Finished));
+  ASSERT_EQ(taken.changes.size(), 1u);
+  EXPECT_EQ(taken.changes[0].episode, 1);
+  EXPECT_EQ(taken.changes[0].carried, "carried over");
+  EXPECT_EQ(session.field(), newest);
+  EXPECT_EQ(taken.last.total_episodes, 50);
+  expect_numbered_from_one(taken.records, 50);
+  ASSERT_TRUE(session.with_planner([&](const Planner& p) { EXPECT_EQ(p.records().size(), 49u); }));
+}
+
+TEST(TrainingSession, StopWithARequestToGoOnPendingEndsOnTheOldField) {
+  Registry registry;
+  TrainingSession session(registry.planners);
+  const auto field = small_field();
+  session.start(field, scripted("gated", kEndless));
+  session.continue_on(field_with_obstacle({4, 4}));
+  session.stop();
+  registry.gate->let_through();
+  Taken taken;
+  ASSERT_TRUE(taken.until(session, TrainingState::Stopped));
+  EXPECT_TRUE(taken.changes.empty());
+  EXPECT_TRUE(taken.records.empty());
+  EXPECT_EQ(session.field(), field);
+  session.continue_on(field_with_obstacle({3, 4}));
+  taken.take(session);
+  EXPECT_EQ(session.field(), field) << "nothing trains to go on with";
+  EXPECT_FALSE(taken.last.field_change);
 }
 
 TEST(TrainingSession, DestructionWhileTrainingOrPausedStopsTheThread) {
