@@ -68,7 +68,8 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
       document_.open(trajectory.scenario, {});
       sync();
       if (document_.field()) {
-        show_flight(player_, document_.field(), replay(*document_.field(), trajectory.actions),
+        // Not replaced by the live flight of a training that goes on (keep training while I edit).
+        show_flight(drive_player(), document_.field(), replay(*document_.field(), trajectory.actions),
                     fmt::format("{} ({})", trajectory.planner, path.filename().string()));
       }
     } else {
