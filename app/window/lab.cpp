@@ -68,7 +68,8 @@ bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
       document_.open(trajectory.scenario, {});
       sync();
       if (document_.field()) {
-        show_flight(player_, document_.field(), replay(*document_.field(), trajectory.actions),
+        // Not replaced by the live flight of a training that goes on (keep training while I edit).
+        show_flight(drive_player(), document_.field(), replay(*document_.field(), trajectory.actions),
                     fmt::format("{} ({})", trajectory.planner, path.filename().string()));
       }
     } else {
@@ -110,11 +111,12 @@ void Lab::sync() {
   player_.clear();
   overlay_.clear();
   training_.field_changed();
+  if (settings_.keep_training && training_.running() && document_.field()) training_.continue_on(document_.field());
   preview_.show(document_.field());
 }
 
 bool Lab::may_edit() {
-  if (!training_.running()) return true;
+  if (!training_.running() || settings_.keep_training) return true;
   ask_stop_training_ = true;
   return false;
 }
