@@ -129,12 +129,19 @@ DynamicColumns dynamic_columns(const std::vector<const ResultRecord*>& runs) {
   return d;
 }
 
-// Each row's gap to the oracle row of its field, seed by seed.
-void add_oracle_gaps(Table4& table) {
+// Each row's gap to the ceiling of its field, seed by seed: the row of the oracle's default
+// preset (the clairvoyant best flight); its other presets (replan, priority) get a gap too.
+void add_oracle_gaps(Table4& table, const PlannerRegistry& registry) {
+  const PlannerInfo* oracle_info = registry.find("oracle");
+  if (!oracle_info) return;
+  const std::string& best = oracle_info->presets.front().name;
+  for (Table4Row& row : table.rows)
+    if (row.dynamic && row.planner == "oracle" && row.planner_preset == best && !row.fresh_fire)
+      row.dynamic->ceiling = true;
   for (Table4Row& row : table.rows) {
-    if (!row.dynamic || row.planner == "oracle") continue;
+    if (!row.dynamic || row.dynamic->ceiling) continue;
     const auto oracle = std::find_if(table.rows.begin(), table.rows.end(), [&](const Table4Row& o) {
-      return o.planner == "oracle" && o.dynamic && o.group() == row.group() && o.configuration == row.configuration;
+      return o.dynamic && o.dynamic->ceiling && o.group() == row.group() && o.configuration == row.configuration;
     });
     if (oracle == table.rows.end()) continue;
     std::vector<double> gaps;
@@ -191,7 +198,7 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
       row.dynamic = dynamic_columns(s.runs);
     table.rows.push_back(std::move(row));
   }
-  add_oracle_gaps(table);
+  add_oracle_gaps(table, registry);
   return table;
 }
 
@@ -274,9 +281,9 @@ std::string dynamic_markdown(const Table4& table) {
                        new_block ? group : "", new_block ? configuration : "", r.planner, r.preset_label(), r.seeds,
                        count_cell(c.rescued), count_cell(c.lost), cell(r.coverage), cell(r.safety), cell(r.energy),
                        by_class(Risk::High), by_class(Risk::Moderate), by_class(Risk::Low),
-                       r.planner == "oracle" ? "ceiling"
-                       : c.oracle_gap        ? count_cell(*c.oracle_gap)
-                                             : "");
+                       c.ceiling      ? "ceiling"
+                       : c.oracle_gap ? count_cell(*c.oracle_gap)
+                                      : "");
   }
   if (!any_unseen) return out;
   out +=

@@ -29,7 +29,9 @@ struct DynamicColumns {
   // By the class a PoI had at the start: how many there were, were rescued and were lost.
   std::array<double, kRiskCount> pois_by_start{};
   std::array<MeanStd, kRiskCount> rescued_by_start, lost_by_start;
-  // The oracle's rescued minus this row's, paired by seed (the seeds both ran); none without an oracle row.
+  // The ceiling: the row of the oracle's default preset, the clairvoyant best flight that lands.
+  bool ceiling = false;
+  // The ceiling's rescued minus this row's, paired by seed (the seeds both ran); none without it.
   std::optional<MeanStd> oracle_gap;
   std::optional<UnseenColumns> unseen;  // when the experiment flew them (--unseen)
   std::vector<std::pair<std::uint64_t, int>> rescued_by_seed;

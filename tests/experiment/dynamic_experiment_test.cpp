@@ -88,6 +88,23 @@ TEST_F(DynamicTable, FreshFireRowsStandApartAndStaticTablesHaveNoDynamicReport) 
   EXPECT_EQ(dynamic_markdown(make_table4(std::vector<ResultRecord>{fixed}, registry_)), "");
 }
 
+// The ceiling is the oracle's default preset; its other presets (a crew that replans) are measured against it.
+TEST_F(DynamicTable, TheOraclesOtherPresetsHaveAGapToTheCeiling) {
+  std::vector<ResultRecord> records = {dynamic_record(1, "oracle", 4, 0), dynamic_record(1, "oracle", 3, 1)};
+  records[1].id.planner_preset = "replan";
+  const Table4 t = make_table4(records, registry_);
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_TRUE(t.rows[0].dynamic->ceiling);
+  EXPECT_FALSE(t.rows[0].dynamic->oracle_gap);
+  ASSERT_EQ(t.rows[1].planner_preset, "replan");
+  EXPECT_FALSE(t.rows[1].dynamic->ceiling);
+  ASSERT_TRUE(t.rows[1].dynamic->oracle_gap);
+  EXPECT_DOUBLE_EQ(t.rows[1].dynamic->oracle_gap->mean, 1.0);
+  const std::string md = dynamic_markdown(t);
+  EXPECT_NE(md.find("| best | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1.00 ± 0.00 |\n"), std::string::npos) << md;
+}
+
 TEST(DynamicRecord, ALineKeepsTheFireTheClassesAndTheUnseenFlights) {
   ResultRecord r = dynamic_record(7, "qlearning", 3, 1);
   r.id.fresh_fire = true;
