@@ -9,8 +9,8 @@
 
 #include "experiment/job.h"
 #include "sim/dynamics.h"
-#include "sim/mean_std.h"
 #include "sim/metrics.h"
+#include "sim/metrics_spread.h"
 
 namespace farlab::experiment {
 
@@ -26,11 +26,7 @@ struct StartRiskOutcome {
 
 // The greedy policy flown closed-loop on realisations of the fire it never trained on (the
 // field's fire seed + 1 ... + count): the mean and std of its metrics there.
-struct UnseenFlights {
-  int count = 0;
-  MeanStd coverage, lost, safety, energy;
-  int returned = 0;  // flights that landed on the base
-};
+using UnseenFlights = MetricsSpread;
 
 // One finished job, as a line of results.jsonl holds it.
 struct ResultRecord {

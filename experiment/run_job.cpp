@@ -31,23 +31,12 @@ std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const Ep
 // The seeds evaluate --realisations flies: the field's fire seed + 1 ... + count.
 UnseenFlights fly_unseen(const Planner& planner, int count) {
   const Field& field = planner.field();
-  std::vector<double> coverage, lost, safety, energy;
-  UnseenFlights u;
-  u.count = count;
-  for (int k = 1; k <= count; ++k) {
-    const Field world = fire_realisation(field, field.scenario().dynamics->seed + static_cast<std::uint64_t>(k));
-    const Metrics m = greedy_episode(planner, world).metrics;
-    coverage.push_back(m.coverage);
-    lost.push_back(m.lost);
-    safety.push_back(m.safety);
-    energy.push_back(m.energy);
-    u.returned += m.returned ? 1 : 0;
-  }
-  u.coverage = mean_std(coverage);
-  u.lost = mean_std(lost);
-  u.safety = mean_std(safety);
-  u.energy = mean_std(energy);
-  return u;
+  std::vector<Metrics> flights;
+  for (int k = 1; k <= count; ++k)
+    flights.push_back(greedy_episode(planner, fire_realisation(field, field.scenario().dynamics->seed +
+                                                                          static_cast<std::uint64_t>(k)))
+                          .metrics);
+  return spread_of(flights);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include "headless/command.h"
 #include "sim/fire_realisation.h"
 #include "sim/json_writer.h"
-#include "sim/mean_std.h"
+#include "sim/metrics_spread.h"
 #include "sim/trajectory_file.h"
 
 namespace farlab::headless {
@@ -21,26 +21,20 @@ struct EvaluateOptions {
 // The same actions flown on `count` other realisations of the fire (seeds seed + 1 ..
 // seed + count): the mean and std of CR, lost, SR and EC, how robust the plan is to the fire.
 nlohmann::ordered_json realisations_json(const Trajectory& t, int count) {
-  std::vector<double> coverage, lost, safety, energy;
   const Field field(t.scenario);
   const std::uint64_t seed = t.scenario.dynamics->seed;
-  for (int k = 1; k <= count; ++k) {
-    const Metrics m = replay(fire_realisation(field, seed + static_cast<std::uint64_t>(k)), t.actions).metrics;
-    coverage.push_back(m.coverage);
-    lost.push_back(m.lost);
-    safety.push_back(m.safety);
-    energy.push_back(m.energy);
-  }
+  std::vector<Metrics> flights;
+  for (int k = 1; k <= count; ++k)
+    flights.push_back(replay(fire_realisation(field, seed + static_cast<std::uint64_t>(k)), t.actions).metrics);
+  const MetricsSpread spread = spread_of(flights);
   nlohmann::ordered_json j;
   j["count"] = count;
   j["seeds"] = nlohmann::ordered_json::array({seed + 1, seed + static_cast<std::uint64_t>(count)});
-  for (const auto& [name, values] : {std::pair<const char*, const std::vector<double>*>{"coverage", &coverage},
-                                     {"lost", &lost},
-                                     {"safety", &safety},
-                                     {"energy", &energy}}) {
-    const MeanStd s = mean_std(*values);
-    j[name] = {{"mean", s.mean}, {"std", s.std}};
-  }
+  for (const auto& [name, s] : {std::pair<const char*, const MeanStd*>{"coverage", &spread.coverage},
+                                {"lost", &spread.lost},
+                                {"safety", &spread.safety},
+                                {"energy", &spread.energy}})
+    j[name] = {{"mean", s->mean}, {"std", s->std}};
   return j;
 }
 
