@@ -1,5 +1,7 @@
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
 #include "planners/oracle/oracle_planner.h"
@@ -25,6 +27,27 @@ void qlearning_updates(benchmark::State& bench) {
     updates += q.updates();
   }
   bench.counters["updates/s"] = benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
+}
+
+// Environment steps per second with Eq. 15 after each, of the paper preset with alpha 0.5 over
+// 100 000 episodes (issue 14's comparison; python/bench/qlearning_plain.py is the same in Python).
+void qlearning_paper_steps(benchmark::State& bench) {
+  const auto field = forest8_field();
+  PlannerValues values = builtin_values("qlearning", "paper");
+  values.set("learning_rate", "0.5");
+  long steps = 0;
+  std::optional<QLearningPlanner> q;
+  for (auto _ : bench) {
+    bench.PauseTiming();
+    q.emplace(field, values, 1);  // the planner before goes outside the timing
+    bench.ResumeTiming();
+    q->train({100000, 0}, {}, {});
+    bench.PauseTiming();
+    for (const TrainingRecord& r : q->records()) steps += r.steps;
+    bench.counters["states"] = q->table().size();
+    bench.ResumeTiming();
+  }
+  bench.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
 // One whole training of the tuned preset on forest8 with 16 PoIs, as `train` runs it.
@@ -85,6 +108,9 @@ void register_qlearning_and_oracle_benchmarks() {
   benchmark::RegisterBenchmark("oracle_heuristic/forest12-64-32-16", oracle_heuristic_forest12_64)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("qlearning_updates/forest8", qlearning_updates)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("qlearning_paper/forest8-alpha0.5-100k", qlearning_paper_steps)
+      ->Unit(benchmark::kMillisecond)
+      ->Iterations(1);
   benchmark::RegisterBenchmark("qlearning_train/forest8-16-8-4", qlearning_train_forest8)
       ->Unit(benchmark::kMillisecond)
       ->Iterations(1);

@@ -36,22 +36,6 @@ std::uint8_t ActionMask::bits(const Field& world, int cell, int tick) const {
   return allowed != 0 ? allowed : static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
 }
 
-namespace {
-
-template <typename Real>
-Action best_of(const Real* values, std::uint8_t allowed) {
-  int best = -1;
-  for (int a = 0; a < kActionCount; ++a)
-    if (((allowed >> a) & 1u) && (best < 0 || values[a] > values[best])) best = a;
-  return static_cast<Action>(best);
-}
-
-}  // namespace
-
-Action best_allowed(const float* values, std::uint8_t allowed) { return best_of(values, allowed); }
-
-Action best_allowed(const double* values, std::uint8_t allowed) { return best_of(values, allowed); }
-
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng) {
   return random_allowed_action(mask.bits(cell), rng);
 }

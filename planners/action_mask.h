@@ -34,8 +34,14 @@ class ActionMask {
 };
 
 // The allowed action with the largest value (the first on ties): greedy Q or policy.
-Action best_allowed(const float* values, std::uint8_t allowed);
-Action best_allowed(const double* values, std::uint8_t allowed);
+// Inline: it runs on every step of tabular Q-learning.
+template <typename Real>
+Action best_allowed(const Real* values, std::uint8_t allowed) {
+  int best = -1;
+  for (int a = 0; a < kActionCount; ++a)
+    if (((allowed >> a) & 1u) && (best < 0 || values[a] > values[best])) best = a;
+  return static_cast<Action>(best);
+}
 
 // One of the allowed actions of a cell, uniformly (one Rng draw).
 Action random_allowed_action(const ActionMask& mask, int cell, Rng& rng);

@@ -28,7 +28,8 @@ struct QState {
 using QRow = std::array<double, kActionCount>;
 
 // Q(s, a) for the states met so far: an open-addressing hash map from state to a row index,
-// rows in one flat array so a row stays put while the map grows.
+// rows in one flat array so a row stays put while the map grows. Beside each row, the row each
+// action led to, for learners whose transitions are fixed (a static field) to skip the map.
 class QTable {
  public:
   // The row of a state, added with the values `initial(state)` gives if new.
@@ -38,6 +39,7 @@ class QTable {
     if (fresh) {
       rows_.push_back(initial(state));
       states_.push_back(state);
+      successors_.push_back(kUnknownSuccessors);
     }
     return it->second;
   }
@@ -49,17 +51,23 @@ class QTable {
   QRow& values(int row) { return rows_[row]; }
   const QRow& values(int row) const { return rows_[row]; }
   const QState& state(int row) const { return states_[row]; }
+  // The row action `a` last led to from `row` as remembered by set_successor, or -1.
+  int successor(int row, Action a) const { return successors_[row][static_cast<int>(a)]; }
+  void set_successor(int row, Action a, int next) { successors_[row][static_cast<int>(a)] = next; }
   int size() const { return static_cast<int>(rows_.size()); }
   void clear() {
     index_.clear();
     rows_.clear();
     states_.clear();
+    successors_.clear();
   }
 
  private:
   absl::flat_hash_map<QState, int> index_;
   std::vector<QRow> rows_;
   std::vector<QState> states_;
+  static constexpr std::array<std::int32_t, kActionCount> kUnknownSuccessors{-1, -1, -1, -1, -1};
+  std::vector<std::array<std::int32_t, kActionCount>> successors_;
 };
 
 }  // namespace farlab

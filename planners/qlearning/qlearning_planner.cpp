@@ -1,5 +1,6 @@
 #include "planners/qlearning/qlearning_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -61,11 +62,6 @@ QRow QLearningPlanner::initial_row(const QState& s, const Field& fire) const {
   return q;
 }
 
-std::pair<Action, double> QLearningPlanner::best(const QRow& q, std::uint8_t allowed) {
-  const Action a = best_allowed(q.data(), allowed);
-  return {a, q[static_cast<int>(a)]};
-}
-
 void QLearningPlanner::update(int row, Action a, double reward, int next_row, std::uint8_t allowed_next) {
   // Eq. 15; a last step has no successor to bootstrap from.
   const double future = next_row < 0 ? 0.0 : params_.discount * best(table_.values(next_row), allowed_next).second;
@@ -92,13 +88,19 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
   check_q_table_fits(home, episodes, time_in_state_ ? home.tick_every() : params_.time_bucket);
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const bool fixed_successors = !home.dynamic() && params_.time_bucket == 0;
+  int start_row = -1;  // with fixed successors, every episode's first row
+  // One allocation for the records instead of a doubling series, each of whose pages the kernel
+  // must fault in afresh (a tenth of the loop's time on forest8); capped for huge budgets.
+  records_.reserve(records_.size() + static_cast<std::size_t>(std::min(episodes, 1 << 20)));
   std::optional<Field> fresh;
   for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
     if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
     const Field& f = episode_fire(fresh);
     EpisodeState s = start_episode(f);
     const auto initial = [this, &f](const QState& q) { return initial_row(q, f); };
-    int row = table_.row(key(s), initial);
+    int row = start_row >= 0 ? start_row : table_.row(key(s), initial);
+    if (fixed_successors) start_row = row;
     std::uint8_t allowed_now = allowed(f, s.cell, s.tick);
     TrainingRecord record;
     record.episode = static_cast<int>(records_.size()) + 1;
@@ -124,7 +126,16 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
         a = best(table_.values(row), allowed_now).first;
       }
       const StepResult r = step(f, s, a);
-      const int next_row = r.done() ? -1 : table_.row(key(s), initial);
+      int next_row = -1;
+      if (!r.done()) {
+        // On a static field (cell, visited set) and the action fix the next state: its row is
+        // remembered, which saves hashing it again.
+        next_row = fixed_successors ? table_.successor(row, a) : -1;
+        if (next_row < 0) {
+          next_row = table_.row(key(s), initial);
+          if (fixed_successors) table_.set_successor(row, a, next_row);
+        }
+      }
       allowed_now = allowed(f, s.cell, s.tick);
       update(row, a, r.reward, next_row, allowed_now);
       if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row, allowed_now});
@@ -148,7 +159,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     record.collisions = s.collisions;
     record.visited = s.visited_count;
     record.extra = {static_cast<double>(table_.size())};
-    records_.push_back(record);
+    records_.push_back(std::move(record));
     epsilon_ = std::max(params_.epsilon_min, epsilon_ * params_.epsilon_decay);  // Eq. 1
     if (progress) progress({e + 1, episodes, elapsed(), &records_.back()});
   }

@@ -53,7 +53,10 @@ class QLearningPlanner final : public Planner {
     return fire_mask_ ? mask_.bits(fire, cell, tick) : mask_.bits(cell);
   }
   // The greedy action of a row among the allowed actions, and its value.
-  static std::pair<Action, double> best(const QRow& q, std::uint8_t allowed);
+  static std::pair<Action, double> best(const QRow& q, std::uint8_t allowed) {
+    const Action a = best_allowed(q.data(), allowed);
+    return {a, q[static_cast<int>(a)]};
+  }
   void update(int row, Action a, double reward, int next_row, std::uint8_t allowed_next);
   // Q of a state's actions when first met on the fire of `fire` (see QLearningParams::optimism and guide).
   QRow initial_row(const QState& state, const Field& fire) const;

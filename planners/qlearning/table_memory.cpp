@@ -28,7 +28,7 @@ double q_table_state_bound(const Field& f, int episodes, int steps_per_time) {
 double q_table_bytes_per_state() {
   // absl's flat_hash_map keeps its load at most 7/8 and doubles: about 0.6 full on average.
   const double slot = (sizeof(std::pair<const QState, int>) + 1) / 0.6;
-  return sizeof(QRow) + sizeof(QState) + slot;
+  return sizeof(QRow) + sizeof(QState) + kActionCount * sizeof(std::int32_t) + slot;
 }
 
 double available_memory_bytes() {

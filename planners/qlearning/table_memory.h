@@ -9,7 +9,7 @@ namespace farlab {
 // an episode can reach when the state holds steps / `steps_per_time` (the fire tick: every).
 double q_table_state_bound(const Field& field, int episodes, int steps_per_time = 0);
 
-// Bytes one state takes in a QTable: its values, its key twice (map and list) and a hash slot.
+// Bytes one state takes in a QTable: its values, its key twice (map and list), its successors and a hash slot.
 double q_table_bytes_per_state();
 
 // Memory the process may still take: MemAvailable of /proc/meminfo, else all physical memory.

@@ -49,23 +49,26 @@ class PlainEnv:
         self.collisions = 0
         self.battery = self.p["CE"]
         self.visited = set()
+        self.visited_bits = 0  # the same set as an int, bit k for PoI k: a cheap key for a table
         self.unvisited_low = self.risk.count(LOW)
         self.obs = self.start.copy()
         self.obs[UAV, self.cell[1], self.cell[0]] = 1
         self.obs[BATTERY] = 1
         return self.obs.copy(), {}
 
-    def step(self, action):
+    def move(self, action):
+        """The step without the observation (what a tabular learner needs): reward, terminated,
+        truncated, event, reward part."""
         p = self.p
         energy = p["E_base"]
         terminated = False
-        x, y = self.cell
         if action == L:
             if self.cell == self.base:
                 event, part, reward, terminated = "landed", "end", 2.0 * len(self.visited), True  # Eq. 11
             else:
                 event, part, reward = "hover", "pow", self.r_pow
         else:
+            x, y = self.cell
             to = (x + DX[action], y + DY[action])
             if not (0 <= to[0] < self.width and 0 <= to[1] < self.height):
                 event, part, reward = "out_of_field", "pow", self.r_pow
@@ -75,8 +78,6 @@ class PlainEnv:
                 self.collisions += 1
                 terminated = p["terminate_on_collision"]
             else:
-                self.obs[UAV, y, x] = 0
-                self.obs[UAV, to[1], to[0]] = 1
                 self.cell = to
                 k = self.poi_at.get(to)
                 if k is not None and k not in self.visited:
@@ -88,7 +89,7 @@ class PlainEnv:
                     if risk == LOW:
                         self.unvisited_low -= 1
                     self.visited.add(k)
-                    self.obs[risk, to[1], to[0]] = 0
+                    self.visited_bits |= 1 << k
                 else:
                     event, part, reward = "blind", "pow", self.r_pow
         self.steps += 1
@@ -99,5 +100,15 @@ class PlainEnv:
                 terminated = True
             elif p["max_steps"] is not None and self.steps >= p["max_steps"]:
                 truncated = True
-        self.obs[BATTERY] = min(max(self.battery / p["CE"], 0.0), 1.0)
+        return reward, terminated, truncated, event, part
+
+    def step(self, action):
+        x, y = self.cell
+        reward, terminated, truncated, event, part = self.move(action)
+        if self.cell != (x, y):
+            self.obs[UAV, y, x] = 0
+            self.obs[UAV, self.cell[1], self.cell[0]] = 1
+        if event == "visit":
+            self.obs[self.risk[self.poi_at[self.cell]], self.cell[1], self.cell[0]] = 0
+        self.obs[BATTERY] = min(max(self.battery / self.p["CE"], 0.0), 1.0)
         return self.obs.copy(), reward, terminated, truncated, {"event": event, "reward_part": part}
