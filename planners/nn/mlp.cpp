@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 namespace farlab::nn {
@@ -40,18 +43,34 @@ Mlp::BiasMap Mlp::bias(int layer) const {
 
 namespace {
 
+constexpr int kZeroRun = 8;
+
+// Whether the kZeroRun floats at `x` are all +0 or -0 (what == 0.0f says): their bits but the signs are 0.
+bool all_zero(const float* x) {
+  std::array<std::uint64_t, kZeroRun / 2> words;
+  std::memcpy(words.data(), x, sizeof words);
+  std::uint64_t bits = 0;
+  for (std::uint64_t w : words) bits |= w;
+  return (bits & 0x7fffffff7fffffffULL) == 0;
+}
+
 // Records the non-zeros of `input` in `ws` if they are at most a quarter of it; else clears.
 void find_sparse_input(const Matrix& input, std::vector<int>& row_start, std::vector<int>& column,
                        std::vector<float>& value) {
   row_start.clear();
   column.clear();
   value.clear();
-  const Eigen::Index limit = input.size() / 4;
-  const float* x = input.data();
+  const Eigen::Index limit = input.size() / 4, cols = input.cols();
   for (Eigen::Index i = 0; i < input.rows(); ++i) {
     row_start.push_back(static_cast<int>(column.size()));
-    for (Eigen::Index j = 0; j < input.cols(); ++j) {
-      const float v = x[i * input.cols() + j];
+    const float* x = input.data() + i * cols;
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      // Most inputs are 0: a run of them is skipped at once.
+      if (j + kZeroRun <= cols && all_zero(x + j)) {
+        j += kZeroRun - 1;
+        continue;
+      }
+      const float v = x[j];
       if (v == 0.0f) continue;
       if (static_cast<Eigen::Index>(column.size()) >= limit) {
         row_start.clear();  // too dense: the dense product is faster

@@ -1,6 +1,7 @@
 #include "planners/replay/prioritized_replay.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,12 +36,17 @@ double PrioritizedReplay::weight(int slot, double beta) const {
 }
 
 void PrioritizedReplay::sample(double beta, Rng& rng, std::span<int> slots, std::span<float> weights) const {
-  const auto count = slots.size();
+  const std::size_t count = slots.size();
   const double slice = tree_.total() / static_cast<double>(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const int slot = tree_.find(slice * (static_cast<double>(i) + rng.uniform()));  // Eq. 17
-    slots[i] = slot;
-    weights[i] = static_cast<float>(weight(slot, beta));
+  // A chunk of draws descends the tree together (SumTree::find of many); on the stack, so that
+  // sampling allocates nothing.
+  constexpr std::size_t kChunk = 64;
+  std::array<double, kChunk> values;
+  for (std::size_t begin = 0; begin < count; begin += kChunk) {
+    const std::size_t n = std::min(kChunk, count - begin);
+    for (std::size_t i = 0; i < n; ++i) values[i] = slice * (static_cast<double>(begin + i) + rng.uniform());  // Eq. 17
+    tree_.find(std::span<double>(values.data(), n), slots.subspan(begin, n));
+    for (std::size_t i = begin; i < begin + n; ++i) weights[i] = static_cast<float>(weight(slots[i], beta));
   }
 }
 

@@ -34,17 +34,19 @@ void SumTree::set(int slot, double priority) {
 int SumTree::find(double value) const {
   value = std::clamp(value, 0.0, total());
   int node = 1;
-  while (node < leaves_) {
-    const int left = 2 * node;
-    // Rounding can leave `value` at or just past a subtree's sum; never step into an empty one.
-    if ((value < sum_[left] && sum_[left] > 0) || sum_[left + 1] <= 0) {
-      node = left;
-    } else {
-      value -= sum_[left];
-      node = left + 1;
-    }
-  }
+  while (node < leaves_) node = child(node, value);
   return node - leaves_;
+}
+
+void SumTree::find(std::span<double> values, std::span<int> slots) const {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    values[i] = std::clamp(values[i], 0.0, total());
+    slots[i] = 1;
+  }
+  // Every leaf is at the same depth: as many steps down as the leaves take to halve to one.
+  for (int level = leaves_; level > 1; level /= 2)
+    for (std::size_t i = 0; i < values.size(); ++i) slots[i] = child(slots[i], values[i]);
+  for (int& slot : slots) slot -= leaves_;
 }
 
 }  // namespace farlab

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 namespace farlab {
@@ -26,6 +27,9 @@ class SumTree {
   // Values outside [0, total()) are clamped, and a slot of priority 0 is never returned while
   // total() > 0. Precondition: total() > 0.
   int find(double value) const;
+  // find() of each value into `slots` (values are consumed), a tree level at a time for all of
+  // them, so that their memory loads overlap instead of waiting for one another.
+  void find(std::span<double> values, std::span<int> slots) const;
 
   // The sum stored in tree node `node` (1 is the root, 2n and 2n + 1 its children): for tests.
   double node_sum(int node) const { return sum_[node]; }
@@ -33,6 +37,15 @@ class SumTree {
   int first_leaf() const { return leaves_; }
 
  private:
+  // One step of find() from an inner node: the child holding `value`, made relative to it.
+  int child(int node, double& value) const {
+    const int left = 2 * node;
+    // Rounding can leave `value` at or just past a subtree's sum; never step into an empty one.
+    if ((value < sum_[left] && sum_[left] > 0) || sum_[left + 1] <= 0) return left;
+    value -= sum_[left];
+    return left + 1;
+  }
+
   int capacity_;
   int leaves_;  // a power of two >= capacity; leaves past capacity stay 0
   std::vector<double> sum_;

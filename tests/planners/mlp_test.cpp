@@ -120,6 +120,24 @@ TEST(Mlp, SparseAndDenseInputsGiveTheSameOutputs) {
   }
 }
 
+TEST(Mlp, SparseInputFindsEveryNonZeroWhereverItStands) {
+  // Non-zeros at each column in turn (the start, the middle and the end of a run of zeros the
+  // sparse path skips at once, the last column), among zeros of both signs.
+  Rng rng(17);
+  Mlp mlp({19, 8, 5});
+  mlp.initialize(rng);
+  Matrix input = Matrix::Zero(19, 19);
+  for (int i = 0; i < 19; ++i) {
+    input(i, i) = 0.5f + static_cast<float>(i);
+    input(i, (i + 9) % 19) = -0.0f;
+  }
+  MlpWorkspace ws;
+  const Matrix out = mlp.forward(input, ws);
+  const Matrix ref = dense_reference(mlp, input);
+  for (int i = 0; i < out.rows(); ++i)
+    for (int j = 0; j < out.cols(); ++j) EXPECT_NEAR(out(i, j), ref(i, j), 1e-5f) << i;
+}
+
 TEST(Mlp, JsonRoundTripIsExact) {
   Rng rng(11);
   Mlp mlp({5, 7, 3});

@@ -57,6 +57,18 @@ TEST(SumTree, FindNeverReturnsAnEmptySlot) {
   EXPECT_THROW(tree.set(0, -1.0), std::invalid_argument);
 }
 
+TEST(SumTree, FindingManyAtOnceFindsWhatFindingEachFinds) {
+  SumTree tree(1000);
+  Rng rng(3);
+  for (int i = 0; i < 1000; ++i) tree.set(i, i % 3 ? rng.uniform() : 0.0);
+  std::vector<double> values{-1.0, 0.0, tree.total(), 2 * tree.total()};
+  for (int k = 0; k < 100; ++k) values.push_back(rng.uniform() * tree.total());
+  std::vector<int> slots(values.size());
+  std::vector<double> consumed = values;
+  tree.find(consumed, slots);
+  for (std::size_t i = 0; i < values.size(); ++i) EXPECT_EQ(slots[i], tree.find(values[i])) << values[i];
+}
+
 TEST(SumTree, SamplingFrequenciesMatchPriorities) {
   SumTree tree(10);
   std::vector<double> probability(10);
