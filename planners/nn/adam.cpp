@@ -20,10 +20,18 @@ void Adam::step(Vector& parameters, const Vector& gradient) {
   // subnormal floats, which are a hundred times slower to compute with; below kTiny they move a
   // weight by less than 1e-22 * lr, so they are flushed to 0.
   constexpr float kTiny = 1e-30f;
-  m_ = b1 * m_ + (1.0f - b1) * gradient;
-  v_ = b2 * v_ + (1.0f - b2) * gradient.cwiseAbs2();
-  m_ = (m_.array().abs() < kTiny).select(0.0f, m_);
-  v_ = (v_.array() < kTiny).select(0.0f, v_);
+  // The moments in one pass instead of four (a tenth of a DDQN training's time went to Adam),
+  // per element the same operations in the same order as the vector expressions they replace.
+  // The step itself stays an Eigen expression: its vectorised sqrt is not the scalar one, and
+  // results must not change.
+  float* m = m_.data();
+  float* v = v_.data();
+  const float* g = gradient.data();
+  for (Eigen::Index i = 0; i < m_.size(); ++i) {
+    const float mi = b1 * m[i] + (1.0f - b1) * g[i], vi = b2 * v[i] + (1.0f - b2) * (g[i] * g[i]);
+    m[i] = std::abs(mi) < kTiny ? 0.0f : mi;
+    v[i] = vi < kTiny ? 0.0f : vi;
+  }
   parameters.array() -= lr * (m_.array() / c1) / ((v_.array() / c2).sqrt() + eps);
 }
 
