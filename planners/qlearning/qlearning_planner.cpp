@@ -1,6 +1,5 @@
 #include "planners/qlearning/qlearning_planner.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
