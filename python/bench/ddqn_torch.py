@@ -55,7 +55,9 @@ def memory_of_random_flights(scenario):
         nexts.append(features(nxt))
         ends.append(terminated)
         obs = env.reset()[0] if terminated or truncated else nxt
-    as_tensor = lambda x, dtype: torch.tensor(np.array(x), dtype=dtype)  # noqa: E731
+    def as_tensor(rows, dtype):
+        return torch.tensor(np.array(rows), dtype=dtype)
+
     return (as_tensor(states, torch.float32), as_tensor(actions, torch.int64), as_tensor(rewards, torch.float32),
             as_tensor(nexts, torch.float32), as_tensor(ends, torch.float32))
 
