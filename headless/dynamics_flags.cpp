@@ -8,7 +8,7 @@
 
 namespace farlab::headless {
 
-void add_dynamics_flags(CLI::App& command, DynamicsFlags& flags, const char* fire_seed_help) {
+void add_dynamics_flags(CLI::App& command, DynamicsRequest& flags, const char* fire_seed_help) {
   const char* fire = kDynamicsGroup;
   command.add_flag("--dynamic", flags.dynamic, "spread the fire, with the defaults below for what is not given")
       ->group(fire);
@@ -25,22 +25,14 @@ void add_dynamics_flags(CLI::App& command, DynamicsFlags& flags, const char* fir
   command.add_flag("--flee", flags.flee, "waiting PoIs move away from the fire after each tick")->group(fire);
 }
 
-std::optional<Dynamics> requested_dynamics(const DynamicsFlags& f, std::uint64_t default_seed) {
-  if (!f.dynamic && !f.every && !f.p_burn && !f.wind_speed && !f.wind_to && !f.fire_seed && !f.flee)
-    return std::nullopt;
-  Dynamics d;
-  d.every = f.every.value_or(d.every);
-  d.p_burn = f.p_burn.value_or(d.p_burn);
-  d.wind_speed = f.wind_speed.value_or(d.wind_speed);
-  if (f.wind_to) d.wind_to = *wind_from_name(*f.wind_to);
-  d.seed = f.fire_seed.value_or(default_seed);
-  d.flee = f.flee;
-  if (auto problem = find_dynamics_problem(d)) {
-    std::string flag = problem->field;
+std::optional<Dynamics> flagged_dynamics(const DynamicsRequest& flags, std::uint64_t default_seed) {
+  try {
+    return requested_dynamics(flags, default_seed);
+  } catch (const BadDynamicsRequest& e) {
+    std::string flag = e.problem().field;
     std::replace(flag.begin(), flag.end(), '_', '-');
-    throw UsageError(fmt::format("--{}: {}", flag, problem->message));
+    throw UsageError(fmt::format("--{}: {}", flag, e.problem().message));
   }
-  return d;
 }
 
 }  // namespace farlab::headless

@@ -18,7 +18,7 @@ namespace {
 
 struct ExperimentFlags {
   experiment::ExperimentOptions options;
-  DynamicsFlags dynamics;
+  DynamicsRequest dynamics;
   std::string report;
 };
 
@@ -62,7 +62,7 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
     return run_report(flags.report, registry);
   }
   experiment::ExperimentOptions o = flags.options;
-  o.dynamics = requested_dynamics(flags.dynamics, 0);
+  o.dynamics = flagged_dynamics(flags.dynamics, 0);
   o.program = fmt::format("farlab-headless {}", FARLAB_VERSION);
   o.command_line = command_line();
 

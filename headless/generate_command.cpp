@@ -28,7 +28,7 @@ struct GenerateOptions {
   std::string name;
   std::string shape;
   std::string output;
-  DynamicsFlags dynamics;
+  DynamicsRequest dynamics;
 };
 
 // With `shaped`, the preset gives the counts only.
@@ -107,7 +107,7 @@ int run_generate(const GenerateOptions& o) {
   Scenario s = generate_scenario(!o.shape.empty()   ? shaped_request(o)
                                  : o.preset.empty() ? sized_request(o)
                                                     : preset_request(o));
-  s.dynamics = requested_dynamics(o.dynamics, o.seed);
+  s.dynamics = flagged_dynamics(o.dynamics, o.seed);
   if (auto problem = find_scenario_problem(s))
     throw UsageError(fmt::format("{}: {}", problem->field, problem->message));
   for (const FieldIssue& issue : check_field(s)) fmt::print(stderr, "farlab-headless: warning: {}\n", issue.message);

@@ -7,6 +7,7 @@
 
 #include "python/step_names.h"
 #include "render/scene_figure.h"
+#include "sim/fire_realisation.h"
 #include "sim/trajectory_file.h"
 
 namespace farlab::python {
@@ -21,7 +22,8 @@ void check_render_size(int width, int height) {
 }  // namespace
 
 Env::Env(py::handle scenario, py::handle seed, int render_width, int render_height)
-    : field_(std::make_shared<const Field>(scenario_argument(scenario))),
+    : scenario_field_(std::make_shared<const Field>(scenario_argument(scenario))),
+      field_(scenario_field_),
       episode_(*field_),
       obs_(static_cast<std::size_t>(observation_floats(*field_))),
       seed_(seed_argument(seed)),
@@ -37,8 +39,13 @@ py::array_t<float> Env::observation() const {
   return out;
 }
 
-py::tuple Env::reset(py::handle seed) {
+py::tuple Env::reset(py::handle seed, py::handle fire_seed) {
+  const auto realisation = optional_seed_argument(fire_seed, "options['fire_seed']");
+  if (realisation && !scenario_field_->dynamic())
+    throw py::value_error("options['fire_seed']: the field's fire does not spread (its scenario has no dynamics)");
   if (const auto given = optional_seed_argument(seed)) seed_ = *given;
+  field_ =
+      realisation ? std::make_shared<const Field>(fire_realisation(*scenario_field_, *realisation)) : scenario_field_;
   episode_.reset(*field_, obs_);
   actions_.clear();
   return py::make_tuple(observation(), py::dict());

@@ -23,8 +23,9 @@ class Env {
  public:
   Env(py::handle scenario, py::handle seed, int render_width, int render_height);
 
-  // (observation, info); a new seed replaces the one given at construction.
-  py::tuple reset(py::handle seed);
+  // (observation, info); a new seed replaces the one given at construction. With `fire_seed` the
+  // episode flies that realisation of the field's spreading fire (SPEC section 7), else the scenario's.
+  py::tuple reset(py::handle seed, py::handle fire_seed);
   // (observation, reward, terminated, truncated, info) for an action 0..4 = N, E, S, W, L.
   py::tuple step(py::handle action);
   // The metrics of the episode so far.
@@ -43,7 +44,8 @@ class Env {
   int render_height() const { return render_height_; }
 
  private:
-  std::shared_ptr<const Field> field_;
+  std::shared_ptr<const Field> scenario_field_;
+  std::shared_ptr<const Field> field_;  // the scenario's, or the realisation the episode flies
   ObservedEpisode episode_;
   std::vector<float> obs_;
   std::vector<Action> actions_;

@@ -11,7 +11,7 @@ void bind_environments(py::module_& m) {
   py::class_<Env>(m, "Env", py::dynamic_attr(), "One episode on a field (farlab.Env wraps this).")
       .def(py::init<py::handle, py::handle, int, int>(), py::arg("scenario"), py::arg("seed") = 0,
            py::arg("render_width") = 512, py::arg("render_height") = 512)
-      .def("_reset", &Env::reset, py::arg("seed") = py::none())
+      .def("_reset", &Env::reset, py::arg("seed") = py::none(), py::arg("fire_seed") = py::none())
       .def("step", &Env::step, py::arg("action"),
            "Flies one step, action 0..4 = N, E, S, W, L: (observation, reward, terminated, truncated, info), "
            "info holding the step's event and reward part.")
@@ -21,6 +21,13 @@ void bind_environments(py::module_& m) {
       .def("render", &Env::render, "The episode so far as farlab-headless render draws it: uint8 (height, width, 3).")
       .def_property_readonly("observation", &Env::observation, "The current observation (a copy).")
       .def_property_readonly("seed", &Env::seed)
+      .def_property_readonly(
+          "fire_seed",
+          [](const Env& e) -> std::optional<std::uint64_t> {
+            if (!e.field().dynamic()) return std::nullopt;
+            return e.field().scenario().dynamics->seed;
+          },
+          "The realisation of the spreading fire the episode flies (SPEC section 7), None on a static field.")
       .def_property_readonly(
           "cell",
           [](const Env& e) {

@@ -11,6 +11,7 @@
 #include "python/bindings.h"
 #include "python/python_values.h"
 #include "python/step_names.h"
+#include "sim/dynamics_request.h"
 #include "sim/generation.h"
 #include "sim/observation.h"
 #include "sim/scenario_file.h"
@@ -38,9 +39,9 @@ std::vector<Action> action_list(const std::vector<long>& actions) {
 
 // generate's arguments, checked with farlab-headless generate's messages (its flags named as
 // the arguments are here).
-Scenario generate(const std::optional<std::string>& preset_name, std::optional<int> pois,
-                  const std::optional<std::pair<int, int>>& size, std::optional<int> fires,
-                  std::optional<int> obstacles, std::uint64_t seed, const std::optional<std::string>& name) {
+Scenario drawn_field(const std::optional<std::string>& preset_name, std::optional<int> pois,
+                     const std::optional<std::pair<int, int>>& size, std::optional<int> fires,
+                     std::optional<int> obstacles, std::uint64_t seed, const std::optional<std::string>& name) {
   if (!preset_name && !size) throw py::value_error("give preset=NAME or size=(WIDTH, HEIGHT)");
   if (preset_name) {
     const Preset* preset = find_preset(*preset_name);
@@ -64,6 +65,20 @@ Scenario generate(const std::optional<std::string>& preset_name, std::optional<i
   r.seed = seed;
   r.name = name.value_or("");
   return generate_scenario(r);
+}
+
+// The field of drawn_field with the fire `fire` asks for (SPEC section 7; its fire seed defaults to `seed`).
+Scenario generate(const std::optional<std::string>& preset_name, std::optional<int> pois,
+                  const std::optional<std::pair<int, int>>& size, std::optional<int> fires,
+                  std::optional<int> obstacles, std::uint64_t seed, const std::optional<std::string>& name,
+                  const DynamicsRequest& fire) {
+  Scenario s = drawn_field(preset_name, pois, size, fires, obstacles, seed, name);
+  try {
+    s.dynamics = requested_dynamics(fire, seed);
+  } catch (const BadDynamicsRequest& e) {
+    throw py::value_error(e.what());
+  }
+  return s;
 }
 
 py::dict replay_dict(const Field& field, const EpisodeRecord& r) {
@@ -143,14 +158,21 @@ void bind_files(py::module_& m) {
       "generate",
       [](const std::optional<std::string>& preset, std::optional<int> pois,
          const std::optional<std::pair<int, int>>& size, std::optional<int> fires, std::optional<int> obstacles,
-         std::uint64_t seed, const std::optional<std::string>& name) {
-        return to_python(scenario_to_json(generate(preset, pois, size, fires, obstacles, seed, name)));
+         std::uint64_t seed, const std::optional<std::string>& name, bool dynamic, std::optional<int> every,
+         std::optional<double> p_burn, std::optional<std::string> wind_to, std::optional<double> wind_speed,
+         std::optional<std::uint64_t> fire_seed, bool flee) {
+        const DynamicsRequest fire{dynamic, every, p_burn, wind_speed, std::move(wind_to), fire_seed, flee};
+        return to_python(scenario_to_json(generate(preset, pois, size, fires, obstacles, seed, name, fire)));
       },
       py::kw_only(), py::arg("preset") = py::none(), py::arg("pois") = py::none(), py::arg("size") = py::none(),
       py::arg("fires") = py::none(), py::arg("obstacles") = py::none(), py::arg("seed") = 0,
-      py::arg("name") = py::none(),
+      py::arg("name") = py::none(), py::arg("dynamic") = false, py::arg("every") = py::none(),
+      py::arg("p_burn") = py::none(), py::arg("wind_to") = py::none(), py::arg("wind_speed") = py::none(),
+      py::arg("fire_seed") = py::none(), py::arg("flee") = false,
       "Draws a random scenario from a seed (SPEC section 1), as farlab-headless generate: a preset's row "
-      "(preset='forest8', pois=16) or any size (size=(10, 7), pois=5, fires=3, obstacles=2).");
+      "(preset='forest8', pois=16) or any size (size=(10, 7), pois=5, fires=3, obstacles=2). Any of dynamic=True, "
+      "every, p_burn, wind_to ('N', 'NE', ...), wind_speed, fire_seed (default: seed) or flee=True makes the fire "
+      "spread (SPEC section 7), as generate's --dynamic, --every, --p-burn, ... do.");
   m.def(
       "presets",
       [] {

@@ -43,22 +43,22 @@ Scenario scenario_argument(py::handle value) {
   return read_scenario_file(path_argument(value, "scenario"));
 }
 
-std::uint64_t seed_argument(py::handle value) {
+std::uint64_t seed_argument(py::handle value, std::string_view what) {
   if (!PyLong_Check(value.ptr()) && !PyIndex_Check(value.ptr()))
-    throw py::type_error(fmt::format("seed: expected an int, got {}", type_name(value)));
+    throw py::type_error(fmt::format("{}: expected an int, got {}", what, type_name(value)));
   const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
   if (!index) throw py::error_already_set();
   const unsigned long long seed = PyLong_AsUnsignedLongLong(index.ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
-    throw py::value_error(fmt::format("seed: {} is outside 0..2**64-1", std::string(py::str(value))));
+    throw py::value_error(fmt::format("{}: {} is outside 0..2**64-1", what, std::string(py::str(value))));
   }
   return seed;
 }
 
-std::optional<std::uint64_t> optional_seed_argument(py::handle value) {
+std::optional<std::uint64_t> optional_seed_argument(py::handle value, std::string_view what) {
   if (value.is_none()) return std::nullopt;
-  return seed_argument(value);
+  return seed_argument(value, what);
 }
 
 Action action_argument(py::handle value) {

@@ -29,10 +29,10 @@ std::filesystem::path path_argument(py::handle value, std::string_view what);
 // A scenario given as a path to a scenario file or as a dict in the scenario format.
 Scenario scenario_argument(py::handle value);
 
-// A seed: an int in 0..2**64-1; ValueError or TypeError naming it otherwise.
-std::uint64_t seed_argument(py::handle value);
+// A seed: an int in 0..2**64-1; ValueError or TypeError naming it `what` otherwise.
+std::uint64_t seed_argument(py::handle value, std::string_view what = "seed");
 // An optional seed: None or a seed.
-std::optional<std::uint64_t> optional_seed_argument(py::handle value);
+std::optional<std::uint64_t> optional_seed_argument(py::handle value, std::string_view what = "seed");
 // An action: an int (or NumPy integer) 0..4 = N, E, S, W, L; ValueError or TypeError otherwise.
 Action action_argument(py::handle value);
 

@@ -35,6 +35,17 @@ def _observation_shape(env):
     return (len(PLANES), env.height, env.width)
 
 
+def _fire_seed_option(options):
+    if options is None:
+        return None
+    if not isinstance(options, dict):
+        raise TypeError(f"options: expected a dict or None, got {type(options).__name__}")
+    unknown = sorted(str(k) for k in options if k != "fire_seed")
+    if unknown:
+        raise ValueError(f"options: unknown key {unknown[0]!r} (the one option is 'fire_seed')")
+    return options.get("fire_seed")
+
+
 class Env(_farlab.Env, gymnasium.Env if gymnasium is not None else object):
     """One UAV episode on a field, Gymnasium's way: reset() -> (obs, info), step(action) ->
     (obs, reward, terminated, truncated, info); metrics(), trajectory(), render()."""
@@ -52,10 +63,13 @@ class Env(_farlab.Env, gymnasium.Env if gymnasium is not None else object):
 
     def reset(self, *, seed=None, options=None):
         """Starts a new episode from the base; `seed` replaces the environment's seed (the static fields
-        of the paper hold nothing random: the same start every time). `options` is not used."""
+        of the paper hold nothing random: the same start every time). On a field whose fire spreads,
+        options={"fire_seed": k} flies realisation k of its fire (SPEC section 7) for this episode, as
+        farlab-headless evaluate --realisations does; without it the scenario's own fire."""
+        fire_seed = _fire_seed_option(options)
         if gymnasium is not None:
             gymnasium.Env.reset(self, seed=seed)  # seeds self.np_random, as Gymnasium asks
-        return self._reset(seed)
+        return self._reset(seed, fire_seed)
 
     def close(self):
         pass

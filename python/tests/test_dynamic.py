@@ -52,6 +52,39 @@ def test_env_equals_the_cpp_replay_at_every_step(name, fire_seed):
     assert lost > 0  # the fire reached PoIs: the lost count and the planes it empties were checked
 
 
+@pytest.mark.parametrize("name", sorted(VARIANTS))
+def test_a_reset_with_a_fire_seed_flies_that_realisation(name):
+    env = farlab.Env(VARIANTS[name])
+    assert env.fire_seed == VARIANTS[name]["dynamics"]["seed"]
+    rng = np.random.default_rng(5)
+    for fire_seed in (3, 2**64 - 1, None):
+        env.reset(options=None if fire_seed is None else {"fire_seed": fire_seed})
+        flown = realisation(name, fire_seed) if fire_seed is not None else VARIANTS[name]
+        assert env.fire_seed == flown["dynamics"]["seed"]
+        actions = rng.integers(0, 5, 300).tolist()
+        observations, cells, rewards, events, _ = fly(env, actions)
+        replayed = farlab.replay(flown, actions, observations=True)
+        assert (cells, rewards, events) == (replayed["cells"], replayed["rewards"], replayed["events"])
+        assert env.metrics() == replayed["metrics"]
+        for k, seen in enumerate(observations):
+            assert np.array_equal(seen, replayed_observation(replayed, k, seen.shape)), f"step {k}"
+        assert env.trajectory()["scenario"]["dynamics"]["seed"] == flown["dynamics"]["seed"]
+
+
+def test_a_fire_seed_needs_a_spreading_fire_and_is_the_one_option():
+    env = farlab.Env(farlab.generate(preset="forest8", seed=1))
+    assert env.fire_seed is None
+    with pytest.raises(ValueError, match=r"options\['fire_seed'\]: the field's fire does not spread"):
+        env.reset(options={"fire_seed": 1})
+    spreading = farlab.Env(VARIANTS[sorted(VARIANTS)[0]])
+    with pytest.raises(ValueError, match="options: unknown key 'fire'"):
+        spreading.reset(options={"fire": 1})
+    with pytest.raises(ValueError, match=r"options\['fire_seed'\]: -1 is outside"):
+        spreading.reset(options={"fire_seed": -1})
+    with pytest.raises(TypeError, match=r"options\['fire_seed'\]: expected an int"):
+        spreading.reset(options={"fire_seed": "7"})
+
+
 @pytest.mark.parametrize("copy", [True, False])
 @pytest.mark.parametrize("name", sorted(VARIANTS))
 def test_vector_env_equals_the_cpp_replay_of_each_slot(name, copy):

@@ -50,6 +50,22 @@ def test_generate_matches_farlab_headless_generate(headless):
         assert farlab.generate(**kwargs) == json.loads(result.stdout)
 
 
+def test_generate_draws_spreading_fire_as_farlab_headless_generate_does(headless):
+    for flags, kwargs in (
+        (["--preset", "forest8", "--pois", "16", "--seed", "3", "--every", "5", "--p-burn", "0.3", "--wind-to", "SE",
+          "--wind-speed", "5"], dict(preset="forest8", pois=16, seed=3, every=5, p_burn=0.3, wind_to="SE",
+                                     wind_speed=5)),
+        (["--size", "6x5", "--pois", "3", "--fires", "2", "--seed", "4", "--dynamic", "--fire-seed", "9", "--flee"],
+         dict(size=(6, 5), pois=3, fires=2, seed=4, dynamic=True, fire_seed=9, flee=True)),
+    ):
+        result = headless("generate", *flags)
+        assert result.returncode == 0, result.stderr
+        assert farlab.generate(**kwargs) == json.loads(result.stdout)
+    spreading = farlab.generate(preset="forest8", seed=3, every=4)["dynamics"]
+    assert (spreading["every"], spreading["seed"], spreading["flee"]) == (4, 3, False)  # fire seed: the seed
+    assert "dynamics" not in farlab.generate(preset="forest8", seed=3)
+
+
 def test_generate_is_a_pure_function_of_its_arguments():
     a = farlab.generate(preset="forest10", pois=16, seed=11)
     assert a == farlab.generate(preset="forest10", pois=16, seed=11)
@@ -73,6 +89,10 @@ def test_presets_are_table_iv():
     (dict(preset="forest8", pois=5), "pois=5: forest8 has configurations with 16, 8, 4 PoIs"),
     (dict(preset="forest8", fires=2), "preset sets the size, fires and obstacles: drop size, fires and obstacles"),
     (dict(size=(5, 5)), "size needs pois"),
+    (dict(preset="forest8", p_burn=1.5), "p_burn: must be a number from 0 to 1"),
+    (dict(preset="forest8", every=0), "every: must be at least 1"),
+    (dict(preset="forest8", wind_to="up"), "wind_to: must be N, NE, E, SE, S, SW, W or NW"),
+    (dict(preset="forest8", wind_speed=-1), "wind_speed: must not be negative"),
 ])
 def test_generate_rejects_bad_arguments(kwargs, message):
     with pytest.raises(ValueError) as error:
