@@ -210,8 +210,10 @@ void GaPlanner::load(const nlohmann::json& saved) {
   population_.clear();
   fitness_.clear();
   best_ = genes_from_text(saved.at("best").get<std::string>(), "ga.best");
+  // The fitness on this planner's field, not the saved one: a planner carried over to an edited
+  // field (the window's keep-training) must not measure new genomes against the old field's best.
   const nlohmann::json& fit = saved.at("best_fitness");
-  best_fitness_ = fit.is_number() ? fit.get<double>() : kNoFitness;
+  best_fitness_ = fit.is_number() && !best_.empty() ? genome_fitness(decoder(), best_) : kNoFitness;
   best_flight_ = genome_flight(decoder(), best_);
   const auto length = static_cast<std::size_t>(genome_length());
   for (const nlohmann::json& g : saved.at("population")) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 
 #include "planners/ga/parallel_for.h"
@@ -48,6 +49,31 @@ TEST(Ga, ResultsDoNotDependOnTheThreadCount) {
 }
 
 TEST(Ga, DeterministicForASeedAndRoundTripsThroughJson) { testing::expect_deterministic_and_round_trip(make_ga(), 30); }
+
+// Carried over to an edited field (the window's keep-training), the best genome is measured on
+// that field: a wall across its flight makes it worse there, and training goes on from there.
+TEST(Ga, LoadedOnAnEditedFieldMeasuresItsBestThere) {
+  GaPlanner trained(testing::small_learning_field(), testing::values_of("ga", "tuned"), 2);
+  trained.train({40, 0}, {}, {});
+  const nlohmann::json saved = trained.save();
+  Scenario edited = testing::small_learning_field()->scenario();
+  const EpisodeRecord flight = greedy_episode(trained);
+  const auto free = [&](Cell c) {
+    return c != edited.base && std::ranges::find(edited.pois, c) == edited.pois.end() &&
+           std::ranges::find(edited.obstacles, c) == edited.obstacles.end();
+  };
+  for (std::size_t k = 2; k + 2 < flight.cells.size() && edited.obstacles.size() < 2; ++k)
+    if (free(flight.cells[k])) edited.obstacles.push_back(flight.cells[k]);
+  ASSERT_EQ(edited.obstacles.size(), 2u);
+  GaPlanner carried(std::make_shared<const Field>(edited), testing::values_of("ga", "tuned"), 2);
+  carried.load(saved);
+  const double there = carried.save().at("best_fitness").get<double>();
+  EXPECT_LT(there, saved.at("best_fitness").get<double>());
+  EXPECT_EQ(there, greedy_episode(carried).metrics.reward);
+  GaPlanner same(testing::small_learning_field(), testing::values_of("ga", "tuned"), 2);
+  same.load(saved);
+  EXPECT_EQ(same.save(), saved);
+}
 
 TEST(Ga, HonoursBudgetsProgressAndStop) {
   testing::expect_budget_progress_and_stop([](std::uint64_t seed) {
