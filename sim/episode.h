@@ -75,6 +75,17 @@ inline EpisodeState start_episode(const Field& field) {
   return s;
 }
 
+// Eq. 13 with phi = 1: the reward of visiting a PoI of class `risk` while `unvisited_low` LR PoIs are out.
+inline double visit_reward(const Params& p, Risk risk, int unvisited_low) {
+  const double n_lr = std::max(unvisited_low, p.nlr_floor);
+  switch (risk) {
+    case Risk::High: return 2.0 * n_lr;
+    case Risk::Moderate: return n_lr;
+    case Risk::Low: break;
+  }
+  return 0.5;
+}
+
 namespace detail {
 
 // The world of a static field: the Field as compiled.
@@ -126,15 +137,8 @@ StepResult resolve_action(const Field& field, EpisodeState& state, Action action
       r.poi = poi;
       r.risk = world.risk(poi);
       r.energy += p.alpha;
-      const double n_lr = std::max(state.unvisited_low, p.nlr_floor);  // Eq. 13 with phi = 1
-      switch (r.risk) {
-        case Risk::High: r.reward = 2.0 * n_lr; break;
-        case Risk::Moderate: r.reward = n_lr; break;
-        case Risk::Low:
-          r.reward = 0.5;
-          --state.unvisited_low;
-          break;
-      }
+      r.reward = visit_reward(p, r.risk, state.unvisited_low);
+      if (r.risk == Risk::Low) --state.unvisited_low;
       state.visited.insert(poi);
       ++state.visited_count;
     } else {

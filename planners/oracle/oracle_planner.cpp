@@ -4,33 +4,13 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "planners/flight_letters.h"
 #include "planners/oracle/exact_route.h"
 #include "planners/oracle/heuristic_route.h"
 #include "planners/oracle/timed_route.h"
 #include "sim/trajectory.h"
 
 namespace farlab {
-
-namespace {
-
-// A flight as trajectory files write it: one letter per action.
-nlohmann::json flight_letters(const std::vector<Action>& actions) {
-  nlohmann::json letters = nlohmann::json::array();
-  for (Action a : actions) letters.push_back(std::string(1, action_letter(a)));
-  return letters;
-}
-
-std::vector<Action> flight_of(const nlohmann::json& letters) {
-  std::vector<Action> actions;
-  for (const auto& letter : letters) {
-    const auto a = letter.is_string() ? action_from_letter(letter.get<std::string>()) : std::nullopt;
-    if (!a) throw std::invalid_argument("oracle: the saved flight holds something other than N, E, S, W or L");
-    actions.push_back(*a);
-  }
-  return actions;
-}
-
-}  // namespace
 
 OraclePlanner::OraclePlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : Planner(std::move(field), values, seed), params_(oracle_parameters().params(values_)), paths_(*field_) {}
@@ -158,7 +138,7 @@ void OraclePlanner::load(const nlohmann::json& saved) {
   check_saved(saved);
   // Files from before spreading fire hold the route only; its flight follows from the field.
   if (saved.contains("flight"))
-    adopt_flight(flight_of(saved.at("flight")), saved.at("exact").get<bool>());
+    adopt_flight(flight_of(saved.at("flight"), "oracle"), saved.at("exact").get<bool>());
   else
     adopt(saved.at("poi_order").get<std::vector<int>>(), saved.at("exact").get<bool>());
 }

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "planners/oracle/oracle_params.h"
-#include "planners/oracle/route_flight.h"
+#include "planners/route_flight.h"
 #include "planners/planner.h"
 
 namespace farlab {

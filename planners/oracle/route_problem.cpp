@@ -1,6 +1,7 @@
 #include "planners/oracle/route_problem.h"
 
 #include "planners/oracle/priority_order.h"
+#include "planners/route_flight.h"
 #include "sim/episode.h"
 #include "sim/grid_distances.h"
 
@@ -24,11 +25,7 @@ RouteProblem::RouteProblem(const Field& f) : field(&f) {
   }
 }
 
-bool RouteProblem::lands(int length, int visits) const {
-  const Params& p = field->params();
-  if (p.max_steps && length + 1 > *p.max_steps) return false;
-  return p.CE - (length * p.E_base + visits * p.alpha) > kEmptyBattery;
-}
+bool RouteProblem::lands(int length, int visits) const { return route_lands(field->params(), length, visits); }
 
 int RouteProblem::length(const std::vector<int>& order) const {
   int total = 0, at = 0;

@@ -17,8 +17,7 @@ struct RouteProblem {
   std::vector<std::vector<int>> distance;  // between nodes, in flight steps
   int node_count() const { return static_cast<int>(candidates.size()) + 1; }
 
-  // Whether a flight of `length` steps that visits `visits` PoIs still lands: the battery
-  // must not run out before the landing step, which may use the last of it (SPEC section 2).
+  // Whether a flight of `length` steps that visits `visits` PoIs still lands (route_lands).
   bool lands(int length, int visits) const;
 
   // Flight steps from the base through `order` (PoI nodes) and back, without the landing.

@@ -28,6 +28,12 @@ const ParameterSchema<QLearningParams>& qlearning_parameters() {
       {"fire_pool",
        "with fresh_fire: 0, a new realisation every episode; k, episode e flies the (e mod k)-th, compiled once",
        &P::fire_pool, 0, 1000000},
+      {"polish",
+       "on a static field, after training: improve the order in which the best flight visits its PoIs by local "
+       "search, each candidate flown and kept only if it lands with a higher reward; the policy flies the result",
+       &P::polish},
+      {"polish_flights", "with polish: the most candidate flights the local search flies", &P::polish_flights, 1,
+       100000000},
   };
   return schema;
 }
@@ -47,7 +53,8 @@ std::vector<PlannerPreset> qlearning_presets() {
             {"mask_useless", true},
             {"backward_replay", true},
             {"homing", 0.01},
-            {"replay_best", true}}},
+            {"replay_best", true},
+            {"polish", true}}},
           {"paper", {}}};
 }
 

@@ -1,9 +1,13 @@
 #include "planners/qlearning/qlearning_planner.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
+#include "planners/flight_letters.h"
+#include "planners/qlearning/route_polish.h"
 #include "planners/qlearning/table_memory.h"
 #include "sim/fire_realisation.h"
 
@@ -152,6 +156,51 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     epsilon_ = std::max(params_.epsilon_min, epsilon_ * params_.epsilon_decay);  // Eq. 1
     if (progress) progress({e + 1, episodes, elapsed(), &records_.back()});
   }
+  if (params_.polish && !home.dynamic()) polish();
+}
+
+void QLearningPlanner::polish() {
+  flight_.clear();
+  flight_states_.clear();
+  const FlownFlight greedy = fly_flight(field(), greedy_actions(*this));
+  std::vector<Action> start = greedy.actions;
+  if (!best_episode_.empty() && best_return_ > greedy.reward) {
+    start.clear();
+    for (const Transition& t : best_episode_) start.push_back(t.action);
+  }
+  FlownFlight polished = polish_flight(field(), paths_, start, params_.polish_flights);
+  std::vector<Transition> flown = transitions_of(polished.actions);
+  replay_backwards(flown);
+  if (params_.replay_best) {
+    best_return_ = polished.reward;
+    best_episode_ = std::move(flown);
+  }
+  adopt_flight(std::move(polished.actions));
+}
+
+std::vector<QLearningPlanner::Transition> QLearningPlanner::transitions_of(std::span<const Action> flight) {
+  const Field& f = field();
+  const auto initial = [this, &f](const QState& q) { return initial_row(q, f); };
+  std::vector<Transition> out;
+  EpisodeState s = start_episode(f);
+  int row = table_.row(key(s), initial);
+  for (Action a : flight) {
+    const StepResult r = step(f, s, a);
+    const int next_row = r.done() ? -1 : table_.row(key(s), initial);
+    out.push_back({row, a, r.reward, next_row, allowed(f, s.cell, s.tick)});
+    row = next_row;
+  }
+  return out;
+}
+
+void QLearningPlanner::adopt_flight(std::vector<Action> flight) {
+  flight_ = std::move(flight);
+  flight_states_.clear();
+  EpisodeState s = start_episode(field());
+  for (Action a : flight_) {
+    flight_states_.push_back(s);
+    step(field(), s, a);
+  }
 }
 
 void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitions) {
@@ -162,6 +211,8 @@ void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitio
 Action QLearningPlanner::act(const EpisodeState& state) const { return act_in(field(), state); }
 
 Action QLearningPlanner::act_in(const Field& world, const EpisodeState& state) const {
+  const auto at = static_cast<std::size_t>(state.steps);
+  if (at < flight_.size() && flight_states_[at] == state) return flight_[at];
   const QState k = key(state);
   const int row = table_.find(k);
   return best(row < 0 ? initial_row(k, world) : table_.values(row), allowed(world, state.cell, state.tick)).first;
@@ -192,16 +243,20 @@ nlohmann::json QLearningPlanner::save() const {
     if (time_in_state_ || params_.time_bucket > 0) saved_row.push_back(s.tick);
     rows.push_back(std::move(saved_row));
   }
-  return {{"planner", "qlearning"},
-          {"parameters", values_.to_json()},
-          {"epsilon", epsilon_},
-          {"episodes_trained", records_.size()},
-          {"q", std::move(rows)}};
+  nlohmann::json saved = {{"planner", "qlearning"},
+                          {"parameters", values_.to_json()},
+                          {"epsilon", epsilon_},
+                          {"episodes_trained", episodes_trained()},
+                          {"q", std::move(rows)}};
+  if (!flight_.empty()) saved["flight"] = flight_letters(flight_);
+  return saved;
 }
 
 void QLearningPlanner::load(const nlohmann::json& saved) {
   check_saved(saved);
   epsilon_ = saved.at("epsilon").get<double>();
+  episodes_loaded_ = saved.contains("episodes_trained") ? saved.at("episodes_trained").get<long>() : 0;
+  records_.clear();
   table_.clear();
   for (const auto& r : saved.at("q")) {
     QState s;
@@ -211,9 +266,24 @@ void QLearningPlanner::load(const nlohmann::json& saved) {
     const auto words = r.at(1).get<std::array<std::uint64_t, PoiSet::kWords>>();
     for (int w = 0; w < PoiSet::kWords; ++w)
       for (int b = 0; b < 64; ++b)
-        if (words[w] >> b & 1) s.visited.insert(w * 64 + b);
+        if (words[w] >> b & 1) {
+          if (w * 64 + b >= field().poi_count())
+            throw std::invalid_argument(
+                fmt::format("qlearning: a saved state has PoI {} visited, but the field has {} PoIs", w * 64 + b,
+                            field().poi_count()));
+          s.visited.insert(w * 64 + b);
+        }
     if (time_in_state_ || params_.time_bucket > 0) s.tick = r.at(3).get<int>();
     table_.values(table_.row(s, [](const QState&) { return QRow{}; })) = r.at(2).get<QRow>();
+  }
+  flight_.clear();
+  flight_states_.clear();
+  if (saved.contains("flight")) {
+    std::vector<Action> flight = flight_of(saved.at("flight"), "qlearning");
+    // A flight that does not land here is another field's (the window carries a planner over
+    // to a changed field): the table flies instead.
+    if (const FlownFlight flown = fly_flight(field(), flight); flown.landed && flown.actions.size() == flight.size())
+      adopt_flight(std::move(flight));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "planners/action_mask.h"
 #include "planners/flight_paths.h"
@@ -14,6 +15,8 @@ namespace farlab {
 
 // The paper's method: tabular Q-learning over (UAV cell, visited PoIs) on one field, and the
 // fire tick on a dynamic one, epsilon-greedy with per-episode decay (Eq. 1), Bellman update of Eq. 15.
+// With polish, on a static field, the best flight is improved after training (route_polish.h) and
+// act flies it wherever the state is the flight's at that step, the table elsewhere.
 class QLearningPlanner final : public Planner {
  public:
   // `values` of qlearning_parameters().
@@ -33,6 +36,10 @@ class QLearningPlanner final : public Planner {
   // Bellman updates (Eq. 15) made so far, replays included.
   long updates() const { return updates_; }
   double epsilon() const { return epsilon_; }
+  // Training episodes behind the table, those of the files it was loaded from included.
+  long episodes_trained() const { return episodes_loaded_ + static_cast<long>(records_.size()); }
+  // With polish: the flight act flies (empty without).
+  const std::vector<Action>& flight() const { return flight_; }
   const QLearningParams& params() const { return params_; }
 
  private:
@@ -70,6 +77,12 @@ class QLearningPlanner final : public Planner {
   double epsilon_;
   // Eq. 15 applied from the last transition to the first.
   void replay_backwards(const std::vector<Transition>& transitions);
+  // The better of the best training episode and the greedy flight, improved, replayed through
+  // Eq. 15 and kept as the flight act flies.
+  void polish();
+  // The transitions of a flight of the field, with the rows of states not met before added.
+  std::vector<Transition> transitions_of(std::span<const Action> flight);
+  void adopt_flight(std::vector<Action> flight);
 
   std::vector<Transition> episode_;
   std::vector<Transition> best_episode_;
@@ -77,6 +90,9 @@ class QLearningPlanner final : public Planner {
   long updates_ = 0;
   std::vector<bool> avoid_none_;
   std::vector<std::optional<Field>> fire_pool_;  // with fire_pool: the realisations compiled so far
+  std::vector<Action> flight_;                   // with polish
+  std::vector<EpisodeState> flight_states_;      // before each of its actions
+  long episodes_loaded_ = 0;
 };
 
 }  // namespace farlab

@@ -63,9 +63,12 @@ TEST(QLearning, TunedReachesTheOptimalRouteOnTinyFields) {
 }
 
 TEST(QLearning, GoldenTrajectory) {
-  // Pinned once: any change to exploration, updates or the generator shows here.
+  // Pinned once: any change to exploration, updates or the generator shows here (the table's
+  // own flight: polish, which flies another, is pinned in route_polish_test.cpp).
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3));
-  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
+  PlannerValues values = testing::values_of("qlearning", "tuned");
+  values.set("polish", "false");
+  QLearningPlanner q(field, values, 1);
   q.train({20000, 0}, {}, {});
   EXPECT_EQ(letters(greedy_actions(q)), "SEEESESWSWSWSWSNNEENNNEEEEENNWWWWWWWL");
   EXPECT_EQ(q.table().size(), 6418);

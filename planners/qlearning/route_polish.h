@@ -1,0 +1,28 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "planners/flight_paths.h"
+
+namespace farlab {
+
+// A flight of a static field flown from the start with step().
+struct FlownFlight {
+  std::vector<Action> actions;  // those taken: the flight ends where the episode does
+  std::vector<int> poi_order;   // the PoIs it visits, in order
+  double reward = 0;            // its total reward (Eq. 10)
+  bool landed = false;
+};
+
+// Flies `actions` on `field` until they or the episode end.
+FlownFlight fly_flight(const Field& field, std::span<const Action> actions);
+
+// The learner's route-level improvement step on a static field: the order in which `flight`
+// visits its PoIs, improved by local search (insertion of PoIs it leaves out, drop-and-insert,
+// 2-opt, Or-opt of segments of 1-3 either way round), each candidate order flown leg by leg
+// (route_actions) with step() and kept only if it lands with a higher total reward. Flies at
+// most `budget` candidates; never returns a flight of lower reward than `flight`'s.
+FlownFlight polish_flight(const Field& field, const FlightPaths& paths, std::span<const Action> flight, int budget);
+
+}  // namespace farlab
