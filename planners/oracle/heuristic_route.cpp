@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planners/route_perturbation.h"
+
 namespace farlab {
 
 namespace {
@@ -144,19 +146,8 @@ Route heuristic_route(const RouteProblem& problem, bool priority_first, int rest
   search.improve(order);
   Route best = as_route(problem, order);
   for (int restart = 0; restart < restarts && !best.order.empty(); ++restart) {
-    // Perturb: drop a random stretch of the best route and rebuild around the gap.
-    std::vector<int> trial = best.order;
-    const int n = static_cast<int>(trial.size());
-    const int drop = 1 + static_cast<int>(rng.below(std::max(1, n / 2)));
-    const int from = static_cast<int>(rng.below(n));
-    for (int k = 0; k < drop && !trial.empty(); ++k)
-      trial.erase(trial.begin() + (from % static_cast<int>(trial.size())));
-    if (n >= 8 && rng.below(2) == 0) {  // double bridge: reconnect three pieces in another order
-      const int m = static_cast<int>(trial.size());
-      int a = 1 + static_cast<int>(rng.below(m - 2)), b = 1 + static_cast<int>(rng.below(m - 2));
-      if (a > b) std::swap(a, b);
-      std::rotate(trial.begin() + a, trial.begin() + b, trial.end());
-    }
+    // Perturb the best route and rebuild around the gap.
+    std::vector<int> trial = perturbed(best.order, rng);
     if (!search.valid(trial)) continue;
     search.improve(trial);
     Route candidate = as_route(problem, std::move(trial));

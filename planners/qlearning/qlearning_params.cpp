@@ -34,6 +34,8 @@ const ParameterSchema<QLearningParams>& qlearning_parameters() {
        &P::polish},
       {"polish_flights", "with polish: the most candidate flights the local search flies", &P::polish_flights, 1,
        100000000},
+      {"polish_restarts", "with polish: perturbations of the best order, each searched again (iterated local search)",
+       &P::polish_restarts, 0, 1000000},
   };
   return schema;
 }
@@ -54,7 +56,8 @@ std::vector<PlannerPreset> qlearning_presets() {
             {"backward_replay", true},
             {"homing", 0.01},
             {"replay_best", true},
-            {"polish", true}}},
+            {"polish", true},
+            {"polish_restarts", 30}}},
           {"paper", {}}};
 }
 

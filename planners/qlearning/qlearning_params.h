@@ -26,6 +26,7 @@ struct QLearningParams {
   int fire_pool = 0;         // with fresh_fire: 0, a new realisation every episode; k, episode e flies the (e mod k)-th
   bool polish = false;       // on a static field, after training: improve the best flight's PoI order by local search
   int polish_flights = 20000;  // with polish: the most candidate flights it flies
+  int polish_restarts = 0;     // with polish: perturbations of the best order, each searched again
 };
 
 // The Q-learning parameters by name, with their ranges and docs.

@@ -168,7 +168,8 @@ void QLearningPlanner::polish() {
     start.clear();
     for (const Transition& t : best_episode_) start.push_back(t.action);
   }
-  FlownFlight polished = polish_flight(field(), paths_, start, params_.polish_flights);
+  Rng rng(seed_);
+  FlownFlight polished = polish_flight(field(), paths_, start, {params_.polish_flights, params_.polish_restarts}, rng);
   std::vector<Transition> flown = transitions_of(polished.actions);
   replay_backwards(flown);
   if (params_.replay_best) {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "planners/route_flight.h"
+#include "planners/route_perturbation.h"
 
 namespace farlab {
 
@@ -27,20 +28,28 @@ constexpr double kNever = -std::numeric_limits<double>::infinity();
 // Rewards are sums of a few hundred terms: less than this apart they are the same.
 constexpr double kTie = 1e-9;
 
-// The local search over PoI orders. Candidate orders are screened by the reward their flight
-// would earn on shortest legs that meet no other PoI (cheap: a sum over the order), and only
-// those that would beat the current order are flown; flying decides.
+// The iterated local search over PoI orders. Candidate orders are screened by the reward their
+// flight would earn on shortest legs that meet no other PoI (cheap: a sum over the order), and
+// only those that would beat the current flight are flown; flying decides.
 class OrderSearch {
  public:
   OrderSearch(const Field& field, const FlightPaths& paths, FlownFlight start, int budget)
-      : f_(field), paths_(paths), best_(std::move(start)), budget_(budget) {
+      : f_(field), paths_(paths), current_(start), best_(std::move(start)), budget_(budget) {
     for (const Poi& poi : f_.pois()) cell_.push_back(f_.index(poi.cell));
   }
 
-  FlownFlight run() {
-    std::vector<int> order = best_.poi_order;
-    fly(order);  // the learner's own order on shortest legs
-    for (order = best_.poi_order; budget_ > 0 && improve(order);) order = best_.poi_order;
+  FlownFlight run(int restarts, Rng& rng) {
+    fly(current_.poi_order);  // the learner's own order on shortest legs
+    climb();
+    // The first restart builds an order from none (greedy insertion, then the moves), for
+    // where the learner's order sits in a basin the kicks do not leave; the others kick the best.
+    for (int r = 0; r < restarts && budget_ > 0; ++r) {
+      const std::vector<int> start =
+          r == 0 || best_.poi_order.empty() ? std::vector<int>{} : perturbed(best_.poi_order, rng);
+      current_ = fly_flight(f_, route_actions(f_, paths_, start));
+      --budget_;
+      climb();
+    }
     return std::move(best_);
   }
 
@@ -64,12 +73,18 @@ class OrderSearch {
     return reward + home * f_.blind_reward() + 2.0 * static_cast<double>(order.size());
   }
 
-  // Flies the order's flight and keeps it if it lands with a higher reward.
+  // Improving moves from the current flight until none is left.
+  void climb() {
+    for (std::vector<int> order = current_.poi_order; budget_ > 0 && improve(order);) order = current_.poi_order;
+  }
+
+  // Flies the order's flight and moves on to it if it lands with a higher reward than the current one.
   bool fly(const std::vector<int>& order) {
     --budget_;
     FlownFlight flown = fly_flight(f_, route_actions(f_, paths_, order));
-    if (!flown.landed || flown.reward <= best_.reward + kTie) return false;
-    best_ = std::move(flown);
+    if (!flown.landed || flown.reward <= current_.reward + kTie) return false;
+    current_ = std::move(flown);
+    if (current_.reward > best_.reward + kTie) best_ = current_;
     return true;
   }
 
@@ -150,14 +165,16 @@ class OrderSearch {
   const Field& f_;
   const FlightPaths& paths_;
   std::vector<int> cell_;  // of each PoI
-  FlownFlight best_;
+  FlownFlight current_;
+  FlownFlight best_;  // the best flight that lands, or the start
   int budget_;
 };
 
 }  // namespace
 
-FlownFlight polish_flight(const Field& field, const FlightPaths& paths, std::span<const Action> flight, int budget) {
-  return OrderSearch(field, paths, fly_flight(field, flight), budget).run();
+FlownFlight polish_flight(const Field& field, const FlightPaths& paths, std::span<const Action> flight,
+                          const PolishBudget& budget, Rng& rng) {
+  return OrderSearch(field, paths, fly_flight(field, flight), budget.flights).run(budget.restarts, rng);
 }
 
 }  // namespace farlab

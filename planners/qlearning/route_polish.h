@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "planners/flight_paths.h"
+#include "sim/random.h"
 
 namespace farlab {
 
@@ -18,11 +19,19 @@ struct FlownFlight {
 // Flies `actions` on `field` until they or the episode end.
 FlownFlight fly_flight(const Field& field, std::span<const Action> actions);
 
+// How far polish_flight searches.
+struct PolishBudget {
+  int flights = 20000;  // candidate flights flown, at most
+  int restarts = 0;     // perturbations of the best order (route_perturbation.h), each searched again
+};
+
 // The learner's route-level improvement step on a static field: the order in which `flight`
-// visits its PoIs, improved by local search (insertion of PoIs it leaves out, drop-and-insert,
-// 2-opt, Or-opt of segments of 1-3 either way round), each candidate order flown leg by leg
-// (route_actions) with step() and kept only if it lands with a higher total reward. Flies at
-// most `budget` candidates; never returns a flight of lower reward than `flight`'s.
-FlownFlight polish_flight(const Field& field, const FlightPaths& paths, std::span<const Action> flight, int budget);
+// visits its PoIs, improved by iterated local search (insertion of PoIs it leaves out, drop and
+// drop-and-insert, 2-opt, Or-opt of segments of 1-3 either way round, then restarts from
+// perturbations of the best), each candidate order flown leg by leg (route_actions) with step()
+// and taken only if it lands with a higher total reward. Never returns a flight of lower reward
+// than `flight`'s.
+FlownFlight polish_flight(const Field& field, const FlightPaths& paths, std::span<const Action> flight,
+                          const PolishBudget& budget, Rng& rng);
 
 }  // namespace farlab

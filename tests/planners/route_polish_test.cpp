@@ -29,7 +29,8 @@ TEST(RoutePolish, UncrossesAFlightByOneTwoOptMove) {
   ASSERT_TRUE(before.landed);
   EXPECT_EQ(before.poi_order, (std::vector<int>{0, 1, 2}));
 
-  const FlownFlight after = polish_flight(field, paths, crossing, 1000);
+  Rng rng(1);
+  const FlownFlight after = polish_flight(field, paths, crossing, {1000, 0}, rng);
   EXPECT_TRUE(after.landed);
   EXPECT_EQ(after.poi_order, (std::vector<int>{0, 2, 1}));
   EXPECT_EQ(after.actions.size(), 17u);  // 16 moves and the landing: brute force's best
@@ -42,7 +43,8 @@ TEST(RoutePolish, TakesALeftOutPoiByOneInsertion) {
   const Field field(testing::ascii_field({"B.P", "...", "P.."}));
   const FlightPaths paths(field);
   const std::vector<Action> one = actions_of("EEWWL");
-  const FlownFlight after = polish_flight(field, paths, one, 1000);
+  Rng rng(1);
+  const FlownFlight after = polish_flight(field, paths, one, {1000, 0}, rng);
   EXPECT_TRUE(after.landed);
   EXPECT_EQ(after.poi_order.size(), 2u);
   EXPECT_EQ(static_cast<int>(after.actions.size()), testing::brute_force_best(field).steps);
@@ -58,7 +60,8 @@ TEST(RoutePolish, DropsAFarPoiForANearOneWhenTheBatteryBinds) {
   const FlightPaths paths(field);
   const std::vector<Action> far = actions_of("EEEESSSNNNWWWWL");
   ASSERT_FALSE(fly_flight(field, far).landed);
-  const FlownFlight after = polish_flight(field, paths, far, 1000);
+  Rng rng(1);
+  const FlownFlight after = polish_flight(field, paths, far, {1000, 0}, rng);
   EXPECT_TRUE(after.landed);
   EXPECT_EQ(after.poi_order.size(), 2u);
   EXPECT_EQ(static_cast<int>(after.actions.size()), testing::brute_force_best(field).steps);
@@ -71,7 +74,8 @@ TEST(RoutePolish, NeverReturnsALowerRewardThanItsStart) {
     const FlightPaths paths(field);
     // A poor start: straight home and land; and a flight that wanders off until the battery ends.
     for (const std::vector<Action>& start : {actions_of("L"), std::vector<Action>(400, Action::East)}) {
-      const FlownFlight after = polish_flight(field, paths, start, 5000);
+      Rng rng(1);
+      const FlownFlight after = polish_flight(field, paths, start, {5000, 20}, rng);
       EXPECT_GE(after.reward, fly_flight(field, start).reward);
       const EpisodeRecord flown = replay(field, after.actions);
       EXPECT_TRUE(flown.metrics.returned);
@@ -164,6 +168,18 @@ TEST(QLearningPolish, LoadRefusesPoisTheFieldDoesNotHave) {
   saved = trained.save();
   saved["flight"] = {"E", "X"};
   EXPECT_THROW(loaded.load(saved), std::invalid_argument);
+}
+
+// Pinned once: any change to the search, its flights or its replay through Eq. 15 shows here
+// (the table's own training is pinned by QLearning.GoldenTrajectory on the same field).
+TEST(QLearningPolish, GoldenPolishedFlight) {
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3));
+  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
+  q.train({20000, 0}, {}, {});
+  std::string letters;
+  for (Action a : q.flight()) letters += action_letter(a);
+  EXPECT_EQ(letters, "SEESSSSWWSSNENEENNNEEEENNWWWWWWWL");  // the table flies 37 steps
+  EXPECT_EQ(q.table().size(), 6418);
 }
 
 // Pinned with the code before polish existed: paper trains and flies as it did.
