@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "planners/oracle/oracle_params.h"
-#include "planners/route_flight.h"
 #include "planners/planner.h"
+#include "planners/route_flight.h"
 
 namespace farlab {
 
