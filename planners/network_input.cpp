@@ -12,12 +12,22 @@ namespace farlab {
 namespace {
 constexpr int kTimeScalars = 2;
 constexpr int kDistanceScalars = 2;
+constexpr int kActionFeatures = 2 * kActionCount + 1;
 }  // namespace
 
-NetworkInput::NetworkInput(const Field& field, bool distances)
+NetworkInput::NetworkInput(const Field& field, bool distances, bool action_features)
     : distances_(distances),
+      action_features_(action_features),
       size_(observation_size(field) + (field.dynamic() ? kTimeScalars : 0) +
-            (distances ? field.cell_count() + kDistanceScalars : 0)) {}
+            (distances ? field.cell_count() + kDistanceScalars : 0) + (action_features ? kActionFeatures : 0)) {}
+
+void closed_now(const Field& world, const EpisodeState& state, std::vector<std::uint8_t>& out) {
+  out.assign(world.closed().begin(), world.closed().end());
+  if (!world.dynamic()) return;
+  for (int c = 0; c < world.cell_count(); ++c)
+    if (burning(world, state, c)) out[c] = 1;
+  out[state.cell] = 0;
+}
 
 void distances_now(const Field& world, const EpisodeState& state, std::vector<int>& out) {
   if (!world.dynamic()) {
@@ -25,11 +35,40 @@ void distances_now(const Field& world, const EpisodeState& state, std::vector<in
     return;
   }
   thread_local std::vector<std::uint8_t> closed;
-  closed.assign(world.closed().begin(), world.closed().end());
-  for (int c = 0; c < world.cell_count(); ++c)
-    if (burning(world, state, c)) closed[c] = 1;
-  closed[state.cell] = 0;  // a cell igniting under the UAV does not hold it (SPEC section 7)
+  closed_now(world, state, closed);
   grid_distances(world.width(), world.height(), closed, state.cell, out);
+}
+
+void NetworkInput::write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const {
+  thread_local std::vector<std::uint8_t> closed;
+  thread_local std::vector<int> waiting, to_poi, to_base;
+  closed_now(world, state, closed);
+  waiting.clear();
+  for (int k = 0; k < world.poi_count(); ++k)
+    if (poi_waiting(state, k)) waiting.push_back(poi_cell(world, state, k));
+  const int w = world.width(), h = world.height();
+  grid_distances(w, h, closed, waiting, to_poi);
+  grid_distances(w, h, closed, world.base_index(), to_base);
+  const Params& p = world.params();
+  const int x = state.cell % w, y = state.cell / w;
+  for (int a = 0; a < kActionCount - 1; ++a) {
+    const int tx = x + kActionDx[a], ty = y + kActionDy[a];
+    const int t = ty * w + tx;
+    float poi = 0, home = -1;
+    if (tx >= 0 && tx < w && ty >= 0 && ty < h && !closed[t]) {
+      if (to_poi[t] >= 0) poi = 1.0f / (1.0f + static_cast<float>(to_poi[t]));
+      const double after = state.battery - p.E_base - (to_poi[t] == 0 ? p.alpha : 0.0);
+      // Steps to spare once t -> base is flown; landing needs only a charge left (SPEC section 2).
+      const double spare = after / p.E_base - to_base[t];
+      if (to_base[t] >= 0 && spare * p.E_base > kEmptyBattery)
+        home = static_cast<float>(1.0 / (1.0 + std::max(0.0, spare)));
+    }
+    out[2 * a] = poi;
+    out[2 * a + 1] = home;
+  }
+  out[2 * (kActionCount - 1)] = 0;
+  out[2 * (kActionCount - 1) + 1] = state.cell == world.base_index() ? 1.0f : -1.0f;
+  out[2 * kActionCount] = static_cast<float>(state.visited_count) / static_cast<float>(std::max(1, world.poi_count()));
 }
 
 void NetworkInput::write(const Field& world, const EpisodeState& state, std::span<float> out) const {
@@ -42,7 +81,12 @@ void NetworkInput::write(const Field& world, const EpisodeState& state, std::spa
     out[at++] = static_cast<float>(std::min(1.0, state.steps / battery_steps));
     out[at++] = static_cast<float>(state.steps % world.tick_every()) / static_cast<float>(world.tick_every());
   }
-  if (!distances_) return;
+  if (distances_) at = write_distances(world, state, out, at);
+  if (action_features_) write_action_features(world, state, out.subspan(static_cast<std::size_t>(at), kActionFeatures));
+}
+
+int NetworkInput::write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const {
+  const Params& p = world.params();
   thread_local std::vector<int> d;
   distances_now(world, state, d);
   const int n = world.cell_count();
@@ -60,7 +104,8 @@ void NetworkInput::write(const Field& world, const EpisodeState& state, std::spa
   out[at++] = nearest == std::numeric_limits<int>::max() ? 0.0f : 1.0f / (1.0f + static_cast<float>(nearest));
   const int home = d[world.base_index()];
   const double need = home < 0 ? 1.0 : home * p.E_base / std::max(state.battery, 1e-9);
-  out[at] = static_cast<float>(std::min(1.0, need));
+  out[at++] = static_cast<float>(std::min(1.0, need));
+  return at;
 }
 
 }  // namespace farlab

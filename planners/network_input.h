@@ -14,10 +14,16 @@ namespace farlab {
 // - with `distances`, one plane with 1 / (1 + d) on each waiting PoI, d its flight distance
 //   from the UAV around the fire and obstacles of the moment (0 if unreachable), and two
 //   scalars: 1 / (1 + d) of the nearest waiting PoI and the share of the battery left that the
-//   flight home takes (capped at 1).
+//   flight home takes (capped at 1);
+// - with `action_features`, for each of the five actions what the UAV would face after it: for a
+//   move into a free cell t, 1 / (1 + d) with d the flight distance from t to the nearest waiting
+//   PoI (1 when t holds one, 0 when none is reachable), and 1 / (1 + m) with m the steps the
+//   battery would have to spare after the move and the flight t -> base (-1 when it could not
+//   get home); a blocked move has 0 and -1, L has 0 and, on the base, 1 (else -1); then the share of
+//   the PoIs visited.
 class NetworkInput {
  public:
-  NetworkInput(const Field& field, bool distances);
+  NetworkInput(const Field& field, bool distances, bool action_features = false);
 
   // Floats in one input.
   int size() const { return size_; }
@@ -25,12 +31,20 @@ class NetworkInput {
   void write(const Field& world, const EpisodeState& state, std::span<float> out) const;
 
  private:
-  bool distances_;
+  // The distance plane and scalars of `state` from out[at]; returns the index after them.
+  int write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const;
+  // The action features of `state`, 2 * kActionCount + 1 floats.
+  void write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const;
+
+  bool distances_, action_features_;
   int size_;
 };
 
 // Flight distances (BFS steps) from the UAV's cell to every cell, around the fire and
 // obstacles of the moment; -1 where unreachable. `out` is reused.
 void distances_now(const Field& world, const EpisodeState& state, std::vector<int>& out);
+// The cells closed at the moment of `state`: obstacles and the fire of its tick, but not the UAV's
+// own cell (a cell igniting under the UAV does not hold it, SPEC section 7). `out` is reused.
+void closed_now(const Field& world, const EpisodeState& state, std::vector<std::uint8_t>& out);
 
 }  // namespace farlab
