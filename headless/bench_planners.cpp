@@ -43,7 +43,7 @@ void ddqn_updates(benchmark::State& bench, int batch) {
   DdqnParams p;
   p.batch_size = batch;
   const ActionMask mask(*field, true);
-  const NetworkInput input(*field, p.distance_features);
+  const NetworkInput input(*field, {.distances = p.distance_features});
   Rng rng(1);
   DoubleQLearner learner(input, mask, p, rng);
   fill_memory(field, mask, learner, p.memory_capacity, rng);
@@ -57,7 +57,7 @@ void ddqn_updates(benchmark::State& bench, int batch) {
 void mlp_forward_backward(benchmark::State& bench, int batch) {
   const auto field = forest8_field();
   const int d = observation_size(*field);
-  nn::Mlp mlp(q_network_sizes(NetworkInput(*field, false), 2, 64));
+  nn::Mlp mlp(q_network_sizes(NetworkInput(*field, {}), 2, 64));
   Rng rng(2);
   mlp.initialize(rng);
   nn::Matrix input(batch, d), grad(batch, kActionCount);

@@ -12,14 +12,15 @@ namespace farlab {
 namespace {
 constexpr int kTimeScalars = 2;
 constexpr int kDistanceScalars = 2;
-constexpr int kActionFeatures = 2 * kActionCount + 1;
+constexpr int kPerAction = 3;
+constexpr int kActionFeatures = kPerAction * kActionCount + 1;
 }  // namespace
 
-NetworkInput::NetworkInput(const Field& field, bool distances, bool action_features)
-    : distances_(distances),
-      action_features_(action_features),
-      size_(observation_size(field) + (field.dynamic() ? kTimeScalars : 0) +
-            (distances ? field.cell_count() + kDistanceScalars : 0) + (action_features ? kActionFeatures : 0)) {}
+NetworkInput::NetworkInput(const Field& field, NetworkInputParts parts)
+    : parts_(parts),
+      size_((parts.planes ? observation_size(field) : 1) + (field.dynamic() ? kTimeScalars : 0) +
+            (parts.distances ? field.cell_count() + kDistanceScalars : 0) +
+            (parts.action_features ? kActionFeatures : 0)) {}
 
 void closed_now(const Field& world, const EpisodeState& state, std::vector<std::uint8_t>& out) {
   out.assign(world.closed().begin(), world.closed().end());
@@ -54,35 +55,45 @@ void NetworkInput::write_action_features(const Field& world, const EpisodeState&
   for (int a = 0; a < kActionCount - 1; ++a) {
     const int tx = x + kActionDx[a], ty = y + kActionDy[a];
     const int t = ty * w + tx;
-    float poi = 0, home = -1;
+    float poi = 0, base = 0, home = -1;
     if (tx >= 0 && tx < w && ty >= 0 && ty < h && !closed[t]) {
       if (to_poi[t] >= 0) poi = 1.0f / (1.0f + static_cast<float>(to_poi[t]));
+      if (to_base[t] >= 0) base = 1.0f / (1.0f + static_cast<float>(to_base[t]));
       const double after = state.battery - p.E_base - (to_poi[t] == 0 ? p.alpha : 0.0);
       // Steps to spare once t -> base is flown; landing needs only a charge left (SPEC section 2).
       const double spare = after / p.E_base - to_base[t];
       if (to_base[t] >= 0 && spare * p.E_base > kEmptyBattery)
         home = static_cast<float>(1.0 / (1.0 + std::max(0.0, spare)));
     }
-    out[2 * a] = poi;
-    out[2 * a + 1] = home;
+    out[kPerAction * a] = poi;
+    out[kPerAction * a + 1] = base;
+    out[kPerAction * a + 2] = home;
   }
-  out[2 * (kActionCount - 1)] = 0;
-  out[2 * (kActionCount - 1) + 1] = state.cell == world.base_index() ? 1.0f : -1.0f;
-  out[2 * kActionCount] = static_cast<float>(state.visited_count) / static_cast<float>(std::max(1, world.poi_count()));
+  const bool on_base = state.cell == world.base_index();
+  out[kPerAction * (kActionCount - 1)] = 0;
+  out[kPerAction * (kActionCount - 1) + 1] = on_base ? 1.0f : 0.0f;
+  out[kPerAction * (kActionCount - 1) + 2] = on_base ? 1.0f : -1.0f;
+  out[kPerAction * kActionCount] =
+      static_cast<float>(state.visited_count) / static_cast<float>(std::max(1, world.poi_count()));
 }
 
 void NetworkInput::write(const Field& world, const EpisodeState& state, std::span<float> out) const {
-  const int planes = observation_size(world);
-  write_observation(world, state, out.first(static_cast<std::size_t>(planes)));
-  int at = planes;
   const Params& p = world.params();
+  int at = 0;
+  if (parts_.planes) {
+    at = observation_size(world);
+    write_observation(world, state, out.first(static_cast<std::size_t>(at)));
+  } else {
+    out[at++] = static_cast<float>(std::clamp(state.battery / p.CE, 0.0, 1.0));  // the observation's last value
+  }
   if (world.dynamic()) {
     const double battery_steps = p.CE / p.E_base;
     out[at++] = static_cast<float>(std::min(1.0, state.steps / battery_steps));
     out[at++] = static_cast<float>(state.steps % world.tick_every()) / static_cast<float>(world.tick_every());
   }
-  if (distances_) at = write_distances(world, state, out, at);
-  if (action_features_) write_action_features(world, state, out.subspan(static_cast<std::size_t>(at), kActionFeatures));
+  if (parts_.distances) at = write_distances(world, state, out, at);
+  if (parts_.action_features)
+    write_action_features(world, state, out.subspan(static_cast<std::size_t>(at), kActionFeatures));
 }
 
 int NetworkInput::write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const {

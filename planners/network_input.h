@@ -17,13 +17,21 @@ namespace farlab {
 //   flight home takes (capped at 1);
 // - with `action_features`, for each of the five actions what the UAV would face after it: for a
 //   move into a free cell t, 1 / (1 + d) with d the flight distance from t to the nearest waiting
-//   PoI (1 when t holds one, 0 when none is reachable), and 1 / (1 + m) with m the steps the
-//   battery would have to spare after the move and the flight t -> base (-1 when it could not
-//   get home); a blocked move has 0 and -1, L has 0 and, on the base, 1 (else -1); then the share of
-//   the PoIs visited.
+//   PoI (1 when t holds one, 0 when none is reachable), 1 / (1 + b) with b its flight distance
+//   home (0 when unreachable), and 1 / (1 + m) with m the steps the battery would have to spare
+//   after the move and the flight t -> base (-1 when it could not get home); a blocked move has
+//   0, 0, -1; L has 0, 1, 1 on the base and 0, 0, -1 elsewhere; then the share of the PoIs visited.
+// - without `planes`, the observation's seven planes are left out (the battery fraction stays):
+//   with the action features, a small input that does not grow with the field.
+struct NetworkInputParts {
+  bool planes = true;
+  bool distances = false;
+  bool action_features = false;
+};
+
 class NetworkInput {
  public:
-  NetworkInput(const Field& field, bool distances, bool action_features = false);
+  NetworkInput(const Field& field, NetworkInputParts parts);
 
   // Floats in one input.
   int size() const { return size_; }
@@ -36,7 +44,7 @@ class NetworkInput {
   // The action features of `state`, 2 * kActionCount + 1 floats.
   void write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const;
 
-  bool distances_, action_features_;
+  NetworkInputParts parts_;
   int size_;
 };
 

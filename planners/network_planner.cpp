@@ -24,8 +24,9 @@ NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues
       shaping_(std::get<double>(values_.value("shaping"))),
       rng_(seed),
       mask_(*field_, std::get<bool>(values_.value("mask_actions"))),
-      input_(*field_, std::get<bool>(values_.value("distance_features")),
-             std::get<bool>(values_.value("action_features"))),
+      input_(*field_, {.planes = std::get<bool>(values_.value("observation_planes")),
+                       .distances = std::get<bool>(values_.value("distance_features")),
+                       .action_features = std::get<bool>(values_.value("action_features"))}),
       best_return_(kNoReturn),
       one_obs_(1, input_.size()) {}
 

@@ -23,6 +23,7 @@ struct A2cParams {
   int eval_interval = 10;              // episodes between greedy evaluations for keep_best
   bool keep_best = true;               // act with the policy whose greedy episode earned the most so far
   bool distance_features = false;      // add flight distances to the waiting PoIs and home to the input
+  bool observation_planes = true;      // the seven planes of SPEC section 4 in the input (false: the battery only)
   bool action_features = false;  // add per action the distance to the next PoI and the battery margin home after it
   bool fresh_fire = false;       // dynamic field: each training episode on another realisation of the fire
   double shaping = 0;            // weight of the potential-based shaping (planners/shaping_potential.h)
