@@ -1,6 +1,7 @@
 #include "planners/network_input.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "sim/grid_distances.h"
@@ -12,8 +13,8 @@ namespace farlab {
 namespace {
 constexpr int kTimeScalars = 2;
 constexpr int kDistanceScalars = 2;
-constexpr int kPerAction = 3;
-constexpr int kActionFeatures = kPerAction * kActionCount + 1;
+constexpr int kPerAction = 4;
+constexpr int kActionFeatures = kPerAction * kActionCount + 3;
 }  // namespace
 
 NetworkInput::NetworkInput(const Field& field, NetworkInputParts parts)
@@ -51,30 +52,35 @@ void NetworkInput::write_action_features(const Field& world, const EpisodeState&
   grid_distances(w, h, closed, waiting, to_poi);
   grid_distances(w, h, closed, world.base_index(), to_base);
   const Params& p = world.params();
-  const int x = state.cell % w, y = state.cell / w;
+  const int here = state.cell, x = here % w, y = here / w;
+  // How much closer a move gets to a target (+1, 0, -1); 0 where either end cannot reach it.
+  const auto closer = [&](const std::vector<int>& d, int t) {
+    return d[here] >= 0 && d[t] >= 0 ? static_cast<float>(d[here] - d[t]) : 0.0f;
+  };
   for (int a = 0; a < kActionCount - 1; ++a) {
     const int tx = x + kActionDx[a], ty = y + kActionDy[a];
     const int t = ty * w + tx;
-    float poi = 0, base = 0, home = -1;
+    float visit = 0, to_next = 0, to_home = 0, spare_home = -1;
     if (tx >= 0 && tx < w && ty >= 0 && ty < h && !closed[t]) {
-      if (to_poi[t] >= 0) poi = 1.0f / (1.0f + static_cast<float>(to_poi[t]));
-      if (to_base[t] >= 0) base = 1.0f / (1.0f + static_cast<float>(to_base[t]));
+      visit = to_poi[t] == 0 ? 1.0f : 0.0f;
+      to_next = closer(to_poi, t);
+      to_home = closer(to_base, t);
       const double after = state.battery - p.E_base - (to_poi[t] == 0 ? p.alpha : 0.0);
       // Steps to spare once t -> base is flown; landing needs only a charge left (SPEC section 2).
       const double spare = after / p.E_base - to_base[t];
       if (to_base[t] >= 0 && spare * p.E_base > kEmptyBattery)
-        home = static_cast<float>(1.0 / (1.0 + std::max(0.0, spare)));
+        spare_home = static_cast<float>(1.0 / (1.0 + std::max(0.0, spare)));
     }
-    out[kPerAction * a] = poi;
-    out[kPerAction * a + 1] = base;
-    out[kPerAction * a + 2] = home;
+    const std::array<float, kPerAction> f{visit, to_next, to_home, spare_home};
+    std::copy(f.begin(), f.end(), out.begin() + kPerAction * a);
   }
-  const bool on_base = state.cell == world.base_index();
-  out[kPerAction * (kActionCount - 1)] = 0;
-  out[kPerAction * (kActionCount - 1) + 1] = on_base ? 1.0f : 0.0f;
-  out[kPerAction * (kActionCount - 1) + 2] = on_base ? 1.0f : -1.0f;
-  out[kPerAction * kActionCount] =
-      static_cast<float>(state.visited_count) / static_cast<float>(std::max(1, world.poi_count()));
+  const std::array<float, kPerAction> land{0, 0, 0, here == world.base_index() ? 1.0f : -1.0f};
+  std::copy(land.begin(), land.end(), out.begin() + kPerAction * (kActionCount - 1));
+  const auto closeness = [](int d) { return d >= 0 ? 1.0f / (1.0f + static_cast<float>(d)) : 0.0f; };
+  int at = kPerAction * kActionCount;
+  out[at++] = static_cast<float>(state.visited_count) / static_cast<float>(std::max(1, world.poi_count()));
+  out[at++] = closeness(to_poi[here]);
+  out[at] = closeness(to_base[here]);
 }
 
 void NetworkInput::write(const Field& world, const EpisodeState& state, std::span<float> out) const {

@@ -15,12 +15,14 @@ namespace farlab {
 //   from the UAV around the fire and obstacles of the moment (0 if unreachable), and two
 //   scalars: 1 / (1 + d) of the nearest waiting PoI and the share of the battery left that the
 //   flight home takes (capped at 1);
-// - with `action_features`, for each of the five actions what the UAV would face after it: for a
-//   move into a free cell t, 1 / (1 + d) with d the flight distance from t to the nearest waiting
-//   PoI (1 when t holds one, 0 when none is reachable), 1 / (1 + b) with b its flight distance
-//   home (0 when unreachable), and 1 / (1 + m) with m the steps the battery would have to spare
-//   after the move and the flight t -> base (-1 when it could not get home); a blocked move has
-//   0, 0, -1; L has 0, 1, 1 on the base and 0, 0, -1 elsewhere; then the share of the PoIs visited.
+// - with `action_features`, for each of the five actions what it does (d_P and d_B: flight
+//   distances to the nearest waiting PoI and to the base around the fire and obstacles of the
+//   moment): for a move into a free cell t, whether t holds a waiting PoI (1 or 0), how much
+//   closer t is to the nearest waiting PoI and to the base (d(here) - d(t): 1, 0 or -1; 0 where
+//   unreachable), and 1 / (1 + m) with m the steps the battery has to spare after the move and
+//   the flight t -> base (-1 when it could not get home); a blocked move: 0, 0, 0, -1; L: 0, 0, 0
+//   and 1 on the base, -1 elsewhere. Then the share of the PoIs visited, 1 / (1 + d_P) and
+//   1 / (1 + d_B) of the UAV's cell (0 when unreachable).
 // - without `planes`, the observation's seven planes are left out (the battery fraction stays):
 //   with the action features, a small input that does not grow with the field.
 struct NetworkInputParts {
@@ -41,7 +43,7 @@ class NetworkInput {
  private:
   // The distance plane and scalars of `state` from out[at]; returns the index after them.
   int write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const;
-  // The action features of `state`, 2 * kActionCount + 1 floats.
+  // The action features of `state`, 4 * kActionCount + 3 floats.
   void write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const;
 
   NetworkInputParts parts_;

@@ -69,11 +69,11 @@ TEST(NetworkInput, DistancesGoRoundObstaclesAndTheHomeShareIsOfTheBatteryLeft) {
   EXPECT_EQ(input_of(input, f, s)[planes + f.index({3, 0})], 0.0f);
 }
 
-TEST(NetworkInput, ActionFeaturesAreTheNextPoiHomeAndTheSpareStepsAfterEachAction) {
-  // From (3, 1) with 0.5 of a battery of 1, 0.05 a step, 0.011 more for a visit:
-  // N enters PoI 0 at (3, 0): distance 0, home 3 steps, then 0.439 left: 8.78 - 3 spare.
-  // E leaves the field. S to (3, 2): PoI 1 at (2, 2) is 1 away, home 5 (round the obstacle),
-  // 0.45 left: 4 spare. W to (2, 1): PoI 1 is 1 away, home 3: 6 spare. L off the base.
+TEST(NetworkInput, ActionFeaturesSayWhatEachActionDoesForTheNextPoiAndHome) {
+  // From (3, 1), 1 step from PoI 0 at (3, 0) and 4 from home, with 0.5 of a battery of 1, 0.05 a
+  // step, 0.011 more for a visit: N visits PoI 0 and gets a step closer home (3), 0.439 left:
+  // 8.78 - 3 spare. E leaves the field. S to (3, 2): PoI 1 at (2, 2) is 1 away, as from here;
+  // home 5 (round the obstacle), 0.45 left: 4 spare. W to (2, 1): PoI 1 1 away, home 3: 6 spare.
   Params p;
   p.CE = 1.0;
   p.E_base = 0.05;
@@ -81,37 +81,39 @@ TEST(NetworkInput, ActionFeaturesAreTheNextPoiHomeAndTheSpareStepsAfterEachActio
   const Field f(ascii_field({"B..P", ".O..", "F.P."}, p));
   const NetworkInput input(f, {.action_features = true});
   const int planes = observation_size(f);
-  ASSERT_EQ(input.size(), planes + 16);
+  ASSERT_EQ(input.size(), planes + 23);
   EpisodeState s = start_episode(f);
   s.cell = f.index({3, 1});
   s.battery = 0.5;
   std::vector<float> in = input_of(input, f, s);
-  const std::vector<float> expected{1.0f, 1.0f / 4, 1.0f / (1 + 5.78f),  // N
-                                    0.0f, 0.0f,     -1.0f,               // E
-                                    0.5f, 1.0f / 6, 1.0f / (1 + 4),      // S
-                                    0.5f, 1.0f / 4, 1.0f / (1 + 6),      // W
-                                    0.0f, 0.0f,     -1.0f,               // L off the base
-                                    0.0f};                               // no PoI visited yet
-  for (int i = 0; i < 16; ++i) EXPECT_NEAR(in[planes + i], expected[i], 1e-5) << i;
+  const std::vector<float> expected{1, 1,    1,       1 / (1 + 5.78f),  // N
+                                    0, 0,    0,       -1,               // E
+                                    0, 0,    -1,      1.0f / (1 + 4),   // S
+                                    0, 0,    1,       1.0f / (1 + 6),   // W
+                                    0, 0,    0,       -1,               // L off the base
+                                    0, 0.5f, 1.0f / 5};                 // none visited, PoI 1 and home 4 away
+  for (int i = 0; i < 23; ++i) EXPECT_NEAR(in[planes + i], expected[i], 1e-5) << i;
   // With 0.28 left, N spares 4.38 - 3 steps, W 4.6 - 3, and after S home is out of reach.
   s.battery = 0.28;
   in = input_of(input, f, s);
-  EXPECT_NEAR(in[planes + 2], 1.0f / (1 + 1.38f), 1e-5);
-  EXPECT_EQ(in[planes + 8], -1.0f);
-  EXPECT_NEAR(in[planes + 11], 1.0f / (1 + 1.6f), 1e-5);
-  // PoI 0 visited: N no longer visits; its nearest is PoI 1, 3 steps from (3, 0).
+  EXPECT_NEAR(in[planes + 3], 1 / (1 + 1.38f), 1e-5);
+  EXPECT_EQ(in[planes + 11], -1.0f);
+  EXPECT_NEAR(in[planes + 15], 1 / (1 + 1.6f), 1e-5);
+  // PoI 0 visited: the nearest is PoI 1, 2 steps from here and 3 from (3, 0): N gets farther.
   s.visited.insert(0);
   s.visited_count = 1;
   in = input_of(input, f, s);
-  EXPECT_FLOAT_EQ(in[planes + 0], 1.0f / 4);
-  EXPECT_FLOAT_EQ(in[planes + 15], 0.5f);
-  // On the base L reads 0, 1, 1.
+  EXPECT_EQ(in[planes + 0], 0.0f);
+  EXPECT_EQ(in[planes + 1], -1.0f);
+  EXPECT_FLOAT_EQ(in[planes + 20], 0.5f);
+  EXPECT_FLOAT_EQ(in[planes + 21], 1.0f / 3);
+  // On the base L may land.
   s.cell = f.base_index();
   in = input_of(input, f, s);
-  EXPECT_EQ(std::vector<float>(in.begin() + planes + 12, in.begin() + planes + 15), (std::vector<float>{0, 1, 1}));
+  EXPECT_EQ(in[planes + 19], 1.0f);
   // Without the planes: the battery fraction, then the same features.
   const NetworkInput small(f, {.planes = false, .action_features = true});
-  ASSERT_EQ(small.size(), 17);
+  ASSERT_EQ(small.size(), 24);
   const std::vector<float> compact = input_of(small, f, s);
   EXPECT_FLOAT_EQ(compact[0], 0.28f);
   EXPECT_EQ(std::vector<float>(compact.begin() + 1, compact.end()), std::vector<float>(in.begin() + planes, in.end()));
@@ -124,14 +126,14 @@ TEST(NetworkInput, ActionFeaturesTreatACellBurningAtTheMomentAsShut) {
   const Field f(spreading(ascii_field({"B....P", "......", ".....F"}, p), 2));
   const NetworkInput input(f, {.action_features = true});
   const int at = observation_size(f) + 2;  // after the two time scalars
-  ASSERT_EQ(input.size(), at + 16);
+  ASSERT_EQ(input.size(), at + 23);
   EpisodeState s = start_episode(f);
   s.cell = f.index({4, 0});
   s.battery = 0.9;
-  EXPECT_FLOAT_EQ(input_of(input, f, s)[at + 3], 1.0f);  // tick 0: E enters the PoI at (5, 0)
-  s.tick = 2;                                            // (5, 0) burns: E is shut
+  EXPECT_EQ(input_of(input, f, s)[at + 4], 1.0f);  // tick 0: E visits the PoI at (5, 0)
+  s.tick = 2;                                      // (5, 0) burns: E is shut
   const std::vector<float> in = input_of(input, f, s);
-  EXPECT_EQ(std::vector<float>(in.begin() + at + 3, in.begin() + at + 6), (std::vector<float>{0, 0, -1}));
+  EXPECT_EQ(std::vector<float>(in.begin() + at + 4, in.begin() + at + 8), (std::vector<float>{0, 0, 0, -1}));
 }
 
 TEST(NetworkInput, OnSpreadingFireAddsTheTimeAndDistancesAvoidTheFireOfTheMoment) {
