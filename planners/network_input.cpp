@@ -14,7 +14,10 @@ namespace {
 constexpr int kTimeScalars = 2;
 constexpr int kDistanceScalars = 2;
 constexpr int kPerAction = 4;
-constexpr int kActionFeatures = kPerAction * kActionCount + 3;
+constexpr int kActionFeatures = kPerAction * kActionCount + 4;
+
+// What a visit is worth by class in the visit feature: Eq. 13 pays HR twice MR, LR least.
+float visit_weight(Risk r) { return r == Risk::High ? 1.0f : r == Risk::Moderate ? 0.5f : 0.25f; }
 }  // namespace
 
 NetworkInput::NetworkInput(const Field& field, NetworkInputParts parts)
@@ -44,10 +47,16 @@ void distances_now(const Field& world, const EpisodeState& state, std::vector<in
 void NetworkInput::write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const {
   thread_local std::vector<std::uint8_t> closed;
   thread_local std::vector<int> waiting, to_poi, to_base;
+  thread_local std::vector<float> visit_at;
   closed_now(world, state, closed);
   waiting.clear();
-  for (int k = 0; k < world.poi_count(); ++k)
-    if (poi_waiting(state, k)) waiting.push_back(poi_cell(world, state, k));
+  visit_at.assign(static_cast<std::size_t>(world.cell_count()), 0.0f);
+  for (int k = 0; k < world.poi_count(); ++k) {
+    if (!poi_waiting(state, k)) continue;
+    const int cell = poi_cell(world, state, k);
+    waiting.push_back(cell);
+    visit_at[cell] = visit_weight(world.dynamic() ? poi_risk(world, state, k) : world.pois()[k].risk);
+  }
   const int w = world.width(), h = world.height();
   grid_distances(w, h, closed, waiting, to_poi);
   grid_distances(w, h, closed, world.base_index(), to_base);
@@ -62,7 +71,7 @@ void NetworkInput::write_action_features(const Field& world, const EpisodeState&
     const int t = ty * w + tx;
     float visit = 0, to_next = 0, to_home = 0, spare_home = -1;
     if (tx >= 0 && tx < w && ty >= 0 && ty < h && !closed[t]) {
-      visit = to_poi[t] == 0 ? 1.0f : 0.0f;
+      visit = visit_at[t];
       to_next = closer(to_poi, t);
       to_home = closer(to_base, t);
       const double after = state.battery - p.E_base - (to_poi[t] == 0 ? p.alpha : 0.0);
@@ -78,7 +87,9 @@ void NetworkInput::write_action_features(const Field& world, const EpisodeState&
   std::copy(land.begin(), land.end(), out.begin() + kPerAction * (kActionCount - 1));
   const auto closeness = [](int d) { return d >= 0 ? 1.0f / (1.0f + static_cast<float>(d)) : 0.0f; };
   int at = kPerAction * kActionCount;
-  out[at++] = static_cast<float>(state.visited_count) / static_cast<float>(std::max(1, world.poi_count()));
+  const auto pois = static_cast<float>(std::max(1, world.poi_count()));
+  out[at++] = static_cast<float>(state.visited_count) / pois;
+  out[at++] = static_cast<float>(state.unvisited_low) / pois;  // N_LR of Eq. 13
   out[at++] = closeness(to_poi[here]);
   out[at] = closeness(to_base[here]);
 }

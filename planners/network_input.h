@@ -17,12 +17,14 @@ namespace farlab {
 //   flight home takes (capped at 1);
 // - with `action_features`, for each of the five actions what it does (d_P and d_B: flight
 //   distances to the nearest waiting PoI and to the base around the fire and obstacles of the
-//   moment): for a move into a free cell t, whether t holds a waiting PoI (1 or 0), how much
+//   moment): for a move into a free cell t, the class of the waiting PoI it holds (1 HR, 0.5 MR,
+//   0.25 LR, 0 none), how much
 //   closer t is to the nearest waiting PoI and to the base (d(here) - d(t): 1, 0 or -1; 0 where
 //   unreachable), and 1 / (1 + m) with m the steps the battery has to spare after the move and
 //   the flight t -> base (-1 when it could not get home); a blocked move: 0, 0, 0, -1; L: 0, 0, 0
-//   and 1 on the base, -1 elsewhere. Then the share of the PoIs visited, 1 / (1 + d_P) and
-//   1 / (1 + d_B) of the UAV's cell (0 when unreachable).
+//   and 1 on the base, -1 elsewhere. Then the shares of the PoIs visited and of LR PoIs
+//   waiting (N_LR of Eq. 13, over all PoIs), 1 / (1 + d_P) and 1 / (1 + d_B) of the UAV's cell
+//   (0 when unreachable).
 // - without `planes`, the observation's seven planes are left out (the battery fraction stays):
 //   with the action features, a small input that does not grow with the field.
 struct NetworkInputParts {
@@ -43,7 +45,7 @@ class NetworkInput {
  private:
   // The distance plane and scalars of `state` from out[at]; returns the index after them.
   int write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const;
-  // The action features of `state`, 4 * kActionCount + 3 floats.
+  // The action features of `state`, 4 * kActionCount + 4 floats.
   void write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const;
 
   NetworkInputParts parts_;

@@ -81,18 +81,19 @@ TEST(NetworkInput, ActionFeaturesSayWhatEachActionDoesForTheNextPoiAndHome) {
   const Field f(ascii_field({"B..P", ".O..", "F.P."}, p));
   const NetworkInput input(f, {.action_features = true});
   const int planes = observation_size(f);
-  ASSERT_EQ(input.size(), planes + 23);
+  ASSERT_EQ(input.size(), planes + 24);
   EpisodeState s = start_episode(f);
   s.cell = f.index({3, 1});
   s.battery = 0.5;
   std::vector<float> in = input_of(input, f, s);
-  const std::vector<float> expected{1, 1,    1,       1 / (1 + 5.78f),  // N
-                                    0, 0,    0,       -1,               // E
-                                    0, 0,    -1,      1.0f / (1 + 4),   // S
-                                    0, 0,    1,       1.0f / (1 + 6),   // W
-                                    0, 0,    0,       -1,               // L off the base
-                                    0, 0.5f, 1.0f / 5};                 // none visited, PoI 1 and home 4 away
-  for (int i = 0; i < 23; ++i) EXPECT_NEAR(in[planes + i], expected[i], 1e-5) << i;
+  const std::vector<float> expected{
+      0.25f, 1,    1,    1 / (1 + 5.78f),  // N, into an LR PoI
+      0,     0,    0,    -1,               // E
+      0,     0,    -1,   1.0f / (1 + 4),   // S
+      0,     0,    1,    1.0f / (1 + 6),   // W
+      0,     0,    0,    -1,               // L off the base
+      0,     0.5f, 0.5f, 1.0f / 5};        // none visited, 1 LR of 2 waits, PoI 1 and home 4 away
+  for (int i = 0; i < 24; ++i) EXPECT_NEAR(in[planes + i], expected[i], 1e-5) << i;
   // With 0.28 left, N spares 4.38 - 3 steps, W 4.6 - 3, and after S home is out of reach.
   s.battery = 0.28;
   in = input_of(input, f, s);
@@ -102,18 +103,19 @@ TEST(NetworkInput, ActionFeaturesSayWhatEachActionDoesForTheNextPoiAndHome) {
   // PoI 0 visited: the nearest is PoI 1, 2 steps from here and 3 from (3, 0): N gets farther.
   s.visited.insert(0);
   s.visited_count = 1;
+  s.unvisited_low = 0;
   in = input_of(input, f, s);
   EXPECT_EQ(in[planes + 0], 0.0f);
   EXPECT_EQ(in[planes + 1], -1.0f);
-  EXPECT_FLOAT_EQ(in[planes + 20], 0.5f);
-  EXPECT_FLOAT_EQ(in[planes + 21], 1.0f / 3);
+  EXPECT_EQ(std::vector<float>(in.begin() + planes + 20, in.begin() + planes + 23),
+            (std::vector<float>{0.5f, 0, 1.0f / 3}));
   // On the base L may land.
   s.cell = f.base_index();
   in = input_of(input, f, s);
   EXPECT_EQ(in[planes + 19], 1.0f);
   // Without the planes: the battery fraction, then the same features.
   const NetworkInput small(f, {.planes = false, .action_features = true});
-  ASSERT_EQ(small.size(), 24);
+  ASSERT_EQ(small.size(), 25);
   const std::vector<float> compact = input_of(small, f, s);
   EXPECT_FLOAT_EQ(compact[0], 0.28f);
   EXPECT_EQ(std::vector<float>(compact.begin() + 1, compact.end()), std::vector<float>(in.begin() + planes, in.end()));
@@ -126,11 +128,11 @@ TEST(NetworkInput, ActionFeaturesTreatACellBurningAtTheMomentAsShut) {
   const Field f(spreading(ascii_field({"B....P", "......", ".....F"}, p), 2));
   const NetworkInput input(f, {.action_features = true});
   const int at = observation_size(f) + 2;  // after the two time scalars
-  ASSERT_EQ(input.size(), at + 23);
+  ASSERT_EQ(input.size(), at + 24);
   EpisodeState s = start_episode(f);
   s.cell = f.index({4, 0});
   s.battery = 0.9;
-  EXPECT_EQ(input_of(input, f, s)[at + 4], 1.0f);  // tick 0: E visits the PoI at (5, 0)
+  EXPECT_EQ(input_of(input, f, s)[at + 4], 0.5f);  // tick 0: E visits the PoI at (5, 0), MR 2 from the fire
   s.tick = 2;                                      // (5, 0) burns: E is shut
   const std::vector<float> in = input_of(input, f, s);
   EXPECT_EQ(std::vector<float>(in.begin() + at + 4, in.begin() + at + 8), (std::vector<float>{0, 0, 0, -1}));
