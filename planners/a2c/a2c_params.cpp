@@ -37,7 +37,8 @@ const ParameterSchema<A2cParams>& a2c_parameters() {
 std::vector<PlannerPreset> a2c_presets() {
   // paper: Eqs. 20-21 as written: the one-step TD error as the advantage, one episode at a time,
   // no entropy bonus or clipping; Table V's learning rate for both networks, Table III's
-  // discount. The paper gives no episode count; one update per step makes these slow.
+  // discount, on the observation of SPEC section 4. The paper gives no episode count; one update per step makes these
+  // slow.
   return {{"tuned", {}},
           {"paper",
            {{"episodes", 5000},
@@ -49,9 +50,16 @@ std::vector<PlannerPreset> a2c_presets() {
             {"entropy_coef", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}},
-          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping.
-          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}}}};
+            {"keep_best", false},
+            {"observation_planes", true},
+            {"action_features", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): the observation with distances, shaping.
+          {"dynamic",
+           {{"observation_planes", true},
+            {"action_features", false},
+            {"entropy_coef", 0.2},
+            {"distance_features", true},
+            {"shaping", 1.0}}}};
 }
 
 }  // namespace farlab

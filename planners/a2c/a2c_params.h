@@ -17,16 +17,16 @@ struct A2cParams {
   double gamma = 1.0;                  // discount of the returns (episodes end: the battery bounds them)
   int environments = 16;               // episodes stepped in lockstep, one batch per update
   int n_steps = 5;                     // steps per environment per update: n-step returns
-  double entropy_coef = 0.2;           // weight of the policy's entropy bonus
+  double entropy_coef = 0.5;           // weight of the policy's entropy bonus
   double gradient_clip = 0.5;          // cap on each network's gradient norm; 0: none
   bool mask_actions = true;            // choose only moves that stay in the field off fire and obstacles, L on the base
   int eval_interval = 10;              // episodes between greedy evaluations for keep_best
   bool keep_best = true;               // act with the policy whose greedy episode earned the most so far
   bool distance_features = false;      // add flight distances to the waiting PoIs and home to the input
-  bool observation_planes = true;      // the seven planes of SPEC section 4 in the input (false: the battery only)
-  bool action_features = false;  // add per action the distance to the next PoI and the battery margin home after it
-  bool fresh_fire = false;       // dynamic field: each training episode on another realisation of the fire
-  double shaping = 0;            // weight of the potential-based shaping (planners/shaping_potential.h)
+  bool observation_planes = false;     // the seven planes of SPEC section 4 in the input (false: the battery only)
+  bool action_features = true;  // add per action the distance to the next PoI and the battery margin home after it
+  bool fresh_fire = false;      // dynamic field: each training episode on another realisation of the fire
+  double shaping = 0;           // weight of the potential-based shaping (planners/shaping_potential.h)
 };
 
 // The A2C parameters by name, with their ranges and docs.

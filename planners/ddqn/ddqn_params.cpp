@@ -46,7 +46,8 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
 
 std::vector<PlannerPreset> ddqn_presets() {
   // paper: Table V; what it does not give: Table III's discount, the squared loss of Eq. 18, no
-  // masking, no clipping, and the final network (no snapshot selection). The paper gives no
+  // masking, no clipping, and the final network (no snapshot selection); Algorithm 2's one-step
+  // target on the observation of SPEC section 4. The paper gives no
   // episode count; at batch 512 every step, 300 already take minutes.
   return {{"tuned", {}},
           {"paper",
@@ -59,9 +60,18 @@ std::vector<PlannerPreset> ddqn_presets() {
             {"huber_delta", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}},
-          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping, 5-step targets.
-          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}, {"n_steps", 5}}}};
+            {"keep_best", false},
+            {"n_steps", 1},
+            {"observation_planes", true},
+            {"action_features", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): the observation with distances, shaping, 5-step
+          // targets, the discount of 0.99.
+          {"dynamic",
+           {{"observation_planes", true},
+            {"action_features", false},
+            {"gamma", 0.99},
+            {"distance_features", true},
+            {"shaping", 1.0}}}};
 }
 
 }  // namespace farlab

@@ -13,8 +13,8 @@ struct DdqnParams {
   int hidden_layers = 2;           // ReLU layers between the observation and the five Q-values
   int hidden_units = 64;           // width of each hidden layer
   double learning_rate = 1e-3;     // Adam step size (Table V's 0.6 diverges; kept in `paper`)
-  int n_steps = 1;                 // steps per transition: n-step returns (1: Algorithm 2)
-  double gamma = 0.99;             // discount of Eq. 19
+  int n_steps = 5;                 // steps per transition: n-step returns (1: Algorithm 2)
+  double gamma = 1.0;              // discount of Eq. 19 (episodes end: the battery bounds them)
   int memory_capacity = 5000;      // Table V: max memory
   int batch_size = 64;             // Table V: 512
   int learn_start = 64;            // transitions stored before the first gradient step
@@ -32,10 +32,10 @@ struct DdqnParams {
   int eval_interval = 10;          // episodes between greedy evaluations for keep_best
   bool keep_best = true;           // act with the network whose greedy episode earned the most so far
   bool distance_features = false;  // add flight distances to the waiting PoIs and home to the input
-  bool observation_planes = true;  // the seven planes of SPEC section 4 in the input (false: the battery only)
-  bool action_features = false;    // add per action the distance to the next PoI and the battery margin home after it
-  bool fresh_fire = false;         // dynamic field: each training episode on another realisation of the fire
-  double shaping = 0;              // weight of the potential-based shaping (planners/shaping_potential.h)
+  bool observation_planes = false;  // the seven planes of SPEC section 4 in the input (false: the battery only)
+  bool action_features = true;      // add per action the distance to the next PoI and the battery margin home after it
+  bool fresh_fire = false;          // dynamic field: each training episode on another realisation of the fire
+  double shaping = 0;               // weight of the potential-based shaping (planners/shaping_potential.h)
 };
 
 // The DDQN parameters by name, with their ranges and docs.

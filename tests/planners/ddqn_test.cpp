@@ -57,9 +57,10 @@ TEST(Ddqn, ValuesShapeThePlannerAndTheRegistryMakesIt) {
   values.set("hidden_units", "8");
   values.set("target_update_steps", "10");
   auto p = testing::builtin_registry().make(testing::small_learning_field(), values, 3);
-  EXPECT_EQ(p->save()["online"]["sizes"], nlohmann::json({7 * 25 + 1, 8, 8, 5}));
+  // tuned: the battery and the 24 action features (planners/network_input.h), not the planes.
+  EXPECT_EQ(p->save()["online"]["sizes"], nlohmann::json({1 + 24, 8, 8, 5}));
   p->train({3, 0}, {}, {});
-  EXPECT_EQ(p->save()["online"]["sizes"], nlohmann::json({7 * 25 + 1, 8, 8, 5}));
+  EXPECT_EQ(p->save()["online"]["sizes"], nlohmann::json({1 + 24, 8, 8, 5}));
   EXPECT_EQ(p->values(), values);
   // A planner saved with other values does not load, nor one whose networks do not fit.
   auto q = testing::builtin_registry().make(testing::small_learning_field(), values, 3);

@@ -34,30 +34,30 @@ void expect_metrics(const Planner& p, const Golden& g) {
 
 TEST(Golden, Ddqn) {
   const auto p = trained("ddqn", 20);
-  expect_metrics(*p, {1, 1, 0, 182, 3.4260000000000379});
+  expect_metrics(*p, {1, 1, 0.9142000000000001, 15, 6.434});
   ASSERT_EQ(p->records().size(), 20u);
   const TrainingRecord &mid = p->records()[10], &last = p->records()[19];
-  EXPECT_EQ(mid.steps, 13);
-  EXPECT_EQ(mid.reward, 7.9400000000000013);
+  EXPECT_EQ(mid.steps, 15);
+  EXPECT_EQ(mid.reward, 6.434);
   EXPECT_EQ(mid.epsilon, 0.0050000000000000044);
-  EXPECT_EQ(mid.extra[0], 0.055734301129212745);  // loss
-  EXPECT_TRUE(std::isnan(mid.extra[1]));          // no greedy evaluation this episode
-  EXPECT_EQ(last.extra[0], 0.0075707876770808313);
-  EXPECT_EQ(last.extra[1], 3.4260000000000379);  // the greedy return, the flight kept
+  EXPECT_EQ(mid.extra[0], 0.06737335721651713);  // loss
+  EXPECT_TRUE(std::isnan(mid.extra[1]));         // no greedy evaluation this episode
+  EXPECT_EQ(last.extra[0], 0.011677310576887576);
+  EXPECT_EQ(last.extra[1], -1.0920000000000007);  // the last greedy return; act() keeps the better one of episode 10
 }
 
 TEST(Golden, A2c) {
   const auto p = trained("a2c", 200);
-  expect_metrics(*p, {0.66666666666666663, 1, 0, 182, 2.9200000000000381});
+  expect_metrics(*p, {1, 1, 0.9142000000000001, 15, 10.434});
   ASSERT_EQ(p->records().size(), 200u);
   const TrainingRecord &mid = p->records()[100], &last = p->records()[199];
-  EXPECT_EQ(mid.extra[0], 0.14263476431369781);  // actor loss
-  EXPECT_EQ(mid.extra[1], 0.13592635095119476);  // critic loss
-  EXPECT_EQ(mid.extra[2], 1.1604431867599487);   // entropy
-  EXPECT_EQ(last.steps, 3);
-  EXPECT_EQ(last.reward, -0.012);
-  EXPECT_EQ(last.extra[1], 0.55602669715881348);
-  EXPECT_EQ(last.extra[3], 2.9200000000000381);
+  EXPECT_EQ(mid.extra[0], 0.04893511161208153);  // actor loss
+  EXPECT_EQ(mid.extra[1], 0.5484200119972229);   // critic loss
+  EXPECT_EQ(mid.extra[2], 1.10104501247406);     // entropy
+  EXPECT_EQ(last.steps, 85);
+  EXPECT_EQ(last.reward, 6.013999999999999);
+  EXPECT_EQ(last.extra[1], 0.08009355515241623);
+  EXPECT_EQ(last.extra[3], 10.434);
 }
 
 TEST(Golden, Ga) {

@@ -213,6 +213,8 @@ std::shared_ptr<const Field> spreading_small_field() {
 std::vector<TrainingRecord> records_of(const std::string& planner, std::shared_ptr<const Field> field, bool fresh,
                                        int episodes) {
   PlannerValues v = testing::values_of(planner);
+  v.set("observation_planes", "true");  // the fire of the moment in the input
+  v.set("action_features", "false");
   v.set("fresh_fire", fresh ? "true" : "false");
   auto p = testing::builtin_registry().make(std::move(field), v, 4);
   p->train({episodes, 0}, {}, {});
