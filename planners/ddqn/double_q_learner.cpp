@@ -22,6 +22,7 @@ DoubleQLearner::DoubleQLearner(const NetworkInput& input, const ActionMask& mask
       online_(q_network_sizes(input, p.hidden_layers, p.hidden_units)),
       replay_(p.memory_capacity, p.per_alpha, p.per_epsilon),
       memory_(static_cast<std::size_t>(p.memory_capacity)),
+      keeps_inputs_(input.size() <= kKeptInputSize),
       slots_(static_cast<std::size_t>(p.batch_size)),
       weights_(static_cast<std::size_t>(p.batch_size)) {
   online_.initialize(rng);  // Algorithm 2 line 1
@@ -32,13 +33,23 @@ DoubleQLearner::DoubleQLearner(const NetworkInput& input, const ActionMask& mask
   next_obs_.resize(p.batch_size, d);
   q_gradient_.resize(p.batch_size, kActionCount);
   one_obs_.resize(1, d);
+  if (keeps_inputs_) {
+    kept_state_inputs_.resize(p.memory_capacity, d);
+    kept_next_inputs_.resize(p.memory_capacity, d);
+  }
 }
 
 void DoubleQLearner::write_row(nn::Matrix& m, int row, const Field& world, const EpisodeState& s) const {
   input_->write(world, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
 }
 
-void DoubleQLearner::remember(const Transition& t) { memory_[static_cast<std::size_t>(replay_.add())] = t; }
+void DoubleQLearner::remember(const Transition& t) {
+  const int slot = replay_.add();
+  memory_[static_cast<std::size_t>(slot)] = t;
+  if (!keeps_inputs_) return;
+  write_row(kept_state_inputs_, slot, *t.world, t.state);
+  write_row(kept_next_inputs_, slot, *t.world, t.next);
+}
 
 Action DoubleQLearner::best_action(const Field& world, const EpisodeState& state, const float* q) const {
   return best_allowed(q, mask_->bits(world, state));
@@ -54,6 +65,11 @@ float DoubleQLearner::update(double beta, Rng& rng) {
   const int batch = static_cast<int>(slots_.size());
   replay_.sample(beta, rng, slots_, weights_);  // line 13, Eq. 17
   for (int i = 0; i < batch; ++i) {
+    if (keeps_inputs_) {
+      obs_.row(i) = kept_state_inputs_.row(slots_[i]);
+      next_obs_.row(i) = kept_next_inputs_.row(slots_[i]);
+      continue;
+    }
     const Transition& t = memory_[static_cast<std::size_t>(slots_[i])];
     write_row(obs_, i, *t.world, t.state);
     write_row(next_obs_, i, *t.world, t.next);

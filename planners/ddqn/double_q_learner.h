@@ -59,6 +59,11 @@ class DoubleQLearner {
  private:
   void write_row(nn::Matrix& m, int row, const Field& world, const EpisodeState& s) const;
 
+  // Inputs of at most this many floats are written once, when stored, and kept beside their
+  // transitions (the action features take two BFS a row); larger ones, the observation planes,
+  // are rewritten from the states when drawn, so that the memory stays small.
+  static constexpr int kKeptInputSize = 64;
+
   const NetworkInput* input_;
   const ActionMask* mask_;
   float huber_delta_, gradient_clip_;
@@ -66,6 +71,8 @@ class DoubleQLearner {
   nn::Adam adam_;
   PrioritizedReplay replay_;
   std::vector<Transition> memory_;
+  bool keeps_inputs_;
+  nn::Matrix kept_state_inputs_, kept_next_inputs_;  // one row per memory slot when keeps_inputs_
 
   // Reused every step: nothing is allocated per sample.
   std::vector<int> slots_;
