@@ -13,7 +13,9 @@ const ParameterSchema<A2cParams>& a2c_parameters() {
       {"gamma", "discount factor", &P::gamma, 0, 1},
       {"environments", "episodes flown in lockstep", &P::environments, 1, 1024},
       {"n_steps", "steps per environment per update (n-step returns)", &P::n_steps, 1, 1000},
-      {"entropy_coef", "weight of the entropy bonus", &P::entropy_coef, 0, 100},
+      {"entropy_coef", "weight of the entropy bonus at the first episode", &P::entropy_coef, 0, 100},
+      {"entropy_final", "weight of the entropy bonus at the last episode, linear from entropy_coef", &P::entropy_final,
+       0, 100},
       {"gradient_clip", "cap on each network's gradient norm; 0: none", &P::gradient_clip, 0, 1e9},
       {"mask_actions", "choose only moves that stay in the field off fire and obstacles, L on the base",
        &P::mask_actions},
@@ -48,6 +50,7 @@ std::vector<PlannerPreset> a2c_presets() {
             {"environments", 1},
             {"n_steps", 1},
             {"entropy_coef", 0.0},
+            {"entropy_final", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
             {"keep_best", false},
@@ -58,6 +61,7 @@ std::vector<PlannerPreset> a2c_presets() {
            {{"observation_planes", true},
             {"action_features", false},
             {"entropy_coef", 0.2},
+            {"entropy_final", 0.2},
             {"distance_features", true},
             {"shaping", 1.0}}}};
 }

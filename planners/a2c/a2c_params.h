@@ -17,7 +17,8 @@ struct A2cParams {
   double gamma = 1.0;                  // discount of the returns (episodes end: the battery bounds them)
   int environments = 16;               // episodes stepped in lockstep, one batch per update
   int n_steps = 5;                     // steps per environment per update: n-step returns
-  double entropy_coef = 0.5;           // weight of the policy's entropy bonus
+  double entropy_coef = 1.0;           // weight of the policy's entropy bonus at the first episode
+  double entropy_final = 0.0;          // the weight at the last episode (linear in between)
   double gradient_clip = 0.5;          // cap on each network's gradient norm; 0: none
   bool mask_actions = true;            // choose only moves that stay in the field off fire and obstacles, L on the base
   int eval_interval = 10;              // episodes between greedy evaluations for keep_best

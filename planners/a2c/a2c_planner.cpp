@@ -1,5 +1,6 @@
 #include "planners/a2c/a2c_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -61,10 +62,10 @@ A2cPlanner::A2cPlanner(std::shared_ptr<const Field> field, const PlannerValues& 
   allowed_.assign(batch, 0);
 }
 
-void A2cPlanner::learn() {
+void A2cPlanner::learn(float entropy_weight) {
   const int batch = static_cast<int>(actions_.size());
   const auto scale = 1.0f / static_cast<float>(batch);
-  const float c = static_cast<float>(params_.entropy_coef);
+  const float c = entropy_weight;
   const nn::Matrix& logits = actor_.forward(rollout_obs_, ws_actor_);
   const nn::Matrix& value = critic_.forward(rollout_obs_, ws_critic_);
   actor_grad_.setZero();
@@ -178,7 +179,8 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         returns_[i] = ret;
       }
     }
-    learn();
+    const double done = std::min(1.0, static_cast<double>(episodes_done_) / horizon);
+    learn(static_cast<float>(params_.entropy_coef + (params_.entropy_final - params_.entropy_coef) * done));
   }
   finish_training(trained, evaluated_last);
 }

@@ -32,8 +32,8 @@ class A2cPlanner final : public NetworkPlanner {
   const nn::Mlp& trained() const override { return actor_; }
   // The critic's V of each free cell.
   void cell_values(const nn::Matrix& observations, const nn::Matrix& scores, CellOverlay& overlay) const override;
-  // One update from the rollout buffers (Eqs. 20-21); sets the loss figures.
-  void learn();
+  // One update from the rollout buffers (Eqs. 20-21) at entropy weight `entropy_weight`; sets the loss figures.
+  void learn(float entropy_weight);
 
   A2cParams params_;
   nn::Mlp actor_, critic_;  // pi(a|s; theta), V(s; omega)

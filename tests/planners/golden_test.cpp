@@ -48,16 +48,16 @@ TEST(Golden, Ddqn) {
 
 TEST(Golden, A2c) {
   const auto p = trained("a2c", 200);
-  expect_metrics(*p, {1, 1, 0.9142000000000001, 15, 10.434});
+  expect_metrics(*p, {0.66666666666666663, 1, 0.5413000000000021, 83, 7.5200000000000164});
   ASSERT_EQ(p->records().size(), 200u);
   const TrainingRecord &mid = p->records()[100], &last = p->records()[199];
-  EXPECT_EQ(mid.extra[0], 0.04893511161208153);  // actor loss
-  EXPECT_EQ(mid.extra[1], 0.5484200119972229);   // critic loss
-  EXPECT_EQ(mid.extra[2], 1.10104501247406);     // entropy
-  EXPECT_EQ(last.steps, 85);
-  EXPECT_EQ(last.reward, 6.013999999999999);
-  EXPECT_EQ(last.extra[1], 0.08009355515241623);
-  EXPECT_EQ(last.extra[3], 10.434);
+  EXPECT_EQ(mid.extra[0], -0.20609743893146515);  // actor loss
+  EXPECT_EQ(mid.extra[1], 0.2934679687023163);    // critic loss
+  EXPECT_EQ(mid.extra[2], 1.168700933456421);     // entropy
+  EXPECT_EQ(last.steps, 51);
+  EXPECT_EQ(last.reward, 10.218000000000005);
+  EXPECT_EQ(last.extra[1], 0.5940927863121033);
+  EXPECT_EQ(last.extra[3], 2.920000000000038);
 }
 
 TEST(Golden, Ga) {
