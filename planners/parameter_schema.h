@@ -25,7 +25,8 @@ class ParameterSchema {
     double max = 1;
   };
 
-  ParameterSchema(std::initializer_list<Binding> bindings) : bindings_(bindings) {
+  ParameterSchema(std::initializer_list<Binding> bindings) : ParameterSchema(std::vector<Binding>(bindings)) {}
+  explicit ParameterSchema(std::vector<Binding> bindings) : bindings_(std::move(bindings)) {
     auto spec = std::make_shared<ParameterSpecs>();
     static const Params defaults{};  // static: its padding is zero, which GCC otherwise warns of
     for (const Binding& b : bindings_)

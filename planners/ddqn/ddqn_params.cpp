@@ -1,10 +1,12 @@
 #include "planners/ddqn/ddqn_params.h"
 
+#include "planners/network_parameters.h"
+
 namespace farlab {
 
 const ParameterSchema<DdqnParams>& ddqn_parameters() {
   using P = DdqnParams;
-  static const ParameterSchema<DdqnParams> schema{
+  static const ParameterSchema<DdqnParams> schema(with_network_input_parameters<DdqnParams>({
       {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
       {"hidden_layers", "hidden ReLU layers of the Q-network", &P::hidden_layers, 1, 8},
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
@@ -29,18 +31,7 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the network whose greedy episode earned the most", &P::keep_best},
-      {"distance_features", "add flight distances to the waiting PoIs and home to the network input",
-       &P::distance_features},
-      {"observation_planes",
-       "give the network the seven observation planes of SPEC section 4 (false: only the battery of them)",
-       &P::observation_planes},
-      {"action_features",
-       "add for each action the distance to the nearest waiting PoI and the battery margin home after it",
-       &P::action_features},
-      {"fresh_fire", "dynamic field: train each episode on another realisation of the fire", &P::fresh_fire},
-      {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
-       0, 1000},
-  };
+  }));
   return schema;
 }
 
