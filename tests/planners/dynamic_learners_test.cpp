@@ -9,9 +9,9 @@
 #include "sim/fire_realisation.h"
 #include "sim/generation.h"
 #include "sim/trajectory.h"
+#include "tests/planners/timed_brute_force.h"
 #include "tests/planners/builtin_values.h"
 #include "tests/planners/planner_checks.h"
-#include "tests/planners/timed_brute_force.h"
 
 namespace farlab {
 namespace {
