@@ -7,7 +7,8 @@
 namespace farlab {
 
 // What a network learner (DDQN, A2C) sees of a state: the observation planes of SPEC section 4
-// (sim/observation.h), then what this planner adds, documented in docs/planners.md:
+// (sim/observation.h; without `planes`, only its battery fraction), then what this planner adds,
+// documented in docs/ddqn_a2c_ga.md:
 // - on a dynamic field, two scalars for the fire's future: the steps flown as a fraction of the
 //   battery's steps (CE / E_base) and the phase of the next tick ((steps mod every) / every);
 //   with the fire of the moment they make the state Markov on a fixed realisation;

@@ -33,9 +33,9 @@ struct DdqnParams {
   bool keep_best = true;           // act with the network whose greedy episode earned the most so far
   bool distance_features = false;  // add flight distances to the waiting PoIs and home to the input
   bool observation_planes = false;  // the seven planes of SPEC section 4 in the input (false: the battery only)
-  bool action_features = true;      // add per action the distance to the next PoI and the battery margin home after it
-  bool fresh_fire = false;          // dynamic field: each training episode on another realisation of the fire
-  double shaping = 0;               // weight of the potential-based shaping (planners/shaping_potential.h)
+  bool action_features = true;  // add per action its PoI class, steps closer to the next PoI and home, battery to spare
+  bool fresh_fire = false;      // dynamic field: each training episode on another realisation of the fire
+  double shaping = 0;           // weight of the potential-based shaping (planners/shaping_potential.h)
 };
 
 // The DDQN parameters by name, with their ranges and docs.
