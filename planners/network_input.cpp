@@ -1,6 +1,7 @@
 #include "planners/network_input.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "sim/grid_distances.h"
@@ -12,12 +13,26 @@ namespace farlab {
 namespace {
 constexpr int kTimeScalars = 2;
 constexpr int kDistanceScalars = 2;
+constexpr int kPerAction = 4;
+constexpr int kActionFeatures = kPerAction * kActionCount + 4;
+
+// What a visit is worth by class in the visit feature: Eq. 13 pays HR twice MR, LR least.
+float visit_weight(Risk r) { return r == Risk::High ? 1.0f : r == Risk::Moderate ? 0.5f : 0.25f; }
 }  // namespace
 
-NetworkInput::NetworkInput(const Field& field, bool distances)
-    : distances_(distances),
-      size_(observation_size(field) + (field.dynamic() ? kTimeScalars : 0) +
-            (distances ? field.cell_count() + kDistanceScalars : 0)) {}
+NetworkInput::NetworkInput(const Field& field, NetworkInputParts parts)
+    : parts_(parts),
+      size_((parts.planes ? observation_size(field) : 1) + (field.dynamic() ? kTimeScalars : 0) +
+            (parts.distances ? field.cell_count() + kDistanceScalars : 0) +
+            (parts.action_features ? kActionFeatures : 0)) {}
+
+void closed_now(const Field& world, const EpisodeState& state, std::vector<std::uint8_t>& out) {
+  out.assign(world.closed().begin(), world.closed().end());
+  if (!world.dynamic()) return;
+  for (int c = 0; c < world.cell_count(); ++c)
+    if (burning(world, state, c)) out[c] = 1;
+  out[state.cell] = 0;
+}
 
 void distances_now(const Field& world, const EpisodeState& state, std::vector<int>& out) {
   if (!world.dynamic()) {
@@ -25,24 +40,81 @@ void distances_now(const Field& world, const EpisodeState& state, std::vector<in
     return;
   }
   thread_local std::vector<std::uint8_t> closed;
-  closed.assign(world.closed().begin(), world.closed().end());
-  for (int c = 0; c < world.cell_count(); ++c)
-    if (burning(world, state, c)) closed[c] = 1;
-  closed[state.cell] = 0;  // a cell igniting under the UAV does not hold it (SPEC section 7)
+  closed_now(world, state, closed);
   grid_distances(world.width(), world.height(), closed, state.cell, out);
 }
 
-void NetworkInput::write(const Field& world, const EpisodeState& state, std::span<float> out) const {
-  const int planes = observation_size(world);
-  write_observation(world, state, out.first(static_cast<std::size_t>(planes)));
-  int at = planes;
+void NetworkInput::write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const {
+  thread_local std::vector<std::uint8_t> closed;
+  thread_local std::vector<int> waiting, to_poi, to_base;
+  thread_local std::vector<float> visit_at;
+  closed_now(world, state, closed);
+  waiting.clear();
+  visit_at.assign(static_cast<std::size_t>(world.cell_count()), 0.0f);
+  for (int k = 0; k < world.poi_count(); ++k) {
+    if (!poi_waiting(state, k)) continue;
+    const int cell = poi_cell(world, state, k);
+    waiting.push_back(cell);
+    visit_at[cell] = visit_weight(world.dynamic() ? poi_risk(world, state, k) : world.pois()[k].risk);
+  }
+  const int w = world.width(), h = world.height();
+  grid_distances(w, h, closed, waiting, to_poi);
+  grid_distances(w, h, closed, world.base_index(), to_base);
   const Params& p = world.params();
+  const int here = state.cell, x = here % w, y = here / w;
+  // How much closer a move gets to a target (+1, 0, -1); 0 where either end cannot reach it.
+  const auto closer = [&](const std::vector<int>& d, int t) {
+    return d[here] >= 0 && d[t] >= 0 ? static_cast<float>(d[here] - d[t]) : 0.0f;
+  };
+  for (int a = 0; a < kActionCount - 1; ++a) {
+    const int tx = x + kActionDx[a], ty = y + kActionDy[a];
+    const int t = ty * w + tx;
+    float visit = 0, to_next = 0, to_home = 0, spare_home = -1;
+    if (tx >= 0 && tx < w && ty >= 0 && ty < h && !closed[t]) {
+      visit = visit_at[t];
+      to_next = closer(to_poi, t);
+      to_home = closer(to_base, t);
+      const double after = state.battery - p.E_base - (to_poi[t] == 0 ? p.alpha : 0.0);
+      // Steps to spare once t -> base is flown; landing needs only a charge left (SPEC section 2).
+      const double spare = after / p.E_base - to_base[t];
+      if (to_base[t] >= 0 && spare * p.E_base > kEmptyBattery)
+        spare_home = static_cast<float>(1.0 / (1.0 + std::max(0.0, spare)));
+    }
+    const std::array<float, kPerAction> f{visit, to_next, to_home, spare_home};
+    std::copy(f.begin(), f.end(), out.begin() + kPerAction * a);
+  }
+  const std::array<float, kPerAction> land{0, 0, 0, here == world.base_index() ? 1.0f : -1.0f};
+  std::copy(land.begin(), land.end(), out.begin() + kPerAction * (kActionCount - 1));
+  const auto closeness = [](int d) { return d >= 0 ? 1.0f / (1.0f + static_cast<float>(d)) : 0.0f; };
+  int at = kPerAction * kActionCount;
+  const auto pois = static_cast<float>(std::max(1, world.poi_count()));
+  out[at++] = static_cast<float>(state.visited_count) / pois;
+  out[at++] = static_cast<float>(state.unvisited_low) / pois;  // N_LR of Eq. 13
+  out[at++] = closeness(to_poi[here]);
+  out[at] = closeness(to_base[here]);
+}
+
+void NetworkInput::write(const Field& world, const EpisodeState& state, std::span<float> out) const {
+  const Params& p = world.params();
+  int at = 0;
+  if (parts_.planes) {
+    at = observation_size(world);
+    write_observation(world, state, out.first(static_cast<std::size_t>(at)));
+  } else {
+    out[at++] = static_cast<float>(std::clamp(state.battery / p.CE, 0.0, 1.0));  // the observation's last value
+  }
   if (world.dynamic()) {
     const double battery_steps = p.CE / p.E_base;
     out[at++] = static_cast<float>(std::min(1.0, state.steps / battery_steps));
     out[at++] = static_cast<float>(state.steps % world.tick_every()) / static_cast<float>(world.tick_every());
   }
-  if (!distances_) return;
+  if (parts_.distances) at = write_distances(world, state, out, at);
+  if (parts_.action_features)
+    write_action_features(world, state, out.subspan(static_cast<std::size_t>(at), kActionFeatures));
+}
+
+int NetworkInput::write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const {
+  const Params& p = world.params();
   thread_local std::vector<int> d;
   distances_now(world, state, d);
   const int n = world.cell_count();
@@ -60,7 +132,8 @@ void NetworkInput::write(const Field& world, const EpisodeState& state, std::spa
   out[at++] = nearest == std::numeric_limits<int>::max() ? 0.0f : 1.0f / (1.0f + static_cast<float>(nearest));
   const int home = d[world.base_index()];
   const double need = home < 0 ? 1.0 : home * p.E_base / std::max(state.battery, 1e-9);
-  out[at] = static_cast<float>(std::min(1.0, need));
+  out[at++] = static_cast<float>(std::min(1.0, need));
+  return at;
 }
 
 }  // namespace farlab

@@ -1,10 +1,12 @@
 #include "planners/a2c/a2c_params.h"
 
+#include "planners/network_parameters.h"
+
 namespace farlab {
 
 const ParameterSchema<A2cParams>& a2c_parameters() {
   using P = A2cParams;
-  static const ParameterSchema<A2cParams> schema{
+  static const ParameterSchema<A2cParams> schema(with_network_input_parameters<A2cParams>({
       {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
       {"hidden_layers", "hidden ReLU layers of each network", &P::hidden_layers, 1, 8},
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
@@ -13,25 +15,23 @@ const ParameterSchema<A2cParams>& a2c_parameters() {
       {"gamma", "discount factor", &P::gamma, 0, 1},
       {"environments", "episodes flown in lockstep", &P::environments, 1, 1024},
       {"n_steps", "steps per environment per update (n-step returns)", &P::n_steps, 1, 1000},
-      {"entropy_coef", "weight of the entropy bonus", &P::entropy_coef, 0, 100},
+      {"entropy_coef", "weight of the entropy bonus at the first episode", &P::entropy_coef, 0, 100},
+      {"entropy_final", "weight of the entropy bonus at the last episode, linear from entropy_coef", &P::entropy_final,
+       0, 100},
       {"gradient_clip", "cap on each network's gradient norm; 0: none", &P::gradient_clip, 0, 1e9},
       {"mask_actions", "choose only moves that stay in the field off fire and obstacles, L on the base",
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the policy whose greedy episode earned the most", &P::keep_best},
-      {"distance_features", "add flight distances to the waiting PoIs and home to the network input",
-       &P::distance_features},
-      {"fresh_fire", "dynamic field: train each episode on another realisation of the fire", &P::fresh_fire},
-      {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
-       0, 1000},
-  };
+  }));
   return schema;
 }
 
 std::vector<PlannerPreset> a2c_presets() {
   // paper: Eqs. 20-21 as written: the one-step TD error as the advantage, one episode at a time,
   // no entropy bonus or clipping; Table V's learning rate for both networks, Table III's
-  // discount. The paper gives no episode count; one update per step makes these slow.
+  // discount, on the observation of SPEC section 4. The paper gives no episode count; one update per step makes these
+  // slow.
   return {{"tuned", {}},
           {"paper",
            {{"episodes", 5000},
@@ -41,11 +41,20 @@ std::vector<PlannerPreset> a2c_presets() {
             {"environments", 1},
             {"n_steps", 1},
             {"entropy_coef", 0.0},
+            {"entropy_final", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}},
-          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping.
-          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}}}};
+            {"keep_best", false},
+            {"observation_planes", true},
+            {"action_features", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): the observation with distances, shaping.
+          {"dynamic",
+           {{"observation_planes", true},
+            {"action_features", false},
+            {"entropy_coef", 0.2},
+            {"entropy_final", 0.2},
+            {"distance_features", true},
+            {"shaping", 1.0}}}};
 }
 
 }  // namespace farlab

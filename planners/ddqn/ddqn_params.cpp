@@ -1,10 +1,12 @@
 #include "planners/ddqn/ddqn_params.h"
 
+#include "planners/network_parameters.h"
+
 namespace farlab {
 
 const ParameterSchema<DdqnParams>& ddqn_parameters() {
   using P = DdqnParams;
-  static const ParameterSchema<DdqnParams> schema{
+  static const ParameterSchema<DdqnParams> schema(with_network_input_parameters<DdqnParams>({
       {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
       {"hidden_layers", "hidden ReLU layers of the Q-network", &P::hidden_layers, 1, 8},
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
@@ -29,18 +31,14 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the network whose greedy episode earned the most", &P::keep_best},
-      {"distance_features", "add flight distances to the waiting PoIs and home to the network input",
-       &P::distance_features},
-      {"fresh_fire", "dynamic field: train each episode on another realisation of the fire", &P::fresh_fire},
-      {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
-       0, 1000},
-  };
+  }));
   return schema;
 }
 
 std::vector<PlannerPreset> ddqn_presets() {
   // paper: Table V; what it does not give: Table III's discount, the squared loss of Eq. 18, no
-  // masking, no clipping, and the final network (no snapshot selection). The paper gives no
+  // masking, no clipping, and the final network (no snapshot selection); Algorithm 2's one-step
+  // target on the observation of SPEC section 4. The paper gives no
   // episode count; at batch 512 every step, 300 already take minutes.
   return {{"tuned", {}},
           {"paper",
@@ -53,9 +51,18 @@ std::vector<PlannerPreset> ddqn_presets() {
             {"huber_delta", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
-            {"keep_best", false}}},
-          // dynamic: for spreading fire (docs/dynamics.md): distances in the input, shaping, 5-step targets.
-          {"dynamic", {{"distance_features", true}, {"shaping", 1.0}, {"n_steps", 5}}}};
+            {"keep_best", false},
+            {"n_steps", 1},
+            {"observation_planes", true},
+            {"action_features", false}}},
+          // dynamic: for spreading fire (docs/dynamics.md): the observation with distances, shaping, 5-step
+          // targets, the discount of 0.99.
+          {"dynamic",
+           {{"observation_planes", true},
+            {"action_features", false},
+            {"gamma", 0.99},
+            {"distance_features", true},
+            {"shaping", 1.0}}}};
 }
 
 }  // namespace farlab

@@ -37,7 +37,7 @@ std::vector<float> input_of(const NetworkInput& input, const Field& f, const Epi
 
 TEST(NetworkInput, StaticWithoutDistancesIsTheObservationOfSpecSection4) {
   const Field f(ascii_field({"B..P", "....", "F..P"}));
-  const NetworkInput input(f, false);
+  const NetworkInput input(f, {});
   ASSERT_EQ(input.size(), observation_size(f));
   const EpisodeState s = start_episode(f);
   std::vector<float> planes(static_cast<std::size_t>(observation_size(f)));
@@ -51,7 +51,7 @@ TEST(NetworkInput, DistancesGoRoundObstaclesAndTheHomeShareIsOfTheBatteryLeft) {
   p.CE = 1.0;
   p.E_base = 0.05;
   const Field f(ascii_field({"B..P", ".O..", "F.P."}, p));
-  const NetworkInput input(f, true);
+  const NetworkInput input(f, {.distances = true});
   const int n = f.cell_count(), planes = observation_size(f);
   ASSERT_EQ(input.size(), planes + n + 2);
   EpisodeState s = start_episode(f);
@@ -69,12 +69,81 @@ TEST(NetworkInput, DistancesGoRoundObstaclesAndTheHomeShareIsOfTheBatteryLeft) {
   EXPECT_EQ(input_of(input, f, s)[planes + f.index({3, 0})], 0.0f);
 }
 
+TEST(NetworkInput, ActionFeaturesSayWhatEachActionDoesForTheNextPoiAndHome) {
+  // From (3, 1), 1 step from PoI 0 at (3, 0) and 4 from home, with 0.5 of a battery of 1, 0.05 a
+  // step, 0.011 more for a visit: N visits PoI 0 and gets a step closer home (3), 0.439 left:
+  // 8.78 - 3 spare. E leaves the field. S to (3, 2): PoI 1 at (2, 2) is 1 away, as from here;
+  // home 5 (round the obstacle), 0.45 left: 4 spare. W to (2, 1): PoI 1 1 away, home 3: 6 spare.
+  Params p;
+  p.CE = 1.0;
+  p.E_base = 0.05;
+  p.alpha = 0.011;
+  const Field f(ascii_field({"B..P", ".O..", "F.P."}, p));
+  const NetworkInput input(f, {.action_features = true});
+  const int planes = observation_size(f);
+  ASSERT_EQ(input.size(), planes + 24);
+  EpisodeState s = start_episode(f);
+  s.cell = f.index({3, 1});
+  s.battery = 0.5;
+  std::vector<float> in = input_of(input, f, s);
+  const std::vector<float> expected{
+      0.25f, 1,    1,    1 / (1 + 5.78f),  // N, into an LR PoI
+      0,     0,    0,    -1,               // E
+      0,     0,    -1,   1.0f / (1 + 4),   // S
+      0,     0,    1,    1.0f / (1 + 6),   // W
+      0,     0,    0,    -1,               // L off the base
+      0,     0.5f, 0.5f, 1.0f / 5};        // none visited, 1 LR of 2 waits, PoI 1 and home 4 away
+  for (int i = 0; i < 24; ++i) EXPECT_NEAR(in[planes + i], expected[i], 1e-5) << i;
+  // With 0.28 left, N spares 4.38 - 3 steps, W 4.6 - 3, and after S home is out of reach.
+  s.battery = 0.28;
+  in = input_of(input, f, s);
+  EXPECT_NEAR(in[planes + 3], 1 / (1 + 1.38f), 1e-5);
+  EXPECT_EQ(in[planes + 11], -1.0f);
+  EXPECT_NEAR(in[planes + 15], 1 / (1 + 1.6f), 1e-5);
+  // PoI 0 visited: the nearest is PoI 1, 2 steps from here and 3 from (3, 0): N gets farther.
+  s.visited.insert(0);
+  s.visited_count = 1;
+  s.unvisited_low = 0;
+  in = input_of(input, f, s);
+  EXPECT_EQ(in[planes + 0], 0.0f);
+  EXPECT_EQ(in[planes + 1], -1.0f);
+  EXPECT_EQ(std::vector<float>(in.begin() + planes + 20, in.begin() + planes + 23),
+            (std::vector<float>{0.5f, 0, 1.0f / 3}));
+  // On the base L may land.
+  s.cell = f.base_index();
+  in = input_of(input, f, s);
+  EXPECT_EQ(in[planes + 19], 1.0f);
+  // Without the planes: the battery fraction, then the same features.
+  const NetworkInput small(f, {.planes = false, .action_features = true});
+  ASSERT_EQ(small.size(), 25);
+  const std::vector<float> compact = input_of(small, f, s);
+  EXPECT_FLOAT_EQ(compact[0], 0.28f);
+  EXPECT_EQ(std::vector<float>(compact.begin() + 1, compact.end()), std::vector<float>(in.begin() + planes, in.end()));
+}
+
+TEST(NetworkInput, ActionFeaturesTreatACellBurningAtTheMomentAsShut) {
+  Params p;
+  p.CE = 1.0;
+  p.E_base = 0.1;
+  const Field f(spreading(ascii_field({"B....P", "......", ".....F"}, p), 2));
+  const NetworkInput input(f, {.action_features = true});
+  const int at = observation_size(f) + 2;  // after the two time scalars
+  ASSERT_EQ(input.size(), at + 24);
+  EpisodeState s = start_episode(f);
+  s.cell = f.index({4, 0});
+  s.battery = 0.9;
+  EXPECT_EQ(input_of(input, f, s)[at + 4], 0.5f);  // tick 0: E visits the PoI at (5, 0), MR 2 from the fire
+  s.tick = 2;                                      // (5, 0) burns: E is shut
+  const std::vector<float> in = input_of(input, f, s);
+  EXPECT_EQ(std::vector<float>(in.begin() + at + 4, in.begin() + at + 8), (std::vector<float>{0, 0, 0, -1}));
+}
+
 TEST(NetworkInput, OnSpreadingFireAddsTheTimeAndDistancesAvoidTheFireOfTheMoment) {
   Params p;
   p.CE = 1.0;
   p.E_base = 0.1;
   const Field f(spreading(ascii_field({"B.....", "......", ".....F"}, p), 2));
-  const NetworkInput plain(f, false), with_distances(f, true);
+  const NetworkInput plain(f, {}), with_distances(f, {.distances = true});
   const int planes = observation_size(f);
   ASSERT_EQ(plain.size(), planes + 2);
   ASSERT_EQ(with_distances.size(), planes + 2 + f.cell_count() + 2);
@@ -144,6 +213,8 @@ std::shared_ptr<const Field> spreading_small_field() {
 std::vector<TrainingRecord> records_of(const std::string& planner, std::shared_ptr<const Field> field, bool fresh,
                                        int episodes) {
   PlannerValues v = testing::values_of(planner);
+  v.set("observation_planes", "true");  // the fire of the moment in the input
+  v.set("action_features", "false");
   v.set("fresh_fire", fresh ? "true" : "false");
   auto p = testing::builtin_registry().make(std::move(field), v, 4);
   p->train({episodes, 0}, {}, {});
