@@ -2,9 +2,12 @@
 
 #include <bit>
 
+#include "sim/grid_distances.h"
+
 namespace farlab {
 
-ActionMask::ActionMask(const Field& field, bool enabled) : enabled_(enabled), bits_(field.cell_count(), 0) {
+ActionMask::ActionMask(const Field& field, bool enabled, bool home_when_done)
+    : enabled_(enabled), home_when_done_(enabled && home_when_done), bits_(field.cell_count(), 0) {
   for (int cell = 0; cell < field.cell_count(); ++cell) {
     for (Action a : kAllActions) {
       bool helps = true;
@@ -22,6 +25,25 @@ ActionMask::ActionMask(const Field& field, bool enabled) : enabled_(enabled), bi
     // callers asking about any state still need an action there: L (a hover).
     if (bits_[cell] == 0) bits_[cell] = static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
   }
+  if (!home_when_done_) return;
+  std::vector<int> home;
+  grid_distances(field.width(), field.height(), field.closed(), field.base_index(), home);
+  homeward_.assign(field.cell_count(), 0);
+  for (int cell = 0; cell < field.cell_count(); ++cell) {
+    if (cell == field.base_index()) homeward_[cell] = static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
+    for (Action a : kAllActions) {
+      const int to = a == Action::Land ? -1 : field.target(cell, a);
+      if (to >= 0 && home[cell] > 0 && home[to] == home[cell] - 1)
+        homeward_[cell] |= static_cast<std::uint8_t>(1u << static_cast<int>(a));
+    }
+  }
+}
+
+std::uint8_t ActionMask::bits(const Field& world, const EpisodeState& state) const {
+  const std::uint8_t allowed = bits(world, state.cell, state.tick);
+  if (!home_when_done_ || state.visited_count + state.lost_count < world.poi_count()) return allowed;
+  const std::uint8_t home = static_cast<std::uint8_t>(allowed & homeward_[state.cell]);
+  return home != 0 ? home : allowed;
 }
 
 int ActionMask::count(int cell) const { return std::popcount(static_cast<unsigned>(bits_[cell])); }

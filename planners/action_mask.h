@@ -12,25 +12,31 @@ namespace farlab {
 // (and safety), and L off the base only hovers. Learners that mask choose among the rest.
 // Every cell keeps at least one action: L on the base, off the base the move back to where the
 // UAV came from, and L in a free cell walled in so that it can never be reached.
+// With `home_when_done`, once no PoI is waiting (each visited or lost) only the moves a step
+// closer to the base, and L on it, are left: after the last rescue no other action can add to the
+// reward (Eq. 10: no visit is left to pay, every step costs r_pow).
 class ActionMask {
  public:
   // `enabled` false allows every action everywhere (the unmasked learner).
-  ActionMask(const Field& field, bool enabled);
+  ActionMask(const Field& field, bool enabled, bool home_when_done = false);
 
   bool allows(int cell, Action a) const { return (bits_[cell] >> static_cast<int>(a)) & 1u; }
   // Bit a set where action a is allowed.
   std::uint8_t bits(int cell) const { return bits_[cell]; }
   // The allowed actions of a state on `world` (the field or another realisation of its fire):
   // on a dynamic field, enabled, also no move into a cell burning at that moment; L when
-  // nothing is left (the UAV walled in by fire hovers).
-  std::uint8_t bits(const Field& world, const EpisodeState& state) const { return bits(world, state.cell, state.tick); }
+  // nothing is left (the UAV walled in by fire hovers); with home_when_done and no PoI waiting,
+  // only the way home among them (all of them where the fire of the moment blocks it).
+  std::uint8_t bits(const Field& world, const EpisodeState& state) const;
   // The same for the UAV on `cell` at fire tick `tick`.
   std::uint8_t bits(const Field& world, int cell, int tick) const;
   int count(int cell) const;
 
  private:
   bool enabled_;
+  bool home_when_done_;
   std::vector<std::uint8_t> bits_;
+  std::vector<std::uint8_t> homeward_;  // per cell: the moves a step closer to the base, L on it
 };
 
 // The allowed action with the largest value (the first on ties): greedy Q or policy.

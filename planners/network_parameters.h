@@ -6,9 +6,9 @@
 
 namespace farlab {
 
-// The parameters of the network input (planners/network_input.h) and of the shaping
-// (planners/shaping_potential.h) that DDQN and A2C share, read by NetworkPlanner, for the end of
-// each learner's schema.
+// The parameters of the network input (planners/network_input.h), of the shaping
+// (planners/shaping_potential.h) and of the mask's way home (planners/action_mask.h) that DDQN and
+// A2C share, read by NetworkPlanner, for the end of each learner's schema.
 template <typename Params>
 std::vector<typename ParameterSchema<Params>::Binding> network_input_parameters() {
   using P = Params;
@@ -22,6 +22,10 @@ std::vector<typename ParameterSchema<Params>::Binding> network_input_parameters(
        "add per action the class of the PoI it visits, the steps it gets closer to the next PoI and home, and "
        "the battery to spare",
        &P::action_features},
+      {"home_when_done",
+       "with mask_actions: once no PoI is waiting (visited or lost), only the moves a step closer to "
+       "the base and L on it",
+       &P::home_when_done},
       {"fresh_fire", "dynamic field: train each episode on another realisation of the fire", &P::fresh_fire},
       {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
        0, 1000},

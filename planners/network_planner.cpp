@@ -23,7 +23,7 @@ NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues
       fresh_fire_(std::get<bool>(values_.value("fresh_fire"))),
       shaping_(std::get<double>(values_.value("shaping"))),
       rng_(seed),
-      mask_(*field_, std::get<bool>(values_.value("mask_actions"))),
+      mask_(*field_, std::get<bool>(values_.value("mask_actions")), std::get<bool>(values_.value("home_when_done"))),
       input_(*field_, {.planes = std::get<bool>(values_.value("observation_planes")),
                        .distances = std::get<bool>(values_.value("distance_features")),
                        .action_features = std::get<bool>(values_.value("action_features"))}),

@@ -21,10 +21,11 @@ struct A2cParams {
   double entropy_final = 0.0;          // the weight at the last episode (linear in between)
   double gradient_clip = 0.5;          // cap on each network's gradient norm; 0: none
   bool mask_actions = true;            // choose only moves that stay in the field off fire and obstacles, L on the base
-  int eval_interval = 10;              // episodes between greedy evaluations for keep_best
-  bool keep_best = true;               // act with the policy whose greedy episode earned the most so far
-  bool distance_features = false;      // add flight distances to the waiting PoIs and home to the input
-  bool observation_planes = false;     // the seven planes of SPEC section 4 in the input (false: the battery only)
+  bool home_when_done = true;  // with mask_actions: once no PoI is waiting, only the way home (planners/action_mask.h)
+  int eval_interval = 10;      // episodes between greedy evaluations for keep_best
+  bool keep_best = true;       // act with the policy whose greedy episode earned the most so far
+  bool distance_features = false;   // add flight distances to the waiting PoIs and home to the input
+  bool observation_planes = false;  // the seven planes of SPEC section 4 in the input (false: the battery only)
   bool action_features = true;  // add per action its PoI class, steps closer to the next PoI and home, battery to spare
   bool fresh_fire = false;      // dynamic field: each training episode on another realisation of the fire
   double shaping = 0;           // weight of the potential-based shaping (planners/shaping_potential.h)

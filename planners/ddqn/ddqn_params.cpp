@@ -51,6 +51,7 @@ std::vector<PlannerPreset> ddqn_presets() {
             {"huber_delta", 0.0},
             {"gradient_clip", 0.0},
             {"mask_actions", false},
+            {"home_when_done", false},
             {"keep_best", false},
             {"n_steps", 1},
             {"observation_planes", true},
@@ -59,6 +60,7 @@ std::vector<PlannerPreset> ddqn_presets() {
           // targets, the discount of 0.99.
           {"dynamic",
            {{"observation_planes", true},
+            {"home_when_done", false},
             {"action_features", false},
             {"gamma", 0.99},
             {"distance_features", true},

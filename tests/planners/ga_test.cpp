@@ -126,6 +126,26 @@ TEST(ActionMask, AllowsOnlyHelpfulActionsAndNeverNone) {
   for (int k = 0; k < 100; ++k) EXPECT_TRUE(mask.allows(1, random_allowed_action(mask, 1, rng)));
 }
 
+// With home_when_done, once every PoI is visited only the moves a step closer to the base (round
+// the obstacle) and L on it are left; while one waits, the usual mask.
+TEST(ActionMask, WhenNoPoiIsWaitingOnlyTheWayHomeIsLeft) {
+  const Field f(testing::ascii_field({"B.O.", "..OP", "...."}));
+  const ActionMask home(f, true, true), usual(f, true);
+  EpisodeState s = start_episode(f);
+  s.cell = f.index({3, 1});
+  EXPECT_EQ(home.bits(f, s), usual.bits(f, s));  // the PoI waits (it is under the UAV, not yet visited)
+  s.visited.insert(0);
+  s.visited_count = 1;
+  EXPECT_EQ(home.bits(f, s), 0b00100);  // S: the way round the obstacle (N leads to a dead end)
+  s.cell = f.index({1, 1});
+  EXPECT_EQ(home.bits(f, s), 0b01001);  // N or W, both one step closer
+  s.cell = f.index({0, 0});
+  EXPECT_EQ(home.bits(f, s), 0b10000);  // on the base: L
+  EXPECT_EQ(usual.bits(f, s), 0b10110);
+  const ActionMask unmasked(f, false, true);
+  EXPECT_EQ(unmasked.bits(f, s), 0b11111);  // the rule is part of the mask
+}
+
 TEST(ParallelFor, RunsEveryIndexOnceOverManyRounds) {
   ParallelFor pool(3);
   EXPECT_EQ(pool.threads(), 3);

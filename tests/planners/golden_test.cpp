@@ -34,30 +34,30 @@ void expect_metrics(const Planner& p, const Golden& g) {
 
 TEST(Golden, Ddqn) {
   const auto p = trained("ddqn", 20);
-  expect_metrics(*p, {1, 1, 0.9142000000000001, 15, 6.434});
+  expect_metrics(*p, {0, 1, 0.99450000000000005, 1, 0});
   ASSERT_EQ(p->records().size(), 20u);
   const TrainingRecord &mid = p->records()[10], &last = p->records()[19];
-  EXPECT_EQ(mid.steps, 15);
-  EXPECT_EQ(mid.reward, 6.434);
+  EXPECT_EQ(mid.steps, 1);
+  EXPECT_EQ(mid.reward, 0);
   EXPECT_EQ(mid.epsilon, 0.0050000000000000044);
-  EXPECT_EQ(mid.extra[0], 0.06737335721651713);  // loss
-  EXPECT_TRUE(std::isnan(mid.extra[1]));         // no greedy evaluation this episode
-  EXPECT_EQ(last.extra[0], 0.011677310576887576);
-  EXPECT_EQ(last.extra[1], -1.0920000000000007);  // the last greedy return; act() keeps the better one of episode 10
+  EXPECT_EQ(mid.extra[0], 0.077369995415210724);  // loss
+  EXPECT_TRUE(std::isnan(mid.extra[1]));          // no greedy evaluation this episode
+  EXPECT_EQ(last.extra[0], 0.035045012145450243);
+  EXPECT_EQ(last.extra[1], -0.58600000000000074);  // the last greedy return; act() keeps the better one of episode 10
 }
 
 TEST(Golden, A2c) {
   const auto p = trained("a2c", 200);
-  expect_metrics(*p, {0.66666666666666663, 1, 0.5413000000000021, 83, 7.5200000000000164});
+  expect_metrics(*p, {1, 1, 0.91420000000000012, 15, 10.433999999999999});
   ASSERT_EQ(p->records().size(), 200u);
   const TrainingRecord &mid = p->records()[100], &last = p->records()[199];
-  EXPECT_EQ(mid.extra[0], -0.20609743893146515);  // actor loss
-  EXPECT_EQ(mid.extra[1], 0.2934679687023163);    // critic loss
-  EXPECT_EQ(mid.extra[2], 1.168700933456421);     // entropy
-  EXPECT_EQ(last.steps, 51);
-  EXPECT_EQ(last.reward, 10.218000000000005);
-  EXPECT_EQ(last.extra[1], 0.5940927863121033);
-  EXPECT_EQ(last.extra[3], 2.920000000000038);
+  EXPECT_EQ(mid.extra[0], 0.10139574110507965);   // actor loss
+  EXPECT_EQ(mid.extra[1], 0.060161467641592026);  // critic loss
+  EXPECT_EQ(mid.extra[2], 1.0944911241531372);    // entropy
+  EXPECT_EQ(last.steps, 35);
+  EXPECT_EQ(last.reward, 10.314000000000004);
+  EXPECT_EQ(last.extra[1], 0.40856853127479553);
+  EXPECT_EQ(last.extra[3], 10.433999999999999);
 }
 
 TEST(Golden, Ga) {
