@@ -94,8 +94,9 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
   const bool fixed_successors = !home.dynamic() && params_.time_bucket == 0;
   int start_row = -1;  // with fixed successors, every episode's first row
   // One allocation for the records instead of a doubling series, each of whose pages the kernel
-  // must fault in afresh (a tenth of the loop's time on forest8); capped for huge budgets.
-  records_.reserve(records_.size() + static_cast<std::size_t>(std::min(episodes, 1 << 20)));
+  // must fault in afresh (a tenth of the loop's time on forest8); capped, since the window trains
+  // with an endless budget and would otherwise ask for a hundred megabytes at every start.
+  records_.reserve(records_.size() + static_cast<std::size_t>(std::min(episodes, 1 << 17)));
   std::optional<Field> fresh;
   for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
     if (budget.seconds > 0 && elapsed() >= budget.seconds) break;

@@ -400,14 +400,17 @@ TEST(TrainingSession, GoingOnWhereAnObstacleMovedCarriesTheQTableOver) {
   EXPECT_EQ(taken.changes[0].episode, taken.last.episode);
   EXPECT_EQ(taken.last.field, edited);
   EXPECT_EQ(session.field(), edited);
-  ASSERT_TRUE(session.with_planner([&](const Planner& p) {
-    EXPECT_EQ(&p.field(), edited.get());
-    EXPECT_EQ(p.values(), registry.planners.at("qlearning").values("paper"));
-    const nlohmann::json carried = p.save();
-    EXPECT_EQ(carried.at("q"), learned.at("q")) << "every state's values as learned";
-    EXPECT_EQ(carried.at("epsilon"), learned.at("epsilon"));
-    ASSERT_TRUE(taken.greedy);
-    EXPECT_EQ(greedy_episode(p), *taken.greedy) << "the flight shown is of the edited field";
+  // Lent once the training thread has parked again after the change: never waited for, so asked until then.
+  ASSERT_TRUE(eventually([&] {
+    return session.with_planner([&](const Planner& p) {
+      EXPECT_EQ(&p.field(), edited.get());
+      EXPECT_EQ(p.values(), registry.planners.at("qlearning").values("paper"));
+      const nlohmann::json carried = p.save();
+      EXPECT_EQ(carried.at("q"), learned.at("q")) << "every state's values as learned";
+      EXPECT_EQ(carried.at("epsilon"), learned.at("epsilon"));
+      ASSERT_TRUE(taken.greedy);
+      EXPECT_EQ(greedy_episode(p), *taken.greedy) << "the flight shown is of the edited field";
+    });
   }));
 
   const int before = taken.last.episode;
@@ -447,9 +450,12 @@ TEST(TrainingSession, GoingOnWhereThePoisChangedStartsAfreshAndSaysWhy) {
   session.continue_on(edited);
   ASSERT_TRUE(taken.until_taken(session, [&] { return !taken.changes.empty(); }));
   EXPECT_EQ(taken.changes[0].carried, "started afresh: the PoIs changed");
-  ASSERT_TRUE(session.with_planner([&](const Planner& p) {
-    EXPECT_EQ(&p.field(), edited.get());
-    EXPECT_TRUE(p.save().at("q").empty());
+  // Lent once the training thread has parked again after the change: never waited for, so asked until then.
+  ASSERT_TRUE(eventually([&] {
+    return session.with_planner([&](const Planner& p) {
+      EXPECT_EQ(&p.field(), edited.get());
+      EXPECT_TRUE(p.save().at("q").empty());
+    });
   }));
   session.resume();
   ASSERT_TRUE(taken.until_taken(session, [&] { return taken.last.episode >= taken.changes[0].episode + 5; }));
