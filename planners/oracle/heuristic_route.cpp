@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "planners/route_moves.h"
 #include "planners/route_perturbation.h"
 
 namespace farlab {
@@ -80,12 +81,7 @@ class LocalSearch {
               const int a = reversed ? last : first, b = reversed ? first : last;
               const int before = rest(at - 1), after = rest(at);
               if (dist(before, a) + dist(b, after) - dist(before, after) - gain >= 0) continue;
-              std::vector<int> trial = order;
-              trial.erase(trial.begin() + i, trial.begin() + i + len);
-              if (reversed)
-                trial.insert(trial.begin() + at, order.rend() - i - len, order.rend() - i);
-              else
-                trial.insert(trial.begin() + at, order.begin() + i, order.begin() + i + len);
+              std::vector<int> trial = segment_moved(order, i, len, at, reversed);
               if (priority_ && !respects_priority(p_, trial)) continue;
               order = std::move(trial);
               improved = true;

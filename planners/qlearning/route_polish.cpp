@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "planners/route_flight.h"
+#include "planners/route_moves.h"
 #include "planners/route_perturbation.h"
 
 namespace farlab {
@@ -125,12 +126,7 @@ class OrderSearch {
         for (int at = 0; at <= n - len; ++at)
           for (bool reversed : {false, true}) {
             if (at == i && !reversed) continue;
-            trial = order;
-            trial.erase(trial.begin() + i, trial.begin() + i + len);
-            if (reversed)
-              trial.insert(trial.begin() + at, order.rend() - i - len, order.rend() - i);
-            else
-              trial.insert(trial.begin() + at, order.begin() + i, order.begin() + i + len);
+            trial = segment_moved(order, i, len, at, reversed);
             if (better(trial)) return true;
           }
     return false;
