@@ -42,6 +42,9 @@ find_package(CLI11 REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(absl REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+# SLEEF's deterministic elementary functions (sim/portable_math.h).
+pkg_check_modules(FARLAB_SLEEF REQUIRED IMPORTED_TARGET sleef)
 include(cmake/imgui_backends.cmake)
 
 add_subdirectory(sim)

@@ -10,7 +10,7 @@ packages=(
   clang libclang-rt-dev
   # libraries
   libfmt-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libeigen3-dev libabsl-dev
+  libeigen3-dev libabsl-dev libsleef-dev
   # window and rendering
   libimgui-dev libstb-dev libglfw3-dev libosmesa6-dev libgl-dev
   # figure text (DejaVu Sans, read by render/fonts.cpp)

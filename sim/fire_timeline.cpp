@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "sim/fire_random.h"
+#include "sim/portable_math.h"
 
 namespace farlab {
 
@@ -13,7 +14,7 @@ double spread_probability(const Dynamics& d, int dx, int dy) {
   const double cos_theta = (dx * wx + dy * wy) / (std::sqrt(static_cast<double>(dx * dx + dy * dy)) *
                                                   std::sqrt(static_cast<double>(wx * wx + wy * wy)));
   // Alexandridis et al. (2008): f_w = exp(V (c1 + c2 (cos theta - 1))), c1 = 0.045, c2 = 0.131.
-  return std::min(1.0, d.p_burn * std::exp(d.wind_speed * (0.045 + 0.131 * (cos_theta - 1))));
+  return std::min(1.0, d.p_burn * portable::exp(d.wind_speed * (0.045 + 0.131 * (cos_theta - 1))));
 }
 
 double fire_tick_bound(const Scenario& s) {

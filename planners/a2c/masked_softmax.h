@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planners/action_mask.h"
+#include "sim/portable_math.h"
 
 namespace farlab {
 
@@ -21,12 +22,12 @@ struct MaskedSoftmax {
       if ((allowed >> a) & 1u) top = std::max(top, logits[a]);
     float sum = 0;
     for (int a = 0; a < kActionCount; ++a)
-      if ((allowed >> a) & 1u) sum += std::exp(logits[a] - top);
-    const float log_sum = std::log(sum);
+      if ((allowed >> a) & 1u) sum += portable::exp(logits[a] - top);
+    const float log_sum = portable::log(sum);
     for (int a = 0; a < kActionCount; ++a) {
       if ((allowed >> a) & 1u) {
         log_probability[a] = logits[a] - top - log_sum;
-        probability[a] = std::exp(log_probability[a]);
+        probability[a] = portable::exp(log_probability[a]);
         entropy -= probability[a] * log_probability[a];
       } else {
         log_probability[a] = -std::numeric_limits<float>::infinity();

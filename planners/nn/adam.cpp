@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/portable_math.h"
+
 namespace farlab::nn {
 
 Adam::Adam(Eigen::Index parameter_count, AdamSettings settings)
@@ -14,8 +16,8 @@ void Adam::step(Vector& parameters, const Vector& gradient) {
   ++steps_;
   const float b1 = settings_.beta1, b2 = settings_.beta2, lr = settings_.learning_rate, eps = settings_.epsilon;
   // The bias corrections in double: beta^t underflows float precision long before it matters.
-  const auto c1 = static_cast<float>(1.0 - std::pow(static_cast<double>(b1), static_cast<double>(steps_)));
-  const auto c2 = static_cast<float>(1.0 - std::pow(static_cast<double>(b2), static_cast<double>(steps_)));
+  const auto c1 = static_cast<float>(1.0 - portable::pow(static_cast<double>(b1), static_cast<double>(steps_)));
+  const auto c2 = static_cast<float>(1.0 - portable::pow(static_cast<double>(b2), static_cast<double>(steps_)));
   // The moments of a weight whose gradient has become 0 (a dead ReLU) decay geometrically into
   // subnormal floats, which are a hundred times slower to compute with; below kTiny they move a
   // weight by less than 1e-22 * lr, so they are flushed to 0.

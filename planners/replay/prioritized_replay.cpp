@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/portable_math.h"
+
 namespace farlab {
 
 PrioritizedReplay::PrioritizedReplay(int capacity, double alpha, double priority_epsilon)
@@ -24,7 +26,7 @@ int PrioritizedReplay::add() {
 void PrioritizedReplay::update(int slot, double td_error) {
   // A diverged network's error (inf, NaN) keeps the slot at the largest priority instead.
   const double p =
-      std::isfinite(td_error) ? std::pow(std::abs(td_error) + priority_epsilon_, alpha_) : max_priority_;  // Eq. 16
+      std::isfinite(td_error) ? portable::pow(std::abs(td_error) + priority_epsilon_, alpha_) : max_priority_;  // Eq. 16
   if (!std::isfinite(p)) return;
   tree_.set(slot, p);
   max_priority_ = std::max(max_priority_, p);
@@ -32,7 +34,7 @@ void PrioritizedReplay::update(int slot, double td_error) {
 
 double PrioritizedReplay::weight(int slot, double beta) const {
   // w_i / max_j w_j = (N Pb(i))^-beta / (N Pb_min)^-beta = (p_min / p_i)^beta.
-  return std::pow(tree_.min() / tree_.get(slot), beta);
+  return portable::pow(tree_.min() / tree_.get(slot), beta);
 }
 
 void PrioritizedReplay::sample(double beta, Rng& rng, std::span<int> slots, std::span<float> weights) const {
