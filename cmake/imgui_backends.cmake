@@ -30,6 +30,14 @@ endforeach()
 
 add_library(imgui INTERFACE)
 target_link_libraries(imgui INTERFACE PkgConfig::FARLAB_IMGUI)
+# imgui_internal.h's ImRsqrt is rsqrtss with SSE, an approximation whose bits differ between Intel
+# and AMD processors; without SSE it is 1 / sqrtf, exactly rounded. The macro changes that inline
+# function alone (and drops an #include <immintrin.h>): no type, no layout, so code built with it
+# links safely against libimgui.a. No farlab source includes imgui_internal.h today; this keeps
+# any that will exact. Debian compiled libimgui.a with SSE, and its own strokes and convex fills
+# keep rsqrtss (AddPolyline, AddConvexPolyFilled, and every Add* and Path* drawn through them):
+# farlab's pictures draw their lines, outlines and discs with render/portable_shapes.h instead.
+target_compile_definitions(imgui INTERFACE IMGUI_DISABLE_SSE)
 target_include_directories(imgui SYSTEM INTERFACE ${FARLAB_IMGUI_BACKEND_HEADERS_DIR})
 
 # The OpenGL3 backend with IMGUI_IMPL_OPENGL_LOADER_CUSTOM: gl_prototypes.h is force-included

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
 
 namespace farlab::render {
@@ -175,7 +176,7 @@ void draw_chart_axes(ImDrawList* dl, const PlotArea& a, ImVec2 min, const ChartT
                      ImVec2(min.x + 0.5f * line_height(fonts, TextRole::Label), 0.5f * (a.min.y + a.max.y)), ink,
                      text.y_label);
   // The frame: left and bottom axes drawn dark, top and right light.
-  dl->AddRect(a.min, ImVec2(a.max.x + line, a.max.y + line), im(palette::kGrid), 0, 0, line);
+  add_rect(dl, a.min, ImVec2(a.max.x + line, a.max.y + line), im(palette::kGrid), 0, line);
   dl->AddRectFilled(ImVec2(a.min.x - line, a.min.y), ImVec2(a.min.x, a.max.y + line), frame);
   dl->AddRectFilled(ImVec2(a.min.x - line, a.max.y), ImVec2(a.max.x + line, a.max.y + line), frame);
 }

@@ -9,6 +9,7 @@
 
 #include "render/legend.h"
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
 
 namespace farlab::render {
@@ -71,7 +72,7 @@ void draw_series(ImDrawList* dl, const PlotArea& a, const std::vector<double>& x
   const auto flush = [&] {
     for (std::size_t start = 0; start + 1 < points.size(); start += kPiece - 1) {
       const std::size_t count = std::min(kPiece, points.size() - start);
-      dl->AddPolyline(points.data() + start, static_cast<int>(count), color, 0, thickness);
+      add_polyline(dl, std::span<const ImVec2>(points.data() + start, count), color, false, thickness);
     }
     points.clear();
   };

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "render/marks.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
 #include "sim/world.h"
 
@@ -90,8 +91,8 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
     case LegendSymbol::Rescued: {
       // A neutral disc: the ring and the number say "rescued at this step", whatever the class.
       const ImVec2 c(min.x + 0.5f * s, min.y + 0.5f * s);
-      dl->AddCircle(c, 0.41f * s, im(palette::kRescuedRing), 32, std::max(1.5f, 0.065f * s));
-      dl->AddCircleFilled(c, 0.30f * s, im(palette::kMutedInk), 32);
+      add_circle(dl, c, 0.41f * s, im(palette::kRescuedRing), 32, std::max(1.5f, 0.065f * s));
+      add_circle_filled(dl, c, 0.30f * s, im(palette::kMutedInk), 32);
       Fonts small = fonts;
       small.size[static_cast<int>(TextRole::Strong)] = 0.36f * s;
       draw_text(dl, small, TextRole::Strong, c, im(0xFFFFFF), "n", Align::Centre, Align::Centre);
@@ -102,7 +103,7 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
       const int pieces = 12;
       for (int i = 0; i < pieces; ++i) {
         const float x0 = min.x + w * i / pieces, x1 = min.x + w * (i + 1) / pieces;
-        dl->AddLine(ImVec2(x0, mid.y), ImVec2(x1 + 0.5f, mid.y), im(path_color((i + 0.5f) / pieces)), t);
+        add_line(dl, ImVec2(x0, mid.y), ImVec2(x1 + 0.5f, mid.y), im(path_color((i + 0.5f) / pieces)), t);
       }
       draw_arrowhead(dl, ImVec2(min.x + 0.62f * w, mid.y), ImVec2(1, 0), 0.42f * s, 0.38f * s, im(path_color(0.6f)));
       break;
@@ -111,29 +112,29 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
     case LegendSymbol::Uav: draw_uav(dl, min, s); break;
     case LegendSymbol::GreedyArrow: {
       const ImU32 c = im(palette::kArrow);
-      dl->AddLine(ImVec2(min.x + 0.1f * s, mid.y), ImVec2(min.x + 0.6f * s, mid.y), c, std::max(1.5f, 0.08f * s));
+      add_line(dl, ImVec2(min.x + 0.1f * s, mid.y), ImVec2(min.x + 0.6f * s, mid.y), c, std::max(1.5f, 0.08f * s));
       draw_arrowhead(dl, ImVec2(min.x + 0.92f * s, mid.y), ImVec2(1, 0), 0.38f * s, 0.4f * s, c);
       break;
     }
     case LegendSymbol::ValueHeat:
       dl->AddRectFilledMultiColor(min, ImVec2(min.x + w, min.y + s), im(palette::kValueLow), im(palette::kValueHigh),
                                   im(palette::kValueHigh), im(palette::kValueLow));
-      dl->AddRect(min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
+      add_rect(dl, min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
       break;
     case LegendSymbol::LostPoi: draw_lost_poi(dl, min, s); break;
     case LegendSymbol::ArrivalHeat:
       dl->AddRectFilledMultiColor(min, ImVec2(min.x + w, min.y + s), im(palette::kArrivalSoon),
                                   im(palette::kArrivalLate), im(palette::kArrivalLate), im(palette::kArrivalSoon));
-      dl->AddRect(min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
+      add_rect(dl, min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
       break;
     case LegendSymbol::Bar:
       dl->AddRectFilled(ImVec2(min.x, min.y + 0.1f * s), ImVec2(min.x + s, min.y + 0.9f * s), im(item.color));
       break;
     case LegendSymbol::Line:
-      dl->AddLine(ImVec2(min.x, mid.y), ImVec2(min.x + w, mid.y), im(item.color), std::max(2.0f, 0.16f * s));
+      add_line(dl, ImVec2(min.x, mid.y), ImVec2(min.x + w, mid.y), im(item.color), std::max(2.0f, 0.16f * s));
       break;
     case LegendSymbol::FaintLine:
-      dl->AddLine(ImVec2(min.x, mid.y), ImVec2(min.x + w, mid.y), im(item.color, 90), std::max(1.0f, 0.07f * s));
+      add_line(dl, ImVec2(min.x, mid.y), ImVec2(min.x + w, mid.y), im(item.color, 90), std::max(1.0f, 0.07f * s));
       break;
   }
 }
@@ -200,8 +201,8 @@ void draw_legend(ImDrawList* dl, ImVec2 min, float max_width, std::span<const Le
   if (items.empty()) return;
   const LegendMetrics m = metrics_of(fonts);
   const ImVec2 size = legend_size(items, max_width, fonts);
-  dl->AddRect(ImVec2(min.x + 0.5f, min.y + 0.5f), ImVec2(min.x + size.x - 0.5f, min.y + size.y - 0.5f),
-              im(palette::kLegendBox), 0, 0, 1.0f);
+  add_rect(dl, ImVec2(min.x + 0.5f, min.y + 0.5f), ImVec2(min.x + size.x - 0.5f, min.y + size.y - 0.5f),
+           im(palette::kLegendBox), 0, 1.0f);
   float y = min.y + m.pad;
   for (const auto& row : rows_of(items, max_width, m, fonts)) {
     float x = min.x + m.pad;

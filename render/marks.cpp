@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
+#include "sim/portable_math.h"
 
 namespace farlab::render {
 
@@ -15,13 +17,13 @@ namespace {
 ImVec2 point(ImVec2 min, float size, float fx, float fy) { return {min.x + fx * size, min.y + fy * size}; }
 
 // A teardrop: a circle of radius r at (cx, cy) (fractions of the square) drawn up to a tip
-// at height tip_y. Points run clockwise on screen, as ImGui's anti-aliased fill wants.
+// at height tip_y.
 void add_teardrop(ImDrawList* dl, ImVec2 min, float size, float cx, float cy, float r, float tip_y, ImU32 color) {
   const float d = cy - tip_y;
-  const float a = std::asin(r / d);  // tangent points from the tip
-  dl->PathLineTo(point(min, size, cx, tip_y));
-  dl->PathArcTo(point(min, size, cx, cy), r * size, -a, std::numbers::pi_v<float> + a, 24);
-  dl->PathFillConvex(color);
+  const float a = portable::asin(r / d);  // tangent points from the tip
+  std::vector<ImVec2> outline = {point(min, size, cx, tip_y)};
+  append_arc(outline, point(min, size, cx, cy), r * size, -a, std::numbers::pi_v<float> + a, 24);
+  add_convex_filled(dl, outline, color);
 }
 
 }  // namespace
@@ -41,7 +43,7 @@ void draw_base(ImDrawList* dl, ImVec2 min, float size) {
   dl->AddRectFilled(min, point(min, size, 1, 1), im(palette::kBase));
   const ImU32 ink = im(palette::kBaseMark);
   // A helipad: a ring and an H, drawn as shapes so no font is needed.
-  dl->AddCircle(point(min, size, 0.5f, 0.5f), 0.36f * size, ink, 48, std::max(1.5f, 0.055f * size));
+  add_circle(dl, point(min, size, 0.5f, 0.5f), 0.36f * size, ink, 48, std::max(1.5f, 0.055f * size));
   dl->AddRectFilled(point(min, size, 0.36f, 0.32f), point(min, size, 0.43f, 0.68f), ink);
   dl->AddRectFilled(point(min, size, 0.57f, 0.32f), point(min, size, 0.64f, 0.68f), ink);
   dl->AddRectFilled(point(min, size, 0.43f, 0.465f), point(min, size, 0.57f, 0.535f), ink);
@@ -54,8 +56,8 @@ void draw_no_fly(ImDrawList* dl, ImVec2 min, float size) {
   const float t = std::max(1.0f, 0.05f * size);
   for (int k = 1; k < 8; ++k) {
     const float s = 0.25f * k;
-    dl->AddLine(point(min, size, std::max(0.0f, s - 1), std::min(1.0f, s)),
-                point(min, size, std::min(1.0f, s), std::max(0.0f, s - 1)), hatch, t);
+    add_line(dl, point(min, size, std::max(0.0f, s - 1), std::min(1.0f, s)),
+             point(min, size, std::min(1.0f, s), std::max(0.0f, s - 1)), hatch, t);
   }
 }
 
@@ -63,10 +65,10 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
               const Fonts& fonts) {
   const ImVec2 c = point(min, size, 0.5f, 0.5f);
   const Rgb color = risk_color(risk);
-  if (rescued) dl->AddCircle(c, 0.405f * size, im(palette::kRescuedRing), 48, std::max(1.5f, 0.05f * size));
-  dl->AddCircleFilled(c, 0.30f * size, im(color), 48);
+  if (rescued) add_circle(dl, c, 0.405f * size, im(palette::kRescuedRing), 48, std::max(1.5f, 0.05f * size));
+  add_circle_filled(dl, c, 0.30f * size, im(color), 48);
   // A darker rim keeps the disc's edge crisp in print against any neighbour.
-  dl->AddCircle(c, 0.30f * size, im(mix(color, 0x000000, 0.35f)), 48, std::max(1.0f, 0.025f * size));
+  add_circle(dl, c, 0.30f * size, im(mix(color, 0x000000, 0.35f)), 48, std::max(1.0f, 0.025f * size));
   if (!rescued) return;
   const ImU32 white = im(0xFFFFFF);
   // The number fits the disc: shrink the strong font for long labels or small cells, and drop
@@ -83,7 +85,7 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
   if (label.empty() || px < kSmallestLabelPx) {
     const std::array<ImVec2, 3> check = {point(min, size, 0.37f, 0.51f), point(min, size, 0.46f, 0.60f),
                                          point(min, size, 0.64f, 0.40f)};
-    dl->AddPolyline(check.data(), 3, white, 0, std::max(1.5f, 0.07f * size));
+    add_polyline(dl, check, white, false, std::max(1.5f, 0.07f * size));
     return;
   }
   fit.size[static_cast<int>(TextRole::Strong)] = px;
@@ -92,12 +94,12 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
 
 void draw_lost_poi(ImDrawList* dl, ImVec2 min, float size) {
   const ImVec2 c = point(min, size, 0.5f, 0.5f);
-  dl->AddCircleFilled(c, 0.30f * size, im(palette::kLostPoi), 48);
-  dl->AddCircle(c, 0.30f * size, im(0xFFFFFF), 48, std::max(1.0f, 0.03f * size));
+  add_circle_filled(dl, c, 0.30f * size, im(palette::kLostPoi), 48);
+  add_circle(dl, c, 0.30f * size, im(0xFFFFFF), 48, std::max(1.0f, 0.03f * size));
   const ImU32 ash = im(0xD8D0C8);
   const float t = std::max(1.5f, 0.06f * size);
-  dl->AddLine(point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), ash, t);
-  dl->AddLine(point(min, size, 0.62f, 0.38f), point(min, size, 0.38f, 0.62f), ash, t);
+  add_line(dl, point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), ash, t);
+  add_line(dl, point(min, size, 0.62f, 0.38f), point(min, size, 0.38f, 0.62f), ash, t);
 }
 
 void draw_uav(ImDrawList* dl, ImVec2 min, float size) {
@@ -105,13 +107,13 @@ void draw_uav(ImDrawList* dl, ImVec2 min, float size) {
   const float arm = std::max(1.5f, 0.07f * size);
   const std::array<ImVec2, 4> rotors = {point(min, size, 0.22f, 0.22f), point(min, size, 0.78f, 0.22f),
                                         point(min, size, 0.78f, 0.78f), point(min, size, 0.22f, 0.78f)};
-  dl->AddLine(rotors[0], rotors[2], body, arm);
-  dl->AddLine(rotors[1], rotors[3], body, arm);
+  add_line(dl, rotors[0], rotors[2], body, arm);
+  add_line(dl, rotors[1], rotors[3], body, arm);
   for (const ImVec2& r : rotors) {
-    dl->AddCircleFilled(r, 0.16f * size, im(palette::kUavRotor, 230), 32);
-    dl->AddCircle(r, 0.16f * size, body, 32, std::max(1.0f, 0.035f * size));
+    add_circle_filled(dl, r, 0.16f * size, im(palette::kUavRotor, 230), 32);
+    add_circle(dl, r, 0.16f * size, body, 32, std::max(1.0f, 0.035f * size));
   }
-  dl->AddRectFilled(point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), body, 0.05f * size);
+  add_rounded_rect_filled(dl, point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), body, 0.05f * size);
 }
 
 void draw_collision(ImDrawList* dl, ImVec2 centre, float size) {
@@ -119,18 +121,17 @@ void draw_collision(ImDrawList* dl, ImVec2 centre, float size) {
   const float t = std::max(2.0f, 0.075f * size);
   for (const auto& [color, thickness] :
        {std::pair{im(0xFFFFFF), t + std::max(2.0f, 0.05f * size)}, std::pair{im(palette::kCollision), t}}) {
-    dl->AddLine(ImVec2(centre.x - h, centre.y - h), ImVec2(centre.x + h, centre.y + h), color, thickness);
-    dl->AddLine(ImVec2(centre.x - h, centre.y + h), ImVec2(centre.x + h, centre.y - h), color, thickness);
+    add_line(dl, ImVec2(centre.x - h, centre.y - h), ImVec2(centre.x + h, centre.y + h), color, thickness);
+    add_line(dl, ImVec2(centre.x - h, centre.y + h), ImVec2(centre.x + h, centre.y - h), color, thickness);
   }
 }
 
 void draw_arrowhead(ImDrawList* dl, ImVec2 tip, ImVec2 d, float length, float width, ImU32 color) {
   const ImVec2 back(tip.x - d.x * length, tip.y - d.y * length);
   const ImVec2 side(-d.y * 0.5f * width, d.x * 0.5f * width);
-  // Clockwise on screen for the anti-aliased fill: tip, then the side to the right of travel.
-  const ImVec2 right(back.x + side.x, back.y + side.y), left(back.x - side.x, back.y - side.y);
-  const ImVec2 pts[3] = {tip, right, left};
-  dl->AddConvexPolyFilled(pts, 3, color);
+  const std::array<ImVec2, 3> corners = {tip, ImVec2(back.x + side.x, back.y + side.y),
+                                         ImVec2(back.x - side.x, back.y - side.y)};
+  add_convex_filled(dl, corners, color);
 }
 
 }  // namespace farlab::render

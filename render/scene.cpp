@@ -6,6 +6,7 @@
 
 #include "render/marks.h"
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
 #include "sim/world.h"
 
@@ -83,13 +84,13 @@ void draw_greedy_arrows(ImDrawList* dl, const FieldView& v, const Field& field, 
     const ImVec2 centre = v.centre(c);
     const int a = static_cast<int>(*overlay.greedy[i]);
     if (*overlay.greedy[i] == Action::Land) {
-      dl->AddCircle(centre, 0.16f * v.cell, color, 24, t);
-      dl->AddCircleFilled(centre, 0.06f * v.cell, color, 12);
+      add_circle(dl, centre, 0.16f * v.cell, color, 24, t);
+      add_circle_filled(dl, centre, 0.06f * v.cell, color, 12);
       continue;
     }
     const ImVec2 d(static_cast<float>(kActionDx[a]), static_cast<float>(kActionDy[a]));
     const ImVec2 tail = centre - d * (0.28f * v.cell), tip = centre + d * (0.30f * v.cell);
-    dl->AddLine(tail, centre + d * (0.12f * v.cell), color, t);
+    add_line(dl, tail, centre + d * (0.12f * v.cell), color, t);
     draw_arrowhead(dl, tip, d, 0.2f * v.cell, 0.22f * v.cell, color);
   }
 }
@@ -142,8 +143,8 @@ void draw_path(ImDrawList* dl, const FieldView& v, const Scene& scene) {
   for (std::size_t k = 0; k < moves.size(); ++k) {
     const ImU32 c = color(moves[k].step);
     for (std::size_t p = first_corner[k]; p < first_corner[k + 1]; ++p) {
-      dl->AddLine(corners[p], corners[p + 1], c, thickness);
-      dl->AddCircleFilled(corners[p + 1], 0.5f * thickness, c, 12);  // a round joint
+      add_line(dl, corners[p], corners[p + 1], c, thickness);
+      add_circle_filled(dl, corners[p + 1], 0.5f * thickness, c, 12);  // a round joint
     }
   }
   // Arrowheads on top of the lines, at the border between the two cells of each move.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
 
 namespace farlab::render {
@@ -69,7 +70,7 @@ void draw_status(ImDrawList* dl, ImVec2 min, ImVec2 max, float y, const Playback
   const float inset = std::max(2.0f, std::round(0.14f * px));
   dl->AddRectFilled(ImVec2(body_min.x + inset, body_min.y + inset),
                     ImVec2(body_min.x + inset + (w - 2 * inset) * charge, body_max.y - inset), im(fill));
-  dl->AddRect(body_min, body_max, im(palette::kInk), 0.15f * px, 0, std::max(1.5f, 0.09f * px));
+  add_rect(dl, body_min, body_max, im(palette::kInk), 0.15f * px, std::max(1.5f, 0.09f * px));
   dl->AddRectFilled(ImVec2(body_max.x, mid - 0.25f * h), ImVec2(body_max.x + nub, mid + 0.25f * h), im(palette::kInk));
   draw_text(dl, fonts, TextRole::Label, ImVec2(body_min.x - 0.5f * px, mid), im(palette::kInk),
             fmt::format("Battery {:.0f}%", 100 * charge), Align::End, Align::Centre);

@@ -11,6 +11,7 @@
 #include "render/curves_figure.h"
 #include "render/legend.h"
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/scene_figure.h"
 
 namespace farlab::app {
@@ -148,9 +149,9 @@ void Lab::draw_field_view() {
   for (const FieldIssue& issue : document_.editor().issues()) {
     for (const Cell c : issue.cells) {
       const ImVec2 a = view.corner(c);
-      dl->AddRect(ImVec2(a.x + thick / 2, a.y + thick / 2),
-                  ImVec2(a.x + view.cell - thick / 2, a.y + view.cell - thick / 2), IM_COL32(255, 0, 200, 255), 0, 0,
-                  thick);
+      render::add_rect(dl, ImVec2(a.x + thick / 2, a.y + thick / 2),
+                       ImVec2(a.x + view.cell - thick / 2, a.y + view.cell - thick / 2), IM_COL32(255, 0, 200, 255), 0,
+                       thick);
     }
   }
 
@@ -195,7 +196,7 @@ void Lab::draw_field_view() {
 
   if (hovered && on_field) {
     const ImVec2 a = view.corner(cell);
-    dl->AddRect(a, ImVec2(a.x + view.cell, a.y + view.cell), IM_COL32(0, 120, 255, 255), 0, 0, 2);
+    render::add_rect(dl, a, ImVec2(a.x + view.cell, a.y + view.cell), IM_COL32(0, 120, 255, 255), 0, 2);
     ImGui::BeginTooltip();
     const CellContent content = content_at(document_.scenario(), cell);
     ImGui::Text("cell (%d, %d): %s", cell.x, cell.y, content_name(content));
