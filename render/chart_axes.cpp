@@ -16,7 +16,7 @@ namespace {
 
 double nice_step(double span, int count) {
   const double raw = span / std::max(1, count);
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  const double power = decade(raw);
   const double f = raw / power;
   return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * power;
 }
@@ -99,6 +99,18 @@ std::string tick_label(double value, double step) {
   std::string s = fmt::format("{:.{}f}", value, decimals);
   if (s.front() == '-') s = "\u2212" + s.substr(1);  // a true minus sign
   return s;
+}
+
+double decade(double x) {
+  if (!(x >= 1e-300) || !std::isfinite(x)) return 1;
+  // 10^k is exact up to 1e22, and 1 / 10^k the double nearest 10^-k, as pow(10, -k) gives it.
+  double p = 1;
+  if (x >= 1) {
+    while (p * 10 <= x) p *= 10;
+    return p;
+  }
+  while (1 / p > x) p *= 10;
+  return 1 / p;
 }
 
 ImVec2 PlotArea::map(double xv, double yv) const { return {x_pixel(xv), y_pixel(yv)}; }

@@ -25,6 +25,10 @@ AxisRange data_range(double lo, double hi, int count, bool from_zero = false);
 AxisRange exact_range(double lo, double hi, int count);
 // A tick value as text, with as many decimals as the step needs ("0.25", "1500", "1.5e+06").
 std::string tick_label(double value, double step);
+// The largest power of ten at most x (1 unless 1e-300 <= x < inf), by comparisons alone: glibc's
+// log10 and pow go through a logarithm whose last bit differs between FMA and SSE2 processors,
+// which at a power of ten's edge picks the decade below on one machine and not on another.
+double decade(double x);
 
 // The text around a chart.
 struct ChartText {

@@ -104,7 +104,7 @@ void draw_series(ImDrawList* dl, const PlotArea& a, const std::vector<double>& x
 int smoothing_window(std::size_t episodes) {
   // 1% of the episodes, rounded down to 1, 2 or 5 times a power of ten; at least 5 from 50 episodes on.
   const double target = std::max(1.0, 0.01 * static_cast<double>(episodes));
-  const double power = std::pow(10.0, std::floor(std::log10(target)));
+  const double power = decade(target);
   const double f = target / power;
   int w = static_cast<int>(std::lround((f >= 5 ? 5 : f >= 2 ? 2 : 1) * power));
   if (episodes >= 50) w = std::max(w, 5);

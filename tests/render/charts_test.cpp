@@ -226,5 +226,28 @@ TEST(ChartAxes, RoundTicksCoverTheData) {
   EXPECT_GT(one.hi, 5);
 }
 
+TEST(ChartAxes, DecadeIsThePowerOfTenAtOrBelow) {
+  for (int k = -20; k <= 20; ++k) {
+    const double p = std::pow(10.0, k);  // a power of ten is where pow agrees on every processor
+    EXPECT_EQ(decade(p), p) << k;
+    EXPECT_EQ(decade(2.5 * p), p) << k;
+    EXPECT_EQ(decade(std::nextafter(p, 0.0)), std::pow(10.0, k - 1)) << k;
+  }
+  EXPECT_EQ(decade(0.2), 0.1);
+  EXPECT_EQ(decade(999), 100);
+  EXPECT_EQ(decade(0.0), 1);
+  EXPECT_EQ(decade(INFINITY), 1);
+}
+
+TEST(CurvesFigure, SmoothingWindowIsOnePercentRoundedDown) {
+  EXPECT_EQ(smoothing_window(10), 1);
+  EXPECT_EQ(smoothing_window(50), 5);
+  EXPECT_EQ(smoothing_window(999), 5);
+  EXPECT_EQ(smoothing_window(1000), 10);
+  EXPECT_EQ(smoothing_window(3000), 20);
+  EXPECT_EQ(smoothing_window(100000), 1000);
+  EXPECT_EQ(smoothing_window(700000), 5000);
+}
+
 }  // namespace
 }  // namespace farlab
