@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +16,23 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so
 #endif
 
 namespace farlab::render {
+
+namespace {
+
+// OSMesa here is llvmpipe, which compiles its shaders for the processor it runs on: with AVX2 it
+// fuses multiplies and adds (FMA) that a processor without rounds twice, and about one
+// anti-aliased edge pixel in ten thousand comes out a level apart (Mesa 22.3: AVX2 and AVX-512
+// draw alike, SSE4.1 and SSSE3 alike, SSE2 differently again). Held to SSE4.1 (x86-64-v2, every
+// x86-64 processor made since about 2011), llvmpipe compiles the same instructions on all of
+// them, at no cost we could measure; the vector width alone (LP_NATIVE_VECTOR_WIDTH) changes no
+// pixel. A value the user set wins. Mesa reads it once, at the process's first context.
+void hold_llvmpipe_to_sse41() {
+#if defined(__x86_64__)
+  setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 0);
+#endif
+}
+
+}  // namespace
 
 struct OffscreenTarget::Impl {
   OSMesaContext context = nullptr;
@@ -50,6 +68,7 @@ std::unique_ptr<OffscreenTarget> OffscreenTarget::create(int width, int height) 
                             OSMESA_CONTEXT_MINOR_VERSION,
                             3,
                             0};
+  hold_llvmpipe_to_sse41();
   impl->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!impl->context) throw std::runtime_error("OSMesa cannot create an OpenGL 3.3 core context");
   impl->buffer.resize(static_cast<std::size_t>(width) * height * 4);
