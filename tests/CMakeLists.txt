@@ -49,6 +49,10 @@ target_link_libraries(render_tests PRIVATE render render_offscreen planners GTes
 target_compile_definitions(render_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>")
 add_dependencies(render_tests farlab-headless)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+# The golden pictures under gdb: they never call libimgui.a's rsqrtss strokes and convex fills.
+add_test(NAME Render.ImGuiStrokesUnused COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/render/imgui_strokes_unused.sh
+                                                $<TARGET_FILE:render_tests> --gtest_filter=RenderGolden.*)
+set_tests_properties(Render.ImGuiStrokesUnused PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 add_executable(render_bench render/render_bench.cpp)
 farlab_defaults(render_bench)

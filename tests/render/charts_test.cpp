@@ -239,7 +239,7 @@ TEST(ChartAxes, DecadeIsThePowerOfTenAtOrBelow) {
   EXPECT_EQ(decade(INFINITY), 1);
 }
 
-TEST(CurvesFigure, SmoothingWindowIsOnePercentRoundedDown) {
+TEST(ChartCurves, SmoothingWindowIsOnePercentRoundedDown) {
   EXPECT_EQ(smoothing_window(10), 1);
   EXPECT_EQ(smoothing_window(50), 5);
   EXPECT_EQ(smoothing_window(999), 5);
