@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "sim/portable_math.h"
@@ -112,14 +113,26 @@ void add_plain_polyline(ImDrawList* dl, std::span<const ImVec2> points, ImU32 co
   }
 }
 
-// The points of a circle, from angle 0 clockwise on screen.
-std::vector<ImVec2> circle_points(ImVec2 centre, float radius, int segments) {
-  std::vector<ImVec2> points(std::max(3, segments));
-  const float n = static_cast<float>(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const float a = 2 * kPi * (static_cast<float>(k) / n);
-    points[k] = {centre.x + portable::cos(a) * radius, centre.y + portable::sin(a) * radius};
+// The points of a circle of `segments` sides and radius 1, from angle 0 clockwise on screen;
+// made once per thread and count: SLEEF's sin and cos cost more than all else a circle takes.
+const std::vector<ImVec2>& unit_circle(int segments) {
+  thread_local std::map<int, std::vector<ImVec2>> made;
+  auto [at, added] = made.try_emplace(std::max(3, segments));
+  if (added) {
+    const float n = static_cast<float>(at->first);
+    for (int k = 0; k < at->first; ++k) {
+      const float a = 2 * kPi * (static_cast<float>(k) / n);
+      at->second.push_back({portable::cos(a), portable::sin(a)});
+    }
   }
+  return at->second;
+}
+
+std::vector<ImVec2> circle_points(ImVec2 centre, float radius, int segments) {
+  const std::vector<ImVec2>& unit = unit_circle(segments);
+  std::vector<ImVec2> points(unit.size());
+  for (std::size_t k = 0; k < unit.size(); ++k)
+    points[k] = {centre.x + unit[k].x * radius, centre.y + unit[k].y * radius};
   return points;
 }
 
