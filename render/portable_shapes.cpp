@@ -25,7 +25,8 @@ ImU32 transparent(ImU32 color) { return color & ~IM_COL32_A_MASK; }
 bool invisible(ImU32 color) { return (color & IM_COL32_A_MASK) == 0; }
 
 // The unit normal to the left of travel on screen from a to b; (0, 0) where they coincide.
-// 1 / sqrt is exactly rounded both times, where rsqrtss is not even the same on every processor.
+// The square root and the division are each exactly rounded (IEEE 754): the same bits on every
+// processor, where rsqrtss's approximation differs between makers.
 ImVec2 left_normal(ImVec2 a, ImVec2 b) {
   const ImVec2 d = b - a;
   const float length2 = d.x * d.x + d.y * d.y;
@@ -56,7 +57,7 @@ std::vector<ImVec2> joins_of(std::span<const ImVec2> points, bool closed) {
     else if (!closed && i == n - 1)
       join[i] = normal.back();
     else
-      join[i] = miter(normal[(i + segments - 1) % segments], normal[i % segments]);
+      join[i] = miter(normal[(i + segments - 1) % segments], normal[i]);
   }
   return join;
 }
