@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "experiment/budget.h"
+#include "planners/machine_dependence.h"
 #include "sim/scenario_file.h"
 
 namespace farlab::experiment {
@@ -90,6 +91,7 @@ ordered_json experiment_manifest(const ManifestFacts& f, const nlohmann::ordered
                         {"preset", p.choice.preset},
                         {"budget", {{"episodes", p.budget.episodes}, {"seconds", p.budget.seconds}}},
                         {"budget_text", describe_budget(p.budget)},
+                        {"reproducibility", machine_dependence(p.budget, false)},
                         {"parameters", p.parameters}});
   m["planners"] = planners;
   m["jobs"] = {{"planned", f.jobs_planned},

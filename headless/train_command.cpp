@@ -9,6 +9,7 @@
 
 #include "headless/command.h"
 #include "headless/progress_bar.h"
+#include "planners/machine_dependence.h"
 #include "planners/planner_file.h"
 #include "planners/registry.h"
 #include "planners/training_curves.h"
@@ -140,6 +141,7 @@ int run_train(const TrainOptions& o) {
   run["budget"] = {{"episodes", o.episodes}, {"seconds", o.seconds}};
   run["episodes_trained"] = planner->records().size();
   run["stopped_early"] = stop.stop_requested();
+  run["reproducibility"] = machine_dependence({o.episodes, o.seconds}, stop.stop_requested());
   run["started_at"] = utc_now();
   run["wall_seconds"] = wall;
   write_file_atomically(out / "run.json", to_file_text(run));

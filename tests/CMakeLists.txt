@@ -68,3 +68,34 @@ target_compile_definitions(experiment_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FI
 add_dependencies(experiment_tests farlab-headless)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)
+
+# No approximate floating-point instruction in farlab's own code (rcp/rsqrt estimates differ between
+# processors: docs/reliability.md). Programs hold Debian's prebuilt Dear ImGui too, whose functions
+# are not farlab's; the fixture proves that the check finds one where there is one.
+set(FARLAB_OWN_BINARIES $<TARGET_FILE:sim> $<TARGET_FILE:planners> $<TARGET_FILE:render>
+  $<TARGET_FILE:render_offscreen> $<TARGET_FILE:experiment> $<TARGET_FILE:farlab-headless>)
+if(TARGET app)
+  list(APPEND FARLAB_OWN_BINARIES $<TARGET_FILE:app>)
+endif()
+if(TARGET farlab)
+  list(APPEND FARLAB_OWN_BINARIES $<TARGET_FILE:farlab>)
+endif()
+if(FARLAB_BUILD_PYTHON)
+  list(APPEND FARLAB_OWN_BINARIES $<TARGET_FILE:_farlab>)
+endif()
+set(FARLAB_NOT_OURS)
+foreach(library ${FARLAB_IMGUI_LINK_LIBRARIES})
+  if(library MATCHES "\\.a$")
+    list(APPEND FARLAB_NOT_OURS --not-ours ${library})
+  endif()
+endforeach()
+add_test(NAME instructions.approximate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/approximate_instructions.sh
+  ${FARLAB_NOT_OURS} ${FARLAB_OWN_BINARIES})
+add_library(approximate_fixture OBJECT approximate_fixture.cpp)
+add_test(NAME instructions.approximate_found COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/approximate_instructions.sh
+  $<TARGET_OBJECTS:approximate_fixture>)
+set_tests_properties(instructions.approximate_found PROPERTIES
+  PASS_REGULAR_EXPRESSION "approximate_fixture_reciprocal_sqrt\\(float\\): rsqrtss")
+add_test(NAME instructions.processor_dispatched_calls
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/processor_dispatched_calls.sh $<TARGET_FILE:sim> $<TARGET_FILE:planners>
+  $<TARGET_FILE:experiment> $<TARGET_FILE:render> $<TARGET_FILE:render_offscreen>)

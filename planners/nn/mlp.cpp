@@ -8,9 +8,12 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "planners/nn/pinned_blocking.h"
+
 namespace farlab::nn {
 
 Mlp::Mlp(std::vector<int> sizes) : sizes_(std::move(sizes)) {
+  pin_product_blocking();
   if (sizes_.size() < 2) throw std::invalid_argument("Mlp: needs an input and an output size");
   Eigen::Index at = 0;
   for (int l = 0; l < layer_count(); ++l) {

@@ -88,6 +88,20 @@ TEST_F(Cli, TrainMakesTheMissingFoldersOfItsRunFolder) {
   EXPECT_NE(under_a_file.err.find("is not a folder"), std::string::npos) << under_a_file.err;
 }
 
+TEST_F(Cli, TrainSaysWhetherItsNumbersAreTheSameOnAnyMachine) {
+  ASSERT_EQ(run("generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + path("f.json")).status, 0);
+  const auto reproducibility = [&](const std::string& budget) {
+    const auto r = run("train --scenario " + path("f.json") + " --planner qlearning " + budget + " --out " + path("q"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::ifstream in(path("q/run.json"));
+    return nlohmann::json::parse(in).at("reproducibility");
+  };
+  EXPECT_EQ(reproducibility("--episodes 50")["same_on_any_machine"], true);
+  const nlohmann::json timed = reproducibility("--episodes 50 --seconds 30");
+  EXPECT_EQ(timed["same_on_any_machine"], false);
+  EXPECT_NE(timed["because"].get<std::string>().find("time budget of 30 s"), std::string::npos) << timed;
+}
+
 TEST_F(Cli, GenerateNamesTheProblem) {
   EXPECT_EQ(run("generate --preset forest8 --pois 5").err,
             "farlab-headless: --pois 5: forest8 has configurations with 16, 8, 4 PoIs\n");
