@@ -8,7 +8,8 @@
 namespace farlab {
 namespace {
 
-// Pinned once (and the same from main's farlab-headless train on this field, seed and budget):
+// Pinned once (and the same from main's farlab-headless train on this field, seed and budget),
+// on any x86-64 machine (docs/reliability.md; re-pinned when Adam's sqrt became exact):
 // any change to a learner's exploration, updates, networks or generator shows here, in the
 // greedy flight's metrics and in training records early, midway and last.
 struct Golden {
@@ -34,16 +35,16 @@ void expect_metrics(const Planner& p, const Golden& g) {
 
 TEST(Golden, Ddqn) {
   const auto p = trained("ddqn", 20);
-  expect_metrics(*p, {0, 1, 0.99450000000000005, 1, 0});
+  expect_metrics(*p, {1, 1, 0.91420000000000012, 15, 6.4340000000000002});
   ASSERT_EQ(p->records().size(), 20u);
   const TrainingRecord &mid = p->records()[10], &last = p->records()[19];
   EXPECT_EQ(mid.steps, 1);
   EXPECT_EQ(mid.reward, 0);
   EXPECT_EQ(mid.epsilon, 0.0050000000000000044);
-  EXPECT_EQ(mid.extra[0], 0.077369995415210724);  // loss
+  EXPECT_EQ(mid.extra[0], 0.077370457351207733);  // loss
   EXPECT_TRUE(std::isnan(mid.extra[1]));          // no greedy evaluation this episode
-  EXPECT_EQ(last.extra[0], 0.035045012145450243);
-  EXPECT_EQ(last.extra[1], -0.58600000000000074);  // the last greedy return; act() keeps the better one of episode 10
+  EXPECT_EQ(last.extra[0], 0.036592048891591573);
+  EXPECT_EQ(last.extra[1], 6.4340000000000002);  // the last greedy return, the flight act() keeps
 }
 
 TEST(Golden, A2c) {
@@ -51,12 +52,12 @@ TEST(Golden, A2c) {
   expect_metrics(*p, {1, 1, 0.91420000000000012, 15, 10.433999999999999});
   ASSERT_EQ(p->records().size(), 200u);
   const TrainingRecord &mid = p->records()[100], &last = p->records()[199];
-  EXPECT_EQ(mid.extra[0], 0.10139574110507965);   // actor loss
-  EXPECT_EQ(mid.extra[1], 0.060161467641592026);  // critic loss
+  EXPECT_EQ(mid.extra[0], 0.10139574855566025);   // actor loss
+  EXPECT_EQ(mid.extra[1], 0.060161460191011429);  // critic loss
   EXPECT_EQ(mid.extra[2], 1.0944911241531372);    // entropy
   EXPECT_EQ(last.steps, 35);
   EXPECT_EQ(last.reward, 10.314000000000004);
-  EXPECT_EQ(last.extra[1], 0.40856853127479553);
+  EXPECT_EQ(last.extra[1], 0.40856844186782837);
   EXPECT_EQ(last.extra[3], 10.433999999999999);
 }
 
