@@ -13,6 +13,7 @@
 #include "headless/field_text.h"
 #include "headless/figure_png.h"
 #include "headless/progress_bar.h"
+#include "planners/oracle/oracle_objective.h"
 #include "planners/registry.h"
 #include "sim/field_check.h"
 #include "sim/generation.h"
@@ -113,6 +114,7 @@ int run_demo(const DemoOptions& o) {
   for (const FieldIssue& i : issues) fmt::print("  {}\n", i.message);
   print_metrics("qlearning (tuned)", flown.metrics);
   print_metrics(oracle->summary().value("exact", false) ? "oracle (exact)" : "oracle", oracle_metrics);
+  fmt::print("  ({})\n", kOracleObjective);
   const Metrics& m = flown.metrics;
   fmt::print("mean rescue step: HR {}  MR {}  LR {}\n\n", rescue_text(m.rescue_step[0]), rescue_text(m.rescue_step[1]),
              rescue_text(m.rescue_step[2]));

@@ -10,6 +10,7 @@
 #include "headless/command.h"
 #include "headless/progress_bar.h"
 #include "planners/machine_dependence.h"
+#include "planners/oracle/oracle_objective.h"
 #include "planners/planner_file.h"
 #include "planners/registry.h"
 #include "planners/training_curves.h"
@@ -153,6 +154,7 @@ int run_train(const TrainOptions& o) {
       planner->name(), planner->preset(), field->scenario().name, m.coverage, m.safety, m.energy, m.steps,
       m.returned ? "yes" : "no", m.reward, wall, planner->records().size(),
       stop.stop_requested() ? ", stopped early" : "");
+  if (planner->name() == "oracle") fmt::print("  ({})\n", kOracleObjective);
   return 0;
 }
 

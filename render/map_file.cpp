@@ -23,7 +23,13 @@ FieldMap decode_map_png(std::string_view bytes, std::string_view source) {
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,
                             &height, &channels, 4),
       stbi_image_free);
-  if (!pixels) throw FileError(std::string(source), "", fmt::format("not a PNG image ({})", stbi_failure_reason()));
+  if (!pixels) {
+    // stb leaves its reason null on some paths through corrupted image data, and fmt refuses a
+    // null string.
+    const char* reason = stbi_failure_reason();
+    throw FileError(std::string(source), "",
+                    fmt::format("not a PNG image ({})", reason ? reason : "its image data does not decode"));
+  }
   return map_of_pixels(width, height, {pixels.get(), static_cast<std::size_t>(width) * height * 4}, source);
 }
 

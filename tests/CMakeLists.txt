@@ -46,7 +46,8 @@ file(GLOB FARLAB_RENDER_TESTS CONFIGURE_DEPENDS render/*_test.cpp)
 add_executable(render_tests ${FARLAB_RENDER_TESTS})
 farlab_defaults(render_tests)
 target_link_libraries(render_tests PRIVATE render render_offscreen planners GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>")
+target_compile_definitions(render_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>"
+  FARLAB_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 add_dependencies(render_tests farlab-headless)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/window/lab.h"
+#include "planners/oracle/oracle_objective.h"
 
 namespace farlab::app {
 
@@ -211,12 +212,13 @@ void Lab::draw_compare_panel() {
     return;
   }
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit;
-  if (ImGui::BeginTable("##compare", 6, flags)) {
+  if (ImGui::BeginTable("##compare", 7, flags)) {
     ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("CR");
     ImGui::TableSetupColumn("SR");
     ImGui::TableSetupColumn("EC");
     ImGui::TableSetupColumn("steps");
+    ImGui::TableSetupColumn("return");
     ImGui::TableSetupColumn("time");
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -241,10 +243,15 @@ void Lab::draw_compare_panel() {
       ImGui::TableNextColumn();
       ImGui::Text("%d", r.episode.metrics.steps);
       ImGui::TableNextColumn();
+      ImGui::Text(r.planner == "oracle" ? "%.2f*" : "%.2f", r.episode.metrics.reward);
+      if (r.planner == "oracle" && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kOracleObjective.data());
+      ImGui::TableNextColumn();
       ImGui::TextUnformatted(duration_text(r.train_seconds).c_str());
     }
     ImGui::EndTable();
   }
+  if (std::any_of(runs.begin(), runs.end(), [](const RunResult& r) { return r.planner == "oracle"; }))
+    ImGui::TextDisabled("* %s", kOracleObjective.data());
   if (ImGui::SmallButton("Clear")) training_.clear_comparison();
 }
 

@@ -2,7 +2,8 @@
 # replays the inputs kept under regressions/NAME/ through a plain main (fuzz_replay_NAME, ctest
 # fuzz.NAME), g++ included; a FARLAB_FUZZ build (clang, scripts/fuzz) adds the libFuzzer binary
 # fuzz_NAME.
-set(FARLAB_FUZZ_TARGETS scenario=sim trajectory=sim planner=planners curves=render results=experiment)
+set(FARLAB_FUZZ_TARGETS scenario=sim trajectory=sim planner=planners curves=render results=experiment
+  map_text=sim map_png=render)
 if(TARGET app)
   list(APPEND FARLAB_FUZZ_TARGETS settings=app)
 endif()

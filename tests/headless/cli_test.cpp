@@ -102,6 +102,16 @@ TEST_F(Cli, TrainSaysWhetherItsNumbersAreTheSameOnAnyMachine) {
   EXPECT_NE(timed["because"].get<std::string>().find("time budget of 30 s"), std::string::npos) << timed;
 }
 
+TEST_F(Cli, TheOraclesFlightSaysWhatItMaximises) {
+  // Its return can be below Q-learning's with the same CR and EC, which reads as a bug unless
+  // the output says that the return is not what it maximises.
+  ASSERT_EQ(run("generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + path("f.json")).status, 0);
+  const auto oracle = run("train --scenario " + path("f.json") + " --planner oracle --out " + path("o"));
+  EXPECT_NE(oracle.out.find("then the fewest steps; not the return"), std::string::npos) << oracle.out;
+  const auto learner = run("train --scenario " + path("f.json") + " --planner qlearning --episodes 20 --out " + path("q"));
+  EXPECT_EQ(learner.out.find("not the return"), std::string::npos) << learner.out;
+}
+
 TEST_F(Cli, GenerateNamesTheProblem) {
   EXPECT_EQ(run("generate --preset forest8 --pois 5").err,
             "farlab-headless: --pois 5: forest8 has configurations with 16, 8, 4 PoIs\n");

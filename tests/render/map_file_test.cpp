@@ -24,6 +24,18 @@ constexpr const char* kRiver =
     "........\n"
     ".P..XX..\n";
 
+TEST_F(MapFile, CorruptedImageDataIsOneLineNamingTheFile) {
+  // Bytes changed inside a map's image data, on a path where stb gives no reason (it once
+  // became "string pointer is null" and exit status 1).
+  const std::string bytes = read_file_bytes(FARLAB_FUZZ_REGRESSIONS "/map_png/null-failure-reason.png");
+  try {
+    decode_map_png(bytes, "river.png");
+    FAIL() << "a corrupted PNG decoded";
+  } catch (const FileError& e) {
+    EXPECT_STREQ(e.what(), "river.png: not a PNG image (its image data does not decode)");
+  }
+}
+
 TEST_F(MapFile, PngImportThenExportGivesTheSameImage) {
   const Scenario river = map_scenario(parse_map_text(kRiver, "river.txt"), MapFormat::Text, "river.txt", "river");
   write_map_file(path("river.png"), river);
