@@ -26,17 +26,6 @@ Trajectory trajectory_argument(py::handle value) {
   return read_trajectory_file(path_argument(value, "trajectory"));
 }
 
-std::vector<Action> action_list(const std::vector<long>& actions) {
-  std::vector<Action> out;
-  out.reserve(actions.size());
-  for (std::size_t i = 0; i < actions.size(); ++i) {
-    if (actions[i] < 0 || actions[i] >= kActionCount)
-      throw py::value_error(fmt::format("actions[{}]: {} is not an action (0..4 = N, E, S, W, L)", i, actions[i]));
-    out.push_back(static_cast<Action>(actions[i]));
-  }
-  return out;
-}
-
 // generate's arguments, checked with farlab-headless generate's messages (its flags named as
 // the arguments are here).
 Scenario drawn_field(const std::optional<std::string>& preset_name, std::optional<int> pois,
@@ -111,80 +100,59 @@ py::array_t<float> record_observations(const Field& field, const EpisodeRecord& 
 
 }  // namespace
 
+// Every argument is a handle, checked by python_values.h's converters; the public signatures,
+// defaults and documentation are farlab/files.py's.
 void bind_files(py::module_& m) {
-  m.def(
-      "read_scenario",
-      [](py::handle path) { return to_python(scenario_to_json(read_scenario_file(path_argument(path, "path")))); },
-      py::arg("path"), "Reads and checks a scenario file; returns it as a dict in the scenario format.");
-  m.def(
-      "write_scenario",
-      [](py::handle path, py::handle scenario) {
-        write_scenario_file(path_argument(path, "path"), scenario_argument(scenario));
-      },
-      py::arg("path"), py::arg("scenario"), "Checks a scenario (dict or path) and writes it atomically.");
-  m.def(
-      "read_trajectory",
-      [](py::handle path) { return to_python(trajectory_to_json(read_trajectory_file(path_argument(path, "path")))); },
-      py::arg("path"), "Reads and checks a trajectory file; returns it as a dict in the trajectory format.");
-  m.def(
-      "write_trajectory",
-      [](py::handle path, py::handle trajectory) {
-        write_trajectory_file(path_argument(path, "path"), trajectory_argument(trajectory));
-      },
-      py::arg("path"), py::arg("trajectory"), "Checks a trajectory (dict or path) and writes it atomically.");
-  m.def(
-      "check_trajectory",
-      [](py::handle trajectory) {
-        const Trajectory t = trajectory_argument(trajectory);
-        return trajectory_disagreements(t, replay(Field(t.scenario), t.actions));
-      },
-      py::arg("trajectory"),
-      "Replays a trajectory (dict or path) on its scenario, as farlab-headless evaluate does; returns where its "
-      "cells and metrics disagree with the replay, one line each (empty: it checks out).");
-  m.def(
-      "replay",
-      [](py::handle scenario, const std::vector<long>& actions, bool observations) {
-        const Field field(scenario_argument(scenario));
-        const EpisodeRecord record = replay(field, action_list(actions));
-        py::dict out = replay_dict(field, record);
-        if (observations) out["observations"] = record_observations(field, record);
-        return out;
-      },
-      py::arg("scenario"), py::arg("actions"), py::kw_only(), py::arg("observations") = false,
-      "Replays actions 0..4 from the start by the sim in C++ (stopping where the episode ends): the cells, each "
-      "step's reward, event and reward part, and the metrics; with observations=True also the observation of "
-      "every state as sim writes it, float32 (steps + 1, 7 * width * height + 1): the planes, then the battery.");
-  m.def(
-      "generate",
-      [](const std::optional<std::string>& preset, std::optional<int> pois,
-         const std::optional<std::pair<int, int>>& size, std::optional<int> fires, std::optional<int> obstacles,
-         std::uint64_t seed, const std::optional<std::string>& name, bool dynamic, std::optional<int> every,
-         std::optional<double> p_burn, std::optional<std::string> wind_to, std::optional<double> wind_speed,
-         std::optional<std::uint64_t> fire_seed, bool flee) {
-        const DynamicsRequest fire{dynamic, every, p_burn, wind_speed, std::move(wind_to), fire_seed, flee};
-        return to_python(scenario_to_json(generate(preset, pois, size, fires, obstacles, seed, name, fire)));
-      },
-      py::kw_only(), py::arg("preset") = py::none(), py::arg("pois") = py::none(), py::arg("size") = py::none(),
-      py::arg("fires") = py::none(), py::arg("obstacles") = py::none(), py::arg("seed") = 0,
-      py::arg("name") = py::none(), py::arg("dynamic") = false, py::arg("every") = py::none(),
-      py::arg("p_burn") = py::none(), py::arg("wind_to") = py::none(), py::arg("wind_speed") = py::none(),
-      py::arg("fire_seed") = py::none(), py::arg("flee") = false,
-      "Draws a random scenario from a seed (SPEC section 1), as farlab-headless generate: a preset's row "
-      "(preset='forest8', pois=16) or any size (size=(10, 7), pois=5, fires=3, obstacles=2). Any of dynamic=True, "
-      "every, p_burn, wind_to ('N', 'NE', ...), wind_speed, fire_seed (default: seed) or flee=True makes the fire "
-      "spread (SPEC section 7), as generate's --dynamic, --every, --p-burn, ... do.");
-  m.def(
-      "presets",
-      [] {
-        py::dict out;
-        for (const Preset& p : presets()) {
-          py::list rows;
-          for (const Configuration& c : p.configurations) rows.append(py::make_tuple(c.pois, c.fires, c.obstacles));
-          out[py::str(std::string(p.name))] = py::dict(py::arg("side") = p.side, py::arg("configurations") = rows);
-        }
-        return out;
-      },
-      "The paper's presets: side and (PoIs, fires, obstacles) rows, hardest first.");
+  m.def("read_scenario",
+        [](py::handle path) { return to_python(scenario_to_json(read_scenario_file(path_argument(path, "path")))); });
+  m.def("write_scenario", [](py::handle path, py::handle scenario) {
+    write_scenario_file(path_argument(path, "path"), scenario_argument(scenario));
+  });
+  m.def("read_trajectory", [](py::handle path) {
+    return to_python(trajectory_to_json(read_trajectory_file(path_argument(path, "path"))));
+  });
+  m.def("write_trajectory", [](py::handle path, py::handle trajectory) {
+    write_trajectory_file(path_argument(path, "path"), trajectory_argument(trajectory));
+  });
+  m.def("check_trajectory", [](py::handle trajectory) {
+    const Trajectory t = trajectory_argument(trajectory);
+    return trajectory_disagreements(t, replay(Field(t.scenario), t.actions));
+  });
+  m.def("replay", [](py::handle scenario, py::handle actions, py::handle observations) {
+    const Field field(scenario_argument(scenario));
+    std::vector<Action> checked;
+    action_sequence(actions, "actions", checked);
+    const bool with_observations = bool_argument(observations, "observations");
+    const EpisodeRecord record = replay(field, checked);
+    py::dict out = replay_dict(field, record);
+    if (with_observations) out["observations"] = record_observations(field, record);
+    return out;
+  });
+  m.def("generate", [](py::handle preset, py::handle pois, py::handle size, py::handle fires, py::handle obstacles,
+                       py::handle seed, py::handle name, py::handle dynamic, py::handle every, py::handle p_burn,
+                       py::handle wind_to, py::handle wind_speed, py::handle fire_seed, py::handle flee) {
+    const DynamicsRequest fire{bool_argument(dynamic, "dynamic"),
+                               optional_argument<int>(every, "every"),
+                               optional_argument<double>(p_burn, "p_burn"),
+                               optional_argument<double>(wind_speed, "wind_speed"),
+                               optional_argument<std::string>(wind_to, "wind_to"),
+                               optional_argument<std::uint64_t>(fire_seed, "fire_seed"),
+                               bool_argument(flee, "flee")};
+    return to_python(scenario_to_json(
+        generate(optional_argument<std::string>(preset, "preset"), optional_argument<int>(pois, "pois"),
+                 optional_argument<std::pair<int, int>>(size, "size"), optional_argument<int>(fires, "fires"),
+                 optional_argument<int>(obstacles, "obstacles"), seed_argument(seed),
+                 optional_argument<std::string>(name, "name"), fire)));
+  });
+  m.def("presets", [] {
+    py::dict out;
+    for (const Preset& p : presets()) {
+      py::list rows;
+      for (const Configuration& c : p.configurations) rows.append(py::make_tuple(c.pois, c.fires, c.obstacles));
+      out[py::str(std::string(p.name))] = py::dict(py::arg("side") = p.side, py::arg("configurations") = rows);
+    }
+    return out;
+  });
 }
 
 }  // namespace farlab::python

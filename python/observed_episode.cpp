@@ -33,6 +33,7 @@ void clear_poi(const Field& field, int cell, std::span<float> obs) {
 void ObservedEpisode::restart(const Field& field) {
   state_ = start_episode(field);
   tracker_ = MetricsTracker(field);
+  actions_.clear();
 }
 
 void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
@@ -45,6 +46,7 @@ void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
 StepResult ObservedEpisode::step(const Field& field, Action action) {
   const StepResult r = farlab::step(field, state_, action);
   tracker_.record(state_, r);
+  actions_.push_back(action);
   return r;
 }
 

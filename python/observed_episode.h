@@ -1,6 +1,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "sim/episode.h"
 #include "sim/metrics.h"
@@ -17,9 +18,10 @@ inline constexpr int kBatteryPlane = kObservationPlanes;
 // Floats in one observation: kPlanes * width * height.
 inline int observation_floats(const Field& field) { return kPlanes * field.cell_count(); }
 
-// One episode with its observation kept current in a caller's buffer: a step changes a few cells
-// of it (the UAV, a visited PoI) and the battery plane; only a reset and, on a dynamic field, a
-// fire tick rewrite it in full (by sim's write_observation).
+// One episode, its actions so far (for its trajectory and its picture), with its observation kept
+// current in a caller's buffer: a step changes a few cells of it (the UAV, a visited PoI) and the
+// battery plane; only a reset and, on a dynamic field, a fire tick rewrite it in full (by sim's
+// write_observation).
 class ObservedEpisode {
  public:
   explicit ObservedEpisode(const Field& field) : state_(start_episode(field)), tracker_(field) {}
@@ -39,11 +41,13 @@ class ObservedEpisode {
   void observe(const Field& field, std::span<const float> start, std::span<float> obs) const;
 
   const EpisodeState& state() const { return state_; }
+  const std::vector<Action>& actions() const { return actions_; }
   Metrics metrics() const { return tracker_.metrics(state_); }
 
  private:
   EpisodeState state_;
   MetricsTracker tracker_;
+  std::vector<Action> actions_;
 };
 
 }  // namespace farlab::python

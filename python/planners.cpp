@@ -33,9 +33,12 @@ const PlannerRegistry& registry() {
 }
 
 // The named planner's values: a preset's, then `values` (name -> value) set over them as --set does.
-PlannerValues planner_values(const std::string& name, const std::string& preset, const py::dict& values) {
-  PlannerValues out = registry().at(name).values(preset);
-  for (const auto& [key, value] : values) out.set(std::string(py::str(key)), value_text(value));
+PlannerValues planner_values(py::handle name, py::handle preset, py::handle values) {
+  PlannerValues out = registry().at(string_argument(name, "name")).values(string_argument(preset, "preset"));
+  if (!py::isinstance<py::dict>(values))
+    throw py::type_error(fmt::format("values: expected a dict of name -> value, got {}", type_name(values)));
+  for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(values))
+    out.set(std::string(py::str(key)), value_text(value));
   return out;
 }
 
@@ -43,12 +46,13 @@ PlannerValues planner_values(const std::string& name, const std::string& preset,
 // stopping at the end of an episode, keeping what it learned, and then raising.
 class PythonPlanner {
  public:
-  PythonPlanner(const std::string& name, py::handle scenario, std::uint64_t seed, const std::string& preset,
-                const py::dict& values)
+  PythonPlanner(py::handle name, py::handle scenario, py::handle seed, py::handle preset, py::handle values)
       : field_(std::make_shared<const Field>(scenario_argument(scenario))),
-        planner_(registry().make(field_, planner_values(name, preset, values), seed)) {}
+        planner_(registry().make(field_, planner_values(name, preset, values), seed_argument(seed))) {}
 
-  int train(int episodes, double seconds) {
+  int train(py::handle episodes_given, py::handle seconds_given) {
+    const int episodes = int_argument(episodes_given, "episodes");
+    const double seconds = real_argument(seconds_given, "seconds");
     if (episodes < 0) throw py::value_error(fmt::format("episodes: {} must not be negative", episodes));
     if (!(seconds >= 0)) throw py::value_error(fmt::format("seconds: {} must not be negative", seconds));
     std::stop_source stop;
@@ -67,10 +71,13 @@ class PythonPlanner {
     return static_cast<int>(planner_->records().size() - before);
   }
 
-  int act(const Env& env) const {
+  int act(py::handle given) const {
+    if (!py::isinstance<Env>(given))
+      throw py::type_error(fmt::format("env: expected a farlab.Env, got {}", type_name(given)));
+    const Env& env = given.cast<const Env&>();
     if (env.field().scenario() != field_->scenario())
       throw py::value_error("act: the environment's scenario is not the one this planner was made for");
-    return static_cast<int>(planner_->act(env.state()));
+    return static_cast<int>(planner_->act(env.episode().state()));
   }
 
   std::vector<int> greedy() const {
@@ -96,36 +103,29 @@ class PythonPlanner {
 
 }  // namespace
 
+// Every argument is a handle, checked by python_values.h's converters; the public signatures,
+// defaults and documentation are farlab/planners.py's.
 void bind_planners(py::module_& m) {
-  m.def(
-      "planners",
-      [] {
-        py::list out;
-        for (const PlannerInfo& p : registry().all()) {
-          py::list presets;
-          for (const PlannerPreset& preset : p.presets) presets.append(preset.name);
-          out.append(
-              py::dict(py::arg("name") = p.name, py::arg("description") = p.description, py::arg("presets") = presets));
-        }
-        return out;
-      },
-      "The planners by name, with their presets (the first is the default).");
-  py::class_<PythonPlanner>(m, "Planner", "A planner of one scenario, made by name (see planners()).")
-      .def(py::init<const std::string&, py::handle, std::uint64_t, const std::string&, const py::dict&>(),
-           py::arg("name"), py::arg("scenario"), py::arg("seed") = 0, py::arg("preset") = "",
-           py::arg("values") = py::dict(),
-           "The named planner with a preset's values (\"\": its default) and `values` (name -> value) set over "
-           "them, each checked by its range as --set NAME=VALUE is.")
+  m.def("planners", [] {
+    py::list out;
+    for (const PlannerInfo& p : registry().all()) {
+      py::list presets;
+      for (const PlannerPreset& preset : p.presets) presets.append(preset.name);
+      out.append(
+          py::dict(py::arg("name") = p.name, py::arg("description") = p.description, py::arg("presets") = presets));
+    }
+    return out;
+  });
+  py::class_<PythonPlanner>(m, "Planner", "A planner of one scenario (farlab.Planner wraps this).")
+      .def(py::init<py::handle, py::handle, py::handle, py::handle, py::handle>())
       .def_property_readonly("name", &PythonPlanner::name)
       .def_property_readonly("parameters", &PythonPlanner::parameters, "Every parameter and its value.")
       .def_property_readonly("episodes_trained", &PythonPlanner::episodes_trained)
-      .def("train", &PythonPlanner::train, py::arg("episodes") = 0, py::arg("seconds") = 0.0,
-           "Trains for a budget (0 episodes: the preset's; 0 seconds: no limit); returns the episodes trained. "
-           "May be called again to go on training.")
-      .def("act", &PythonPlanner::act, py::arg("env"), "The greedy action in the environment's current state.")
-      .def("greedy_actions", &PythonPlanner::greedy, "The actions of the greedy episode from the start.")
-      .def("trajectory", &PythonPlanner::trajectory, "The greedy episode as a trajectory file holds it.")
-      .def("metrics", &PythonPlanner::metrics, "The metrics of the greedy episode.");
+      .def("_train", &PythonPlanner::train)
+      .def("_act", &PythonPlanner::act)
+      .def("_greedy_actions", &PythonPlanner::greedy)
+      .def("_trajectory", &PythonPlanner::trajectory)
+      .def("_metrics", &PythonPlanner::metrics);
 }
 
 }  // namespace farlab::python

@@ -1,6 +1,7 @@
 #include "python/python_values.h"
 
 #include <fmt/format.h>
+#include <pybind11/numpy.h>
 
 #include <string>
 
@@ -12,9 +13,75 @@ namespace farlab::python {
 
 namespace {
 
-std::string type_name(py::handle value) { return py::str(value.get_type().attr("__name__")); }
+// NumPy's bool type, looked up once and kept for the module's life (as step_names' tables are:
+// releasing it from a static destructor would touch a finalised interpreter).
+bool is_bool(py::handle value) {
+  static PyObject* const numpy_bool = py::object(py::module_::import("numpy").attr("bool_")).release().ptr();
+  return PyBool_Check(value.ptr()) || PyObject_TypeCheck(value.ptr(), reinterpret_cast<PyTypeObject*>(numpy_bool));
+}
+
+// The integer an int or NumPy integer holds, as a Python int; nothing for any other value.
+std::optional<py::int_> python_int(py::handle value) {
+  if (PyLong_CheckExact(value.ptr())) return py::reinterpret_borrow<py::int_>(value);
+  if (is_bool(value) || !PyIndex_Check(value.ptr())) return std::nullopt;
+  PyObject* index = PyNumber_Index(value.ptr());
+  if (!index) throw py::error_already_set();
+  return py::reinterpret_steal<py::int_>(index);
+}
+
+std::string printed(py::handle value) { return py::str(value); }
+
+[[noreturn]] void wrong_type(py::handle value, std::string_view what, std::string_view expected) {
+  throw py::type_error(fmt::format("{}: expected {}, got {}", what, expected, type_name(value)));
+}
+
+constexpr std::string_view kActions = "0..4 or N, E, S, W, L";
+
+// The action a value names, or nothing; `other_type` then tells a value of another type from a
+// bad int or letter.
+std::optional<Action> to_action(py::handle value, bool& other_type) {
+  other_type = false;
+  if (PyUnicode_Check(value.ptr())) {
+    Py_ssize_t size = 0;
+    const char* text = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+    if (!text) {  // a lone surrogate: no letter either
+      PyErr_Clear();
+      return std::nullopt;
+    }
+    return action_from_letter(std::string_view(text, static_cast<std::size_t>(size)));
+  }
+  const auto number = python_int(value);
+  if (!number) {
+    other_type = true;
+    return std::nullopt;
+  }
+  int overflow = 0;
+  const long action = PyLong_AsLongAndOverflow(number->ptr(), &overflow);
+  if (overflow || action < 0 || action >= kActionCount) return std::nullopt;
+  return static_cast<Action>(action);
+}
+
+[[noreturn]] void bad_action(py::handle value, std::string_view what, bool other_type) {
+  if (other_type) wrong_type(value, what, fmt::format("an action ({})", kActions));
+  const std::string shown = PyUnicode_Check(value.ptr()) ? py::repr(value) : py::str(value);
+  throw py::value_error(fmt::format("{}: {} is not an action ({})", what, shown, kActions));
+}
+
+// The actions of a one-dimensional integer array, checked.
+template <typename T>
+void integer_actions(const py::array& given, std::string_view what, std::vector<Action>& out) {
+  const auto array = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(given);
+  const T* a = array.data();
+  for (py::ssize_t i = 0; i < array.size(); ++i) {
+    if (static_cast<std::uint64_t>(a[i]) >= static_cast<std::uint64_t>(kActionCount))  // a negative one too
+      bad_action(py::int_(a[i]), fmt::format("{}[{}]", what, i), false);
+    out.push_back(static_cast<Action>(a[i]));
+  }
+}
 
 }  // namespace
+
+std::string type_name(py::handle value) { return py::str(value.get_type().attr("__name__")); }
 
 py::object to_python(const nlohmann::ordered_json& json) {
   return py::module_::import("json").attr("loads")(json.dump());
@@ -30,53 +97,119 @@ bool is_path(py::handle value) {
 }
 
 std::filesystem::path path_argument(py::handle value, std::string_view what) {
-  if (!is_path(value))
-    throw py::type_error(fmt::format("{}: expected a path (str or os.PathLike), got {}", what, type_name(value)));
+  if (!is_path(value)) wrong_type(value, what, "a path (str or os.PathLike)");
   return std::string(py::str(py::module_::import("os").attr("fspath")(value)));
 }
 
 Scenario scenario_argument(py::handle value) {
   if (py::isinstance<py::dict>(value)) return scenario_from_json(from_python(value, "scenario"), "scenario");
-  if (!is_path(value))
-    throw py::type_error(
-        fmt::format("scenario: expected a path or a dict in the scenario format, got {}", type_name(value)));
+  if (!is_path(value)) wrong_type(value, "scenario", "a path or a dict in the scenario format");
   return read_scenario_file(path_argument(value, "scenario"));
 }
 
+int int_argument(py::handle value, std::string_view what, int lo, int hi) {
+  const auto number = python_int(value);
+  if (!number) wrong_type(value, what, "an int");
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(number->ptr(), &overflow);
+  if (overflow || v < lo || v > hi)
+    throw py::value_error(fmt::format("{}: {} is outside {}..{}", what, printed(*number), lo, hi));
+  return static_cast<int>(v);
+}
+
+std::pair<int, int> int_pair_argument(py::handle value, std::string_view what, int lo, int hi) {
+  if (!PyTuple_Check(value.ptr()) && !PyList_Check(value.ptr())) wrong_type(value, what, "(width, height)");
+  if (const std::size_t n = py::len(value); n != 2)
+    throw py::type_error(fmt::format("{}: expected (width, height), got a {} of {}", what, type_name(value), n));
+  return {int_argument(PySequence_Fast_GET_ITEM(value.ptr(), 0), fmt::format("{}[0]", what), lo, hi),
+          int_argument(PySequence_Fast_GET_ITEM(value.ptr(), 1), fmt::format("{}[1]", what), lo, hi)};
+}
+
 std::uint64_t seed_argument(py::handle value, std::string_view what) {
-  if (!PyLong_Check(value.ptr()) && !PyIndex_Check(value.ptr()))
-    throw py::type_error(fmt::format("{}: expected an int, got {}", what, type_name(value)));
-  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
-  if (!index) throw py::error_already_set();
-  const unsigned long long seed = PyLong_AsUnsignedLongLong(index.ptr());
+  const auto number = python_int(value);
+  if (!number) wrong_type(value, what, "an int");
+  const unsigned long long seed = PyLong_AsUnsignedLongLong(number->ptr());
   if (PyErr_Occurred()) {
     PyErr_Clear();
-    throw py::value_error(fmt::format("{}: {} is outside 0..2**64-1", what, std::string(py::str(value))));
+    throw py::value_error(fmt::format("{}: {} is outside 0..2**64-1", what, printed(*number)));
   }
   return seed;
 }
 
-std::optional<std::uint64_t> optional_seed_argument(py::handle value, std::string_view what) {
-  if (value.is_none()) return std::nullopt;
-  return seed_argument(value, what);
+double real_argument(py::handle value, std::string_view what) {
+  if (is_bool(value) || !py::isinstance(value, py::module_::import("numbers").attr("Real")))
+    wrong_type(value, what, "a number");
+  const double v = PyFloat_AsDouble(value.ptr());
+  if (v == -1.0 && PyErr_Occurred()) {  // an int too large for a double
+    PyErr_Clear();
+    throw py::value_error(fmt::format("{}: {} is too large", what, printed(value)));
+  }
+  return v;
 }
 
-Action action_argument(py::handle value) {
-  long action = -1;
-  int overflow = 0;
-  if (PyLong_CheckExact(value.ptr())) {
-    action = PyLong_AsLongAndOverflow(value.ptr(), &overflow);
-  } else if (PyIndex_Check(value.ptr())) {  // NumPy integers, bool
-    const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
-    if (!index) throw py::error_already_set();
-    action = PyLong_AsLongAndOverflow(index.ptr(), &overflow);
-  } else {
-    throw py::type_error(fmt::format("action: expected an int 0..4 (N, E, S, W, L), got {}", type_name(value)));
+bool bool_argument(py::handle value, std::string_view what) {
+  if (!is_bool(value)) wrong_type(value, what, "a bool");
+  return PyObject_IsTrue(value.ptr()) == 1;
+}
+
+std::string string_argument(py::handle value, std::string_view what) {
+  if (!PyUnicode_Check(value.ptr())) wrong_type(value, what, "a str");
+  return value.cast<std::string>();
+}
+
+Action action_argument(py::handle value, std::string_view what) {
+  bool other_type = false;
+  const auto action = to_action(value, other_type);
+  if (!action) bad_action(value, what, other_type);
+  return *action;
+}
+
+void action_sequence(py::handle value, std::string_view what, std::vector<Action>& out) {
+  out.clear();
+  bool other_type = false;
+  const auto take = [&](py::handle entry, std::size_t i) {
+    const auto action = to_action(entry, other_type);
+    if (!action) bad_action(entry, fmt::format("{}[{}]", what, i), other_type);
+    out.push_back(*action);
+  };
+  if (PyUnicode_Check(value.ptr())) {  // letters, as a trajectory file's actions read: "ESWNL"
+    const Py_ssize_t n = PyUnicode_GetLength(value.ptr());
+    for (Py_ssize_t i = 0; i < n; ++i) {
+      const auto letter = py::reinterpret_steal<py::str>(PyUnicode_Substring(value.ptr(), i, i + 1));
+      if (!letter) throw py::error_already_set();
+      take(letter, static_cast<std::size_t>(i));
+    }
+    return;
   }
-  if (overflow || action < 0 || action >= kActionCount)
-    throw py::value_error(
-        fmt::format("action: {} is not an action (0..4 = N, E, S, W, L)", std::string(py::str(value))));
-  return static_cast<Action>(action);
+  if (PyList_Check(value.ptr()) || PyTuple_Check(value.ptr())) {
+    for (Py_ssize_t i = 0, n = PySequence_Fast_GET_SIZE(value.ptr()); i < n; ++i)
+      take(PySequence_Fast_GET_ITEM(value.ptr(), i), static_cast<std::size_t>(i));
+    return;
+  }
+  const std::string expected = fmt::format("a str of letters or a sequence of actions ({})", kActions);
+  const py::array array = py::array::ensure(value);
+  if (!array) {
+    PyErr_Clear();
+    wrong_type(value, what, expected);
+  }
+  if (array.ndim() == 0) wrong_type(value, what, expected);
+  if (array.ndim() != 1)
+    throw py::value_error(fmt::format("{}: expected a one-dimensional sequence of actions, got shape {}", what,
+                                      std::string(py::str(array.attr("shape")))));
+  switch (array.dtype().kind()) {
+    case 'i': return integer_actions<std::int64_t>(array, what, out);
+    case 'u': return integer_actions<std::uint64_t>(array, what, out);
+    case 'U':
+    case 'O': {
+      const py::list entries = array.attr("tolist")();
+      for (std::size_t i = 0; i < entries.size(); ++i) take(PyList_GET_ITEM(entries.ptr(), i), i);
+      return;
+    }
+    default:
+      if (array.size() == 0) return;
+      throw py::value_error(fmt::format("{}: expected integers or action letters, got dtype {}", what,
+                                        std::string(py::str(array.dtype()))));
+  }
 }
 
 py::dict metrics_dict(const Metrics& metrics, const Field& field) {

@@ -2,11 +2,16 @@
 
 #include <pybind11/pybind11.h>
 
+#include <climits>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "sim/cell.h"
 #include "sim/field.h"
@@ -22,19 +27,49 @@ py::object to_python(const nlohmann::ordered_json& json);
 // Python values as a JSON document; FileError naming `source` when they are not JSON.
 nlohmann::json from_python(py::handle value, std::string_view source);
 
+// The name of a value's type, as the messages below write it ("got float").
+std::string type_name(py::handle value);
+
+// Every argument of the module goes through one of these: a value of the wrong type is a one-line
+// TypeError and one out of range a one-line ValueError, each naming the argument `what` (pybind11's
+// own conversions would answer with a dump of the signatures instead).
+
 // True for a str or an os.PathLike.
 bool is_path(py::handle value);
-// A str or os.PathLike as a path; TypeError naming `what` for anything else.
+// A str or os.PathLike as a path.
 std::filesystem::path path_argument(py::handle value, std::string_view what);
 // A scenario given as a path to a scenario file or as a dict in the scenario format.
 Scenario scenario_argument(py::handle value);
 
-// A seed: an int in 0..2**64-1; ValueError or TypeError naming it `what` otherwise.
+// An int or NumPy integer in lo..hi. A bool is not one: True is no count, size or seed.
+int int_argument(py::handle value, std::string_view what, int lo = INT_MIN, int hi = INT_MAX);
+// Two ints in lo..hi each, as a tuple or list: (width, height).
+std::pair<int, int> int_pair_argument(py::handle value, std::string_view what, int lo = INT_MIN, int hi = INT_MAX);
+// A seed: an int in 0..2**64-1.
 std::uint64_t seed_argument(py::handle value, std::string_view what = "seed");
-// An optional seed: None or a seed.
-std::optional<std::uint64_t> optional_seed_argument(py::handle value, std::string_view what = "seed");
-// An action: an int (or NumPy integer) 0..4 = N, E, S, W, L; ValueError or TypeError otherwise.
-Action action_argument(py::handle value);
+// A real number: an int or a float (NumPy's too), not a bool.
+double real_argument(py::handle value, std::string_view what);
+// A bool (or NumPy bool). An int is not one: copy=1 is more likely a slip than a choice.
+bool bool_argument(py::handle value, std::string_view what);
+// A str.
+std::string string_argument(py::handle value, std::string_view what);
+
+// None as nothing, else the value as the converter above for T takes it.
+template <typename T>
+std::optional<T> optional_argument(py::handle value, std::string_view what) {
+  if (value.is_none()) return std::nullopt;
+  if constexpr (std::is_same_v<T, int>) return int_argument(value, what);
+  if constexpr (std::is_same_v<T, std::pair<int, int>>) return int_pair_argument(value, what);
+  if constexpr (std::is_same_v<T, std::uint64_t>) return seed_argument(value, what);
+  if constexpr (std::is_same_v<T, double>) return real_argument(value, what);
+  if constexpr (std::is_same_v<T, std::string>) return string_argument(value, what);
+}
+
+// An action: an int (or NumPy integer) 0..4 or its letter in trajectory files, "N", "E", "S", "W", "L".
+Action action_argument(py::handle value, std::string_view what = "action");
+// Actions into `out`: a str of letters ("ESWNL"), or a sequence or one-dimensional array of actions
+// (ints or letters, as action_argument takes them). A bad entry is named by its index: actions[3].
+void action_sequence(py::handle value, std::string_view what, std::vector<Action>& out);
 
 // The metrics under the names a trajectory file of the field gives them (SPEC sections 3 and 7:
 // `lost` and the visits per class on a dynamic field).

@@ -22,47 +22,29 @@ T* writable(py::array_t<T>& buffer) {
   return const_cast<T*>(buffer.data());
 }
 
-// The actions as int64, checked before any episode moves: a bad one leaves every episode as it was.
-py::array_t<std::int64_t> checked_actions(py::handle given, int n) {
-  const py::array actions = py::array::ensure(given);
-  if (!actions) {
-    PyErr_Clear();
-    throw py::type_error(fmt::format("actions: expected an integer array of shape ({},)", n));
-  }
-  if (actions.ndim() != 1 || actions.shape(0) != n)
-    throw py::value_error(fmt::format("actions: expected an integer array of shape ({},), got shape {}", n,
-                                      std::string(py::str(actions.attr("shape")))));
-  const char kind = actions.dtype().kind();
-  if (kind != 'i' && kind != 'u')
-    throw py::value_error(
-        fmt::format("actions: expected integers, got dtype {}", std::string(py::str(actions.dtype()))));
-  auto checked = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(actions);
-  const std::int64_t* a = checked.data();
-  for (int i = 0; i < n; ++i)
-    if (a[i] < 0 || a[i] >= kActionCount)
-      throw py::value_error(fmt::format("actions[{}]: {} is not an action (0..4 = N, E, S, W, L)", i, a[i]));
-  return checked;
-}
-
 }  // namespace
 
-VectorEnv::VectorEnv(py::handle scenario, int n, py::handle seed, bool copy)
-    : field_(std::make_shared<const Field>(scenario_argument(scenario))), seed_(seed_argument(seed)), copy_(copy) {
-  if (n < 1 || n > (1 << 20)) throw py::value_error(fmt::format("n: {} is outside 1..1048576", n));
-  obs_shape_ = {n, kPlanes, field_->height(), field_->width()};
+VectorEnv::VectorEnv(py::handle scenario, py::handle n, py::handle seed, py::handle copy, py::handle render_mode,
+                     py::handle render_size)
+    : field_(std::make_shared<const Field>(scenario_argument(scenario))),
+      seed_(seed_argument(seed)),
+      copy_(bool_argument(copy, "copy")),
+      renderer_(render_mode, render_size) {
+  const int count = int_argument(n, "n", 1, 1 << 20);
+  obs_shape_ = {count, kPlanes, field_->height(), field_->width()};
   if (!copy_) obs_ = read_only_buffer<float>(obs_shape_);
-  final_obs_.resize(static_cast<std::size_t>(n) * observation_floats(*field_));
+  final_obs_.resize(static_cast<std::size_t>(count) * observation_floats(*field_));
   numpy_empty_ = py::module_::import("numpy").attr("empty");  // an object array of None
   object_dtype_ = py::dtype("O");
-  reward_ = read_only_buffer<double>({n});
-  terminated_ = read_only_buffer<bool>({n});
-  truncated_ = read_only_buffer<bool>({n});
-  ended_ = read_only_buffer<bool>({n});
-  event_ = read_only_buffer<std::int8_t>({n});
-  reward_part_ = read_only_buffer<std::int8_t>({n});
-  episodes_.assign(static_cast<std::size_t>(n), ObservedEpisode(*field_));
-  last_metrics_.resize(static_cast<std::size_t>(n));
-  start_obs_.resize(final_obs_.size() / n);
+  reward_ = read_only_buffer<double>({count});
+  terminated_ = read_only_buffer<bool>({count});
+  truncated_ = read_only_buffer<bool>({count});
+  ended_ = read_only_buffer<bool>({count});
+  event_ = read_only_buffer<std::int8_t>({count});
+  reward_part_ = read_only_buffer<std::int8_t>({count});
+  episodes_.assign(static_cast<std::size_t>(count), ObservedEpisode(*field_));
+  last_metrics_.resize(static_cast<std::size_t>(count));
+  start_obs_.resize(final_obs_.size() / count);
   episodes_.front().reset(*field_, start_obs_);
   if (!copy_) restart_all(writable(obs_));
 }
@@ -82,8 +64,14 @@ py::object VectorEnv::out(const py::array& buffer) const {
                    buffer.data());
 }
 
+py::array_t<float> VectorEnv::observation(int i) const {
+  py::array_t<float> out({kPlanes, field_->height(), field_->width()});
+  episode(i).observe(*field_, start_obs_, std::span<float>(out.mutable_data(), start_obs_.size()));
+  return out;
+}
+
 py::tuple VectorEnv::reset(py::handle seed) {
-  if (const auto given = optional_seed_argument(seed)) seed_ = *given;
+  if (const auto given = optional_argument<std::uint64_t>(seed, "seed")) seed_ = *given;
   py::array_t<float> obs = observations();
   restart_all(writable(obs));
   return py::make_tuple(obs, py::dict());
@@ -91,8 +79,9 @@ py::tuple VectorEnv::reset(py::handle seed) {
 
 py::tuple VectorEnv::step(py::handle actions) {
   const int n = size();
-  const py::array_t<std::int64_t> checked = checked_actions(actions, n);
-  const std::int64_t* a = checked.data();
+  action_sequence(actions, "actions", actions_);  // all checked before any episode moves
+  if (actions_.size() != static_cast<std::size_t>(n))
+    throw py::value_error(fmt::format("actions: expected {} actions, one per environment, got {}", n, actions_.size()));
   const std::size_t floats = start_obs_.size();
   // Without copy, the kept observations are updated in place, a few cells each. With copy, each
   // call's are a new array, written from each episode's state (ObservedEpisode::observe) rather than
@@ -111,7 +100,7 @@ py::tuple VectorEnv::step(py::handle actions) {
     for (int i = 0; i < n; ++i) {
       const std::span<float> row(obs + floats * i, floats);
       ObservedEpisode& e = episodes_[i];
-      const Action action = static_cast<Action>(a[i]);
+      const Action action = actions_[static_cast<std::size_t>(i)];
       const StepResult r = copy_ ? e.step(*field_, action) : e.step(*field_, action, row);
       reward[i] = r.reward;
       term[i] = terminated(r.end);
@@ -154,6 +143,11 @@ py::list VectorEnv::metrics() const {
   py::list out;
   for (const auto& m : last_metrics_) out.append(m ? py::object(metrics_dict(*m, *field_)) : py::none());
   return out;
+}
+
+VectorEnvSlot::VectorEnvSlot(VectorEnv& vector, int index) : vector_(&vector), index_(index) {
+  if (index < 0 || index >= vector.size())
+    throw py::index_error(fmt::format("index: {} is outside 0..{}", index, vector.size() - 1));
 }
 
 }  // namespace farlab::python

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "python/episode_renderer.h"
 #include "python/observed_episode.h"
 
 namespace farlab::python {
@@ -22,18 +23,25 @@ namespace py = pybind11;
 // overwritten by the next call; with it new ones (the observations written straight into theirs).
 class VectorEnv {
  public:
-  VectorEnv(py::handle scenario, int n, py::handle seed, bool copy);
+  VectorEnv(py::handle scenario, py::handle n, py::handle seed, py::handle copy, py::handle render_mode,
+            py::handle render_size);
 
   // (observations, info) of n new episodes.
   py::tuple reset(py::handle seed);
-  // (observations, rewards, terminated, truncated, info) for one action per episode.
+  // (observations, rewards, terminated, truncated, info) for one action per episode (action_sequence).
   py::tuple step(py::handle actions);
   // Per episode slot, the metrics of the last episode that ended there (None before the first).
   py::list metrics() const;
 
+  // Slot i's episode, its observation and its picture (or None without a render mode).
+  const ObservedEpisode& episode(int i) const { return episodes_[static_cast<std::size_t>(i)]; }
+  py::array_t<float> observation(int i) const;
+  py::object render(int i) { return renderer_.render(*field_, episode(i).actions()); }
+
   int size() const { return static_cast<int>(episodes_.size()); }
   std::uint64_t seed() const { return seed_; }
   const Field& field() const { return *field_; }
+  const EpisodeRenderer& renderer() const { return renderer_; }
 
  private:
   py::object out(const py::array& buffer) const;
@@ -52,10 +60,28 @@ class VectorEnv {
   std::vector<float> start_obs_;  // the first observation of every episode
   std::vector<float> final_obs_;  // the last observations of the episodes that ended on this step
   std::vector<int> ended_rows_;
+  std::vector<Action> actions_;  // the call's actions, checked
   py::object numpy_empty_, object_dtype_;
   py::array_t<double> reward_;
   py::array_t<bool> terminated_, truncated_, ended_;
   py::array_t<std::int8_t> event_, reward_part_;
+  EpisodeRenderer renderer_;
+};
+
+// One of a VectorEnv's episodes, as VectorEnv.call and get_attr reach it (episode_queries.h).
+class VectorEnvSlot {
+ public:
+  VectorEnvSlot(VectorEnv& vector, int index);
+
+  const Field& field() const { return vector_->field(); }
+  const ObservedEpisode& episode() const { return vector_->episode(index_); }
+  py::array_t<float> observation() const { return vector_->observation(index_); }
+  py::object render() { return vector_->render(index_); }
+  const EpisodeRenderer& renderer() const { return vector_->renderer(); }
+
+ private:
+  VectorEnv* vector_;  // kept alive by the slot's Python object
+  int index_;
 };
 
 }  // namespace farlab::python

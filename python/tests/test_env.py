@@ -157,7 +157,7 @@ def test_visited_and_cell_give_the_tabular_state(scenario):
 
 
 def test_render_is_the_figure_farlab_headless_render_draws(forest8, tmp_path, headless):
-    env = farlab.Env(forest8, render_size=(320, 256))
+    env = farlab.Env(forest8, render_mode="rgb_array", render_size=(320, 256))
     rng = np.random.default_rng(8)
     fly(env, rng.integers(0, 5, 40).tolist())
     image = env.render()

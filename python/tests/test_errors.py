@@ -65,22 +65,25 @@ def test_bad_scenario_dicts_name_the_field():
 
 def test_bad_actions_and_states():
     env = farlab.Env(GOOD)
-    for action in (5, -1, 2**40):
-        with pytest.raises(ValueError, match=rf"^action: {action} is not an action \(0..4 = N, E, S, W, L\)$"):
+    for action, shown in ((5, "5"), (-1, "-1"), (2**40, str(2**40)), ("X", "'X'"), ("n", "'n'"), ("NE", "'NE'")):
+        with pytest.raises(ValueError, match=rf"^action: {shown} is not an action \(0..4 or N, E, S, W, L\)$"):
             env.step(action)
-    with pytest.raises(TypeError, match=r"^action: expected an int 0..4 \(N, E, S, W, L\), got str$"):
-        env.step("N")
+    for action, kind in ((1.5, "float"), (True, "bool"), (None, "NoneType")):
+        with pytest.raises(TypeError, match=rf"^action: expected an action \(0..4 or N, E, S, W, L\), got {kind}$"):
+            env.step(action)
     with pytest.raises(ValueError, match=r"^seed: -1 is outside 0..2\*\*64-1$"):
         farlab.Env(GOOD, seed=-1)
     with pytest.raises(TypeError, match=r"^seed: expected an int, got float$"):
         env.reset(seed=1.5)
-    with pytest.raises(ValueError, match=r"actions\[1\]: 7 is not an action"):
+    with pytest.raises(ValueError, match=r"^actions\[1\]: 7 is not an action"):
         farlab.replay(GOOD, [0, 7])
-    with pytest.raises(ValueError, match=r"render_size\[0\]: 10 is outside 64..8192"):
+    with pytest.raises(ValueError, match=r"^actions\[2\]: 'x' is not an action"):
+        farlab.replay(GOOD, "ESx")
+    with pytest.raises(ValueError, match=r"^render_size\[0\]: 10 is outside 64..8192$"):
         farlab.Env(GOOD, render_size=(10, 100))
-    with pytest.raises(ValueError, match="render_mode: 'human' is not a render mode"):
+    with pytest.raises(ValueError, match="^render_mode: 'human' is not a render mode"):
         farlab.Env(GOOD, render_mode="human")
-    with pytest.raises(ValueError, match="n: 0 is outside 1..1048576"):
+    with pytest.raises(ValueError, match="^n: 0 is outside 1..1048576$"):
         farlab.VectorEnv(GOOD, 0)
 
 
@@ -142,8 +145,7 @@ def test_nothing_crashes_the_interpreter():
             try:
                 call()
             except Exception as e:
-                # One line each, but for pybind11's own list of the signatures a call may take.
-                assert "\\n" not in str(e) or "incompatible" in str(e), (i, str(e))
+                assert "\\n" not in str(e), (i, str(e))  # one line each
             else:
                 raise SystemExit(f"call {i} raised nothing")
         print("survived", len(calls))

@@ -71,7 +71,7 @@ def test_with_gymnasium_importable_env_is_a_gymnasium_env_with_its_spaces(tmp_pa
         assert env.observation_space.kwargs == {{"seed": 7}}
         assert type(env.action_space) is gymnasium.spaces.Discrete and env.action_space.args == (5,)
         obs, info = env.reset(seed=11)
-        assert gymnasium.Env.reset_seeds == [11] and env.seed == 11
+        assert gymnasium.Env.reset_seeds == [7, 11] and env.seed == 11  # np_random seeded at the start too
         assert env.step(1)[4]["event"] in farlab.EVENTS
         vector = farlab.VectorEnv({small!r}, 3)
         assert type(vector.action_space) is gymnasium.spaces.MultiDiscrete

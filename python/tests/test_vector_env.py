@@ -72,11 +72,14 @@ def test_bad_actions_raise_and_move_no_episode(small):
     vector = farlab.VectorEnv(small, 3, copy=True)
     reference = farlab.VectorEnv(small, 3, copy=True)
     for bad, message in (
-        (np.array([0, 1, 5]), r"actions\[2\]: 5 is not an action \(0..4 = N, E, S, W, L\)"),
-        (np.array([-1, 1, 2]), r"actions\[0\]: -1 is not an action"),
-        (np.zeros(4, np.int64), r"actions: expected an integer array of shape \(3,\), got shape \(4,\)"),
-        (np.zeros((3, 1), np.int64), r"shape \(3,\), got shape \(3, 1\)"),
-        (np.zeros(3), r"actions: expected integers, got dtype float64"),
+        (np.array([0, 1, 5]), r"^actions\[2\]: 5 is not an action \(0..4 or N, E, S, W, L\)$"),
+        (np.array([-1, 1, 2]), r"^actions\[0\]: -1 is not an action"),
+        (np.array([1, 2], np.uint64) + 2**63, r"^actions\[0\]: 9223372036854775809 is not an action"),
+        (np.zeros(4, np.int64), r"^actions: expected 3 actions, one per environment, got 4$"),
+        ("NESW", r"^actions: expected 3 actions, one per environment, got 4$"),
+        (np.zeros((3, 1), np.int64), r"^actions: expected a one-dimensional sequence of actions, got shape \(3, 1\)$"),
+        (np.zeros(3), r"^actions: expected integers or action letters, got dtype float64$"),
+        ("NEX", r"^actions\[2\]: 'X' is not an action"),
     ):
         with pytest.raises(ValueError, match=message):
             vector.step(bad)
