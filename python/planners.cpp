@@ -51,9 +51,8 @@ class PythonPlanner {
         planner_(registry().make(field_, planner_values(name, preset, values), seed_argument(seed))) {}
 
   int train(py::handle episodes_given, py::handle seconds_given) {
-    const int episodes = int_argument(episodes_given, "episodes");
+    const int episodes = int_argument(episodes_given, "episodes", 0);
     const double seconds = real_argument(seconds_given, "seconds");
-    if (episodes < 0) throw py::value_error(fmt::format("episodes: {} must not be negative", episodes));
     if (!(seconds >= 0)) throw py::value_error(fmt::format("seconds: {} must not be negative", seconds));
     std::stop_source stop;
     bool interrupted = false;
