@@ -68,7 +68,7 @@ def files(tmp_path):
     scenario_path, trajectory_path = tmp_path / "field.json", tmp_path / "trajectory.json"
     farlab.write_scenario(scenario_path, GOOD)
     env = farlab.Env(GOOD)
-    env.step("E")
+    env.step(farlab.E)
     farlab.write_trajectory(trajectory_path, env.trajectory())
     return {"read_scenario": scenario_path, "read_trajectory": trajectory_path,
             "write_scenario": tmp_path / "out.json", "write_trajectory": tmp_path / "out.json",
@@ -91,21 +91,29 @@ def good_arguments(callable_name, files):
     return good
 
 
+def farlabs_methods(cls):
+    """The public methods of a class that farlab defines (its C++ side's included), not Gymnasium's."""
+    for name, member in inspect.getmembers(cls, inspect.isroutine):
+        owner = next(c for c in cls.__mro__ if name in vars(c))
+        if not name.startswith("_") and owner.__module__.startswith("farlab"):
+            yield name
+
+
 def public_callables():
     """(name, a maker of the callable) for every public function, class and method of farlab, found by
-    walking farlab.__all__ and the public classes' methods defined in farlab."""
+    walking farlab.__all__ and the public classes' methods. A function of the C++ side exported as it is
+    has no Python signature, so that parameters() below fails on it."""
     makers = {"Env": lambda: farlab.Env(GOOD), "VectorEnv": lambda: farlab.VectorEnv(GOOD, N),
               "Planner": lambda: farlab.Planner("qlearning", GOOD)}
     out = {}
     for name in farlab.__all__:
         value = getattr(farlab, name)
-        if inspect.isfunction(value):
-            out[name] = lambda value=value: value
-        elif inspect.isclass(value) and not issubclass(value, BaseException):
-            out[name] = lambda value=value: value
-            for method, function in inspect.getmembers(value, inspect.isfunction):
-                if not method.startswith("_") and function.__module__.startswith("farlab"):
-                    out[f"{name}.{method}"] = lambda name=name, method=method: getattr(makers[name](), method)
+        if inspect.isclass(value) and issubclass(value, BaseException) or not callable(value):
+            continue
+        out[name] = lambda value=value: value
+        if inspect.isclass(value):
+            for method in farlabs_methods(value):
+                out[f"{name}.{method}"] = lambda name=name, method=method: getattr(makers[name](), method)
     return out
 
 
