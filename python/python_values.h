@@ -58,11 +58,18 @@ std::string string_argument(py::handle value, std::string_view what);
 template <typename T>
 std::optional<T> optional_argument(py::handle value, std::string_view what) {
   if (value.is_none()) return std::nullopt;
-  if constexpr (std::is_same_v<T, int>) return int_argument(value, what);
-  if constexpr (std::is_same_v<T, std::pair<int, int>>) return int_pair_argument(value, what);
-  if constexpr (std::is_same_v<T, std::uint64_t>) return seed_argument(value, what);
-  if constexpr (std::is_same_v<T, double>) return real_argument(value, what);
-  if constexpr (std::is_same_v<T, std::string>) return string_argument(value, what);
+  if constexpr (std::is_same_v<T, int>) {
+    return int_argument(value, what);
+  } else if constexpr (std::is_same_v<T, std::pair<int, int>>) {
+    return int_pair_argument(value, what);
+  } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+    return seed_argument(value, what);
+  } else if constexpr (std::is_same_v<T, double>) {
+    return real_argument(value, what);
+  } else {
+    static_assert(std::is_same_v<T, std::string>, "no converter for T");
+    return string_argument(value, what);
+  }
 }
 
 // An action: an int (or NumPy integer) 0..4 or its letter in trajectory files, "N", "E", "S", "W", "L".

@@ -24,27 +24,27 @@ T* writable(py::array_t<T>& buffer) {
 
 }  // namespace
 
-VectorEnv::VectorEnv(py::handle scenario, py::handle n, py::handle seed, py::handle copy, py::handle render_mode,
+VectorEnv::VectorEnv(py::handle scenario, py::handle given_n, py::handle seed, py::handle copy, py::handle render_mode,
                      py::handle render_size)
     : field_(std::make_shared<const Field>(scenario_argument(scenario))),
       seed_(seed_argument(seed)),
       copy_(bool_argument(copy, "copy")),
       renderer_(render_mode, render_size) {
-  const int count = int_argument(n, "n", 1, 1 << 20);
-  obs_shape_ = {count, kPlanes, field_->height(), field_->width()};
+  const int n = int_argument(given_n, "n", 1, 1 << 20);
+  obs_shape_ = {n, kPlanes, field_->height(), field_->width()};
   if (!copy_) obs_ = read_only_buffer<float>(obs_shape_);
-  final_obs_.resize(static_cast<std::size_t>(count) * observation_floats(*field_));
+  final_obs_.resize(static_cast<std::size_t>(n) * observation_floats(*field_));
   numpy_empty_ = py::module_::import("numpy").attr("empty");  // an object array of None
   object_dtype_ = py::dtype("O");
-  reward_ = read_only_buffer<double>({count});
-  terminated_ = read_only_buffer<bool>({count});
-  truncated_ = read_only_buffer<bool>({count});
-  ended_ = read_only_buffer<bool>({count});
-  event_ = read_only_buffer<std::int8_t>({count});
-  reward_part_ = read_only_buffer<std::int8_t>({count});
-  episodes_.assign(static_cast<std::size_t>(count), ObservedEpisode(*field_));
-  last_metrics_.resize(static_cast<std::size_t>(count));
-  start_obs_.resize(final_obs_.size() / count);
+  reward_ = read_only_buffer<double>({n});
+  terminated_ = read_only_buffer<bool>({n});
+  truncated_ = read_only_buffer<bool>({n});
+  ended_ = read_only_buffer<bool>({n});
+  event_ = read_only_buffer<std::int8_t>({n});
+  reward_part_ = read_only_buffer<std::int8_t>({n});
+  episodes_.assign(static_cast<std::size_t>(n), ObservedEpisode(*field_));
+  last_metrics_.resize(static_cast<std::size_t>(n));
+  start_obs_.resize(final_obs_.size() / n);
   episodes_.front().reset(*field_, start_obs_);
   if (!copy_) restart_all(writable(obs_));
 }

@@ -1,10 +1,10 @@
 """farlab.Env: one UAV episode on a field, Gymnasium's way."""
 
+import numpy as np
+
 from . import _farlab
 from ._farlab import PLANES
 from .gymnasium_api import EnvBase, spaces
-
-import numpy as np
 
 
 def observation_shape(env):

@@ -4,6 +4,8 @@ against Gymnasium runs either way."""
 
 import numpy as np
 
+__all__ = ["EnvBase", "gymnasium", "spaces"]
+
 try:
     import gymnasium
     from gymnasium import spaces

@@ -1,10 +1,10 @@
 """farlab.VectorEnv: n episodes stepped together in one call in C++, with Gymnasium's vector API."""
 
+import numpy as np
+
 from . import _farlab
 from .env import EpisodeQueries, observation_shape
 from .gymnasium_api import spaces
-
-import numpy as np
 
 
 class _Slot(_farlab.VectorEnvSlot, EpisodeQueries):

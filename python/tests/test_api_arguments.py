@@ -93,7 +93,7 @@ def good_arguments(callable_name, files):
 
 def farlabs_methods(cls):
     """The public methods of a class that farlab defines (its C++ side's included), not Gymnasium's."""
-    for name, member in inspect.getmembers(cls, inspect.isroutine):
+    for name, _ in inspect.getmembers(cls, inspect.isroutine):
         owner = next(c for c in cls.__mro__ if name in vars(c))
         if not name.startswith("_") and owner.__module__.startswith("farlab"):
             yield name
@@ -149,8 +149,9 @@ def test_bad_arguments_raise_one_line_naming_the_argument(name, files):
             with pytest.raises(RAISES_FOR.get((name, p.name), (TypeError, ValueError))) as error:
                 call_with(CALLABLES[name](), arguments)
             message = str(error.value)
-            assert "\n" not in message, (name, p.name, bad, message)
-            assert any(word in message for word in NAMED_AS.get((name, p.name), (p.name,))), (name, p.name, bad, message)
+            context = (name, p.name, bad, message)
+            assert "\n" not in message, context
+            assert any(word in message for word in NAMED_AS.get((name, p.name), (p.name,))), context
 
 
 @pytest.mark.parametrize("name", sorted(CALLABLES))
