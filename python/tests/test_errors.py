@@ -133,6 +133,8 @@ def test_nothing_crashes_the_interpreter():
             lambda: vector.step(np.array([2**40, 0])), lambda: vector.step(np.array([1, 2], np.uint64) + 2**63),
             lambda: vector.step(np.array([1.0, 2.0])), lambda: vector.step(np.array([True, False])),
             lambda: farlab.replay(good, None), lambda: farlab.replay(good, [1, "x"]),
+            lambda: env.step("\\ud800"), lambda: farlab.replay(good, "N\\ud800"), lambda: vector.step(["N", b"E"]),
+            lambda: vector.step(np.array(["N", "\\ud800"])), lambda: farlab.replay(good, iter([1])),
             lambda: farlab.read_trajectory("/"), lambda: farlab.read_scenario("/dev/null"),
             lambda: farlab.write_trajectory("/tmp/x.json", {"format": "farlab-trajectory/1"}),
             lambda: farlab.check_trajectory(42), lambda: farlab.generate(size=(0, 0), pois=1),
