@@ -49,10 +49,8 @@ int run_video(const VideoOptions& o) {
   if (!renderer.font_warning().empty()) fmt::print(stderr, "farlab-headless: warning: {}\n", renderer.font_warning());
   // One frame per step: the start, then the state after each action.
   for (int step = 0; step <= steps; ++step) {
-    const render::SceneFigure figure = render::episode_frame(field, in.episode, in.planner, step);
-    writer.add_frame(renderer.render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
-      render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
-    }));
+    // The picture `render --step` draws of the same step at the same size, by the same call.
+    writer.add_frame(render::render_scene_figure(renderer, render::episode_frame(field, in.episode, in.planner, step)));
   }
   writer.finish();
   return 0;

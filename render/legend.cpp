@@ -166,7 +166,7 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
   if (std::any_of(scene.rescue_step.begin(), scene.rescue_step.end(), [](int s) { return s >= 0; }))
     items.push_back({LegendSymbol::Rescued, scene.number_rescues ? "Rescued (step n)" : "Rescued"});
   if (scene.path.size() > 1)
-    items.push_back({LegendSymbol::Path, "Path, step 0 \u2192 " + std::to_string(scene.path_steps)});
+    items.push_back({LegendSymbol::Path, "Path, step 0 \u2192 " + std::to_string(scene.path.size() - 1)});
   if (!scene.collisions.empty()) items.push_back({LegendSymbol::Collision, "Collision"});
   if (scene.uav) items.push_back({LegendSymbol::Uav, "UAV"});
   if (scene.overlay && !scene.overlay->greedy.empty()) items.push_back({LegendSymbol::GreedyArrow, "Greedy action"});

@@ -94,7 +94,8 @@ SceneFigureLayout layout_scene_figure(ImVec2 min, ImVec2 max, const SceneFigure&
   y += gap;
   const float width = max.x - min.x - 2 * margin;
   l.legend_size = legend_size(figure.legend, width, fonts);
-  const float legend_top = max.y - margin - l.legend_size.y;
+  const float room = std::max(l.legend_size.y, legend_size(figure.legend_room, width, fonts).y);
+  const float legend_top = max.y - margin - room;
   l.field = fit_field(ImVec2(min.x + margin, y), ImVec2(max.x - margin, legend_top - (figure.legend.empty() ? 0 : gap)),
                       figure.scene.field->width(), figure.scene.field->height());
   // The legend sits just under the field, centred on it.
@@ -154,8 +155,9 @@ SceneFigure episode_frame(const Field& field, const EpisodeRecord& episode, std:
   f.title = title_of(field, planner);
   const EpisodeState& now = episode.states[step];
   f.subtitle = metrics_summary(episode.metrics_after[step], now.end, step == steps);
-  // The legend of the whole episode, so that it does not change from frame to frame.
-  f.legend = scene_legend(episode_scene(field, episode));
+  // The legend of this step: the PoIs by their class now, those lost so far, the path 0 -> step.
+  f.legend = scene_legend(f.scene);
+  f.legend_room = scene_legend(episode_scene(field, episode));
   f.status = PlaybackStatus{step,
                             steps,
                             now.battery / field.params().CE,

@@ -33,6 +33,10 @@ struct SceneFigure {
   std::string title;
   std::string subtitle;
   std::vector<LegendItem> legend;
+  // The legend whose room the layout keeps under the field, when it is not `legend`'s own: a
+  // video's frames describe their own step and keep the room of the whole episode's, so that the
+  // field stays put from frame to frame.
+  std::vector<LegendItem> legend_room;
   std::optional<PlaybackStatus> status;
 };
 

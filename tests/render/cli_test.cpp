@@ -298,6 +298,27 @@ TEST_F(RenderCli, VideoWritesOneFramePerStep) {
   }
 }
 
+TEST_F(RenderCli, AVideosFrameKIsRenderStepKOnASpreadingFire) {
+  ASSERT_EQ(run("generate --preset forest8 --pois 8 --seed 3 --every 2 --p-burn 0.6 --wind-to SE --wind-speed 5 -o " +
+                path("fire.json"))
+                .status,
+            0);
+  ASSERT_EQ(run("train --scenario " + path("fire.json") + " --planner oracle --out " + path("run")).status, 0);
+  const std::string flight = path("run/trajectory.json");
+  ASSERT_EQ(run("video --trajectory " + flight + " --width 240 --height 200 -o " + path("frames/")).status, 0);
+  const int steps = static_cast<int>(read_trajectory_file(flight).actions.size());
+  for (const int k : {0, steps / 2, steps}) {
+    const std::string still = path("step" + std::to_string(k) + ".png");
+    ASSERT_EQ(run("render --trajectory " + flight + " --step " + std::to_string(k) + " --width 240 --height 200 -o " +
+                  still)
+                  .status,
+              0);
+    char frame[32];
+    std::snprintf(frame, sizeof frame, "frames/frame-%06d.png", k);
+    EXPECT_EQ(testing::load_png(path(frame)).rgba, testing::load_png(still).rgba) << "step " << k;
+  }
+}
+
 TEST_F(RenderCli, VideoRefusesBadUsageAndSaysWhenFfmpegIsMissing) {
   expect_refused("video --trajectory " + path("t.json") + " -o " + path("v.avi"), "OUT.mp4, OUT.gif or a folder");
   expect_refused("video --trajectory " + path("t.json") + " --fps 0 -o " + path("v.mp4"), "--fps");

@@ -209,5 +209,37 @@ TEST_F(ScenePixels, ADynamicFieldShowsTheFireAndTheLostPoiOfTheStepShown) {
   EXPECT_TRUE(testing::near_color(at(image, v, {0, 1}, 0.9f, 0.9f), palette::kArrivalLate));
 }
 
+// A frame of that flight describes its own step: the PoI's class and loss then, and the path so
+// far (the legend once gave the last step's counts on every frame), in the room of the whole
+// episode's legend, so that the field stays put.
+TEST_F(ScenePixels, AFramesLegendDescribesItsStep) {
+  Scenario s;
+  s.name = "spreading";
+  s.width = 4;
+  s.height = 2;
+  s.fires = {{3, 0}};
+  s.pois = {{2, 0}};
+  s.dynamics = Dynamics{1, 1.0, Wind::E, 0.0, 7, false};
+  const Field field(s);
+  const EpisodeRecord flight = replay(field, std::vector<Action>{Action::East, Action::Land});
+  const auto legend_of = [&](int step) {
+    std::string texts;
+    for (const LegendItem& item : episode_frame(field, flight, "hand", step).legend) texts += item.label + "; ";
+    return texts;
+  };
+  EXPECT_NE(legend_of(0).find("HR PoI (1)"), std::string::npos) << legend_of(0);
+  EXPECT_EQ(legend_of(0).find("Lost"), std::string::npos) << legend_of(0);
+  EXPECT_EQ(legend_of(0).find("Path"), std::string::npos) << legend_of(0);
+  EXPECT_NE(legend_of(1).find("Lost to the fire (1)"), std::string::npos) << legend_of(1);
+  EXPECT_EQ(legend_of(1).find("HR PoI"), std::string::npos) << legend_of(1);
+  EXPECT_NE(legend_of(1).find("Path, step 0 \u2192 1"), std::string::npos) << legend_of(1);
+  const OffscreenRenderer renderer(160, 300);
+  const auto field_top = [&](int step) {
+    return layout_scene_figure({0, 0}, {160, 300}, episode_frame(field, flight, "hand", step), renderer.fonts())
+        .field.origin.y;
+  };
+  EXPECT_EQ(field_top(0), field_top(2));
+}
+
 }  // namespace
 }  // namespace farlab
