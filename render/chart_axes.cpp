@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "render/palette.h"
+#include "render/portable_shapes.h"
 #include "render/text.h"
 
 namespace farlab::render {
@@ -15,7 +16,7 @@ namespace {
 
 double nice_step(double span, int count) {
   const double raw = span / std::max(1, count);
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  const double power = decade(raw);
   const double f = raw / power;
   return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * power;
 }
@@ -100,6 +101,18 @@ std::string tick_label(double value, double step) {
   return s;
 }
 
+double decade(double x) {
+  if (!(x >= 1e-300) || !std::isfinite(x)) return 1;
+  // 10^k is exact up to 1e22, and 1 / 10^k the double nearest 10^-k, as pow(10, -k) gives it.
+  double p = 1;
+  if (x >= 1) {
+    while (p * 10 <= x) p *= 10;
+    return p;
+  }
+  while (1 / p > x) p *= 10;
+  return 1 / p;
+}
+
 ImVec2 PlotArea::map(double xv, double yv) const { return {x_pixel(xv), y_pixel(yv)}; }
 float PlotArea::x_pixel(double xv) const {
   return static_cast<float>(min.x + (xv - x.lo) / (x.hi - x.lo) * (max.x - min.x));
@@ -175,7 +188,7 @@ void draw_chart_axes(ImDrawList* dl, const PlotArea& a, ImVec2 min, const ChartT
                      ImVec2(min.x + 0.5f * line_height(fonts, TextRole::Label), 0.5f * (a.min.y + a.max.y)), ink,
                      text.y_label);
   // The frame: left and bottom axes drawn dark, top and right light.
-  dl->AddRect(a.min, ImVec2(a.max.x + line, a.max.y + line), im(palette::kGrid), 0, 0, line);
+  add_rect(dl, a.min, ImVec2(a.max.x + line, a.max.y + line), im(palette::kGrid), 0, line);
   dl->AddRectFilled(ImVec2(a.min.x - line, a.min.y), ImVec2(a.min.x, a.max.y + line), frame);
   dl->AddRectFilled(ImVec2(a.min.x - line, a.max.y), ImVec2(a.max.x + line, a.max.y + line), frame);
 }
