@@ -87,10 +87,10 @@ int run_render(const RenderOptions& o) {
   if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
   if (o.overlay == "arrival" && !in.field->dynamic())
     throw UsageError("--overlay arrival: the scenario has no dynamics (SPEC section 7): nothing spreads");
-  // With --step, the episode as it stands then: the path so far and, on a dynamic field, the fire and the PoIs.
+  // With --step, the episode as it stands then, the picture of a video's frame of that step: the path so
+  // far, on a dynamic field the fire and the PoIs, and the status line.
   render::SceneFigure figure = o.step >= 0 ? render::episode_frame(*in.field, in.episode, in.planner, o.step)
                                            : render::episode_figure(*in.field, in.episode, in.planner);
-  figure.status.reset();
   if (planner_overlay_asked(o)) figure.scene.overlay = planner_overlay(o, in);
   figure.scene.arrival = o.overlay == "arrival";
   figure.legend = render::scene_legend(figure.scene);
