@@ -27,5 +27,7 @@ void add_plot_command(CLI::App& app, CommandRun& run);
 void add_experiment_command(CLI::App& app, CommandRun& run);
 // import and export: maps to scenarios and back.
 void add_map_commands(CLI::App& app, CommandRun& run);
+// Every subcommand above: the program's, and what tests walk to find each flag.
+void add_commands(CLI::App& app, CommandRun& run);
 
 }  // namespace farlab::headless

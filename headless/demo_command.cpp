@@ -12,6 +12,7 @@
 #include "headless/command.h"
 #include "headless/field_text.h"
 #include "headless/figure_png.h"
+#include "headless/numeric_flags.h"
 #include "headless/progress_bar.h"
 #include "planners/registry.h"
 #include "sim/field_check.h"
@@ -145,8 +146,8 @@ void add_demo_command(CLI::App& app, CommandRun& run) {
       "demo",
       "Train Q-learning on a generated Forest8 field, compare its flight with the oracle's, and write the field, "
       "the flight and its Figure 6-style picture into a folder");
-  sub->add_option("--pois", o->pois, "16, 8 or 4 (the Forest8 rows; default 16)");
-  sub->add_option("--seed", o->seed, "random seed for the field and the planners (default 1)");
+  add_number_flag(*sub, "--pois", o->pois, "16, 8 or 4 (the Forest8 rows; default 16)", kPoiCounts);
+  add_number_flag(*sub, "--seed", o->seed, "random seed for the field and the planners (default 1)", kSeeds);
   sub->add_option("--out", o->out, "folder to write into (created if missing; default farlab-demo)");
   sub->callback([o, &run] { run = [o] { return run_demo(*o); }; });
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "headless/command.h"
+#include "headless/numeric_flags.h"
 #include "sim/fire_realisation.h"
 #include "sim/json_writer.h"
 #include "sim/metrics_spread.h"
@@ -66,10 +67,10 @@ void add_evaluate_command(CLI::App& app, CommandRun& run) {
       "Replay a trajectory file's actions on its scenario and print the metrics as JSON; exit 1 when "
       "the file's cells or metrics disagree with the replay");
   sub->add_option("--trajectory", o->path, "trajectory file (farlab-trajectory/1 or /2)")->required();
-  sub->add_option("--realisations", o->realisations,
+  add_number_flag(*sub, "--realisations", o->realisations,
                   "on a dynamic field, also fly the actions on N other fire seeds (seed+1 .. seed+N) and report "
-                  "the mean and std of coverage, lost, safety and energy")
-      ->check(CLI::Range(1, 100000));
+                  "the mean and std of coverage, lost, safety and energy",
+                  IntegerRange<int>{1, 100000});
   sub->callback([o, &run] { run = [o] { return run_evaluate(*o); }; });
 }
 

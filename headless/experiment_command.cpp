@@ -10,6 +10,7 @@
 #include "headless/command.h"
 #include "headless/dynamics_flags.h"
 #include "headless/job_progress.h"
+#include "headless/numeric_flags.h"
 #include "headless/result_figure_png.h"
 
 namespace farlab::headless {
@@ -126,7 +127,7 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
   sub->add_flag("--table4", o.table4, "the paper's grid: forest8, forest10, forest12, each with its 3 configurations");
   sub->add_option("--presets", o.presets, "only these scenario presets, e.g. forest8,forest10 (implies the grid)")
       ->delimiter(',');
-  sub->add_option("--pois", o.pois, "only the configurations with these many PoIs, e.g. 16 or 16,8")->delimiter(',');
+  add_number_flag(*sub, "--pois", o.pois, "only the configurations with these many PoIs, e.g. 16 or 16,8", kPoiCounts);
   sub->add_option("--scenarios", o.scenarios,
                   "run over the *.json scenario files in this folder, sorted by name (with or without the "
                   "grid); on them the seeds seed the planners only");
@@ -145,8 +146,8 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--seeds", o.seeds,
                   "N: seeds 1..N (default 50, as the paper); A-B: seeds A..B. Seed s draws the field as "
                   "`generate --seed s` and seeds the planner");
-  sub->add_option("--jobs", o.jobs, "worker threads per process, one job each (default: every core)")
-      ->check(CLI::Range(0, 4096));
+  add_number_flag(*sub, "--jobs", o.jobs, "worker threads per process, one job each (default: every core)",
+                  IntegerRange<int>{0, 4096});
   sub->add_option("--out", o.out, "the experiment's folder (created, with its parents, if missing)");
   sub->add_flag("--resume", o.resume,
                 "continue the experiment in --out: skip the jobs results.jsonl holds, drop a line cut short");
@@ -156,9 +157,10 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
                   "with spreading fire: train each planner on the field's own realisation (one; its seed is the "
                   "job's), on a fresh one every episode (fresh: planners with a fresh_fire parameter), or both")
       ->group(fire);
-  sub->add_option("--unseen", o.unseen,
+  add_number_flag(*sub, "--unseen", o.unseen,
                   "with spreading fire: also fly each greedy policy closed-loop on N realisations it never saw "
-                  "(fire seeds s + 1 ... s + N); the report's robustness table")
+                  "(fire seeds s + 1 ... s + N); the report's robustness table",
+                  IntegerRange<int>{0})
       ->group(fire);
   sub->add_option("--report", f->report,
                   "only (re)write the report of the experiment in this folder from its results.jsonl (safe while "

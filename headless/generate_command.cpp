@@ -1,7 +1,5 @@
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <charconv>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,6 +7,7 @@
 
 #include "headless/command.h"
 #include "headless/dynamics_flags.h"
+#include "headless/numeric_flags.h"
 #include "headless/output_path.h"
 #include "render/map_file.h"
 #include "sim/field_check.h"
@@ -22,7 +21,7 @@ namespace {
 
 struct GenerateOptions {
   std::string preset;
-  std::string size;
+  std::optional<std::string> size;  // given empty is not the same as not given
   std::optional<int> pois, fires, obstacles;
   std::uint64_t seed = 0;
   std::string name;
@@ -35,7 +34,7 @@ struct GenerateOptions {
 GenerationRequest preset_request(const GenerateOptions& o, bool shaped = false) {
   const Preset* preset = find_preset(o.preset);
   if (!preset) throw UsageError(fmt::format("--preset {}: unknown preset ({})", o.preset, preset_names()));
-  if (!o.size.empty() || o.fires || o.obstacles)
+  if (o.size || o.fires || o.obstacles)
     throw UsageError(shaped ? "--preset sets the fires and obstacles: drop --fires and --obstacles"
                             : "--preset sets the size, fires and obstacles: drop --size, --fires and --obstacles");
   const int pois = o.pois.value_or(preset->configurations.front().pois);
@@ -52,16 +51,6 @@ GenerationRequest preset_request(const GenerateOptions& o, bool shaped = false) 
   return r;
 }
 
-// A side of --size: one to three digits and nothing else.
-std::optional<int> parse_side(std::string_view text) {
-  int side = 0;
-  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
-  if (text.empty() || text.size() > 3 || !std::all_of(text.begin(), text.end(), digit)) return std::nullopt;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), side);
-  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return side;
-}
-
 // Counts from --pois, --fires and --obstacles, which `flag` needs.
 GenerationRequest counted_request(const GenerateOptions& o, std::string_view flag) {
   if (!o.pois) throw UsageError(fmt::format("{} needs --pois", flag));
@@ -72,22 +61,28 @@ GenerationRequest counted_request(const GenerateOptions& o, std::string_view fla
   return r;
 }
 
+// --size WIDTHxHEIGHT, each side one a field may have.
 GenerationRequest sized_request(const GenerateOptions& o) {
-  const std::string_view size = o.size;
+  const std::string& size = *o.size;
   const std::size_t x = size.find('x');
-  const std::optional<int> width = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(0, x));
-  const std::optional<int> height = x == std::string_view::npos ? std::nullopt : parse_side(size.substr(x + 1));
-  if (!width || !height) throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", o.size));
+  if (x == std::string::npos) throw UsageError(fmt::format("--size {}: expected WIDTHxHEIGHT, e.g. 10x7", size));
+  constexpr IntegerRange<int> sides{kMinFieldSide, kMaxFieldSide};
+  const auto side = [&](std::string_view text, std::string_view which) {
+    if (const auto v = read_number(text, sides)) return *v;
+    throw UsageError(fmt::format("--size {}: the {} must be {}", size, which, accepted_numbers(sides)));
+  };
+  const int width = side(std::string_view(size).substr(0, x), "width");
+  const int height = side(std::string_view(size).substr(x + 1), "height");
   GenerationRequest r = counted_request(o, "--size");
-  r.width = *width;
-  r.height = *height;
+  r.width = width;
+  r.height = height;
   return r;
 }
 
 // The field's size, base and no-fly cells from a map (its fires, obstacles and PoIs are not
 // used): the shape a preset's or the flags' counts are drawn inside.
 GenerationRequest shaped_request(const GenerateOptions& o) {
-  if (!o.size.empty()) throw UsageError("--shape sets the size: drop --size");
+  if (o.size) throw UsageError("--shape sets the size: drop --size");
   GenerationRequest r = o.preset.empty() ? counted_request(o, "--shape") : preset_request(o, true);
   const Scenario shape = render::read_map_file(o.shape);
   r.width = shape.width;
@@ -100,8 +95,7 @@ GenerationRequest shaped_request(const GenerateOptions& o) {
 }
 
 int run_generate(const GenerateOptions& o) {
-  if (o.preset.empty() && o.size.empty() && o.shape.empty())
-    throw UsageError("give --preset NAME, --size WxH or --shape MAP");
+  if (o.preset.empty() && !o.size && o.shape.empty()) throw UsageError("give --preset NAME, --size WxH or --shape MAP");
   const bool to_stdout = o.output.empty() || o.output == "-";
   if (!to_stdout) check_output_path("--output", o.output);
   Scenario s = generate_scenario(!o.shape.empty()   ? shaped_request(o)
@@ -125,16 +119,17 @@ void add_generate_command(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand("generate", "Draw a random scenario from a seed (SPEC section 1)");
   sub->add_option("--preset", o->preset, "forest8, forest10 or forest12: size, fires and obstacles from its table row");
   sub->add_option("--size", o->size, "WIDTHxHEIGHT of any other field, 2..64 each");
-  sub->add_option("--pois", o->pois, "number of PoIs (with --preset: selects the row; default its first)");
-  sub->add_option("--fires", o->fires, "number of fire sources (with --size; default 0)");
-  sub->add_option("--obstacles", o->obstacles, "number of obstacles (with --size; default 0)");
+  add_number_flag(*sub, "--pois", o->pois, "number of PoIs (with --preset: selects the row; default its first)",
+                  kPoiCounts);
+  add_number_flag(*sub, "--fires", o->fires, "number of fire sources (with --size; default 0)", kCellCounts);
+  add_number_flag(*sub, "--obstacles", o->obstacles, "number of obstacles (with --size; default 0)", kCellCounts);
   sub->add_option("--shape", o->shape,
                   "text or PNG map (SPEC section 8) whose size, base and no-fly cells the field takes; the counts "
                   "come from --preset's row or --pois, --fires, --obstacles");
-  sub->add_option("--seed", o->seed, "random seed (default 0)");
+  add_number_flag(*sub, "--seed", o->seed, "random seed (default 0)", kSeeds);
   sub->add_option("--name", o->name, "scenario name (default from the preset, counts and seed)");
   sub->add_option("-o,--output", o->output, "scenario file to write (default: standard output)");
-  add_dynamics_flags(*sub, o->dynamics, "the fire's realisation, 0..2^64-1 (default: --seed)");
+  add_dynamics_flags(*sub, o->dynamics, "the fire's realisation (default: --seed)");
   sub->callback([o, &run] { run = [o] { return run_generate(*o); }; });
 }
 

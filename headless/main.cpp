@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "headless/command.h"
+#include "headless/unknown_name.h"
 #include "sim/file_error.h"
 
 int main(int argc, char** argv) {
@@ -12,22 +13,15 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", FARLAB_VERSION);
   app.require_subcommand(1);
   CommandRun run;
-  add_generate_command(app, run);
-  add_evaluate_command(app, run);
-  add_bench_command(app, run);
-  add_demo_command(app, run);
-  add_train_command(app, run);
-  add_render_command(app, run);
-  add_video_command(app, run);
-  add_plot_command(app, run);
-  add_experiment_command(app, run);
-  add_map_commands(app, run);
+  add_commands(app, run);
   try {
     app.parse(argc, argv);
     return run();
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    fmt::print(stderr, "farlab-headless: {} (see --help)\n", e.what());
+    // A mistyped name is named first: whatever else CLI11 refused may follow from it.
+    fmt::print(stderr, "farlab-headless: {}\n",
+               unknown_name_message(app).value_or(fmt::format("{} (see --help)", e.what())));
     return 2;
   } catch (const UsageError& e) {
     fmt::print(stderr, "farlab-headless: {}\n", e.what());

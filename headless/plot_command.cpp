@@ -6,6 +6,7 @@
 
 #include "headless/command.h"
 #include "headless/episode_input.h"
+#include "headless/numeric_flags.h"
 #include "render/curves_figure.h"
 #include "render/offscreen_renderer.h"
 #include "render/png_file.h"
@@ -84,10 +85,10 @@ void add_plot_command(CLI::App& app, CommandRun& run) {
       "planner and configuration) as a PNG");
   sub->add_option("--curves", o->curves, "curves.csv of a training run (episode,steps,collisions,reward,visited,...)");
   sub->add_option("--results", o->results, "results.jsonl of an experiment: one JSON object per finished job");
-  sub->add_option("--width", o->width, "image width in pixels (default 1600 for curves, 1800 for results)")
-      ->check(CLI::Range(64, 8192));
-  sub->add_option("--height", o->height, "image height in pixels (default 1200 for curves; results: by the presets)")
-      ->check(CLI::Range(64, 8192));
+  add_number_flag(*sub, "--width", o->width, "image width in pixels (default 1600 for curves, 1800 for results)",
+                  kImageSides);
+  add_number_flag(*sub, "--height", o->height,
+                  "image height in pixels (default 1200 for curves; results: by the presets)", kImageSides);
   sub->add_option("-o,--output", o->output, "PNG file to write")->required();
   sub->callback([o, &run] { run = [o] { return run_plot(*o); }; });
 }

@@ -7,6 +7,7 @@
 #include "headless/command.h"
 #include "headless/episode_input.h"
 #include "headless/figure_png.h"
+#include "headless/numeric_flags.h"
 #include "planners/planner_file.h"
 #include "render/legend.h"
 #include "render/scene_figure.h"
@@ -114,13 +115,13 @@ void add_render_command(CLI::App& app, CommandRun& run) {
       ->check(CLI::IsMember({"policy", "value", "arrival"}));
   sub->add_option("--planner-state", o->planner_state,
                   "a trained planner, as train --save-planner writes it (planner.json), trained on this scenario");
-  sub->add_option("--step", o->step,
+  add_number_flag(*sub, "--step", o->step,
                   "draw the episode of --trajectory as it is after this many steps: the path so far, the fire and "
                   "the PoIs then; a planner overlay for the PoIs visited by then (default: the whole episode, and "
-                  "the overlay for the start)")
-      ->check(CLI::Range(0, 1 << 30));
-  sub->add_option("--width", o->width, "image width in pixels (default 1024)")->check(CLI::Range(64, 8192));
-  sub->add_option("--height", o->height, "image height in pixels (default 1024)")->check(CLI::Range(64, 8192));
+                  "the overlay for the start)",
+                  IntegerRange<int>{0});
+  add_number_flag(*sub, "--width", o->width, "image width in pixels (default 1024)", kImageSides);
+  add_number_flag(*sub, "--height", o->height, "image height in pixels (default 1024)", kImageSides);
   sub->add_option("-o,--output", o->output, "PNG file to write")->required();
   sub->callback([o, &run] { run = [o] { return run_render(*o); }; });
 }

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "headless/command.h"
+#include "headless/numeric_flags.h"
 #include "headless/progress_bar.h"
 #include "planners/machine_dependence.h"
 #include "planners/planner_file.h"
@@ -26,8 +27,8 @@ struct TrainOptions {
   std::string scenario;
   std::string planner = "qlearning";
   std::string preset;
-  int episodes = 0;
-  double seconds = 0;
+  int episodes = 0;    // 0: the preset's
+  double seconds = 0;  // 0: no limit
   std::uint64_t seed = 0;
   std::vector<std::string> settings;
   std::string out;
@@ -62,13 +63,21 @@ int list_planners(const PlannerRegistry& registry) {
 
 // The values --planner, --preset and --set ask for.
 PlannerValues resolve_values(const PlannerRegistry& registry, const TrainOptions& o) {
-  try {
-    PlannerValues values = registry.at(o.planner).values(o.preset);
-    for (const std::string& s : o.settings) values.set_assignment(s);
-    return values;
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+  PlannerValues values = [&] {
+    try {
+      return registry.at(o.planner).values(o.preset);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }();
+  for (const std::string& s : o.settings) {
+    try {
+      values.set_assignment(s);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(fmt::format("--set {}", e.what()));  // "--set learning_rate: must be a number from 0 to 1"
+    }
   }
+  return values;
 }
 
 // The values as --describe prints them: what a run with these flags would train with.
@@ -167,9 +176,10 @@ void add_train_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1 or /2)");
   sub->add_option("--planner", o->planner, "planner name (see --list; default qlearning)");
   sub->add_option("--preset", o->preset, "the planner's preset (default: its first)");
-  sub->add_option("--episodes", o->episodes, "training episodes (default: the preset's)");
-  sub->add_option("--seconds", o->seconds, "stop after this much training time (default: no limit)");
-  sub->add_option("--seed", o->seed, "random seed of the planner (default 0)");
+  add_number_flag(*sub, "--episodes", o->episodes, "training episodes (default: the preset's)", IntegerRange<int>{1});
+  add_number_flag(*sub, "--seconds", o->seconds, "stop after this much training time (default: no limit)",
+                  RealRange{.min = 0, .above = true});
+  add_number_flag(*sub, "--seed", o->seed, "random seed of the planner (default 0)", kSeeds);
   sub->add_option("--set", o->settings, "set a parameter, NAME=VALUE (repeatable)");
   sub->add_option("--out", o->out, "run folder to write (created, with its parents, if missing)");
   sub->add_flag("--save-planner", o->save_planner, "also write planner.json, the trained planner (may be large)");

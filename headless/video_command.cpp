@@ -5,6 +5,7 @@
 
 #include "headless/command.h"
 #include "headless/episode_input.h"
+#include "headless/numeric_flags.h"
 #include "headless/output_path.h"
 #include "render/offscreen_renderer.h"
 #include "render/scene_figure.h"
@@ -65,9 +66,10 @@ void add_video_command(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand(
       "video", "Play a trajectory as a video, one frame per step: MP4 (H.264) or GIF through ffmpeg, or PNG frames");
   sub->add_option("--trajectory", o->trajectory, "trajectory file (farlab-trajectory/1 or /2)")->required();
-  sub->add_option("--fps", o->fps, "frames (steps) per second (default 10)")->check(CLI::Range(0.1, 240.0));
-  sub->add_option("--width", o->width, "frame width in pixels (default 720)")->check(CLI::Range(64, 4096));
-  sub->add_option("--height", o->height, "frame height in pixels (default 720)")->check(CLI::Range(64, 4096));
+  add_number_flag(*sub, "--fps", o->fps, "frames (steps) per second (default 10)", RealRange{0.1, 240});
+  constexpr IntegerRange<int> sides{64, 4096};
+  add_number_flag(*sub, "--width", o->width, "frame width in pixels (default 720)", sides);
+  add_number_flag(*sub, "--height", o->height, "frame height in pixels (default 720)", sides);
   sub->add_option("-o,--output", o->output, "OUT.mp4, OUT.gif, or a folder DIR/ for frame-NNNNNN.png files")
       ->required();
   sub->callback([o, &run] { run = [o] { return run_video(*o); }; });

@@ -2,22 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
 #include <stdexcept>
 
+#include "sim/number_text.h"
+
 namespace farlab {
-
-namespace {
-
-template <typename T>
-bool parse_number(std::string_view text, T& out) {
-  const char* end = text.data() + text.size();
-  auto [at, ec] = std::from_chars(text.data(), end, out);
-  return ec == std::errc() && at == end;
-}
-
-}  // namespace
 
 PlannerValues::PlannerValues(std::string planner, std::string preset, std::shared_ptr<const ParameterSpecs> spec)
     : planner_(std::move(planner)), preset_(std::move(preset)), spec_(std::move(spec)) {
@@ -35,7 +24,7 @@ int PlannerValues::known(std::string_view name) const {
   if (i >= 0) return i;
   std::string names;
   for (const ParameterSpec& s : *spec_) names += (names.empty() ? "" : ", ") + s.name;
-  throw std::invalid_argument(fmt::format("unknown parameter '{}' (this planner has: {})", name, names));
+  throw std::invalid_argument(fmt::format("{}: unknown parameter (this planner has: {})", name, names));
 }
 
 const ParameterValue& PlannerValues::value(std::string_view name) const {
@@ -45,28 +34,22 @@ const ParameterValue& PlannerValues::value(std::string_view name) const {
 void PlannerValues::set(std::string_view name, std::string_view text) {
   const auto i = static_cast<std::size_t>(known(name));
   const ParameterSpec& s = (*spec_)[i];
-  const auto check_range = [&](double v) {
-    if (v < s.min || v > s.max)
-      throw std::invalid_argument(fmt::format("{}: {} is outside {}..{}", name, text, s.min, s.max));
+  // One wording with the command line's numeric flags: "episodes: must be an integer from 1 to 100000000".
+  const auto read = [&](auto range) {
+    const auto v = read_number(text, range);
+    if (!v) throw std::invalid_argument(fmt::format("{}: must be {}", name, accepted_numbers(range)));
+    values_[i] = *v;
   };
-  if (std::holds_alternative<double>(s.default_value)) {
-    double v;
-    if (!parse_number(text, v) || !std::isfinite(v))
-      throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", name, text));
-    check_range(v);
-    values_[i] = v;
-  } else if (std::holds_alternative<int>(s.default_value)) {
-    int v;
-    if (!parse_number(text, v)) throw std::invalid_argument(fmt::format("{}: '{}' is not an integer", name, text));
-    check_range(v);
-    values_[i] = v;
-  } else if (text == "true" || text == "1") {
+  if (std::holds_alternative<double>(s.default_value))
+    read(RealRange{s.min, s.max});
+  else if (std::holds_alternative<int>(s.default_value))
+    read(IntegerRange<int>{static_cast<int>(s.min), static_cast<int>(s.max)});
+  else if (text == "true" || text == "1")
     values_[i] = true;
-  } else if (text == "false" || text == "0") {
+  else if (text == "false" || text == "0")
     values_[i] = false;
-  } else {
-    throw std::invalid_argument(fmt::format("{}: '{}' is not true or false", name, text));
-  }
+  else
+    throw std::invalid_argument(fmt::format("{}: must be true or false", name));
 }
 
 void PlannerValues::set(std::string_view name, const ParameterValue& value) {
@@ -80,7 +63,7 @@ void PlannerValues::set(std::string_view name, const ParameterValue& value) {
 
 void PlannerValues::set_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos) throw std::invalid_argument(fmt::format("'{}': expected name=value", assignment));
+  if (eq == std::string_view::npos) throw std::invalid_argument(fmt::format("{}: expected NAME=VALUE", assignment));
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
 }
 

@@ -436,8 +436,8 @@ TEST_F(Cli, DescribeUnknownPresetOrParameterIsOneLineAndExitTwo) {
     std::string args, says;
   } bad[] = {
       {"--planner ga --preset fast --describe", "ga: unknown preset 'fast' (known: tuned, paper)"},
-      {"--planner ga --set speed=3 --describe", "unknown parameter 'speed' (this planner has: generations, "},
-      {"--planner ga --set population=1 --describe", "population: 1 is outside 2..1000000"},
+      {"--planner ga --set speed=3 --describe", "--set speed: unknown parameter (this planner has: generations, "},
+      {"--planner ga --set population=1 --describe", "--set population: must be an integer from 2 to 1000000"},
       {"--planner nope --describe", "unknown planner 'nope'"},
       // Without --describe too, before any scenario is read or anything written.
       {"--planner qlearning --preset fast --scenario missing.json --out " + path("run"),
