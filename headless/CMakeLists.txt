@@ -11,5 +11,4 @@ target_link_libraries(headless PRIVATE experiment)
 
 add_executable(farlab-headless main.cpp)
 farlab_defaults(farlab-headless)
-target_compile_definitions(farlab-headless PRIVATE FARLAB_VERSION="${FARLAB_VERSION}")
 target_link_libraries(farlab-headless PRIVATE headless)

@@ -27,7 +27,8 @@ void add_plot_command(CLI::App& app, CommandRun& run);
 void add_experiment_command(CLI::App& app, CommandRun& run);
 // import and export: maps to scenarios and back.
 void add_map_commands(CLI::App& app, CommandRun& run);
-// Every subcommand above: the program's, and what tests walk to find each flag.
-void add_commands(CLI::App& app, CommandRun& run);
+// farlab-headless's command line: its name, --version, one subcommand required, every
+// subcommand above; main() parses it, tests walk it to find every flag.
+void build_program(CLI::App& app, CommandRun& run);
 
 }  // namespace farlab::headless

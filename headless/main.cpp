@@ -9,11 +9,9 @@
 
 int main(int argc, char** argv) {
   using namespace farlab::headless;
-  CLI::App app{"farlab-headless: fire-and-rescue UAV path planning without a window", "farlab-headless"};
-  app.set_version_flag("--version", FARLAB_VERSION);
-  app.require_subcommand(1);
+  CLI::App app;
   CommandRun run;
-  add_commands(app, run);
+  build_program(app, run);
   try {
     app.parse(argc, argv);
     return run();

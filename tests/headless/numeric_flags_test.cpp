@@ -18,9 +18,9 @@ namespace fs = std::filesystem;
 
 // Every subcommand's flags, as farlab-headless has them: the walk finds a new flag by itself.
 struct Program {
-  CLI::App app{"", "farlab-headless"};
+  CLI::App app;
   headless::CommandRun run;
-  Program() { headless::add_commands(app, run); }
+  Program() { headless::build_program(app, run); }
 };
 
 // What a flag's value is, by the type it shows in --help: add_number_flag's INT and NUMBER, and

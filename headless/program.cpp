@@ -2,7 +2,11 @@
 
 namespace farlab::headless {
 
-void add_commands(CLI::App& app, CommandRun& run) {
+void build_program(CLI::App& app, CommandRun& run) {
+  app.name("farlab-headless");
+  app.description("farlab-headless: fire-and-rescue UAV path planning without a window");
+  app.set_version_flag("--version", FARLAB_VERSION);
+  app.require_subcommand(1);
   add_generate_command(app, run);
   add_evaluate_command(app, run);
   add_bench_command(app, run);
