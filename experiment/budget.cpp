@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
 #include <stdexcept>
+
+#include "sim/number_text.h"
 
 namespace farlab::experiment {
 
@@ -20,19 +20,15 @@ void BudgetTable::add(std::string_view text) {
   TrainingBudget& b = budgets_[name];
   if (value.back() == 's') {
     value.remove_suffix(1);
-    double seconds = 0;
-    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
-    if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(seconds) || seconds <= 0)
-      fail("seconds must be a positive number before the s, e.g. 60s");
+    const auto seconds = read_number(value, RealRange{.min = 0, .above = true});
+    if (!seconds) fail("seconds must be a positive number before the s, e.g. 60s");
     if (b.seconds > 0) fail(fmt::format("{} already has a budget in seconds", name));
-    b.seconds = seconds;
+    b.seconds = *seconds;
   } else {
-    int episodes = 0;
-    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), episodes);
-    if (ec != std::errc() || end != value.data() + value.size() || episodes <= 0)
-      fail("episodes must be a positive whole number (or seconds: a number followed by s)");
+    const auto episodes = read_number(value, IntegerRange<int>{1});
+    if (!episodes) fail("episodes must be a positive whole number (or seconds: a number followed by s)");
     if (b.episodes > 0) fail(fmt::format("{} already has a budget in episodes", name));
-    b.episodes = episodes;
+    b.episodes = *episodes;
   }
 }
 

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <stdexcept>
 
+#include "sim/number_text.h"
 #include "sim/scenario_file.h"
 
 namespace farlab::experiment {
@@ -121,12 +121,11 @@ std::vector<PlannerChoice> choose_planners(const PlannerRegistry& registry, cons
 
 std::pair<std::uint64_t, std::uint64_t> parse_seeds(const std::string& text) {
   const auto number = [&](std::string_view s) {
-    std::uint64_t v = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || ec != std::errc() || end != s.data() + s.size())
+    const auto v = read_number(s, IntegerRange<std::uint64_t>{});
+    if (!v)
       throw std::invalid_argument(
           fmt::format("--seeds {}: expected a count N (seeds 1..N) or a range A-B, e.g. 50 or 51-100", text));
-    return v;
+    return *v;
   };
   const std::size_t dash = text.find('-');
   const std::uint64_t first = dash == std::string::npos ? 1 : number(std::string_view(text).substr(0, dash));

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <stdexcept>
 
 #include "sim/atomic_write.h"
 #include "sim/json_writer.h"
+#include "sim/number_text.h"
 
 namespace farlab {
 
@@ -57,9 +57,7 @@ std::uint64_t read_seed(const JsonField& f) {
   if (v.is_number_unsigned()) return v.get<std::uint64_t>();
   if (v.is_string()) {
     const std::string& text = v.get_ref<const std::string&>();
-    std::uint64_t seed = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-    if (!text.empty() && error == std::errc() && end == text.data() + text.size()) return seed;
+    if (const auto seed = read_number(text, IntegerRange<std::uint64_t>{})) return *seed;
     f.fail(fmt::format("{}, got {}", expected, json_quoted(text)));
   }
   f.fail(fmt::format("{}, got {}", expected, describe_json(v)));
