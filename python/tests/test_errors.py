@@ -108,7 +108,7 @@ def test_bad_planner_arguments_raise_the_command_line_message(tmp_path, headless
             farlab.Planner("qlearning", path, values={name: value})
         result = headless("train", "--scenario", path, "--out", tmp_path / "run", "--set", setting)
         assert result.returncode == 2
-        assert result.stderr.strip() == f"farlab-headless: {error.value}"
+        assert result.stderr.strip() == f"farlab-headless: --set {error.value}"
     with pytest.raises(ValueError, match="act: the environment's scenario is not the one this planner was made for"):
         farlab.Planner("qlearning", path).act(farlab.Env(bad(pois=[[2, 1]])))
 

@@ -101,13 +101,16 @@ def test_generate_rejects_bad_arguments(kwargs, message):
 
 
 def test_generate_rejects_what_farlab_headless_generate_rejects(headless):
-    for flags, kwargs in (
-        (["--size", "3x3", "--pois", "20"], dict(size=(3, 3), pois=20)),
-        (["--size", "80x4", "--pois", "1"], dict(size=(80, 4), pois=1)),
-        (["--size", "4x4", "--pois", "2", "--fires", "-1"], dict(size=(4, 4), pois=2, fires=-1)),
+    # The same message where the field is refused; a bad number the command line names by its flag.
+    for flags, kwargs, flag_says in (
+        (["--size", "3x3", "--pois", "20"], dict(size=(3, 3), pois=20), None),
+        (["--size", "80x4", "--pois", "1"], dict(size=(80, 4), pois=1),
+         "--size 80x4: the width must be an integer from 2 to 64"),
+        (["--size", "4x4", "--pois", "2", "--fires", "-1"], dict(size=(4, 4), pois=2, fires=-1),
+         "--fires: must be an integer from 0 to 4096"),
     ):
         result = headless("generate", *flags)
         assert result.returncode == 2
         with pytest.raises(ValueError) as error:
             farlab.generate(**kwargs)
-        assert result.stderr.strip() == f"farlab-headless: {error.value}"
+        assert result.stderr.strip() == f"farlab-headless: {flag_says or error.value}"
