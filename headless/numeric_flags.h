@@ -15,11 +15,14 @@
 
 namespace farlab::headless {
 
-// Numbers several subcommands ask for, with the same bounds everywhere.
-inline constexpr IntegerRange<std::uint64_t> kSeeds{};                            // every 64-bit seed
-inline constexpr IntegerRange<int> kPoiCounts{0, kMaxPois};                       // what a visited set holds
-inline constexpr IntegerRange<int> kCellCounts{0, kMaxFieldSide* kMaxFieldSide};  // the largest field's cells
-inline constexpr IntegerRange<int> kImageSides{64, 8192};                         // a picture's, in pixels
+// Numbers several subcommands ask for, with the same bounds everywhere: every 64-bit seed; as
+// many PoIs as a visited set holds; fires or obstacles up to the largest field's cells; a
+// picture's sides in pixels.
+inline constexpr IntegerRange<std::uint64_t> kSeeds{};
+inline constexpr IntegerRange<int> kPoiCounts{0, kMaxPois};
+inline constexpr int kLargestFieldCells = kMaxFieldSide * kMaxFieldSide;
+inline constexpr IntegerRange<int> kCellCounts{0, kLargestFieldCells};
+inline constexpr IntegerRange<int> kImageSides{64, 8192};
 
 namespace number_flag {
 
@@ -54,7 +57,8 @@ std::string type_name(const Range& range) {
 // where the range is not, fractional for an integer, beyond the type, not a number, NaN,
 // infinite or empty, is refused while the command line is parsed, before any work, with
 // UsageError's one line naming the flag and what it accepts:
-// "--seed: must be an integer from 0 to 2^64-1". The number is read once, by read_number.
+// "--seed: must be an integer from 0 to 2^64-1". The number is read once, by read_number, and
+// not again by CLI11 (which reads 010 as octal 8 and -1 as 2^64-1 for an unsigned seed).
 template <typename T, typename Range>
 CLI::Option* add_number_flag(CLI::App& command, const std::string& name, T& target, const std::string& help,
                              Range range) {
