@@ -7,6 +7,7 @@
 #include "headless/command.h"
 #include "headless/episode_input.h"
 #include "headless/figure_png.h"
+#include "headless/numeric_flags.h"
 #include "planners/planner_file.h"
 #include "render/legend.h"
 #include "render/scene_figure.h"
@@ -87,10 +88,10 @@ int run_render(const RenderOptions& o) {
   if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
   if (o.overlay == "arrival" && !in.field->dynamic())
     throw UsageError("--overlay arrival: the scenario has no dynamics (SPEC section 7): nothing spreads");
-  // With --step, the episode as it stands then: the path so far and, on a dynamic field, the fire and the PoIs.
+  // With --step, the episode as it stands then, the picture of a video's frame of that step: the path so
+  // far, on a dynamic field the fire and the PoIs, and the status line.
   render::SceneFigure figure = o.step >= 0 ? render::episode_frame(*in.field, in.episode, in.planner, o.step)
                                            : render::episode_figure(*in.field, in.episode, in.planner);
-  figure.status.reset();
   if (planner_overlay_asked(o)) figure.scene.overlay = planner_overlay(o, in);
   figure.scene.arrival = o.overlay == "arrival";
   figure.legend = render::scene_legend(figure.scene);
@@ -114,13 +115,13 @@ void add_render_command(CLI::App& app, CommandRun& run) {
       ->check(CLI::IsMember({"policy", "value", "arrival"}));
   sub->add_option("--planner-state", o->planner_state,
                   "a trained planner, as train --save-planner writes it (planner.json), trained on this scenario");
-  sub->add_option("--step", o->step,
+  add_number_flag(*sub, "--step", o->step,
                   "draw the episode of --trajectory as it is after this many steps: the path so far, the fire and "
                   "the PoIs then; a planner overlay for the PoIs visited by then (default: the whole episode, and "
-                  "the overlay for the start)")
-      ->check(CLI::Range(0, 1 << 30));
-  sub->add_option("--width", o->width, "image width in pixels (default 1024)")->check(CLI::Range(64, 8192));
-  sub->add_option("--height", o->height, "image height in pixels (default 1024)")->check(CLI::Range(64, 8192));
+                  "the overlay for the start)",
+                  IntegerRange<int>{0});
+  add_number_flag(*sub, "--width", o->width, "image width in pixels (default 1024)", kImageSides);
+  add_number_flag(*sub, "--height", o->height, "image height in pixels (default 1024)", kImageSides);
   sub->add_option("-o,--output", o->output, "PNG file to write")->required();
   sub->callback([o, &run] { run = [o] { return run_render(*o); }; });
 }

@@ -5,6 +5,7 @@
 
 #include "headless/command.h"
 #include "headless/episode_input.h"
+#include "headless/numeric_flags.h"
 #include "headless/output_path.h"
 #include "render/offscreen_renderer.h"
 #include "render/scene_figure.h"
@@ -49,10 +50,8 @@ int run_video(const VideoOptions& o) {
   if (!renderer.font_warning().empty()) fmt::print(stderr, "farlab-headless: warning: {}\n", renderer.font_warning());
   // One frame per step: the start, then the state after each action.
   for (int step = 0; step <= steps; ++step) {
-    const render::SceneFigure figure = render::episode_frame(field, in.episode, in.planner, step);
-    writer.add_frame(renderer.render([&](ImDrawList* dl, ImVec2 size, const render::Fonts& fonts) {
-      render::draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // cleared to paper
-    }));
+    // The picture `render --step` draws of the same step at the same size, by the same call.
+    writer.add_frame(render::render_scene_figure(renderer, render::episode_frame(field, in.episode, in.planner, step)));
   }
   writer.finish();
   return 0;
@@ -65,9 +64,10 @@ void add_video_command(CLI::App& app, CommandRun& run) {
   CLI::App* sub = app.add_subcommand(
       "video", "Play a trajectory as a video, one frame per step: MP4 (H.264) or GIF through ffmpeg, or PNG frames");
   sub->add_option("--trajectory", o->trajectory, "trajectory file (farlab-trajectory/1 or /2)")->required();
-  sub->add_option("--fps", o->fps, "frames (steps) per second (default 10)")->check(CLI::Range(0.1, 240.0));
-  sub->add_option("--width", o->width, "frame width in pixels (default 720)")->check(CLI::Range(64, 4096));
-  sub->add_option("--height", o->height, "frame height in pixels (default 720)")->check(CLI::Range(64, 4096));
+  add_number_flag(*sub, "--fps", o->fps, "frames (steps) per second (default 10)", RealRange{0.1, 240});
+  constexpr IntegerRange<int> sides{64, 4096};
+  add_number_flag(*sub, "--width", o->width, "frame width in pixels (default 720)", sides);
+  add_number_flag(*sub, "--height", o->height, "frame height in pixels (default 720)", sides);
   sub->add_option("-o,--output", o->output, "OUT.mp4, OUT.gif, or a folder DIR/ for frame-NNNNNN.png files")
       ->required();
   sub->callback([o, &run] { run = [o] { return run_video(*o); }; });

@@ -11,7 +11,8 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 file(GLOB FARLAB_HEADLESS_TESTS CONFIGURE_DEPENDS headless/*_test.cpp)
 add_executable(headless_tests ${FARLAB_HEADLESS_TESTS})
 farlab_defaults(headless_tests)
-target_link_libraries(headless_tests PRIVATE sim planners GTest::gtest_main)
+# headless: the subcommands themselves, whose flags the tests walk.
+target_link_libraries(headless_tests PRIVATE headless sim planners GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>")
 add_dependencies(headless_tests farlab-headless)
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60)
@@ -46,7 +47,8 @@ file(GLOB FARLAB_RENDER_TESTS CONFIGURE_DEPENDS render/*_test.cpp)
 add_executable(render_tests ${FARLAB_RENDER_TESTS})
 farlab_defaults(render_tests)
 target_link_libraries(render_tests PRIVATE render render_offscreen planners GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>")
+target_compile_definitions(render_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FILE:farlab-headless>"
+  FARLAB_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions")
 add_dependencies(render_tests farlab-headless)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 # The golden pictures under gdb: they never call libimgui.a's rsqrtss strokes and convex fills.
@@ -72,3 +74,34 @@ target_compile_definitions(experiment_tests PRIVATE FARLAB_HEADLESS="$<TARGET_FI
 add_dependencies(experiment_tests farlab-headless)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)
+
+# No approximate floating-point instruction in farlab's own code (rcp/rsqrt estimates differ between
+# processors: docs/reliability.md). Programs hold Debian's prebuilt Dear ImGui too, whose functions
+# are not farlab's; the fixture proves that the check finds one where there is one.
+set(FARLAB_OWN_BINARIES $<TARGET_FILE:sim> $<TARGET_FILE:planners> $<TARGET_FILE:render>
+  $<TARGET_FILE:render_offscreen> $<TARGET_FILE:experiment> $<TARGET_FILE:farlab-headless>)
+if(TARGET app)
+  list(APPEND FARLAB_OWN_BINARIES $<TARGET_FILE:app>)
+endif()
+if(TARGET farlab)
+  list(APPEND FARLAB_OWN_BINARIES $<TARGET_FILE:farlab>)
+endif()
+if(FARLAB_BUILD_PYTHON)
+  list(APPEND FARLAB_OWN_BINARIES $<TARGET_FILE:_farlab>)
+endif()
+set(FARLAB_NOT_OURS)
+foreach(library ${FARLAB_IMGUI_LINK_LIBRARIES})
+  if(library MATCHES "\\.a$")
+    list(APPEND FARLAB_NOT_OURS --not-ours ${library})
+  endif()
+endforeach()
+add_test(NAME instructions.approximate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/approximate_instructions.sh
+  ${FARLAB_NOT_OURS} ${FARLAB_OWN_BINARIES})
+add_library(approximate_fixture OBJECT approximate_fixture.cpp)
+add_test(NAME instructions.approximate_found COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/approximate_instructions.sh
+  $<TARGET_OBJECTS:approximate_fixture>)
+set_tests_properties(instructions.approximate_found PROPERTIES
+  PASS_REGULAR_EXPRESSION "approximate_fixture_reciprocal_sqrt\\(float\\): rsqrtss")
+add_test(NAME instructions.processor_dispatched_calls
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/processor_dispatched_calls.sh $<TARGET_FILE:sim> $<TARGET_FILE:planners>
+  $<TARGET_FILE:experiment> $<TARGET_FILE:render> $<TARGET_FILE:render_offscreen>)

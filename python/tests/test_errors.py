@@ -65,22 +65,25 @@ def test_bad_scenario_dicts_name_the_field():
 
 def test_bad_actions_and_states():
     env = farlab.Env(GOOD)
-    for action in (5, -1, 2**40):
-        with pytest.raises(ValueError, match=rf"^action: {action} is not an action \(0..4 = N, E, S, W, L\)$"):
+    for action, shown in ((5, "5"), (-1, "-1"), (2**40, str(2**40)), ("X", "'X'"), ("n", "'n'"), ("NE", "'NE'")):
+        with pytest.raises(ValueError, match=rf"^action: {shown} is not an action \(0..4 or N, E, S, W, L\)$"):
             env.step(action)
-    with pytest.raises(TypeError, match=r"^action: expected an int 0..4 \(N, E, S, W, L\), got str$"):
-        env.step("N")
+    for action, kind in ((1.5, "float"), (True, "bool"), (None, "NoneType")):
+        with pytest.raises(TypeError, match=rf"^action: expected an action \(0..4 or N, E, S, W, L\), got {kind}$"):
+            env.step(action)
     with pytest.raises(ValueError, match=r"^seed: -1 is outside 0..2\*\*64-1$"):
         farlab.Env(GOOD, seed=-1)
     with pytest.raises(TypeError, match=r"^seed: expected an int, got float$"):
         env.reset(seed=1.5)
-    with pytest.raises(ValueError, match=r"actions\[1\]: 7 is not an action"):
+    with pytest.raises(ValueError, match=r"^actions\[1\]: 7 is not an action"):
         farlab.replay(GOOD, [0, 7])
-    with pytest.raises(ValueError, match=r"render_size\[0\]: 10 is outside 64..8192"):
+    with pytest.raises(ValueError, match=r"^actions\[2\]: 'x' is not an action"):
+        farlab.replay(GOOD, "ESx")
+    with pytest.raises(ValueError, match=r"^render_size\[0\]: 10 is outside 64..8192$"):
         farlab.Env(GOOD, render_size=(10, 100))
-    with pytest.raises(ValueError, match="render_mode: 'human' is not a render mode"):
+    with pytest.raises(ValueError, match="^render_mode: 'human' is not a render mode"):
         farlab.Env(GOOD, render_mode="human")
-    with pytest.raises(ValueError, match="n: 0 is outside 1..1048576"):
+    with pytest.raises(ValueError, match="^n: 0 is outside 1..1048576$"):
         farlab.VectorEnv(GOOD, 0)
 
 
@@ -108,7 +111,7 @@ def test_bad_planner_arguments_raise_the_command_line_message(tmp_path, headless
             farlab.Planner("qlearning", path, values={name: value})
         result = headless("train", "--scenario", path, "--out", tmp_path / "run", "--set", setting)
         assert result.returncode == 2
-        assert result.stderr.strip() == f"farlab-headless: {error.value}"
+        assert result.stderr.strip() == f"farlab-headless: --set {error.value}"
     with pytest.raises(ValueError, match="act: the environment's scenario is not the one this planner was made for"):
         farlab.Planner("qlearning", path).act(farlab.Env(bad(pois=[[2, 1]])))
 
@@ -130,6 +133,8 @@ def test_nothing_crashes_the_interpreter():
             lambda: vector.step(np.array([2**40, 0])), lambda: vector.step(np.array([1, 2], np.uint64) + 2**63),
             lambda: vector.step(np.array([1.0, 2.0])), lambda: vector.step(np.array([True, False])),
             lambda: farlab.replay(good, None), lambda: farlab.replay(good, [1, "x"]),
+            lambda: env.step("\\ud800"), lambda: farlab.replay(good, "N\\ud800"), lambda: vector.step(["N", b"E"]),
+            lambda: vector.step(np.array(["N", "\\ud800"])), lambda: farlab.replay(good, iter([1])),
             lambda: farlab.read_trajectory("/"), lambda: farlab.read_scenario("/dev/null"),
             lambda: farlab.write_trajectory("/tmp/x.json", {"format": "farlab-trajectory/1"}),
             lambda: farlab.check_trajectory(42), lambda: farlab.generate(size=(0, 0), pois=1),
@@ -142,8 +147,7 @@ def test_nothing_crashes_the_interpreter():
             try:
                 call()
             except Exception as e:
-                # One line each, but for pybind11's own list of the signatures a call may take.
-                assert "\\n" not in str(e) or "incompatible" in str(e), (i, str(e))
+                assert "\\n" not in str(e), (i, str(e))  # one line each
             else:
                 raise SystemExit(f"call {i} raised nothing")
         print("survived", len(calls))

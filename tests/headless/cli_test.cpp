@@ -88,6 +88,30 @@ TEST_F(Cli, TrainMakesTheMissingFoldersOfItsRunFolder) {
   EXPECT_NE(under_a_file.err.find("is not a folder"), std::string::npos) << under_a_file.err;
 }
 
+TEST_F(Cli, TrainSaysWhetherItsNumbersAreTheSameOnAnyMachine) {
+  ASSERT_EQ(run("generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + path("f.json")).status, 0);
+  const auto reproducibility = [&](const std::string& budget) {
+    const auto r = run("train --scenario " + path("f.json") + " --planner qlearning " + budget + " --out " + path("q"));
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::ifstream in(path("q/run.json"));
+    return nlohmann::json::parse(in).at("reproducibility");
+  };
+  EXPECT_EQ(reproducibility("--episodes 50")["same_on_any_machine"], true);
+  const nlohmann::json timed = reproducibility("--episodes 50 --seconds 30");
+  EXPECT_EQ(timed["same_on_any_machine"], false);
+  EXPECT_NE(timed["because"].get<std::string>().find("time budget of 30 s"), std::string::npos) << timed;
+}
+
+TEST_F(Cli, TheOraclesFlightSaysWhatItMaximises) {
+  // Its return can be below Q-learning's with the same CR and EC, which reads as a bug unless
+  // the output says that the return is not what it maximises.
+  ASSERT_EQ(run("generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + path("f.json")).status, 0);
+  const auto oracle = run("train --scenario " + path("f.json") + " --planner oracle --out " + path("o"));
+  EXPECT_NE(oracle.out.find("then the fewest steps; not the return"), std::string::npos) << oracle.out;
+  const auto learner = run("train --scenario " + path("f.json") + " --planner qlearning --episodes 20 --out " + path("q"));
+  EXPECT_EQ(learner.out.find("not the return"), std::string::npos) << learner.out;
+}
+
 TEST_F(Cli, GenerateNamesTheProblem) {
   EXPECT_EQ(run("generate --preset forest8 --pois 5").err,
             "farlab-headless: --pois 5: forest8 has configurations with 16, 8, 4 PoIs\n");
@@ -422,8 +446,8 @@ TEST_F(Cli, DescribeUnknownPresetOrParameterIsOneLineAndExitTwo) {
     std::string args, says;
   } bad[] = {
       {"--planner ga --preset fast --describe", "ga: unknown preset 'fast' (known: tuned, paper)"},
-      {"--planner ga --set speed=3 --describe", "unknown parameter 'speed' (this planner has: generations, "},
-      {"--planner ga --set population=1 --describe", "population: 1 is outside 2..1000000"},
+      {"--planner ga --set speed=3 --describe", "--set speed: unknown parameter (this planner has: generations, "},
+      {"--planner ga --set population=1 --describe", "--set population: must be an integer from 2 to 1000000"},
       {"--planner nope --describe", "unknown planner 'nope'"},
       // Without --describe too, before any scenario is read or anything written.
       {"--planner qlearning --preset fast --scenario missing.json --out " + path("run"),
