@@ -221,6 +221,11 @@ TEST(ChartAxes, RoundTicksCoverTheData) {
   EXPECT_EQ(tick_label(0.4, 0.2), "0.4");
   EXPECT_EQ(tick_label(250000, 50000), "250k");
   EXPECT_EQ(tick_label(-2, 1), "\u22122");
+  EXPECT_EQ(tick_label(0.25, 0.05), "0.25");
+  EXPECT_EQ(tick_label(0.3, 0.1), "0.3");
+  EXPECT_EQ(tick_label(0.002, 0.001), "0.002");
+  EXPECT_EQ(tick_label(1500000, 500000), "1.5M");
+  EXPECT_EQ(tick_label(3, 1e-9), "3.000000");  // at most 6 decimals
   const AxisRange one = data_range(5, 5, 5);
   EXPECT_LT(one.lo, 5);
   EXPECT_GT(one.hi, 5);
