@@ -95,7 +95,10 @@ std::string tick_label(double value, double step) {
   // Episode counts: 250k, 1.5M rather than 250000, 1500000.
   if (std::fabs(value) >= 1e6 && step >= 1e5) return fmt::format("{}M", tick_label(value / 1e6, step / 1e6));
   if (std::fabs(value) >= 1e4 && step >= 1e3) return fmt::format("{}k", tick_label(value / 1e3, step / 1e3));
-  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 6);
+  // As many digits after the point as the step's decade is below 1 (-k for d x 10^k), counted
+  // without a logarithm for the reason decade() gives.
+  int decimals = 0;
+  for (double power = decade(step); power < 0.5 && decimals < 6; power *= 10) ++decimals;
   std::string s = fmt::format("{:.{}f}", value, decimals);
   if (s.front() == '-') s = "\u2212" + s.substr(1);  // a true minus sign
   return s;

@@ -101,8 +101,8 @@ TEST_F(RenderGolden, Figure6Scene) {
   const Image image = render("figure6", 900, 900, [&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
     draw_scene_figure(dl, ImVec2(0, 0), size, figure, fonts, false);  // as render_scene_figure
   });
-  EXPECT_EQ(fnv1a(image), "a239d214ec5d6d41") << drawn_by();
-  EXPECT_EQ(fnv1a(encode_png(image)), "18b44014988e85e5") << drawn_by();
+  EXPECT_EQ(fnv1a(image), "539f68cc77069dfa") << drawn_by();
+  EXPECT_EQ(fnv1a(encode_png(image)), "4a05c0b6efe20c96") << drawn_by();
 }
 
 TEST_F(RenderGolden, EveryMarkAndLegendSymbol) {
