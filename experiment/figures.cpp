@@ -53,13 +53,17 @@ render::ResultsCharts dynamic_charts(const std::vector<const Table4Row*>& rows, 
     c.y_label = std::move(y_label);
     for (const Table4Row* r : rows) c.values.push_back(value(*r->dynamic, *r));
   };
-  using ByClass = std::array<MeanStd, kRiskCount> DynamicColumns::*;
-  for (const auto& [what, field] : {std::pair<const char*, ByClass>{"rescued", &DynamicColumns::rescued_by_start},
-                                    std::pair<const char*, ByClass>{"lost", &DynamicColumns::lost_by_start}})
+  // A named struct, not a structured binding: clang before 16 cannot capture a binding in a lambda.
+  struct ByStart {
+    const char* what;
+    std::array<MeanStd, kRiskCount> DynamicColumns::*field;
+  };
+  for (const ByStart& by :
+       {ByStart{"rescued", &DynamicColumns::rescued_by_start}, ByStart{"lost", &DynamicColumns::lost_by_start}})
     for (Risk k : kAllRisks)
-      chart(fmt::format("{} PoIs {}", risk_name(k), what), ChartScale::Count, "PoIs",
+      chart(fmt::format("{} PoIs {}", risk_name(k), by.what), ChartScale::Count, "PoIs",
             [&](const DynamicColumns& c, const Table4Row&) -> std::optional<MeanStd> {
-              return (c.*field)[static_cast<std::size_t>(k)];
+              return (c.*by.field)[static_cast<std::size_t>(k)];
             });
   chart("Rescued: gap to the oracle", ChartScale::Count, "PoIs",
         [](const DynamicColumns& c, const Table4Row&) { return c.oracle_gap; });

@@ -21,6 +21,10 @@ add_executable(planner_tests ${FARLAB_PLANNER_TESTS})
 farlab_defaults(planner_tests)
 target_link_libraries(planner_tests PRIVATE planners GTest::gtest_main)
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
+# The learners on spreading fire, measured as docs/planners.md prints them (not a test: run it by hand).
+add_executable(dynamic_learners_measure planners/dynamic_learners_measure.cpp)
+farlab_defaults(dynamic_learners_measure)
+target_link_libraries(dynamic_learners_measure PRIVATE planners CLI11::CLI11)
 
 # app: the lab's plain classes (editor, player, training session, settings), without a window.
 if(TARGET app)

@@ -2,40 +2,24 @@
 // on fresh fires, and the flights against the best any flight can do.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 #include "planners/ga/ga_planner.h"
 #include "planners/qlearning/qlearning_planner.h"
 #include "sim/fire_realisation.h"
 #include "sim/generation.h"
 #include "sim/trajectory.h"
-#include "tests/planners/timed_brute_force.h"
 #include "tests/planners/builtin_values.h"
+#include "tests/planners/dynamic_forest8.h"
 #include "tests/planners/planner_checks.h"
+#include "tests/planners/timed_brute_force.h"
 
 namespace farlab {
 namespace {
 
-// A Forest8 row with the fire of docs/dynamics.md: a tick every 5 steps, p_burn 0.3, wind to SE at 5 m/s.
-std::shared_ptr<const Field> forest8_fire(int pois, std::uint64_t seed) {
-  const Preset& preset = *find_preset("forest8");
-  Configuration row = preset.configurations.front();
-  for (const Configuration& c : preset.configurations)
-    if (c.pois == pois) row = c;
-  Scenario s = generate_preset_scenario(preset, row, seed);
-  s.dynamics = Dynamics{5, 0.3, Wind::SE, 5.0, seed + 6, false};
-  return std::make_shared<const Field>(std::move(s));
-}
-
-// PoIs visited by the planner's greedy flight (coverage, SPEC section 3: landed or not).
-int visited(const Field& field, const Planner& planner) {
-  return static_cast<int>(std::lround(replay(field, greedy_actions(planner)).metrics.coverage * field.poi_count()));
-}
-
-PlannerValues with(PlannerValues values, std::initializer_list<std::pair<const char*, const char*>> set) {
-  for (auto [name, value] : set) values.set(name, value);
-  return values;
-}
+using testing::against_best;
+using testing::AgainstBest;
+using testing::forest8_fire;
+using testing::visited;
+using testing::with;
 
 // The state holds the tick: one cell and visited set is several states, and the table saves them.
 TEST(QLearningDynamic, StatesHoldTheFireTickAndRoundTrip) {
@@ -62,34 +46,6 @@ TEST(QLearningDynamic, MaskedTrainingNeverFliesIntoTheSpreadingFire) {
   for (const TrainingRecord& r : q.records()) ASSERT_EQ(r.collisions, 0) << r.episode;
 }
 
-// A planner's PoIs visited against the best flight that lands, by brute force (exact on these
-// fields), summed over Forest8 fields with 16 PoIs and seeds `first`..`last`: visited on any
-// flight (the paper's reward pays visits whether or not the UAV comes back), visited on the
-// flights that land, and the best; one line per field.
-struct AgainstBest {
-  int visited = 0, landed = 0, best = 0;
-};
-
-template <class MakePlanner>
-AgainstBest against_best(std::uint64_t first, std::uint64_t last, const MakePlanner& make) {
-  AgainstBest sum;
-  for (std::uint64_t seed = first; seed <= last; ++seed) {
-    const auto field = forest8_fire(16, seed);
-    const std::unique_ptr<Planner> planner = make(field, seed);
-    planner->train({}, {}, {});
-    const Metrics m = replay(*field, greedy_actions(*planner)).metrics;
-    const testing::BruteForceBest b = testing::timed_brute_force_best(*field);
-    const int v = visited(*field, *planner);
-    std::printf("field %llu: %d visited (steps %d, lost %d, SR %.3f, returned %d), best %d (steps %d)\n",
-                static_cast<unsigned long long>(seed), v, m.steps, m.lost, m.safety, m.returned, b.visited, b.steps);
-    sum.visited += v;
-    sum.landed += m.returned ? v : 0;
-    sum.best += b.visited;
-  }
-  std::printf("total: visited %d, on flights that land %d, best %d\n", sum.visited, sum.landed, sum.best);
-  return sum;
-}
-
 std::unique_ptr<Planner> make_qlearning(std::shared_ptr<const Field> field, std::uint64_t seed) {
   return std::make_unique<QLearningPlanner>(std::move(field), testing::values_of("qlearning", "tuned"), seed);
 }
@@ -99,22 +55,6 @@ std::unique_ptr<Planner> make_qlearning(std::shared_ptr<const Field> field, std:
 TEST(QLearningDynamic, TunedRescuesAtLeast95PercentOfTheBestFlight) {
   const AgainstBest r = against_best(5, 7, make_qlearning);
   EXPECT_GE(r.landed, 0.95 * r.best);
-}
-
-// The measurements of docs/planners.md, 20 fields (run with --gtest_also_run_disabled_tests).
-TEST(QLearningDynamic, DISABLED_TunedAndItsAblationsAgainstTheBestFlightOn20Fields) {
-  const AgainstBest r = against_best(1, 20, make_qlearning);
-  EXPECT_GE(r.visited, 0.95 * r.best);
-  against_best(1, 20, [](std::shared_ptr<const Field> field, std::uint64_t seed) {
-    return std::make_unique<QLearningPlanner>(
-        std::move(field), with(testing::values_of("qlearning", "tuned"), {{"fire_tick", "false"}}), seed);
-  });
-}
-
-TEST(GaDynamic, DISABLED_TunedAgainstTheBestFlightOn20Fields) {
-  against_best(1, 20, [](std::shared_ptr<const Field> field, std::uint64_t seed) {
-    return std::make_unique<GaPlanner>(std::move(field), testing::values_of("ga", "tuned"), seed);
-  });
 }
 
 // Episode e of fresh_fire flies the realisation training_fire_seed(seed, e): its first episode
@@ -210,30 +150,6 @@ TEST(LearnersDynamic, FlownOnAnotherFireTheyKeepOutOfIt) {
       EXPECT_EQ(flight.metrics.collisions, 0) << p->name() << " on realisation +" << k;
       EXPECT_EQ(replay(world, flight.actions).metrics, flight.metrics);
     }
-  }
-}
-
-// The robustness measurement of docs/planners.md: trained on the field's fire or on fresh fires,
-// flown closed-loop on 50 realisations it never saw (the field's fire seed + 1 .. + 50).
-TEST(LearnersDynamic, DISABLED_FreshFireAgainstOneFireOnUnseenFires) {
-  for (const char* fresh : {"false", "true"}) {
-    double coverage = 0, lost = 0, returned = 0;
-    int flights = 0;
-    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      const auto field = forest8_fire(16, seed);
-      QLearningPlanner q(
-          field, with(testing::values_of("qlearning", "tuned"), {{"fresh_fire", fresh}, {"fire_pool", "1000"}}), seed);
-      q.train({}, {}, {});
-      for (std::uint64_t k = 1; k <= 50; ++k) {
-        const Metrics m = greedy_episode(q, fire_realisation(*field, field->scenario().dynamics->seed + k)).metrics;
-        coverage += m.coverage;
-        lost += m.lost;
-        returned += m.returned;
-        ++flights;
-      }
-    }
-    std::printf("fresh_fire=%s: %d flights, coverage %.4f, lost %.3f, returned %.3f\n", fresh, flights,
-                coverage / flights, lost / flights, returned / flights);
   }
 }
 

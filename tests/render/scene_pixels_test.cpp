@@ -49,6 +49,18 @@ class ScenePixels : public testing::TempFolderTest {
     const ImVec2 p = v.at(c, fx, fy);
     return image.rgb(static_cast<int>(p.x), static_cast<int>(p.y));
   }
+
+  // The pixels of cell c in the trajectory's violet.
+  static int violet_pixels(const Image& image, const FieldView& v, Cell c) {
+    int n = 0;
+    for (int y = static_cast<int>(v.corner(c).y); y < static_cast<int>(v.corner(c).y + v.cell); ++y)
+      for (int x = static_cast<int>(v.corner(c).x); x < static_cast<int>(v.corner(c).x + v.cell); ++x) {
+        const std::uint32_t p = image.rgb(x, y);
+        const int r = p >> 16, g = (p >> 8) & 0xFF, b = p & 0xFF;
+        n += b - g > 60 && r - g > 20;
+      }
+    return n;
+  }
 };
 
 TEST_F(ScenePixels, CellsArePaintedAsTheSceneSays) {
@@ -85,18 +97,9 @@ TEST_F(ScenePixels, TrajectoryMarksThePathCollisionsAndRescues) {
   EXPECT_TRUE(testing::near_color(at(image, v, {3, 0}, 0.5f, 1.0f), palette::kCollision, 12));
 
   // Path-coloured (violet) pixels in cells the UAV crossed, none in a cell it never entered.
-  const auto violet_pixels = [&](Cell c) {
-    int n = 0;
-    for (int y = static_cast<int>(v.corner(c).y); y < static_cast<int>(v.corner(c).y + v.cell); ++y)
-      for (int x = static_cast<int>(v.corner(c).x); x < static_cast<int>(v.corner(c).x + v.cell); ++x) {
-        const std::uint32_t p = image.rgb(x, y);
-        const int r = p >> 16, g = (p >> 8) & 0xFF, b = p & 0xFF;
-        n += b - g > 60 && r - g > 20;
-      }
-    return n;
-  };
-  for (Cell c : {Cell{1, 0}, Cell{2, 0}, Cell{0, 2}, Cell{0, 3}}) EXPECT_GT(violet_pixels(c), 50) << to_string(c);
-  for (Cell c : {Cell{2, 3}, Cell{4, 3}, Cell{4, 1}}) EXPECT_EQ(violet_pixels(c), 0) << to_string(c);
+  for (Cell c : {Cell{1, 0}, Cell{2, 0}, Cell{0, 2}, Cell{0, 3}})
+    EXPECT_GT(violet_pixels(image, v, c), 50) << to_string(c);
+  for (Cell c : {Cell{2, 3}, Cell{4, 3}, Cell{4, 1}}) EXPECT_EQ(violet_pixels(image, v, c), 0) << to_string(c);
 }
 
 TEST_F(ScenePixels, EmptyAndPaintedFieldsDifferExactlyInThePaintedCells) {

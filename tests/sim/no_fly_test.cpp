@@ -12,7 +12,7 @@ namespace farlab {
 namespace {
 
 using testing::ascii_field;
-constexpr Action N = Action::North, E = Action::East, S = Action::South, W = Action::West;
+constexpr Action E = Action::East, S = Action::South;
 
 // 4x4 with 6 no-fly cells: M*M = 10, so r_pow = -0.015 and r_col = -0.4.
 Field shaped_field() { return Field(ascii_field({"B.XX", ".F.X", "P..X", "..XX"})); }
