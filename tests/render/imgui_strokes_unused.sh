@@ -41,7 +41,8 @@ gdb.execute("run")
 for c in counts:
     print("calls %s %d" % (c.function, c.calls))
 EOF
-log=$(gdb -nx -batch -x "$script" --args "$@" 2>&1) || true
+# LeakSanitizer cannot run under a debugger (ptrace): in a sanitizer build, leaks stay off here.
+log=$(ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" gdb -nx -batch -x "$script" --args "$@" 2>&1) || true
 
 fail() {
   echo "FAIL: $1"
