@@ -6,13 +6,17 @@
 
 namespace farlab {
 
-Field::Field(Scenario scenario) : scenario_(std::move(scenario)) {
+FieldDefinition::FieldDefinition(Scenario scenario) : scenario_(std::move(scenario)) {
   if (auto problem = find_scenario_problem(scenario_))
     throw std::invalid_argument(problem->field + ": " + problem->message);
   const int n = cell_count();
   kind_.assign(n, CellKind::Free);
   code_.assign(n, kFreeCode);
-  for (Cell c : scenario_.fires) kind_[index(c)] = CellKind::Fire;
+  for (Cell c : scenario_.fires) {
+    kind_[index(c)] = CellKind::Fire;
+    fire_sources_.push_back(index(c));
+  }
+  std::sort(fire_sources_.begin(), fire_sources_.end());
   for (Cell c : scenario_.obstacles) kind_[index(c)] = CellKind::Obstacle;
   for (Cell c : scenario_.no_fly) kind_[index(c)] = CellKind::NoFly;
   closed_.assign(n, 0);
@@ -43,21 +47,27 @@ Field::Field(Scenario scenario) : scenario_(std::move(scenario)) {
   area_ = n - static_cast<int>(scenario_.no_fly.size());
   blind_reward_ = -0.15 / area_;
   collision_reward_ = -scenario_.params.G / area_;
-  if (scenario_.dynamics) compile_dynamics();
+  if (scenario_.dynamics) {
+    fire_model_ = *scenario_.dynamics;
+    fire_model_.seed = 0;
+  }
+}
+
+Field::Field(Scenario scenario) : FieldDefinition(std::move(scenario)) {
+  if (dynamic()) compile_dynamics();
 }
 
 void Field::compile_dynamics() {
-  dynamic_ = true;
-  tick_every_ = scenario_.dynamics->every;
   fire_ = FireTimeline(scenario_);
   if (flee()) return;  // PoIs move with the UAV's episode: their classes are worked out then
   // Fire only grows, so each PoI's class only rises: two ticks describe it.
-  moderate_tick_.assign(pois_.size(), kNeverBurns);
-  high_tick_.assign(pois_.size(), kNeverBurns);
+  const std::span<const Poi> start = pois();
+  moderate_tick_.assign(start.size(), kNeverBurns);
+  high_tick_.assign(start.size(), kNeverBurns);
   const int last = fire_.last_tick();
-  for (std::size_t k = 0; k < pois_.size(); ++k)
+  for (std::size_t k = 0; k < start.size(); ++k)
     for (int c : fire_.burning_cells(last)) {
-      const long dx = c % width() - pois_[k].cell.x, dy = c / width() - pois_[k].cell.y;
+      const long dx = c % width() - start[k].cell.x, dy = c / width() - start[k].cell.y;
       const Risk risk = classify_risk(std::sqrt(static_cast<double>(dx * dx + dy * dy)), scenario_.params);
       const int t = fire_.ignition_tick(c);
       if (risk == Risk::High) high_tick_[k] = std::min(high_tick_[k], t);
@@ -67,7 +77,7 @@ void Field::compile_dynamics() {
   low_.assign(last + 1, PoiSet());
   for (int t = 0; t <= last; ++t)
     for (int k = 0; k < poi_count(); ++k) {
-      if (fire_.burning(index(pois_[k].cell), t)) burnt_[t].insert(k);
+      if (fire_.burning(index(start[k].cell), t)) burnt_[t].insert(k);
       if (t < moderate_tick_[k]) low_[t].insert(k);
     }
 }

@@ -24,15 +24,15 @@ struct Poi {
   double fire_distance = 0;  // to the nearest fire cell centre; infinite without fires
 };
 
-// The immutable definition an episode runs on, compiled once from a valid scenario:
-// cell kinds, PoI lookup, risk classes, the per-step rewards of Eqs. 12 and 14 and, on a
-// dynamic field, the fire's realisation. Rollouts copy an EpisodeState, never the Field.
-class Field {
+// The immutable definition of a field, compiled once from a valid scenario: cell kinds, PoI
+// lookup, the risk classes at the start, the per-step rewards of Eqs. 12 and 14 and, on a dynamic
+// field, the fire's model without its seed. It is what every planner may know (SPEC section 11);
+// the fire's realisation is Field's.
+class FieldDefinition {
  public:
   // Throws std::invalid_argument naming the problem if the scenario is invalid.
-  explicit Field(Scenario scenario);
+  explicit FieldDefinition(Scenario scenario);
 
-  const Scenario& scenario() const { return scenario_; }
   const Params& params() const { return scenario_.params; }
   int width() const { return scenario_.width; }
   int height() const { return scenario_.height; }
@@ -51,6 +51,8 @@ class Field {
   // The PoI standing on a cell at the start, or -1.
   int poi_at(int index) const { return code_[index] >= 0 ? code_[index] : -1; }
   int base_index() const { return base_index_; }
+  // The cells burning at the start, by index.
+  std::span<const int> fire_sources() const { return fire_sources_; }
 
   std::span<const Poi> pois() const { return pois_; }
   int poi_count() const { return static_cast<int>(pois_.size()); }
@@ -63,10 +65,45 @@ class Field {
   double collision_reward() const { return collision_reward_; }  // Eq. 12: r_col
 
   // Spreading fire (SPEC section 7): the scenario has dynamics.
-  bool dynamic() const { return dynamic_; }
-  bool flee() const { return dynamic_ && scenario_.dynamics->flee; }
+  bool dynamic() const { return scenario_.dynamics.has_value(); }
+  bool flee() const { return dynamic() && scenario_.dynamics->flee; }
   // Ticks after every this many steps; 0 on a static field.
-  int tick_every() const { return tick_every_; }
+  int tick_every() const { return dynamic() ? scenario_.dynamics->every : 0; }
+  // How the fire spreads (every, p_burn, wind, flee) with the seed 0: the model, not the
+  // realisation. Precondition: dynamic().
+  const Dynamics& fire_model() const { return fire_model_; }
+  // Whether a cell can ever burn: free cells, with or without a PoI (SPEC section 7).
+  bool burnable(int index) const { return kind_[index] == CellKind::Free; }
+
+ protected:
+  static constexpr std::int16_t kFreeCode = -1;
+  static constexpr std::int16_t kBlockedCode = -2;
+
+  Scenario scenario_;
+
+ private:
+  std::vector<CellKind> kind_;
+  std::vector<std::int16_t> code_;  // PoI index, kFreeCode or kBlockedCode: one load per step
+  std::vector<std::int32_t> target_;
+  std::vector<std::uint8_t> closed_;
+  std::vector<int> fire_sources_;
+  std::vector<Poi> pois_;
+  std::array<int, kRiskCount> risk_count_{};
+  int base_index_ = 0;
+  int area_ = 0;
+  double blind_reward_ = 0;
+  double collision_reward_ = 0;
+  Dynamics fire_model_;
+};
+
+// A field with its fire's realisation (SPEC section 7: scenario + dynamics.seed): what the
+// simulator runs an episode on. Rollouts copy an EpisodeState, never the Field.
+class Field : public FieldDefinition {
+ public:
+  // Throws std::invalid_argument naming the problem if the scenario is invalid.
+  explicit Field(Scenario scenario);
+
+  const Scenario& scenario() const { return scenario_; }
   // The realisation of the fire; nothing spreads on a static field.
   const FireTimeline& fire() const { return fire_; }
   // Without flee, where PoIs stay put: the class of PoI `poi` at fire tick `tick`.
@@ -78,22 +115,6 @@ class Field {
  private:
   void compile_dynamics();
 
-  static constexpr std::int16_t kFreeCode = -1;
-  static constexpr std::int16_t kBlockedCode = -2;
-
-  Scenario scenario_;
-  std::vector<CellKind> kind_;
-  std::vector<std::int16_t> code_;  // PoI index, kFreeCode or kBlockedCode: one load per step
-  std::vector<std::int32_t> target_;
-  std::vector<std::uint8_t> closed_;
-  std::vector<Poi> pois_;
-  std::array<int, kRiskCount> risk_count_{};
-  int base_index_ = 0;
-  int area_ = 0;
-  double blind_reward_ = 0;
-  double collision_reward_ = 0;
-  bool dynamic_ = false;
-  int tick_every_ = 0;
   FireTimeline fire_;
   std::vector<int> moderate_tick_, high_tick_;  // per PoI: the first tick of class MR (HR) or above
   std::vector<PoiSet> burnt_, low_;             // per tick 0..fire_.last_tick()

@@ -29,6 +29,12 @@ class PoiSet {
     for (int i = 0; i < kWords; ++i) out.words_[i] = words_[i] & ~other.words_[i];
     return out;
   }
+  // The PoIs of either set.
+  PoiSet plus(const PoiSet& other) const {
+    PoiSet out;
+    for (int i = 0; i < kWords; ++i) out.words_[i] = words_[i] | other.words_[i];
+    return out;
+  }
   const std::array<std::uint64_t, kWords>& words() const { return words_; }
 
   friend bool operator==(const PoiSet&, const PoiSet&) = default;
