@@ -64,7 +64,7 @@ void mlp_forward_backward(benchmark::State& bench, int batch) {
   const ActionMask mask(*field, true);
   EpisodeState s = start_episode(*field);
   for (int i = 0; i < batch; ++i) {
-    write_observation(*field, s, std::span<float>(input.data() + i * d, static_cast<std::size_t>(d)));
+    write_observation(Present(*field, s), std::span<float>(input.data() + i * d, static_cast<std::size_t>(d)));
     step(*field, s, random_allowed_action(mask, s.cell, rng));
     if (s.done()) s = start_episode(*field);
   }

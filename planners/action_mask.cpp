@@ -6,7 +6,7 @@
 
 namespace farlab {
 
-ActionMask::ActionMask(const Field& field, bool enabled, bool home_when_done)
+ActionMask::ActionMask(const FieldDefinition& field, bool enabled, bool home_when_done)
     : enabled_(enabled), home_when_done_(enabled && home_when_done), bits_(field.cell_count(), 0) {
   for (int cell = 0; cell < field.cell_count(); ++cell) {
     for (Action a : kAllActions) {
@@ -39,21 +39,23 @@ ActionMask::ActionMask(const Field& field, bool enabled, bool home_when_done)
   }
 }
 
-std::uint8_t ActionMask::bits(const Field& world, const EpisodeState& state) const {
-  const std::uint8_t allowed = bits(world, state.cell, state.tick);
-  if (!home_when_done_ || state.visited_count + state.lost_count < world.poi_count()) return allowed;
+std::uint8_t ActionMask::bits(const Present& present) const {
+  const EpisodeState& state = present.state();
+  const std::uint8_t allowed = bits(present, state.cell);
+  if (!home_when_done_ || state.visited_count + state.lost_count < present.field().poi_count()) return allowed;
   const std::uint8_t home = static_cast<std::uint8_t>(allowed & homeward_[state.cell]);
   return home != 0 ? home : allowed;
 }
 
 int ActionMask::count(int cell) const { return std::popcount(static_cast<unsigned>(bits_[cell])); }
 
-std::uint8_t ActionMask::bits(const Field& world, int cell, int tick) const {
+std::uint8_t ActionMask::bits(const Present& present, int cell) const {
   std::uint8_t allowed = bits_[cell];
-  if (!enabled_ || !world.dynamic()) return allowed;
+  const FieldDefinition& field = present.field();
+  if (!enabled_ || !field.dynamic()) return allowed;
   for (Action a : kAllActions) {
-    const int to = a == Action::Land ? -1 : world.target(cell, a);
-    if (to >= 0 && world.fire().burning(to, tick)) allowed &= static_cast<std::uint8_t>(~(1u << static_cast<int>(a)));
+    const int to = a == Action::Land ? -1 : field.target(cell, a);
+    if (to >= 0 && present.burning(to)) allowed &= static_cast<std::uint8_t>(~(1u << static_cast<int>(a)));
   }
   return allowed != 0 ? allowed : static_cast<std::uint8_t>(1u << static_cast<int>(Action::Land));
 }

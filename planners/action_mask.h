@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "sim/episode.h"
+#include "sim/present.h"
 #include "sim/random.h"
 
 namespace farlab {
@@ -18,18 +18,17 @@ namespace farlab {
 class ActionMask {
  public:
   // `enabled` false allows every action everywhere (the unmasked learner).
-  ActionMask(const Field& field, bool enabled, bool home_when_done = false);
+  ActionMask(const FieldDefinition& field, bool enabled, bool home_when_done = false);
 
   bool allows(int cell, Action a) const { return (bits_[cell] >> static_cast<int>(a)) & 1u; }
   // Bit a set where action a is allowed.
   std::uint8_t bits(int cell) const { return bits_[cell]; }
-  // The allowed actions of a state on `world` (the field or another realisation of its fire):
-  // on a dynamic field, enabled, also no move into a cell burning at that moment; L when
-  // nothing is left (the UAV walled in by fire hovers); with home_when_done and no PoI waiting,
-  // only the way home among them (all of them where the fire of the moment blocks it).
-  std::uint8_t bits(const Field& world, const EpisodeState& state) const;
-  // The same for the UAV on `cell` at fire tick `tick`.
-  std::uint8_t bits(const Field& world, int cell, int tick) const;
+  // The allowed actions in the present: on a dynamic field, enabled, also no move into a cell
+  // burning now; L when nothing is left (the UAV walled in by fire hovers); with home_when_done
+  // and no PoI waiting, only the way home among them (all of them where the fire blocks it).
+  std::uint8_t bits(const Present& present) const;
+  // The same without home_when_done for the UAV moved to `cell`.
+  std::uint8_t bits(const Present& present, int cell) const;
   int count(int cell) const;
 
  private:

@@ -6,13 +6,13 @@ namespace farlab {
 
 EpisodeRecord greedy_episode(const Planner& planner) {
   // Every step costs E_base > 0, so the battery ends any greedy episode, however it loops.
-  return fly(planner.field(), [&](const EpisodeState& state) { return planner.act(state); });
+  return greedy_episode(planner, planner.field());
 }
 
 std::vector<Action> greedy_actions(const Planner& planner) { return greedy_episode(planner).actions; }
 
 EpisodeRecord greedy_episode(const Planner& planner, const Field& world) {
-  return fly(world, [&](const EpisodeState& state) { return planner.act_in(world, state); });
+  return fly(world, [&](const EpisodeState& state) { return planner.act(Present(world, state)); });
 }
 
 CellOverlay inspect_actions(const Field& field, const EpisodeState& state,

@@ -2,7 +2,7 @@
 
 #include <span>
 
-#include "sim/episode.h"
+#include "sim/present.h"
 
 namespace farlab {
 
@@ -36,18 +36,18 @@ struct NetworkInputParts {
 
 class NetworkInput {
  public:
-  NetworkInput(const Field& field, NetworkInputParts parts);
+  NetworkInput(const FieldDefinition& field, NetworkInputParts parts);
 
   // Floats in one input.
   int size() const { return size_; }
-  // Writes the input of `state` on `world` (the field or another realisation of its fire).
-  void write(const Field& world, const EpisodeState& state, std::span<float> out) const;
+  // Writes the input of the present.
+  void write(const Present& now, std::span<float> out) const;
 
  private:
   // The distance plane and scalars of `state` from out[at]; returns the index after them.
-  int write_distances(const Field& world, const EpisodeState& state, std::span<float> out, int at) const;
+  int write_distances(const Present& now, std::span<float> out, int at) const;
   // The action features of `state`, 4 * kActionCount + 4 floats.
-  void write_action_features(const Field& world, const EpisodeState& state, std::span<float> out) const;
+  void write_action_features(const Present& now, std::span<float> out) const;
 
   NetworkInputParts parts_;
   int size_;
@@ -55,9 +55,9 @@ class NetworkInput {
 
 // Flight distances (BFS steps) from the UAV's cell to every cell, around the fire and
 // obstacles of the moment; -1 where unreachable. `out` is reused.
-void distances_now(const Field& world, const EpisodeState& state, std::vector<int>& out);
+void distances_now(const Present& now, std::vector<int>& out);
 // The cells closed at the moment of `state`: obstacles and the fire of its tick, but not the UAV's
 // own cell (a cell igniting under the UAV does not hold it, SPEC section 7). `out` is reused.
-void closed_now(const Field& world, const EpisodeState& state, std::vector<std::uint8_t>& out);
+void closed_now(const Present& now, std::vector<std::uint8_t>& out);
 
 }  // namespace farlab

@@ -36,21 +36,17 @@ std::shared_ptr<const Field> NetworkPlanner::episode_world(int episode) const {
       fire_realisation(*field_, training_fire_seed(seed_, static_cast<std::uint64_t>(episode))));
 }
 
-void NetworkPlanner::write_input(const Field& world, nn::Matrix& m, int row, const EpisodeState& s) const {
-  input_.write(world, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
+void NetworkPlanner::write_input(const Present& now, nn::Matrix& m, int row) const {
+  input_.write(now, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
 }
 
-double NetworkPlanner::potential(const Field& world, const EpisodeState& s) const {
-  return shaping_potential(world, s, shaping_);
-}
+double NetworkPlanner::potential(const Present& now) const { return shaping_potential(now, shaping_); }
 
-Action NetworkPlanner::act(const EpisodeState& state) const { return act_in(field(), state); }
-
-Action NetworkPlanner::act_in(const Field& world, const EpisodeState& state) const {
+Action NetworkPlanner::act(const Present& present) const {
   nn::Matrix obs(1, input_.size());
-  write_input(world, obs, 0, state);
+  write_input(present, obs, 0);
   nn::MlpWorkspace ws;
-  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(world, state));
+  return best_allowed(policy_.forward(obs, ws).data(), mask_.bits(present));
 }
 
 CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
@@ -61,8 +57,9 @@ CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
   for (int cell = 0; cell < cells; ++cell) {
     EpisodeState there = state;
     there.cell = cell;
-    write_input(f, obs, cell, there);
-    allowed[cell] = mask_.bits(f, there);
+    const Present at(f, there);
+    write_input(at, obs, cell);
+    allowed[cell] = mask_.bits(at);
   }
   nn::MlpWorkspace ws;
   const nn::Matrix& scores = policy_.forward(obs, ws);
@@ -77,10 +74,11 @@ CellOverlay NetworkPlanner::inspect(const EpisodeState& state) const {
 
 double NetworkPlanner::evaluate_greedy() {
   EpisodeState s = start_episode(field());
+  const Present now(field(), s);
   double total = 0;
   while (!s.done()) {
-    write_input(field(), one_obs_, 0, s);
-    const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(field(), s));
+    write_input(now, one_obs_, 0);
+    const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(now));
     total += step(field(), s, a).reward;
   }
   if (keep_best_.enabled && total >= best_return_) {

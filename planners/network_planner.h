@@ -16,9 +16,7 @@ namespace farlab {
 // fresh_fire and shaping, read here.
 class NetworkPlanner : public Planner {
  public:
-  Action act(const EpisodeState& state) const override;
-  // Observes `world`'s fire.
-  Action act_in(const Field& world, const EpisodeState& state) const override;
+  Action act(const Present& present) const override;
   // Per free cell the acting network's greedy action and the value cell_values() gives.
   CellOverlay inspect(const EpisodeState& state) const override;
 
@@ -31,10 +29,10 @@ class NetworkPlanner : public Planner {
   // The field a training episode (from 1) flies: with fresh_fire on a dynamic field another
   // realisation of its fire, fire_realisation(field, training_fire_seed(seed, episode)); else the field.
   std::shared_ptr<const Field> episode_world(int episode) const;
-  // Writes the network input of `s` on `world` into row `row` of `m`.
-  void write_input(const Field& world, nn::Matrix& m, int row, const EpisodeState& s) const;
-  // The shaping potential (planners/shaping_potential.h) of `s` at the preset's weight; 0 without shaping.
-  double potential(const Field& world, const EpisodeState& s) const;
+  // Writes the network input of the present into row `row` of `m`.
+  void write_input(const Present& now, nn::Matrix& m, int row) const;
+  // The shaping potential (planners/shaping_potential.h) of the present at the preset's weight; 0 without shaping.
+  double potential(const Present& now) const;
 
   // The network being trained, whose scores pick actions.
   virtual const nn::Mlp& trained() const = 0;

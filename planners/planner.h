@@ -15,6 +15,7 @@
 #include "sim/cell_overlay.h"
 #include "sim/episode_record.h"
 #include "sim/metrics.h"
+#include "sim/present.h"
 
 namespace farlab {
 
@@ -65,15 +66,11 @@ class Planner {
   // Learns the field until the budget is spent or `stop` is requested; results so far are kept
   // and training may be resumed by calling again.
   virtual void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) = 0;
-  // The greedy (no exploration) action in a state of this field.
-  virtual Action act(const EpisodeState& state) const = 0;
-  // The greedy action in a state of `world`: this field with another realisation of its fire
-  // (fire_realisation), for flying a policy closed-loop on fires it never trained on. Planners
-  // that look at the fire override it to look at `world`'s; the default acts on the state alone.
-  virtual Action act_in(const Field& world, const EpisodeState& state) const {
-    static_cast<void>(world);
-    return act(state);
-  }
+  // The greedy (no exploration) action in the present of an episode on this field's definition,
+  // on whichever realisation of its fire it flies (SPEC section 11): the present is all a
+  // planner without foresight sees. The oracle's clairvoyant presets act on their own field's
+  // realisation, which is their privilege.
+  virtual Action act(const Present& present) const = 0;
   // Values and greedy actions for drawing; empty vectors when the planner has none.
   virtual CellOverlay inspect(const EpisodeState& state) const = 0;
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "sim/episode.h"
+#include "sim/present.h"
 
 namespace farlab {
 
@@ -12,6 +12,6 @@ namespace farlab {
 // has ended, so the shaping of a whole episode sums to -Phi(start) (gamma 1). It pays a visit
 // when it happens, which Eq. 13 does not where no LR PoI waits (N_LR = 0), and takes it back
 // at the end, where r_end pays it.
-double shaping_potential(const Field& world, const EpisodeState& state, double weight);
+double shaping_potential(const Present& now, double weight);
 
 }  // namespace farlab

@@ -94,7 +94,7 @@ py::array_t<float> record_observations(const Field& field, const EpisodeRecord& 
   const auto size = static_cast<std::size_t>(observation_size(field));
   py::array_t<float> out({r.states.size(), size});
   for (std::size_t k = 0; k < r.states.size(); ++k)
-    write_observation(field, r.states[k], std::span<float>(out.mutable_data() + k * size, size));
+    write_observation(Present(field, r.states[k]), std::span<float>(out.mutable_data() + k * size, size));
   return out;
 }
 

@@ -39,7 +39,7 @@ void ObservedEpisode::restart(const Field& field) {
 void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
   restart(field);
   // sim's layout ends in one battery float where our battery plane starts: the plane overwrites it.
-  write_observation(field, state_, obs);
+  write_observation(Present(field, state_), obs);
   write_battery_plane(field, state_, obs);
 }
 
@@ -52,7 +52,7 @@ StepResult ObservedEpisode::step(const Field& field, Action action) {
 
 void ObservedEpisode::observe(const Field& field, std::span<const float> start, std::span<float> obs) const {
   if (state_.tick > 0) {  // the fire, the PoIs lost, their classes and cells are no longer the start's
-    write_observation(field, state_, obs);
+    write_observation(Present(field, state_), obs);
     write_battery_plane(field, state_, obs);
     return;
   }
@@ -71,7 +71,7 @@ StepResult ObservedEpisode::step(const Field& field, Action action, std::span<fl
   const int tick = state_.tick;
   const StepResult r = step(field, action);
   if (state_.tick != tick) {  // the fire spread: fire, PoIs lost, their classes and cells all change
-    write_observation(field, state_, obs);
+    write_observation(Present(field, state_), obs);
     write_battery_plane(field, state_, obs);
     return r;
   }

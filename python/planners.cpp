@@ -76,7 +76,7 @@ class PythonPlanner {
     const Env& env = given.cast<const Env&>();
     if (env.field().scenario() != field_->scenario())
       throw py::value_error("act: the environment's scenario is not the one this planner was made for");
-    return static_cast<int>(planner_->act(env.episode().state()));
+    return static_cast<int>(planner_->act(Present(env.field(), env.episode().state())));
   }
 
   std::vector<int> greedy() const {

@@ -2,7 +2,7 @@
 
 #include <span>
 
-#include "sim/episode.h"
+#include "sim/present.h"
 
 namespace farlab {
 
@@ -14,9 +14,9 @@ enum class ObservationPlane { Fire, Obstacle, UnvisitedHigh, UnvisitedModerate, 
 inline constexpr int kObservationPlanes = 7;
 
 // Floats in one observation of the field.
-int observation_size(const Field& field);
+int observation_size(const FieldDefinition& field);
 
 // Writes the observation of `state`; `out` must hold observation_size(field) floats.
-void write_observation(const Field& field, const EpisodeState& state, std::span<float> out);
+void write_observation(const Present& now, std::span<float> out);
 
 }  // namespace farlab

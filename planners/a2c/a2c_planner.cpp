@@ -114,7 +114,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
   const auto begin_episode = [&](int e) {
     worlds[e] = episode_world(++started);
     states[e] = start_episode(*worlds[e]);
-    potentials[e] = potential(*worlds[e], states[e]);
+    potentials[e] = potential(Present(*worlds[e], states[e]));
   };
   for (int e = 0; e < envs; ++e) begin_episode(e);
   std::vector<TrainingRecord> running(envs);
@@ -128,20 +128,21 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         cut = true;  // the unfinished rollout is not learnt from, unfinished episodes leave no record
         break;
       }
-      for (int e = 0; e < envs; ++e) write_input(*worlds[e], step_obs_, e, states[e]);
+      for (int e = 0; e < envs; ++e) write_input(Present(*worlds[e], states[e]), step_obs_, e);
       const nn::Matrix& logits = actor_.forward(step_obs_, ws_step_);
       rollout_obs_.middleRows(t * envs, envs) = step_obs_;
       for (int e = 0; e < envs; ++e) {
         const int i = t * envs + e;
         EpisodeState& s = states[e];
         const Field& world = *worlds[e];
-        const std::uint8_t allowed = mask_.bits(world, s);
+        const Present now(world, s);
+        const std::uint8_t allowed = mask_.bits(now);
         const Action a = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
         allowed_[i] = allowed;
         actions_[i] = a;
         const StepResult r = step(world, s, a);
         ++steps_;
-        const double phi = potential(world, s);  // shaping: F = gamma Phi(s') - Phi(s)
+        const double phi = potential(now);  // shaping: F = gamma Phi(s') - Phi(s)
         rewards_[i] = static_cast<float>(r.reward + gamma * phi - potentials[e]);
         potentials[e] = phi;
         dones_[i] = r.done();
@@ -169,7 +170,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
     }
     if (cut) break;
     // Bootstrap from V(s_{t+n}) where the episode goes on; a finished one contributes nothing.
-    for (int e = 0; e < envs; ++e) write_input(*worlds[e], step_obs_, e, states[e]);
+    for (int e = 0; e < envs; ++e) write_input(Present(*worlds[e], states[e]), step_obs_, e);
     const nn::Matrix& bootstrap = critic_.forward(step_obs_, ws_bootstrap_);
     for (int e = 0; e < envs; ++e) {
       float ret = bootstrap(e, 0);

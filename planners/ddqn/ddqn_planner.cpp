@@ -22,7 +22,7 @@ DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues
 }
 
 Action DdqnPlanner::explore_or_exploit(const Field& world, const EpisodeState& state, double epsilon) {
-  if (rng_.uniform() < epsilon) return random_allowed_action(mask_.bits(world, state), rng_);
+  if (rng_.uniform() < epsilon) return random_allowed_action(mask_.bits(Present(world, state)), rng_);
   std::array<float, kActionCount> q;
   learner_.q_values(world, state, q);
   return learner_.best_action(world, state, q.data());
@@ -54,7 +54,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     bool cut = false;
     const std::shared_ptr<const Field> world = episode_world(e + 1);
     EpisodeState s = start_episode(*world);
-    double phi = potential(*world, s);
+    double phi = potential(Present(*world, s));
     while (!s.done()) {
       if (must_stop()) {
         cut = true;  // an unfinished episode leaves no record; its transitions stay in memory
@@ -65,7 +65,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
       const Action a = explore_or_exploit(*world, s, epsilon);
       const StepResult r = step(*world, s, a);
       record_step(rec, r);
-      const double phi_next = potential(*world, s);
+      const double phi_next = potential(Present(*world, s));
       const double learnt = r.reward + params_.gamma * phi_next - phi;  // shaping: F = gamma Phi(s') - Phi(s)
       phi = phi_next;
       n_step_.push(world, before, a, learnt, s, r.done(), [&](const Transition& t) { learner_.remember(t); });

@@ -40,7 +40,7 @@ DoubleQLearner::DoubleQLearner(const NetworkInput& input, const ActionMask& mask
 }
 
 void DoubleQLearner::write_row(nn::Matrix& m, int row, const Field& world, const EpisodeState& s) const {
-  input_->write(world, s, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
+  input_->write(Present(world, s), std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));
 }
 
 void DoubleQLearner::remember(const Transition& t) {
@@ -52,7 +52,7 @@ void DoubleQLearner::remember(const Transition& t) {
 }
 
 Action DoubleQLearner::best_action(const Field& world, const EpisodeState& state, const float* q) const {
-  return best_allowed(q, mask_->bits(world, state));
+  return best_allowed(q, mask_->bits(Present(world, state)));
 }
 
 void DoubleQLearner::q_values(const Field& world, const EpisodeState& state, std::span<float> q) {

@@ -171,26 +171,23 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
   }
 }
 
-Action GaPlanner::act(const EpisodeState& state) const {
-  const auto at = static_cast<std::size_t>(state.steps);
-  if (at < best_flight_.states.size() && best_flight_.states[at] == state) return best_flight_.actions[at];
-  return home_.act(state, field());
-}
-
-Action GaPlanner::act_in(const Field& world, const EpisodeState& state) const {
+Action GaPlanner::act(const Present& present) const {
+  const EpisodeState& state = present.state();
   const auto at = static_cast<std::size_t>(state.steps);
   if (at < best_flight_.states.size()) {
     const EpisodeState& planned = best_flight_.states[at];
     const Action a = best_flight_.actions[at];
-    if (planned.cell == state.cell && planned.visited == state.visited &&
-        ((mask_.bits(world, state) >> static_cast<int>(a)) & 1u))
+    // On another realisation of the fire the evolved flight still fits where the UAV stands
+    // where the flight put it, with the same PoIs visited, and the fire of now lets it go on.
+    if (planned == state ||
+        (planned.cell == state.cell && planned.visited == state.visited && ((mask_.bits(present) >> static_cast<int>(a)) & 1u)))
       return a;
   }
-  return home_.act(state, world);
+  return home_.act(present);
 }
 
 CellOverlay GaPlanner::inspect(const EpisodeState& state) const {
-  return inspect_actions(field(), state, [this](const EpisodeState& there) { return act(there); });
+  return inspect_actions(field(), state, [this](const EpisodeState& there) { return act(Present(field(), there)); });
 }
 
 nlohmann::json GaPlanner::save() const {

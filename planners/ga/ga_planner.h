@@ -25,10 +25,7 @@ class GaPlanner final : public Planner {
   std::string_view name() const override { return "ga"; }
   // One record per generation: the episode of its fittest genome.
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
-  Action act(const EpisodeState& state) const override;
-  // On another fire: the evolved flight while the UAV is where it flew and its next move is out
-  // of `world`'s fire, else the home policy on `world`.
-  Action act_in(const Field& world, const EpisodeState& state) const override;
+  Action act(const Present& present) const override;
   CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;

@@ -9,6 +9,7 @@ template <typename OnStep>
 double fly(const GenomeDecoder& d, std::span<const Gene> genes, OnStep on_step) {
   const Field& f = *d.field;
   EpisodeState s = start_episode(f);
+  const Present now(f, s);
   double reward = 0;
   const auto take = [&](Action a) {
     on_step(s, a);
@@ -16,9 +17,9 @@ double fly(const GenomeDecoder& d, std::span<const Gene> genes, OnStep on_step) 
   };
   for (std::size_t g = 0; g < genes.size() && !s.done(); ++g) {
     const auto a = static_cast<Action>(genes[g]);
-    if ((d.mask->bits(f, s) >> static_cast<int>(a)) & 1u) take(a);
+    if ((d.mask->bits(now) >> static_cast<int>(a)) & 1u) take(a);
   }
-  while (!s.done()) take(d.home->act(s, f));
+  while (!s.done()) take(d.home->act(now));
   return reward;
 }
 

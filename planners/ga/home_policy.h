@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "planners/action_mask.h"
-#include "sim/episode.h"
+#include "sim/present.h"
 
 namespace farlab {
 
@@ -13,15 +13,15 @@ namespace farlab {
 // out of the fire of the moment, taking the shortest way round when the fire cuts the usual one.
 class HomePolicy {
  public:
-  explicit HomePolicy(const Field& field);
+  explicit HomePolicy(const FieldDefinition& field);
 
-  // The action at a state flown on `fire`: the field or another realisation of its fire.
-  Action act(const EpisodeState& state, const Field& fire) const;
+  // The action in the present.
+  Action act(const Present& now) const;
   // Steps from a cell to the base avoiding fire and obstacles; -1 if cut off.
   int steps_home(int cell) const { return home_[cell]; }
 
  private:
-  const Field* field_;
+  const FieldDefinition* field_;
   std::vector<int> home_;
 };
 

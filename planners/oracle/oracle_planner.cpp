@@ -56,7 +56,7 @@ void OraclePlanner::fly_timed() {
   std::vector<Action> flight;
   EpisodeState s = start_episode(f);
   while (!s.done()) {
-    const TimedProblem problem(f, s, params_.forecast);
+    const TimedProblem problem(Present(f, s), planning_fire(Present(f, s)));
     const bool exact = problem.candidate_count() <= exact_limit;
     exact_all = exact_all && exact;
     const TimedRoute route = exact ? exact_timed_route(problem, params_.priority_first)
@@ -94,16 +94,41 @@ void OraclePlanner::adopt(const std::vector<int>& poi_order, bool exact) {
   adopt_flight(route_actions(field(), paths_, poi_order), exact);
 }
 
-Action OraclePlanner::act(const EpisodeState& state) const {
-  const auto at = static_cast<std::size_t>(state.steps);
-  if (at < actions_.size() && planned_states_[at] == state) return actions_[at];
-  return fallback(state);
+std::vector<int> OraclePlanner::planning_fire(const Present& present) const {
+  if (params_.forecast) {
+    // The clairvoyant ceiling's privilege, and the only place it is used: the realisation of
+    // its own field's fire, every tick of it.
+    const std::span<const int> realisation = field().fire().arrival_ticks();
+    return {realisation.begin(), realisation.end()};
+  }
+  return fire_of_now(present);
 }
 
-Action OraclePlanner::fallback(const EpisodeState& state) const {
+bool OraclePlanner::on_plan(const Present& present) const {
+  const EpisodeState& state = present.state();
+  const auto at = static_cast<std::size_t>(state.steps);
+  if (at >= actions_.size() || !(planned_states_[at] == state)) return false;
+  if (!field().dynamic() || params_.forecast) return true;
+  // Without foresight the plan was made on the presents of this oracle's own fire: it holds only
+  // while the fire of now is the one it planned on.
+  std::vector<int> now(present.burning_cells().begin(), present.burning_cells().end());
+  const std::span<const int> planned = field().fire().burning_cells(state.tick);
+  std::vector<int> then(planned.begin(), planned.end());
+  std::sort(now.begin(), now.end());
+  std::sort(then.begin(), then.end());
+  return now == then;
+}
+
+Action OraclePlanner::act(const Present& present) const {
+  if (on_plan(present)) return actions_[static_cast<std::size_t>(present.state().steps)];
+  return fallback(present);
+}
+
+Action OraclePlanner::fallback(const Present& present) const {
+  const EpisodeState& state = present.state();
   if (field().dynamic() && (params_.forecast || params_.replan)) {
     // On the fire as this oracle sees it: the first move of a quick route from here.
-    const TimedProblem problem(field(), state, params_.forecast);
+    const TimedProblem problem(present, planning_fire(present));
     const TimedRoute route = greedy_timed_route(problem, params_.priority_first);
     return route.end < 0 ? Action::Land : timed_route_actions(problem, route).front();
   }
@@ -123,7 +148,8 @@ Action OraclePlanner::fallback(const EpisodeState& state) const {
 }
 
 CellOverlay OraclePlanner::inspect(const EpisodeState& state) const {
-  return inspect_actions(field(), state, [this](const EpisodeState& there) { return fallback(there); });
+  return inspect_actions(field(), state,
+                         [this](const EpisodeState& there) { return fallback(Present(field(), there)); });
 }
 
 nlohmann::json OraclePlanner::save() const {

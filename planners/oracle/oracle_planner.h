@@ -10,8 +10,10 @@ namespace farlab {
 
 // A full-knowledge route planner: the reference ceiling. It sees the whole field, plans the
 // route that rescues the most PoIs and still lands (ties: least energy), and flies it. On a
-// spreading fire it plans with the fire's realisation (exact without flee), or as a crew
-// without a forecast on the fire of the moment, planning again at every fire tick.
+// spreading fire it plans with the fire's realisation (forecast: the clairvoyant ceiling of that
+// realisation, exact without flee, and meaningful on that realisation only), or as a crew
+// without a forecast on the fire of now, planning again at every fire tick (replan, priority:
+// planners without foresight, SPEC section 11).
 class OraclePlanner final : public Planner {
  public:
   // `values` of oracle_parameters().
@@ -19,7 +21,7 @@ class OraclePlanner final : public Planner {
 
   std::string_view name() const override { return "oracle"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
-  Action act(const EpisodeState& state) const override;
+  Action act(const Present& present) const override;
   CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
@@ -38,9 +40,14 @@ class OraclePlanner final : public Planner {
   void adopt(const std::vector<int>& poi_order, bool exact);
   // Takes a flight from the start: its states, and the PoIs it visits in order.
   void adopt_flight(std::vector<Action> actions, bool exact);
+  // The fire a timed route plans on: with forecast the realisation (clairvoyance), else the
+  // fire of now.
+  std::vector<int> planning_fire(const Present& present) const;
+  // Whether the present is the one the planned flight expects at its step.
+  bool on_plan(const Present& present) const;
   // Off the planned flight: head for the next planned PoI still in reach, else home; on a
   // spreading fire, the first move of the earliest-PoI-first route from there.
-  Action fallback(const EpisodeState& state) const;
+  Action fallback(const Present& present) const;
 
   OracleParams params_;
   FlightPaths paths_;

@@ -6,8 +6,13 @@
 
 namespace farlab {
 
-TimedProblem::TimedProblem(const Field& field, const EpisodeState& from, bool forecast)
-    : field_(&field), start_(from), forecast_(forecast), node_at_(field.cell_count(), -1) {
+TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_ticks)
+    : field_(&present.field()),
+      start_(present.state()),
+      ignition_(std::move(ignition_ticks)),
+      node_at_(field_->cell_count(), -1) {
+  const FieldDefinition& field = *field_;
+  const EpisodeState& from = start_;
   for (last_move_ = from.steps; lands(last_move_ + 1, 0);) ++last_move_;
   std::vector<int> waiting;
   for (int poi = 0; poi < field.poi_count(); ++poi)
@@ -16,23 +21,30 @@ TimedProblem::TimedProblem(const Field& field, const EpisodeState& from, bool fo
   std::vector<int> there, back;
   earliest_through(from.cell, from.steps, there);
   for (int poi : waiting) {
-    const int cell = poi_cell(field, from, poi);
+    const int cell = present.poi_cell(poi);
     if (there[cell] < 0) continue;
     earliest_through(cell, there[cell], back);
     const int home = back[field.base_index()];
     if (home >= 0 && lands(home, 1)) {
       cells_.push_back(cell);
-      risk_.push_back(poi_risk(field, from, poi));
+      risk_.push_back(present.risk(poi));
     }
   }
-  for (int poi : waiting) node_at_[poi_cell(field, from, poi)] = kOtherPoi;
+  for (int poi : waiting) node_at_[present.poi_cell(poi)] = kOtherPoi;
   for (int k = 0; k < candidate_count(); ++k) node_at_[cells_[k]] = k;
 }
 
 bool TimedProblem::blocks(int cell, int steps) const {
   if (field_->blocked(cell)) return true;
   if (!field_->dynamic()) return false;
-  return field_->fire().burning(cell, forecast_ ? steps / field_->tick_every() : start_.tick);
+  // The fire of tick k burns after step k * every: a move made after `steps` steps meets tick steps / every.
+  return ignition_[cell] <= steps / field_->tick_every();
+}
+
+std::vector<int> fire_of_now(const Present& present) {
+  std::vector<int> ignition(static_cast<std::size_t>(present.field().cell_count()), kNeverBurns);
+  for (int cell : present.burning_cells()) ignition[cell] = 0;
+  return ignition;
 }
 
 bool TimedProblem::lands(int steps, int visits) const {
@@ -53,7 +65,7 @@ void TimedProblem::earliest_through(int cell, int steps, std::vector<int>& arriv
 // Without `routed`, through every PoI.
 void TimedProblem::search(int cell, int steps, const PoiSet* routed, std::vector<int>& arrival,
                           std::vector<int>* from_cell) const {
-  const Field& f = *field_;
+  const FieldDefinition& f = *field_;
   arrival.assign(f.cell_count(), -1);
   if (from_cell) from_cell->assign(f.cell_count(), -1);
   arrival[cell] = steps;

@@ -2,18 +2,20 @@
 
 #include <vector>
 
-#include "sim/episode.h"
+#include "sim/present.h"
 
 namespace farlab {
 
-// The oracle's view of a dynamic field from an episode state (SPEC section 7): the PoIs waiting
-// then, where they stand, and the fire either as the realisation will spread it (`forecast`) or
-// frozen as it burns at the state's tick (a crew without a forecast).
+// A route problem on a dynamic field from the present of an episode (SPEC section 7): the PoIs
+// waiting then, where they stand and their classes now, and a fire to plan on, given as the tick
+// at which each cell ignites: the realisation's (the clairvoyant oracle), the fire of now frozen
+// (fire_of_now: a crew without a forecast), or what a forecast makes of the future (mpc). A PoI
+// is lost when its cell ignites, as entering a burning cell is a collision.
 class TimedProblem {
  public:
-  TimedProblem(const Field& field, const EpisodeState& from, bool forecast);
+  TimedProblem(const Present& from, std::vector<int> ignition_ticks);
 
-  const Field& field() const { return *field_; }
+  const FieldDefinition& field() const { return *field_; }
   const EpisodeState& start() const { return start_; }
   // Candidates are the waiting PoIs a route that lands could take: reachable, and home again.
   int candidate_count() const { return static_cast<int>(cells_.size()); }
@@ -46,14 +48,17 @@ class TimedProblem {
 
   void search(int cell, int steps, const PoiSet* routed, std::vector<int>& arrival, std::vector<int>* from_cell) const;
 
-  const Field* field_;
+  const FieldDefinition* field_;
   EpisodeState start_;
-  bool forecast_;
+  std::vector<int> ignition_;
   std::vector<int> cells_;
   std::vector<Risk> risk_;
   std::vector<int> node_at_;  // per cell: candidate k, kOtherPoi for another waiting PoI, or -1
   int last_move_ = 0;         // the most steps an episode may have flown at its last move
 };
+
+// The fire of the present as it burns now, never spreading: a plan of a crew without a forecast.
+std::vector<int> fire_of_now(const Present& present);
 
 // A timed route: candidates in visiting order, and the episode's steps at the last move home
 // (-1: no way home at all).

@@ -25,15 +25,13 @@ QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, const Pla
   avoid_none_.assign(this->field().poi_count(), false);
 }
 
-QRow QLearningPlanner::initial_row(const QState& s, const Field& fire) const {
+QRow QLearningPlanner::initial_row(const QState& s, const Present& now) const {
   const Field& f = field();
   // Steps from `cell` to the nearest PoI not in `visited`, or to landing when none is left:
   // a map-informed start (Q-value initialisation, Wiewiora 2003) that Eq. 15 then corrects.
   // PoIs lost to the fire by the state's tick count as gone (fleeing PoIs: where they started).
   PoiSet gone = s.visited;
-  if (time_in_state_ && !fire.flee())
-    for (int k = 0; k < f.poi_count(); ++k)
-      if (fire.burnt_pois(s.tick).contains(k)) gone.insert(k);
+  if (time_in_state_ && !f.flee()) gone = gone.plus(now.state().lost);
   const auto to_go = [&](int cell, const PoiSet& visited) {
     int nearest = -1;
     for (int k = 0; k < f.poi_count() && params_.guide != 0; ++k) {
@@ -53,7 +51,7 @@ QRow QLearningPlanner::initial_row(const QState& s, const Field& fire) const {
       if (landing) visits = k;
       steps = landing && left == 0 ? 0 : to_go(s.cell, gone) + 1;
     } else if (const int to = f.target(s.cell, a);
-               to < 0 || f.blocked(to) || (time_in_state_ && fire.fire().burning(to, s.tick))) {
+               to < 0 || f.blocked(to) || (time_in_state_ && now.burning(to))) {
       steps = to_go(s.cell, gone) + 1;
     } else {
       PoiSet after = gone;
@@ -102,10 +100,11 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
     const Field& f = episode_fire(fresh);
     EpisodeState s = start_episode(f);
-    const auto initial = [this, &f](const QState& q) { return initial_row(q, f); };
+    const Present now(f, s);
+    const auto initial = [this, &now](const QState& q) { return initial_row(q, now); };
     int row = start_row >= 0 ? start_row : table_.row(key(s), initial);
     if (fixed_successors) start_row = row;
-    std::uint8_t allowed_now = allowed(f, s.cell, s.tick);
+    std::uint8_t allowed_now = allowed(now);
     TrainingRecord record;
     record.episode = static_cast<int>(records_.size()) + 1;
     record.epsilon = epsilon_;
@@ -140,7 +139,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
           if (fixed_successors) table_.set_successor(row, a, next_row);
         }
       }
-      allowed_now = allowed(f, s.cell, s.tick);
+      allowed_now = allowed(now);
       update(row, a, r.reward, next_row, allowed_now);
       if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row, allowed_now});
       record.reward += r.reward;
@@ -192,14 +191,15 @@ void QLearningPlanner::polish() {
 
 std::vector<QLearningPlanner::Transition> QLearningPlanner::transitions_of(std::span<const Action> flight) {
   const Field& f = field();
-  const auto initial = [this, &f](const QState& q) { return initial_row(q, f); };
   std::vector<Transition> out;
   EpisodeState s = start_episode(f);
+  const Present now(f, s);
+  const auto initial = [this, &now](const QState& q) { return initial_row(q, now); };
   int row = table_.row(key(s), initial);
   for (Action a : flight) {
     const StepResult r = step(f, s, a);
     const int next_row = r.done() ? -1 : table_.row(key(s), initial);
-    out.push_back({row, a, r.reward, next_row, allowed(f, s.cell, s.tick)});
+    out.push_back({row, a, r.reward, next_row, allowed(now)});
     row = next_row;
   }
   return out;
@@ -220,14 +220,13 @@ void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitio
     update(t->row, t->action, t->reward, t->next_row, t->allowed_next);
 }
 
-Action QLearningPlanner::act(const EpisodeState& state) const { return act_in(field(), state); }
-
-Action QLearningPlanner::act_in(const Field& world, const EpisodeState& state) const {
+Action QLearningPlanner::act(const Present& present) const {
+  const EpisodeState& state = present.state();
   const auto at = static_cast<std::size_t>(state.steps);
   if (at < flight_.size() && flight_states_[at] == state) return flight_[at];
   const QState k = key(state);
   const int row = table_.find(k);
-  return best(row < 0 ? initial_row(k, world) : table_.values(row), allowed(world, state.cell, state.tick)).first;
+  return best(row < 0 ? initial_row(k, present) : table_.values(row), allowed(present)).first;
 }
 
 CellOverlay QLearningPlanner::inspect(const EpisodeState& state) const {
@@ -240,7 +239,7 @@ CellOverlay QLearningPlanner::inspect(const EpisodeState& state) const {
     there.cell = cell;
     const int row = table_.find(key(there));
     if (row < 0) continue;
-    const auto [a, v] = best(table_.values(row), allowed(f, cell, state.tick));
+    const auto [a, v] = best(table_.values(row), allowed(Present(f, state), cell));
     out.greedy[cell] = a;
     out.value[cell] = v;
   }

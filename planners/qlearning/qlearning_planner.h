@@ -24,9 +24,8 @@ class QLearningPlanner final : public Planner {
 
   std::string_view name() const override { return "qlearning"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
-  Action act(const EpisodeState& state) const override;
+  Action act(const Present& present) const override;
   // Keeps out of `world`'s fire, and meets its states as states of `world`.
-  Action act_in(const Field& world, const EpisodeState& state) const override;
   CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
@@ -55,18 +54,20 @@ class QLearningPlanner final : public Planner {
   QState key(const EpisodeState& s) const {
     return {s.visited, s.cell, time_in_state_ ? s.tick : params_.time_bucket > 0 ? s.steps / params_.time_bucket : 0};
   }
-  // The actions allowed at a state on the fire of `fire` (the field or a training realisation).
-  std::uint8_t allowed(const Field& fire, int cell, int tick) const {
-    return fire_mask_ ? mask_.bits(fire, cell, tick) : mask_.bits(cell);
+  // The actions allowed in the present with the UAV on `cell`.
+  std::uint8_t allowed(const Present& now, int cell) const {
+    return fire_mask_ ? mask_.bits(now, cell) : mask_.bits(cell);
   }
+  std::uint8_t allowed(const Present& now) const { return allowed(now, now.state().cell); }
   // The greedy action of a row among the allowed actions, and its value.
   static std::pair<Action, double> best(const QRow& q, std::uint8_t allowed) {
     const Action a = best_allowed(q.data(), allowed);
     return {a, q[static_cast<int>(a)]};
   }
   void update(int row, Action a, double reward, int next_row, std::uint8_t allowed_next);
-  // Q of a state's actions when first met on the fire of `fire` (see QLearningParams::optimism and guide).
-  QRow initial_row(const QState& state, const Field& fire) const;
+  // Q of the present's actions when first met (see QLearningParams::optimism and guide); `state`
+  // is the present's key.
+  QRow initial_row(const QState& state, const Present& now) const;
   // The fire one training episode flies: the field's, or with fresh_fire a realisation of its own.
   const Field& episode_fire(std::optional<Field>& fresh);
 

@@ -84,7 +84,7 @@ class ScriptedPlanner final : public Planner {
       progress({e, episodes, 0, &records_.back()});
     }
   }
-  Action act(const EpisodeState&) const override { return Action::Land; }
+  Action act(const Present&) const override { return Action::Land; }
   // Every cell valued at the episodes trained so far; the greedy action Land on the UAV's cell.
   CellOverlay inspect(const EpisodeState& at) const override {
     CellOverlay i;

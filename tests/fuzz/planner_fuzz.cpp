@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const std::unique_ptr<Planner> planner = read_planner_file(fuzz::as_file(text, "planner.json"), field, registry);
     const EpisodeState start = start_episode(*field);
-    planner->act(start);
+    planner->act(Present(*field, start));
     planner->inspect(start);
   } catch (const FileError&) {
   } catch (const std::invalid_argument&) {

@@ -105,7 +105,7 @@ TEST(Ga, OffTheEvolvedFlightItGoesHomeAndLands) {
   EpisodeState s = start_episode(p.field());
   s.steps = 3;  // a state the best flight never had
   s.cell = p.field().index({4, 0});
-  for (int k = 0; k < 30 && !s.done(); ++k) step(p.field(), s, p.act(s));
+  for (int k = 0; k < 30 && !s.done(); ++k) step(p.field(), s, p.act(Present(p.field(), s)));
   EXPECT_TRUE(s.done());
   EXPECT_EQ(s.end, EpisodeEnd::Landed);
   EXPECT_EQ(s.collisions, 0);
@@ -133,17 +133,17 @@ TEST(ActionMask, WhenNoPoiIsWaitingOnlyTheWayHomeIsLeft) {
   const ActionMask home(f, true, true), usual(f, true);
   EpisodeState s = start_episode(f);
   s.cell = f.index({3, 1});
-  EXPECT_EQ(home.bits(f, s), usual.bits(f, s));  // the PoI waits (it is under the UAV, not yet visited)
+  EXPECT_EQ(home.bits(Present(f, s)), usual.bits(Present(f, s)));  // the PoI waits (it is under the UAV, not yet visited)
   s.visited.insert(0);
   s.visited_count = 1;
-  EXPECT_EQ(home.bits(f, s), 0b00100);  // S: the way round the obstacle (N leads to a dead end)
+  EXPECT_EQ(home.bits(Present(f, s)), 0b00100);  // S: the way round the obstacle (N leads to a dead end)
   s.cell = f.index({1, 1});
-  EXPECT_EQ(home.bits(f, s), 0b01001);  // N or W, both one step closer
+  EXPECT_EQ(home.bits(Present(f, s)), 0b01001);  // N or W, both one step closer
   s.cell = f.index({0, 0});
-  EXPECT_EQ(home.bits(f, s), 0b10000);  // on the base: L
-  EXPECT_EQ(usual.bits(f, s), 0b10110);
+  EXPECT_EQ(home.bits(Present(f, s)), 0b10000);  // on the base: L
+  EXPECT_EQ(usual.bits(Present(f, s)), 0b10110);
   const ActionMask unmasked(f, false, true);
-  EXPECT_EQ(unmasked.bits(f, s), 0b11111);  // the rule is part of the mask
+  EXPECT_EQ(unmasked.bits(Present(f, s)), 0b11111);  // the rule is part of the mask
 }
 
 TEST(ParallelFor, RunsEveryIndexOnceOverManyRounds) {

@@ -31,7 +31,7 @@ Scenario spreading(Scenario s, int every = 1) {
 
 std::vector<float> input_of(const NetworkInput& input, const Field& f, const EpisodeState& s) {
   std::vector<float> out(static_cast<std::size_t>(input.size()));
-  input.write(f, s, out);
+  input.write(Present(f, s), out);
   return out;
 }
 
@@ -41,7 +41,7 @@ TEST(NetworkInput, StaticWithoutDistancesIsTheObservationOfSpecSection4) {
   ASSERT_EQ(input.size(), observation_size(f));
   const EpisodeState s = start_episode(f);
   std::vector<float> planes(static_cast<std::size_t>(observation_size(f)));
-  write_observation(f, s, planes);
+  write_observation(Present(f, s), planes);
   EXPECT_EQ(input_of(input, f, s), planes);
 }
 
@@ -167,30 +167,30 @@ TEST(ActionMask, OnSpreadingFireLeavesOutMovesIntoTheFireOfTheMoment) {
   const ActionMask mask(f, true), none(f, false);
   EpisodeState s = start_episode(f);
   s.cell = f.index({1, 1});
-  EXPECT_EQ(mask.bits(f, s), mask.bits(s.cell));  // tick 0: only the source burns, not next to (1, 1)
+  EXPECT_EQ(mask.bits(Present(f, s)), mask.bits(s.cell));  // tick 0: only the source burns, not next to (1, 1)
   s.tick = 1;                                     // (2, 1), (3, 1) and (2, 2) burn: E is shut
   const auto bit = [](Action a) { return static_cast<std::uint8_t>(1u << static_cast<int>(a)); };
-  EXPECT_EQ(mask.bits(f, s), bit(Action::North) | bit(Action::South) | bit(Action::West));
-  EXPECT_EQ(none.bits(f, s), none.bits(s.cell));  // no masking: everything stays allowed
+  EXPECT_EQ(mask.bits(Present(f, s)), bit(Action::North) | bit(Action::South) | bit(Action::West));
+  EXPECT_EQ(none.bits(Present(f, s)), none.bits(s.cell));  // no masking: everything stays allowed
   s.tick = 3;  // everything but the base burns: walled in by fire, the UAV may only hover
-  EXPECT_EQ(mask.bits(f, s), bit(Action::Land));
+  EXPECT_EQ(mask.bits(Present(f, s)), bit(Action::Land));
 }
 
 TEST(ShapingPotential, VisitsLessTheDistanceToTheNextPoiAndZeroAtTheEnd) {
   const Field f(ascii_field({"B..P", "....", "...P"}));
   EpisodeState s = start_episode(f);
-  EXPECT_DOUBLE_EQ(shaping_potential(f, s, 2.0), 2.0 * (0 - 3.0 / 12));
+  EXPECT_DOUBLE_EQ(shaping_potential(Present(f, s), 2.0), 2.0 * (0 - 3.0 / 12));
   s.cell = f.index({3, 0});
   s.visited.insert(0);
   s.visited_count = 1;
-  EXPECT_DOUBLE_EQ(shaping_potential(f, s, 2.0), 2.0 * (1 - 2.0 / 12));
+  EXPECT_DOUBLE_EQ(shaping_potential(Present(f, s), 2.0), 2.0 * (1 - 2.0 / 12));
   s.visited.insert(1);
   s.visited_count = 2;
   s.cell = f.index({3, 2});
-  EXPECT_DOUBLE_EQ(shaping_potential(f, s, 2.0), 2.0 * (2 - 5.0 / 12));  // none waits: home
-  EXPECT_EQ(shaping_potential(f, s, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(shaping_potential(Present(f, s), 2.0), 2.0 * (2 - 5.0 / 12));  // none waits: home
+  EXPECT_EQ(shaping_potential(Present(f, s), 0.0), 0.0);
   s.end = EpisodeEnd::Landed;
-  EXPECT_EQ(shaping_potential(f, s, 2.0), 0.0);
+  EXPECT_EQ(shaping_potential(Present(f, s), 2.0), 0.0);
 }
 
 }  // namespace

@@ -92,7 +92,9 @@ TEST(OracleDynamic, HeuristicNeverBeatsExactAndStaysClose) {
     Scenario s = generate_scenario(r);
     s.dynamics = Dynamics{.every = 3 + static_cast<int>(seed % 4), .p_burn = 0.3, .seed = seed};
     const Field field(s);
-    const TimedProblem problem(field, start_episode(field), true);
+    const EpisodeState start = start_episode(field);
+    const std::span<const int> realisation = field.fire().arrival_ticks();
+    const TimedProblem problem(Present(field, start), {realisation.begin(), realisation.end()});
     ASSERT_LE(problem.candidate_count(), kMaxTimedExactPois);
     const TimedRoute exact = exact_timed_route(problem, false);
     const TimedRoute heuristic = heuristic_timed_route(problem, false);
@@ -169,7 +171,7 @@ TEST(OracleDynamic, OffRouteItStillFliesHomeSafely) {
         ++knocked;
         break;
       }
-    while (!state.done()) step(*field, state, oracle.act(state));
+    while (!state.done()) step(*field, state, oracle.act(Present(*field, state)));
     EXPECT_EQ(state.end, EpisodeEnd::Landed) << s.name;
     EXPECT_EQ(state.collisions, 0) << s.name;
   }

@@ -118,7 +118,7 @@ TEST(Oracle, OffRouteItStillFliesHomeSafely) {
   // Knock it off the plan with a first move of our own, then let it fly.
   for (Action a : {Action::South, Action::East})
     if (step(f, state, a).event != StepEvent::Collision) break;
-  while (!state.done()) step(f, state, oracle->act(state));
+  while (!state.done()) step(f, state, oracle->act(Present(f, state)));
   EXPECT_EQ(state.end, EpisodeEnd::Landed);
   EXPECT_LE(state.collisions, 1);
 }

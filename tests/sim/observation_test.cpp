@@ -13,7 +13,7 @@ namespace {
 TEST(Observation, NoFlyCellsAreSeenAsObstacles) {
   const Field f(testing::ascii_field({"BX.", "..P"}));
   std::vector<float> obs(observation_size(f));
-  write_observation(f, start_episode(f), obs);
+  write_observation(Present(f, start_episode(f)), obs);
   EXPECT_EQ(obs[static_cast<int>(ObservationPlane::Obstacle) * f.cell_count() + f.index({1, 0})], 1.0f);
 }
 
@@ -32,7 +32,7 @@ TEST(Observation, PlanesMarkWhatTheFieldHolds) {
   ASSERT_EQ(observation_size(f), 7 * 15 + 1);
   EpisodeState s = start_episode(f);
   std::vector<float> obs(observation_size(f), -1.0f);
-  write_observation(f, s, obs);
+  write_observation(Present(f, s), obs);
   const auto at = [&](ObservationPlane p, Cell c) { return obs[static_cast<int>(p) * 15 + f.index(c)]; };
   EXPECT_EQ(at(ObservationPlane::Fire, {2, 0}), 1.0f);
   EXPECT_EQ(at(ObservationPlane::Obstacle, {2, 4}), 1.0f);
@@ -44,7 +44,7 @@ TEST(Observation, PlanesMarkWhatTheFieldHolds) {
   EXPECT_EQ(std::accumulate(obs.begin(), obs.end(), 0.0f), 7.0f);
 
   step(f, s, Action::East);  // visits the HR PoI
-  write_observation(f, s, obs);
+  write_observation(Present(f, s), obs);
   EXPECT_EQ(at(ObservationPlane::UnvisitedHigh, {1, 0}), 0.0f);
   EXPECT_EQ(at(ObservationPlane::Uav, {1, 0}), 1.0f);
   EXPECT_EQ(at(ObservationPlane::Uav, {0, 0}), 0.0f);
@@ -70,15 +70,15 @@ TEST(Observation, ADynamicFieldShowsTheFireAndThePoisOfTheMoment) {
   };
   std::vector<float> obs(observation_size(f));
   const EpisodeRecord r = replay(f, std::vector<Action>{Action::South, Action::North});
-  write_observation(f, r.states[0], obs);
+  write_observation(Present(f, r.states[0]), obs);
   EXPECT_EQ(at(obs, ObservationPlane::Fire, {3, 0}), 0.0f);
   EXPECT_EQ(at(obs, ObservationPlane::UnvisitedModerate, {2, 0}), 1.0f);
-  write_observation(f, r.states[1], obs);
+  write_observation(Present(f, r.states[1]), obs);
   EXPECT_EQ(at(obs, ObservationPlane::Fire, {3, 0}), 1.0f);
   EXPECT_EQ(at(obs, ObservationPlane::Fire, {4, 1}), 1.0f);
   EXPECT_EQ(at(obs, ObservationPlane::UnvisitedModerate, {2, 0}), 0.0f);
   EXPECT_EQ(at(obs, ObservationPlane::UnvisitedHigh, {2, 0}), 1.0f);
-  write_observation(f, r.states[2], obs);
+  write_observation(Present(f, r.states[2]), obs);
   ASSERT_EQ(r.states[2].lost_count, 1);
   EXPECT_EQ(at(obs, ObservationPlane::Fire, {2, 0}), 1.0f);
   EXPECT_EQ(at(obs, ObservationPlane::UnvisitedHigh, {2, 0}), 0.0f);
@@ -90,7 +90,7 @@ TEST(Observation, AFleeingPoiIsSeenWhereItStands) {
   EpisodeState s = start_episode(f);
   step(f, s, Action::East);
   std::vector<float> obs(observation_size(f));
-  write_observation(f, s, obs);
+  write_observation(Present(f, s), obs);
   ASSERT_EQ(f.cell(s.poi_cells[0]), (Cell{2, 0}));
   EXPECT_EQ(at_any_class(obs, f, {2, 0}), 1.0f);
   EXPECT_EQ(at_any_class(obs, f, {2, 1}), 0.0f);
