@@ -82,10 +82,11 @@ ExperimentPlan make_plan(const ExperimentOptions& o, const PlannerRegistry& regi
     throw std::invalid_argument(fmt::format("--fires {}: the fields' fire does not spread; add --dynamic", o.fires));
   plan.on_one_fire = o.fires != "fresh";
   plan.on_fresh_fires = o.fires != "one";
-  if (o.unseen < 0) throw std::invalid_argument(fmt::format("--unseen {}: must be 0 or more", o.unseen));
-  if (o.unseen > 0 && !o.dynamics)
-    throw std::invalid_argument(fmt::format("--unseen {}: the fields' fire does not spread; add --dynamic", o.unseen));
-  plan.unseen = o.unseen;
+  const int unseen = o.unseen.value_or(o.dynamics ? kDefaultUnseen : 0);
+  if (unseen < 0) throw std::invalid_argument(fmt::format("--unseen {}: must be 0 or more", unseen));
+  if (unseen > 0 && !o.dynamics)
+    throw std::invalid_argument(fmt::format("--unseen {}: the fields' fire does not spread; add --dynamic", unseen));
+  plan.unseen = unseen;
   return plan;
 }
 
@@ -169,7 +170,7 @@ std::unique_ptr<Prepared> prepare(const ExperimentOptions& o, const PlannerRegis
       throw std::invalid_argument(fmt::format(
           "--resume: {} ran {} with {} fire, this run asks for {}; give the same fire flags, or another --out",
           results.string(), job.id.key(), describe_fire(it->second->dynamics), describe_fire(job.dynamics)));
-    if ((it->second->unseen ? it->second->unseen->count : 0) != job.unseen)
+    if (unseen_count(*it->second) != job.unseen)
       throw std::invalid_argument(
           fmt::format("--resume: {} ran {} with another --unseen; give the same, or another --out", results.string(),
                       job.id.key()));
@@ -208,8 +209,9 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o, const PlannerRegist
   std::unique_ptr<ProcessGroup> group = join_process_group(threads);
   const int rank = group->rank();
   const std::string host = this_process(threads).host;
+  CeilingCache ceilings;
   const JobRunner runner = [&](const JobSpec& job, std::stop_token stop) -> std::optional<std::string> {
-    auto record = run_job(job, registry, o.program, stop);
+    auto record = run_job(job, registry, o.program, ceilings, stop);
     if (!record) return std::nullopt;
     record->host = host;
     record->rank = rank;

@@ -12,6 +12,11 @@
 
 namespace farlab::experiment {
 
+// The unseen realisations of a dynamic experiment when --unseen is not given: 20 flights per field
+// and policy put the share of the ceiling within a few percent for a field's seed, while the
+// oracle's 20 timed plans per field stay a small part of a job's time.
+inline constexpr int kDefaultUnseen = 20;
+
 // An experiment as the command line gives it (farlab-headless experiment --help).
 struct ExperimentOptions {
   bool table4 = false;                 // the paper's grid: forest8, forest10, forest12, every configuration
@@ -28,7 +33,9 @@ struct ExperimentOptions {
   // A dynamic experiment (SPEC section 7): every field's fire spreads so, the fire seed the job's.
   std::optional<Dynamics> dynamics;
   std::string fires = "one";  // --fires: train on the field's fire ("one"), a fresh one each episode, or "both"
-  int unseen = 0;             // --unseen N: fly each greedy policy on N realisations it never saw
+  // --unseen N: fly each greedy policy on N realisations it never saw, beside the clairvoyant
+  // ceiling on each; none given: kDefaultUnseen with spreading fire, 0 without.
+  std::optional<int> unseen;
   std::string program = "farlab-headless";  // with its version: written into every line and the manifest
   std::string command_line;
 };

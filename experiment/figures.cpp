@@ -32,7 +32,10 @@ render::ResultRow result_row(const Table4& table, const Table4Row& r) {
   render::ResultRow row;
   row.group = r.preset.empty() ? "scenarios" : r.preset;
   row.configuration = configuration_label(r);
-  row.planner = several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.preset_label()) : r.planner;
+  // The ceiling's label names its preset already; the oracle's grey stays its own.
+  row.planner = r.dynamic && r.dynamic->ceiling     ? planner_label(r)
+                : several_presets(table, r.planner) ? fmt::format("{} ({})", r.planner, r.preset_label())
+                                                    : r.planner;
   row.coverage = r.coverage;
   row.safety = r.safety;
   row.energy = r.energy;
@@ -41,7 +44,7 @@ render::ResultRow result_row(const Table4& table, const Table4Row& r) {
 }
 
 // The charts on spreading fire, a value per row of `rows`: rescued by class, lost by class, then
-// the gap to the oracle and the robustness pair.
+// the gap to the clairvoyant ceiling and the robustness pair.
 render::ResultsCharts dynamic_charts(const std::vector<const Table4Row*>& rows, const std::string& preset) {
   using render::ChartScale;
   render::ResultsCharts out;
@@ -65,7 +68,7 @@ render::ResultsCharts dynamic_charts(const std::vector<const Table4Row*>& rows, 
             [&](const DynamicColumns& c, const Table4Row&) -> std::optional<MeanStd> {
               return (c.*by.field)[static_cast<std::size_t>(k)];
             });
-  chart("Rescued: gap to the oracle", ChartScale::Count, "PoIs",
+  chart("Rescued: gap to the clairvoyant ceiling", ChartScale::Count, "PoIs",
         [](const DynamicColumns& c, const Table4Row&) { return c.oracle_gap; });
   if (std::none_of(rows.begin(), rows.end(), [](const Table4Row* r) { return r->dynamic->unseen.has_value(); }))
     return out;

@@ -36,7 +36,7 @@ using FigurePainter = std::function<void(const std::filesystem::path& png, const
 // planner (and preset, where a planner runs several) for each configuration, with the standard
 // deviation over seeds; the scenario files' rows share one figure. In the table's order. Then, per
 // preset with rows on spreading fire, their figure: PoIs rescued and lost per planner by the
-// class they had at the start, the gap to the clairvoyant oracle and, where the policies flew
+// class they had at the start, the gap to the clairvoyant ceiling and, where the policies flew
 // unseen fires, CR on their own fire beside CR on those.
 std::vector<ResultFigure> result_figures(const Table4& table);
 

@@ -15,12 +15,12 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::string_view, 30> kKnownKeys = {
+constexpr std::array<std::string_view, 31> kKnownKeys = {
     "format",     "program",        "preset",  "configuration", "scenario_file", "scenario",         "seed",
     "planner",    "planner_preset", "budget",  "coverage",      "safety",        "energy",           "steps",
     "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",   "episodes_trained", "train_seconds",
     "host",       "rank",           "summary", "lost",          "visited",       "dynamics",         "fresh_fire",
-    "start_risk", "unseen"};
+    "start_risk", "unseen",         "ceiling"};
 
 bool known_key(std::string_view key) {
   for (std::string_view k : kKnownKeys)
@@ -45,7 +45,8 @@ ordered_json unseen_json(const UnseenFlights& u) {
           {"lost", mean_std_json(u.lost)},
           {"safety", mean_std_json(u.safety)},
           {"energy", mean_std_json(u.energy)},
-          {"returned", u.returned}};
+          {"returned", u.returned},
+          {"rescued", u.rescued}};
 }
 
 UnseenFlights read_unseen(const JsonField& f) {
@@ -56,6 +57,9 @@ UnseenFlights read_unseen(const JsonField& f) {
   u.safety = read_mean_std(f.member("safety"));
   u.energy = read_mean_std(f.member("energy"));
   u.returned = f.member("returned").as_int();
+  // Lines written before the ceiling have no per-flight counts.
+  if (const auto rescued = f.optional_member("rescued"))
+    for (std::size_t i = 0; i < rescued->array_size(); ++i) u.rescued.push_back(rescued->element(i).as_int());
   return u;
 }
 
@@ -92,6 +96,10 @@ std::string result_line(const ResultRecord& r) {
   }
   if (r.id.fresh_fire) j["fresh_fire"] = true;
   if (r.unseen) j["unseen"] = unseen_json(*r.unseen);
+  if (r.ceiling) {
+    j["ceiling"] = unseen_json(r.ceiling->flights);
+    j["ceiling"]["exact"] = r.ceiling->exact;
+  }
   j["episodes_trained"] = r.episodes_trained;
   j["train_seconds"] = r.train_seconds;
   j["host"] = r.host;
@@ -150,11 +158,24 @@ ResultRecord record_from_json(const nlohmann::json& line, std::string_view sourc
     }
   if (const auto fresh = f.optional_member("fresh_fire")) r.id.fresh_fire = fresh->as_bool();
   if (const auto unseen = f.optional_member("unseen")) r.unseen = read_unseen(*unseen);
+  if (const auto ceiling = f.optional_member("ceiling"))
+    r.ceiling = Ceiling{read_unseen(*ceiling), ceiling->member("exact").as_bool()};
   for (const auto& [key, value] : line.items())
     if (!known_key(key)) r.summary[key] = value;
   if (const auto nested = line.find("summary"); nested != line.end() && nested->is_object())
     for (const auto& [key, value] : nested->items()) r.summary[key] = value;
   return r;
+}
+
+int rescued_of(const Metrics& metrics) {
+  int rescued = 0;
+  for (int v : metrics.visited) rescued += v;
+  return rescued;
+}
+
+int unseen_count(const ResultRecord& record) {
+  if (record.unseen) return record.unseen->count;
+  return record.ceiling ? record.ceiling->flights.count : 0;
 }
 
 std::optional<bool> exact_of(const ResultRecord& record) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "experiment/job.h"
 #include "sim/dynamics.h"
@@ -24,9 +25,18 @@ struct StartRiskOutcome {
   friend bool operator==(const StartRiskOutcome&, const StartRiskOutcome&) = default;
 };
 
-// The greedy policy flown closed-loop on realisations of the fire it never trained on (the
-// field's fire seed + 1 ... + count): the mean and std of its metrics there.
-using UnseenFlights = MetricsSpread;
+// Flights on the unseen realisations of a field's fire (fire seeds s + 1 ... s + count): the mean
+// and std of their metrics, and the PoIs each rescued, in seed order (to pair two sets of flights).
+struct UnseenFlights : MetricsSpread {
+  std::vector<int> rescued;
+};
+
+// SPEC section 11: the clairvoyant ceiling on the unseen realisations, the oracle's flight planned
+// on each with the realisation (its default preset); exact when every one was proven the best that lands.
+struct Ceiling {
+  UnseenFlights flights;
+  bool exact = false;
+};
 
 // One finished job, as a line of results.jsonl holds it.
 struct ResultRecord {
@@ -41,10 +51,12 @@ struct ResultRecord {
   int rank = 0;
   // What the planner reports beside its metrics (Planner::summary), e.g. {"exact": true} for the oracle.
   nlohmann::json summary = nlohmann::json::object();
-  // A dynamic field's fire (its seed the job's), each start class's PoIs, and the unseen flights.
+  // A dynamic field's fire (its seed the job's), each start class's PoIs, the greedy policy flown
+  // closed-loop on realisations it never saw (none for the ceiling itself), and the ceiling there.
   std::optional<Dynamics> dynamics;
   std::array<StartRiskOutcome, kRiskCount> start_risk{};
   std::optional<UnseenFlights> unseen;
+  std::optional<Ceiling> ceiling;
 };
 
 // The record as one line of results.jsonl: a JSON object on one line, then '\n'. Keys: format,
@@ -53,13 +65,20 @@ struct ResultRecord {
 // reward, reward_parts, rescue_step {HR, MR, LR}), episodes_trained, train_seconds, host, rank,
 // and the planner's summary members (exact). On a dynamic field also lost, visited {HR, MR, LR}
 // (the class at the visit), dynamics, start_risk {HR: {pois, rescued, lost}, ...}, fresh_fire (when
-// true) and unseen {count, coverage, lost, safety, energy as {mean, std}, returned} (when flown).
+// true), unseen {count, coverage, lost, safety, energy as {mean, std}, returned, rescued [per
+// flight]} (when flown) and ceiling {the same members, exact} (when computed).
 std::string result_line(const ResultRecord& record);
 
 // Reads a line's object back; throws FileError naming `source` and the field.
 // The metrics read are those a report needs (coverage, safety, energy, steps, collisions,
 // returned, reward); the summary holds every member this reader does not know.
 ResultRecord record_from_json(const nlohmann::json& line, std::string_view source);
+
+// The PoIs a flight rescued (visited).
+int rescued_of(const Metrics& metrics);
+
+// The unseen realisations a job flew, as a planner or as the ceiling; 0 when none.
+int unseen_count(const ResultRecord& record);
 
 // Whether the oracle (or another planner reporting it) proved its route the best; none if not said.
 std::optional<bool> exact_of(const ResultRecord& record);

@@ -2,9 +2,8 @@
 
 #include <chrono>
 #include <memory>
-#include <vector>
 
-#include "sim/fire_realisation.h"
+#include "experiment/unseen_flights.h"
 #include "sim/trajectory.h"
 
 namespace farlab::experiment {
@@ -28,21 +27,10 @@ std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const Ep
   return out;
 }
 
-// The seeds evaluate --realisations flies: the field's fire seed + 1 ... + count.
-UnseenFlights fly_unseen(const Planner& planner, int count) {
-  const Field& field = planner.field();
-  std::vector<Metrics> flights;
-  for (int k = 1; k <= count; ++k)
-    flights.push_back(greedy_episode(planner, fire_realisation(field, field.scenario().dynamics->seed +
-                                                                          static_cast<std::uint64_t>(k)))
-                          .metrics);
-  return spread_of(flights);
-}
-
 }  // namespace
 
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
-                                    std::stop_token stop) {
+                                    CeilingCache& ceilings, std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
   PlannerValues values = job_values(registry, job.id.planner, job.id.planner_preset);
   if (job.id.fresh_fire) values.set("fresh_fire", ParameterValue(true));
@@ -67,7 +55,11 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   if (field->dynamic()) {
     r.dynamics = field->scenario().dynamics;
     r.start_risk = start_risk(*field, episode.final_state);
-    if (job.unseen > 0) r.unseen = fly_unseen(*planner, job.unseen);
+    if (job.unseen > 0) {
+      if (!is_ceiling(registry, job.id.planner, job.id.planner_preset))
+        r.unseen = fly_unseen(*planner, job.unseen);
+      r.ceiling = ceilings.of(job, *field, registry);
+    }
   }
   return r;
 }

@@ -4,6 +4,7 @@
 #include <stop_token>
 #include <string_view>
 
+#include "experiment/ceiling.h"
 #include "experiment/job.h"
 #include "experiment/result_record.h"
 #include "planners/registry.h"
@@ -16,11 +17,13 @@ namespace farlab::experiment {
 PlannerValues job_values(const PlannerRegistry& registry, std::string_view planner, std::string_view preset);
 
 // Runs one job: builds its field, makes its planner with job_values() seeded with the job's seed,
-// trains it within the budget, and flies one greedy episode (and, on a dynamic field, job.unseen
-// more on other realisations of the fire: greedy_episode(planner, world)). The same
-// job gives the same record on every run, but for train_seconds. Nothing when `stop` was requested:
-// a planner cut short is not the job's result.
+// trains it within the budget, and flies one greedy episode. On a dynamic field with job.unseen,
+// it also flies the policy on that many other realisations of the fire (greedy_episode(planner,
+// world)) and takes the clairvoyant ceiling on them from `ceilings`; the ceiling's own job (the
+// oracle's default preset) takes the ceiling alone, its flight on a realisation being the ceiling.
+// The same job gives the same record on every run, but for train_seconds. Nothing when `stop` was
+// requested: a planner cut short is not the job's result.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
-                                    std::stop_token stop);
+                                    CeilingCache& ceilings, std::stop_token stop);
 
 }  // namespace farlab::experiment

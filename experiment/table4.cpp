@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <tuple>
+
+#include "experiment/ceiling.h"
 
 namespace farlab::experiment {
 
@@ -74,20 +77,73 @@ std::string configuration_text(const Table4Row& r) {
 std::string cell(const MeanStd& m) { return fmt::format("{:.3f} ± {:.3f}", m.mean, m.std); }
 std::string count_cell(const MeanStd& m) { return fmt::format("{:.2f} ± {:.2f}", m.mean, m.std); }
 
-// Every flight of the seeds' unseen flights, pooled exactly from each seed's count, mean and std.
-MeanStd pooled(const std::vector<const ResultRecord*>& runs, MeanStd UnseenFlights::*metric) {
+// The PoIs of a record's field (SPEC section 7 counts them at the start).
+int pois_of(const ResultRecord& r) {
+  int pois = 0;
+  for (const StartRiskOutcome& o : r.start_risk) pois += o.pois;
+  return pois;
+}
+
+// One seed's flights on unseen fires, and the PoIs of its field.
+struct SeedFlights {
+  const UnseenFlights* flights;
+  int pois;
+};
+
+// Every flight of the seeds, pooled exactly from each seed's count, mean and std.
+MeanStd pooled(const std::vector<SeedFlights>& seeds, const std::function<MeanStd(const SeedFlights&)>& metric) {
   double n = 0, sum = 0;
-  for (const ResultRecord* r : runs) {
-    n += r->unseen->count;
-    sum += r->unseen->count * ((*r->unseen).*metric).mean;
+  for (const SeedFlights& s : seeds) {
+    n += s.flights->count;
+    sum += s.flights->count * metric(s).mean;
   }
   const double mean = sum / n;
   double squares = 0;
-  for (const ResultRecord* r : runs) {
-    const MeanStd& m = (*r->unseen).*metric;
-    squares += (r->unseen->count - 1) * m.std * m.std + r->unseen->count * (m.mean - mean) * (m.mean - mean);
+  for (const SeedFlights& s : seeds) {
+    const MeanStd m = metric(s);
+    squares += (s.flights->count - 1) * m.std * m.std + s.flights->count * (m.mean - mean) * (m.mean - mean);
   }
   return {mean, n > 1 ? std::sqrt(squares / (n - 1)) : 0.0};
+}
+
+UnseenColumns unseen_columns(const std::vector<SeedFlights>& seeds) {
+  UnseenColumns u;
+  for (const SeedFlights& s : seeds) {
+    u.flights += s.flights->count;
+    u.returned += s.flights->returned;
+  }
+  const auto of = [&](MeanStd UnseenFlights::*metric) {
+    return pooled(seeds, [metric](const SeedFlights& s) { return (*s.flights).*metric; });
+  };
+  // Coverage is rescued over the field's PoIs.
+  u.rescued = pooled(seeds, [](const SeedFlights& s) {
+    return MeanStd{s.flights->coverage.mean * s.pois, s.flights->coverage.std * s.pois};
+  });
+  u.coverage = of(&UnseenFlights::coverage);
+  u.lost = of(&UnseenFlights::lost);
+  u.safety = of(&UnseenFlights::safety);
+  u.energy = of(&UnseenFlights::energy);
+  return u;
+}
+
+// The row's flights beside the ceiling on the same realisations: the flights of the lines that hold both.
+void add_ceiling_share(UnseenColumns& u, const std::vector<const ResultRecord*>& runs) {
+  double rescued = 0, ceiling = 0;
+  std::vector<double> foresight;
+  for (const ResultRecord* r : runs) {
+    if (!r->unseen || !r->ceiling) continue;
+    const std::vector<int>& own = r->unseen->rescued;
+    const std::vector<int>& best = r->ceiling->flights.rescued;
+    if (own.size() != best.size()) continue;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      rescued += own[i];
+      ceiling += best[i];
+      foresight.push_back(best[i] - own[i]);
+    }
+  }
+  if (foresight.empty()) return;
+  if (ceiling > 0) u.ceiling_share = rescued / ceiling;
+  u.foresight = mean_std(foresight);
 }
 
 DynamicColumns dynamic_columns(const std::vector<const ResultRecord*>& runs) {
@@ -115,28 +171,50 @@ DynamicColumns dynamic_columns(const std::vector<const ResultRecord*>& runs) {
     d.lost_by_start[k] = mean_std(lost_by[k]);
   }
   if (std::all_of(runs.begin(), runs.end(), [](const ResultRecord* r) { return r->unseen.has_value(); })) {
-    UnseenColumns u;
-    for (const ResultRecord* r : runs) {
-      u.flights += r->unseen->count;
-      u.returned += r->unseen->returned;
-    }
-    u.coverage = pooled(runs, &UnseenFlights::coverage);
-    u.lost = pooled(runs, &UnseenFlights::lost);
-    u.safety = pooled(runs, &UnseenFlights::safety);
-    u.energy = pooled(runs, &UnseenFlights::energy);
-    d.unseen = u;
+    std::vector<SeedFlights> seeds;
+    for (const ResultRecord* r : runs) seeds.push_back({&*r->unseen, pois_of(*r)});
+    d.unseen = unseen_columns(seeds);
+    add_ceiling_share(*d.unseen, runs);
   }
   return d;
+}
+
+// Each field's ceiling on unseen fires, seed by seed from the first line of that seed that holds
+// it (every line of a field and seed holds the same); `records` in the order of the rows.
+std::vector<CeilingColumns> unseen_ceilings(const std::vector<const ResultRecord*>& records) {
+  std::vector<CeilingColumns> out;
+  std::vector<std::map<std::uint64_t, const ResultRecord*>> by_seed;
+  for (const ResultRecord* r : records) {
+    if (!r->ceiling) continue;
+    const std::optional<Configuration> configuration =
+        r->id.preset.empty() ? std::nullopt : std::optional(r->id.configuration);
+    const std::string& group = r->id.preset.empty() ? r->id.scenario_file : r->id.preset;
+    auto at = std::find_if(out.begin(), out.end(), [&](const CeilingColumns& c) {
+      return c.group == group && c.configuration == configuration;
+    });
+    if (at == out.end()) {
+      at = out.insert(out.end(), CeilingColumns{group, configuration, 0, 0, {}});
+      by_seed.emplace_back();
+    }
+    by_seed[static_cast<std::size_t>(at - out.begin())].emplace(r->id.seed, r);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::vector<SeedFlights> seeds;
+    for (const auto& [seed, r] : by_seed[i]) {
+      seeds.push_back({&r->ceiling->flights, pois_of(*r)});
+      out[i].exact += r->ceiling->exact;
+    }
+    out[i].seeds = static_cast<int>(seeds.size());
+    out[i].flights = unseen_columns(seeds);
+  }
+  return out;
 }
 
 // Each row's gap to the ceiling of its field, seed by seed: the row of the oracle's default
 // preset (the clairvoyant best flight); its other presets (replan, priority) get a gap too.
 void add_oracle_gaps(Table4& table, const PlannerRegistry& registry) {
-  const PlannerInfo* oracle_info = registry.find("oracle");
-  if (!oracle_info) return;
-  const std::string& best = oracle_info->presets.front().name;
   for (Table4Row& row : table.rows)
-    if (row.dynamic && row.planner == "oracle" && row.planner_preset == best && !row.fresh_fire)
+    if (row.dynamic && is_ceiling(registry, row.planner, row.planner_preset) && !row.fresh_fire)
       row.dynamic->ceiling = true;
   for (Table4Row& row : table.rows) {
     if (!row.dynamic || row.dynamic->ceiling) continue;
@@ -170,9 +248,11 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     s.runs.push_back(&r);
   }
   table.programs.assign(programs.begin(), programs.end());
+  std::vector<const ResultRecord*> in_row_order;
   for (auto& [key, s] : rows) {
     std::sort(s.runs.begin(), s.runs.end(),
               [](const ResultRecord* a, const ResultRecord* b) { return a->id.seed < b->id.seed; });
+    in_row_order.insert(in_row_order.end(), s.runs.begin(), s.runs.end());
     Table4Row row;
     const JobIdentity& id = s.first->id;
     row.preset = id.preset;
@@ -199,6 +279,7 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     table.rows.push_back(std::move(row));
   }
   add_oracle_gaps(table, registry);
+  table.ceilings = unseen_ceilings(in_row_order);
   return table;
 }
 
@@ -209,16 +290,24 @@ bool several_presets(const Table4& table, const std::string& planner) {
   return presets.size() > 1;
 }
 
+std::string planner_label(const Table4Row& row) {
+  return row.dynamic && row.dynamic->ceiling ? "oracle (clairvoyant ceiling)" : row.planner;
+}
+
 std::string table4_markdown(const Table4& table) {
   std::string programs;
   for (const std::string& p : table.programs) programs += (programs.empty() ? "" : ", ") + p;
+  const bool dynamic = std::any_of(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.dynamic; });
   std::string out = fmt::format(
       "# Table IV: the performance of each planner\n\n"
       "{} finished jobs in results.jsonl ({}). Each cell is the mean ± the standard deviation over the seeds of "
       "one greedy flight after training: EC energy conservation (Eq. 6), SR safety ratio (Eq. 8), CR coverage ratio; "
       "landed counts the flights that ended on the base. The paper columns are the paper's Table IV (its Q-learning, "
-      "50 seeds) beside the qlearning rows; the oracle rows are the ceiling, the best route any planner could fly.\n\n",
-      table.jobs, programs.empty() ? "no program" : programs);
+      "50 seeds) beside the qlearning rows; {}.\n\n",
+      table.jobs, programs.empty() ? "no program" : programs,
+      dynamic ? "on spreading fire the oracle's best preset is the clairvoyant ceiling (it plans with the fire's "
+                "realisation, which no crew knows) and its other presets plan without a forecast"
+              : "the oracle rows are the ceiling, the best route any planner could fly");
   out +=
       "| Environment | PoI, fires, obstacles | planner | preset | seeds | EC | SR | CR | landed | paper EC | paper SR "
       "| paper CR | note |\n"
@@ -231,15 +320,62 @@ std::string table4_markdown(const Table4& table) {
     const bool new_group = group != last_group;
     const bool new_block = new_group || configuration != last_configuration;
     std::string note;
-    if (r.planner == "oracle") note = "ceiling";
+    if (r.dynamic ? r.dynamic->ceiling : r.planner == kCeilingPlanner)
+      note = r.dynamic ? "clairvoyant ceiling" : "ceiling";
     if (r.exact) note += fmt::format("{}exact {} of {}", note.empty() ? "" : "; ", *r.exact, r.seeds);
     const auto paper = [&](double PaperRow::*m) { return r.paper ? fmt::format("{:.2f}", (*r.paper).*m) : ""; };
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", new_group ? group : "",
-                       new_block ? configuration : "", r.planner, r.preset_label(), r.seeds, cell(r.energy),
+                       new_block ? configuration : "", planner_label(r), r.preset_label(), r.seeds, cell(r.energy),
                        cell(r.safety), cell(r.coverage), r.returned, paper(&PaperRow::energy), paper(&PaperRow::safety),
                        paper(&PaperRow::coverage), note);
     last_group = group;
     last_configuration = configuration;
+  }
+  return out;
+}
+
+// The policies on fires they never saw, each field's rows then its clairvoyant ceiling's.
+std::string unseen_markdown(const Table4& table) {
+  std::string out =
+      "## On fires never seen\n\n"
+      "Each trained policy flown closed-loop on realisations of its field's fire it never trained on (fire seeds "
+      "s + 1, s + 2, ...), and on each of those realisations the clairvoyant ceiling: the oracle's flight planned "
+      "with that realisation, the best flight that lands (exact as the last column says). Mean ± std over every "
+      "flight of every seed; rescued and lost count PoIs, landed the flights that ended on the base. The share of "
+      "the ceiling is the policy's mean rescued over the ceiling's on the same realisations; the value of foresight "
+      "is the ceiling's rescued minus the policy's, flight by flight. A flight that never comes back may rescue "
+      "more than the ceiling.\n\n"
+      "| Environment | PoI, fires, obstacles | planner | preset | flights | rescued | lost | landed | share of the "
+      "ceiling | value of foresight | CR | SR | EC | note |\n"
+      "|---|---|---|---|---:|---|---|---:|---:|---|---|---|---|---|\n";
+  const auto line = [&](bool new_block, const std::string& group, const std::string& configuration,
+                        const std::string& planner, const std::string& preset, const UnseenColumns& u,
+                        const std::string& share, const std::string& note) {
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {:.0f} % | {} | {} | {} | {} | {} | {} |\n",
+                       new_block ? group : "", new_block ? configuration : "", planner, preset, u.flights,
+                       count_cell(u.rescued), count_cell(u.lost), 100.0 * u.returned / std::max(1, u.flights), share,
+                       u.foresight ? count_cell(*u.foresight) : "", cell(u.coverage), cell(u.safety), cell(u.energy),
+                       note);
+  };
+  const auto ceiling_of = [&](const Table4Row& r) {
+    return std::find_if(table.ceilings.begin(), table.ceilings.end(), [&](const CeilingColumns& c) {
+      return c.group == r.group() && c.configuration == r.configuration;
+    });
+  };
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const Table4Row& r = table.rows[i];
+    const bool first = i == 0 || table.rows[i - 1].group() != r.group() ||
+                       table.rows[i - 1].configuration != r.configuration;
+    const bool last = i + 1 == table.rows.size() || table.rows[i + 1].group() != r.group() ||
+                      table.rows[i + 1].configuration != r.configuration;
+    if (r.dynamic && r.dynamic->unseen) {
+      const UnseenColumns& u = *r.dynamic->unseen;
+      line(first, group_text(r), configuration_text(r), r.planner, r.preset_label(), u,
+           u.ceiling_share ? fmt::format("{:.0f} %", 100.0 * *u.ceiling_share) : "", "");
+    }
+    if (const auto c = ceiling_of(r); last && c != table.ceilings.end())
+      line(false, "", "", "clairvoyant ceiling", "oracle (best)", c->flights, "100 %",
+           fmt::format("exact {} of {} seeds", c->exact, c->seeds));
   }
   return out;
 }
@@ -251,23 +387,27 @@ std::string dynamic_markdown(const Table4& table) {
   std::string out = fmt::format(
       "# Table IV on spreading fire\n\n"
       "The fire spreads every {} steps with p_burn {}, the wind blowing to {} at {} m/s{}; each field's fire seed is "
-      "its job's seed. Each cell is the mean ± the standard deviation over the seeds of one greedy flight after "
-      "training. Rescued and lost count PoIs; HR, MR and LR group the PoIs by the class they had at the start "
-      "(rescued / lost, of the mean number there were). The gap is the clairvoyant oracle's rescued minus the "
-      "row's, seed by seed: what knowing the fire's future is worth. The oracle's flight is the best one that "
-      "lands on the base, so a flight that never comes back may rescue more (a negative gap); its lost count "
-      "covers the whole flight, so a long flight loses more to the fire.\n\n",
+      "its job's seed.\n\n",
       d.every, d.p_burn, wind_name(d.wind_to), d.wind_speed, d.flee ? ", PoIs fleeing the fire" : "");
+  if (!table.ceilings.empty() ||
+      std::any_of(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.dynamic && r.dynamic->unseen; }))
+    out += unseen_markdown(table) + "\n";
+  out +=
+      "## On the fire it trained on\n\n"
+      "Each cell is the mean ± the standard deviation over the seeds of one greedy flight after training on the "
+      "field's own fire (or planned for it). Rescued and lost count PoIs; HR, MR and LR group the PoIs by the class "
+      "they had at the start (rescued / lost, of the mean number there were). The gap is the clairvoyant ceiling's "
+      "rescued minus the row's, seed by seed: what knowing the fire's future is worth on the fire trained on. The "
+      "ceiling is the best flight that lands on the base, so a flight that never comes back may rescue more (a "
+      "negative gap); its lost count covers the whole flight, so a long flight loses more to the fire.\n\n";
   out +=
       "| Environment | PoI, fires, obstacles | planner | preset | seeds | rescued | lost | CR | SR | EC | HR | MR | LR "
-      "| gap to oracle |\n"
+      "| gap to the clairvoyant ceiling |\n"
       "|---|---|---|---|---:|---|---|---|---|---|---|---|---|---|\n";
   std::string last_block;
-  bool any_unseen = false;
   for (const Table4Row& r : table.rows) {
     if (!r.dynamic) continue;
     const DynamicColumns& c = *r.dynamic;
-    any_unseen = any_unseen || c.unseen.has_value();
     const std::string group = group_text(r);
     const std::string configuration = configuration_text(r);
     const bool new_block = group + configuration != last_block;
@@ -278,34 +418,12 @@ std::string dynamic_markdown(const Table4& table) {
                          c.pois_by_start[i]);
     };
     out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                       new_block ? group : "", new_block ? configuration : "", r.planner, r.preset_label(), r.seeds,
-                       count_cell(c.rescued), count_cell(c.lost), cell(r.coverage), cell(r.safety), cell(r.energy),
-                       by_class(Risk::High), by_class(Risk::Moderate), by_class(Risk::Low),
-                       c.ceiling      ? "ceiling"
+                       new_block ? group : "", new_block ? configuration : "", planner_label(r), r.preset_label(),
+                       r.seeds, count_cell(c.rescued), count_cell(c.lost), cell(r.coverage), cell(r.safety),
+                       cell(r.energy), by_class(Risk::High), by_class(Risk::Moderate), by_class(Risk::Low),
+                       c.ceiling      ? "clairvoyant ceiling"
                        : c.oracle_gap ? count_cell(*c.oracle_gap)
                                       : "");
-  }
-  if (!any_unseen) return out;
-  out +=
-      "\n## Robustness: the policies on fires they never saw\n\n"
-      "Each trained policy flown closed-loop on other realisations of its field's fire (fire seeds s + 1, s + 2, "
-      "...), none of which it trained on; mean ± std over every such flight of every seed. \"own\" is the flight on "
-      "the fire it trained on (or planned for).\n\n"
-      "| Environment | PoI, fires, obstacles | planner | preset | flights | CR own | CR unseen | lost unseen | SR "
-      "unseen | EC unseen | landed unseen |\n"
-      "|---|---|---|---|---:|---|---|---|---|---|---:|\n";
-  last_block.clear();
-  for (const Table4Row& r : table.rows) {
-    if (!r.dynamic || !r.dynamic->unseen) continue;
-    const UnseenColumns& u = *r.dynamic->unseen;
-    const std::string group = group_text(r);
-    const std::string configuration = configuration_text(r);
-    const bool new_block = group + configuration != last_block;
-    last_block = group + configuration;
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.0f} % |\n", new_block ? group : "",
-                       new_block ? configuration : "", r.planner, r.preset_label(), u.flights, cell(r.coverage),
-                       cell(u.coverage), count_cell(u.lost), cell(u.safety), cell(u.energy),
-                       100.0 * u.returned / std::max(1, u.flights));
   }
   return out;
 }
@@ -315,7 +433,8 @@ std::string table4_csv(const Table4& table) {
       "preset,pois,fires,obstacles,scenario_file,planner,planner_preset,seeds,energy_mean,energy_std,safety_mean,"
       "safety_std,coverage_mean,coverage_std,returned,exact,paper_energy,paper_safety,paper_coverage,fresh_fire,"
       "rescued_mean,rescued_std,lost_mean,lost_std,oracle_gap_mean,oracle_gap_std,unseen_flights,"
-      "unseen_coverage_mean,unseen_coverage_std,unseen_lost_mean,unseen_lost_std\n";
+      "unseen_coverage_mean,unseen_coverage_std,unseen_lost_mean,unseen_lost_std,unseen_rescued_mean,"
+      "unseen_rescued_std,unseen_returned,ceiling_share,foresight_mean,foresight_std\n";
   const auto quoted = [](const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string q = "\"";
@@ -336,7 +455,10 @@ std::string table4_csv(const Table4& table) {
     const UnseenColumns* u = c && c->unseen ? &*c->unseen : nullptr;
     dynamic += pair(c ? std::optional(c->rescued) : std::nullopt) + pair(c ? std::optional(c->lost) : std::nullopt) +
                pair(c ? c->oracle_gap : std::nullopt) + (u ? fmt::format(",{}", u->flights) : ",") +
-               pair(u ? std::optional(u->coverage) : std::nullopt) + pair(u ? std::optional(u->lost) : std::nullopt);
+               pair(u ? std::optional(u->coverage) : std::nullopt) + pair(u ? std::optional(u->lost) : std::nullopt) +
+               pair(u ? std::optional(u->rescued) : std::nullopt) + (u ? fmt::format(",{}", u->returned) : ",") +
+               (u && u->ceiling_share ? fmt::format(",{}", *u->ceiling_share) : ",") +
+               pair(u ? u->foresight : std::nullopt);
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(r.preset),
                        count(&Configuration::pois), count(&Configuration::fires), count(&Configuration::obstacles),
                        quoted(r.scenario_file), quoted(r.planner), quoted(r.planner_preset), r.seeds, r.energy.mean,

@@ -15,11 +15,27 @@
 
 namespace farlab::experiment {
 
-// The greedy policies of a row flown on realisations they never saw: every flight of every seed.
+// Flights on realisations of the fire never trained on (a row's greedy policies, or the
+// clairvoyant ceiling): every flight of every seed.
 struct UnseenColumns {
   int flights = 0;
-  MeanStd coverage, lost, safety, energy;  // over all the flights
+  MeanStd rescued, coverage, lost, safety, energy;  // over all the flights; rescued and lost count PoIs
   int returned = 0;
+  // Beside the clairvoyant ceiling on the same realisations (the flights whose ceiling the lines
+  // hold): the row's mean rescued over the ceiling's, and the value of foresight, the ceiling's
+  // rescued minus the row's, flight by flight.
+  std::optional<double> ceiling_share;
+  std::optional<MeanStd> foresight;
+};
+
+// The clairvoyant ceiling on the unseen realisations of one field and configuration, over every
+// seed a row of it flew.
+struct CeilingColumns {
+  std::string group;  // Table4Row::group()
+  std::optional<Configuration> configuration;
+  int seeds = 0;
+  int exact = 0;  // seeds whose every ceiling flight was proven the best that lands
+  UnseenColumns flights;
 };
 
 // A row on spreading fire (SPEC section 7): PoIs per flight, means over the seeds.
@@ -29,11 +45,12 @@ struct DynamicColumns {
   // By the class a PoI had at the start: how many there were, were rescued and were lost.
   std::array<double, kRiskCount> pois_by_start{};
   std::array<MeanStd, kRiskCount> rescued_by_start, lost_by_start;
-  // The ceiling: the row of the oracle's default preset, the clairvoyant best flight that lands.
+  // The clairvoyant ceiling on the field's own fire: the row of the oracle's default preset, the
+  // best flight that lands, planned with the fire's realisation.
   bool ceiling = false;
   // The ceiling's rescued minus this row's, paired by seed (the seeds both ran); none without it.
   std::optional<MeanStd> oracle_gap;
-  std::optional<UnseenColumns> unseen;  // when the experiment flew them (--unseen)
+  std::optional<UnseenColumns> unseen;  // when the experiment flew them (--unseen; not the ceiling's row)
   std::vector<std::pair<std::uint64_t, int>> rescued_by_seed;
 };
 
@@ -68,6 +85,7 @@ struct Table4 {
   std::vector<Table4Row> rows;
   std::vector<std::string> programs;  // the programs that wrote the lines, e.g. "farlab-headless 0.1.0"
   std::size_t jobs = 0;
+  std::vector<CeilingColumns> ceilings;  // on unseen fires, in the order of the rows' fields
 };
 Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry& registry);
 
@@ -78,10 +96,16 @@ std::string table4_markdown(const Table4& table);
 // The same rows as CSV, numbers in full precision, one header line.
 std::string table4_csv(const Table4& table);
 
-// The dynamic rows as Markdown: PoIs rescued and lost (by the class they had at the start), CR,
-// SR, EC, and the gap to the clairvoyant oracle; then, where flown, the robustness table (the
-// policies on unseen fires). Empty when no row is dynamic.
+// The dynamic rows as Markdown. First, where flown, the policies on fires they never saw: PoIs
+// rescued and lost, flights landed, the share of the clairvoyant ceiling on the same realisations
+// and the value of foresight, then CR, SR and EC, with the ceiling's row under each field's. Then
+// each policy on its own fire: PoIs rescued and lost (by the class they had at the start), CR, SR,
+// EC, and the gap to the clairvoyant ceiling. Empty when no row is dynamic.
 std::string dynamic_markdown(const Table4& table);
+
+// A row's planner as the tables and figures name it: on spreading fire the oracle's default
+// preset is the "oracle (clairvoyant ceiling)"; otherwise the planner's name.
+std::string planner_label(const Table4Row& row);
 
 // Whether the table shows several presets of this planner (then rows and bars name the preset).
 bool several_presets(const Table4& table, const std::string& planner);

@@ -158,8 +158,10 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
                   "job's), on a fresh one every episode (fresh: planners with a fresh_fire parameter), or both")
       ->group(fire);
   add_number_flag(*sub, "--unseen", o.unseen,
-                  "with spreading fire: also fly each greedy policy closed-loop on N realisations it never saw "
-                  "(fire seeds s + 1 ... s + N); the report's robustness table",
+                  fmt::format("with spreading fire: also fly each greedy policy closed-loop on N realisations "
+                              "it never saw (fire seeds s + 1 ... s + N), and the clairvoyant ceiling (the oracle "
+                              "planned on each) there: the report's leading table (default {}; 0: none)",
+                              experiment::kDefaultUnseen),
                   IntegerRange<int>{0})
       ->group(fire);
   sub->add_option("--report", f->report,
