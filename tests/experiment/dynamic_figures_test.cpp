@@ -50,7 +50,7 @@ TEST_F(DynamicFigures, RescuedAndLostByStartClassAndTheGapPerPlannerBesideTheRes
   EXPECT_EQ(fire->height, kDynamicFigureHeight);
   ASSERT_EQ(fire->rows.size(), 2u);
   EXPECT_EQ(fire->rows[0].planner, "qlearning");
-  EXPECT_EQ(fire->rows[1].planner, "oracle");
+  EXPECT_EQ(fire->rows[1].planner, "oracle (clairvoyant ceiling)");
   // Three classes rescued, three lost, the gap; no robustness pair without unseen flights.
   ASSERT_EQ(fire->charts.charts.size(), 7u);
   EXPECT_EQ(fire->charts.columns, 3);
@@ -66,7 +66,7 @@ TEST_F(DynamicFigures, RescuedAndLostByStartClassAndTheGapPerPlannerBesideTheRes
   EXPECT_DOUBLE_EQ(chart_titled(*fire, "LR PoIs lost").values[0]->mean, 1.0);
   EXPECT_DOUBLE_EQ(chart_titled(*fire, "HR PoIs rescued").values[1]->mean, 1.0);
   // The gap: the oracle's 4 minus 2 and 4; the oracle itself has none.
-  const render::ResultsChart& gap = chart_titled(*fire, "Rescued: gap to the oracle");
+  const render::ResultsChart& gap = chart_titled(*fire, "Rescued: gap to the clairvoyant ceiling");
   ASSERT_TRUE(gap.values[0]);
   EXPECT_DOUBLE_EQ(gap.values[0]->mean, 1.0);
   EXPECT_FALSE(gap.values[1]);
@@ -74,7 +74,7 @@ TEST_F(DynamicFigures, RescuedAndLostByStartClassAndTheGapPerPlannerBesideTheRes
 
 TEST_F(DynamicFigures, UnseenFlightsAddCrOnItsOwnFireBesideCrOnUnseenFires) {
   std::vector<ResultRecord> records = {dynamic_record(1, "qlearning", 4, 0), dynamic_record(1, "ga", 2, 0)};
-  records[0].unseen = UnseenFlights{2, {0.5, 0.0}, {2, 0}, {1, 0}, {0.5, 0}, 1};
+  records[0].unseen = testing::unseen_of(2, {0.5, 0.0}, {2, 0}, 1, {2, 2});
   const std::vector<ResultFigure> figures = result_figures(make_table4(records, registry_));
   const ResultFigure* fire = find_figure(figures, "fire_forest8.png");
   ASSERT_NE(fire, nullptr);

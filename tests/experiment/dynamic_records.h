@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "experiment/result_record.h"
 
@@ -30,6 +31,21 @@ inline experiment::ResultRecord dynamic_record(std::uint64_t seed, const std::st
   r.start_risk = {experiment::StartRiskOutcome{1, 1, 0}, experiment::StartRiskOutcome{},
                   experiment::StartRiskOutcome{3, rescued - 1, lost}};
   return r;
+}
+
+// Flights on unseen fires: `count` of them with this coverage and lost (mean, std), `returned`
+// landed, and the PoIs each rescued; SR 1 and EC 0.5 throughout.
+inline experiment::UnseenFlights unseen_of(int count, MeanStd coverage, MeanStd lost, int returned,
+                                           std::vector<int> rescued) {
+  experiment::UnseenFlights u;
+  u.count = count;
+  u.coverage = coverage;
+  u.lost = lost;
+  u.safety = {1, 0};
+  u.energy = {0.5, 0};
+  u.returned = returned;
+  u.rescued = std::move(rescued);
+  return u;
 }
 
 }  // namespace farlab::testing

@@ -143,6 +143,8 @@ TEST_F(Experiment, TinyRunEndToEnd) {
                             "returned", "reward", "rescue_step", "train_seconds"})
       EXPECT_TRUE(j.contains(key)) << key << " in " << line;
     EXPECT_EQ(j["planner"] == "oracle", j.contains("exact")) << line;
+    // No unseen fires, nor a ceiling on them, where the fire does not spread.
+    EXPECT_FALSE(j.contains("unseen") || j.contains("ceiling")) << line;
     if (j["planner"] == "qlearning") {
       EXPECT_EQ(j["episodes_trained"], 20000);
     }
