@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include "headless/command.h"
 #include "headless/numeric_flags.h"
@@ -163,7 +164,12 @@ int run_train(const TrainOptions& o) {
       planner->name(), planner->preset(), field->scenario().name, m.coverage, m.safety, m.energy, m.steps,
       m.returned ? "yes" : "no", m.reward, wall, planner->records().size(),
       stop.stop_requested() ? ", stopped early" : "");
-  if (planner->name() == "oracle") fmt::print("  ({})\n", kOracleObjective);
+  if (planner->name() == "oracle") {
+    fmt::print("  ({})\n", kOracleObjective);
+    // SPEC section 11: planned with the fire's realisation, which no crew knows.
+    if (field->dynamic() && std::get<bool>(planner->values().value("forecast")))
+      fmt::print("  (the clairvoyant ceiling: planned with this realisation of the spreading fire)\n");
+  }
   return 0;
 }
 
