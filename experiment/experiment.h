@@ -12,9 +12,9 @@
 
 namespace farlab::experiment {
 
-// The unseen realisations of a dynamic experiment when --unseen is not given: 20 flights per field
-// and policy put the share of the ceiling within a few percent for a field's seed, while the
-// oracle's 20 timed plans per field stay a small part of a job's time.
+// The unseen realisations of a dynamic experiment when --unseen is not given: issue 22's grid (20
+// seeds x 20 realisations, 400 flights a row) puts a row's share of the ceiling within about 2 %,
+// and the oracle's 20 timed plans per field take well under a second even on Forest12.
 inline constexpr int kDefaultUnseen = 20;
 
 // An experiment as the command line gives it (farlab-headless experiment --help).
