@@ -35,9 +35,9 @@ Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& regist
 Ceiling CeilingCache::of(const JobSpec& job, const Field& field, const PlannerRegistry& registry) {
   // The field, whoever flies it: the job's identity without its planner.
   const JobIdentity& id = job.id;
-  const std::string key = fmt::format("{} {}-{}-{} {} seed {} unseen {}", id.preset, id.configuration.pois,
-                                      id.configuration.fires, id.configuration.obstacles, id.scenario_file, id.seed,
-                                      job.unseen);
+  const std::string key =
+      fmt::format("{} {}-{}-{} {} seed {} unseen {}", id.preset, id.configuration.pois, id.configuration.fires,
+                  id.configuration.obstacles, id.scenario_file, id.seed, job.unseen);
   std::promise<Ceiling> promise;
   std::shared_future<Ceiling> ceiling;
   bool first = false;

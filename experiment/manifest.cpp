@@ -84,8 +84,9 @@ ordered_json experiment_manifest(const ManifestFacts& f, const nlohmann::ordered
     m["fires"] = plan.on_one_fire && plan.on_fresh_fires ? "both" : plan.on_fresh_fires ? "fresh" : "one";
     m["unseen"] = {
         {"count", plan.unseen},
-        {"rule", "fire seeds s + 1 ... s + count, each greedy policy flown closed-loop (the oracle's best preset "
-                 "excepted: its flight there is the ceiling)"},
+        {"rule",
+         "fire seeds s + 1 ... s + count, each greedy policy flown closed-loop (the oracle's best preset "
+         "excepted: its flight there is the ceiling)"},
         {"ceiling",
          "on each of those realisations the oracle's best preset made on the realisation (it plans with it), seeded "
          "with s, planned and flown: once per field and seed in each process; every line holds it"}};

@@ -56,8 +56,7 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
     r.dynamics = field->scenario().dynamics;
     r.start_risk = start_risk(*field, episode.final_state);
     if (job.unseen > 0) {
-      if (!is_ceiling(registry, job.id.planner, job.id.planner_preset))
-        r.unseen = fly_unseen(*planner, job.unseen);
+      if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
       r.ceiling = ceilings.of(job, *field, registry);
     }
   }

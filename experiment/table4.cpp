@@ -364,8 +364,8 @@ std::string unseen_markdown(const Table4& table) {
   };
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const Table4Row& r = table.rows[i];
-    const bool first = i == 0 || table.rows[i - 1].group() != r.group() ||
-                       table.rows[i - 1].configuration != r.configuration;
+    const bool first =
+        i == 0 || table.rows[i - 1].group() != r.group() || table.rows[i - 1].configuration != r.configuration;
     const bool last = i + 1 == table.rows.size() || table.rows[i + 1].group() != r.group() ||
                       table.rows[i + 1].configuration != r.configuration;
     if (r.dynamic && r.dynamic->unseen) {
@@ -389,8 +389,8 @@ std::string dynamic_markdown(const Table4& table) {
       "The fire spreads every {} steps with p_burn {}, the wind blowing to {} at {} m/s{}; each field's fire seed is "
       "its job's seed.\n\n",
       d.every, d.p_burn, wind_name(d.wind_to), d.wind_speed, d.flee ? ", PoIs fleeing the fire" : "");
-  if (!table.ceilings.empty() ||
-      std::any_of(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.dynamic && r.dynamic->unseen; }))
+  if (!table.ceilings.empty() || std::any_of(table.rows.begin(), table.rows.end(),
+                                             [](const Table4Row& r) { return r.dynamic && r.dynamic->unseen; }))
     out += unseen_markdown(table) + "\n";
   out +=
       "## On the fire it trained on\n\n"

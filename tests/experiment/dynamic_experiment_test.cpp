@@ -88,8 +88,9 @@ TEST_F(DynamicTable, UnseenFlightsArePooledOverEveryFlightOfEverySeedBesideTheCe
   EXPECT_EQ(c.flights.flights, 4);
   EXPECT_DOUBLE_EQ(c.flights.rescued.mean, 3.5);
   const std::string md = dynamic_markdown(t);
-  EXPECT_NE(md.find("| qlearning | tuned | 4 | 3.00 ± 1.15 | 1.00 ± 1.15 | 75 % | 86 % | 0.50 ± 1.00 | 0.750 ± 0.289 |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("| qlearning | tuned | 4 | 3.00 ± 1.15 | 1.00 ± 1.15 | 75 % | 86 % | 0.50 ± 1.00 | 0.750 ± 0.289 |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("| clairvoyant ceiling | oracle (best) | 4 | 3.50 ± 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| exact 1 of 2 seeds |"), std::string::npos) << md;

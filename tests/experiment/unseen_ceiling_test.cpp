@@ -44,8 +44,8 @@ class UnseenCeiling : public ::testing::Test {
 
   // The oracle's best preset made on the realisation itself, planned and flown there: the ceiling by hand.
   Metrics ceiling_by_hand(const Field& field, std::uint64_t fire_seed, std::uint64_t seed) const {
-    auto oracle = registry_.make("oracle", std::make_shared<const Field>(fire_realisation(field, fire_seed)), seed,
-                                 "best");
+    auto oracle =
+        registry_.make("oracle", std::make_shared<const Field>(fire_realisation(field, fire_seed)), seed, "best");
     oracle->train({}, {}, {});
     EXPECT_TRUE(oracle->summary().value("exact", false)) << "8 PoIs without flee: the timed search is exact";
     return greedy_episode(*oracle).metrics;
@@ -69,8 +69,10 @@ TEST_F(UnseenCeiling, IsAtLeastEveryLandingFlightOfEveryPlannerOnEachRealisation
       const Metrics best = ceiling_by_hand(field, unseen_fire_seed(field, k), seed);
       EXPECT_EQ(ceiling.flights.rescued[k - 1], rescued_of(best)) << "seed " << seed << ", realisation " << k;
     }
-    for (const auto& [planner, preset, episodes] : {std::tuple{"qlearning", "tuned", 3000}, {"ga", "tuned", 20},
-                                                    {"oracle", "replan", 0}, {"oracle", "priority", 0}}) {
+    for (const auto& [planner, preset, episodes] : {std::tuple{"qlearning", "tuned", 3000},
+                                                    {"ga", "tuned", 20},
+                                                    {"oracle", "replan", 0},
+                                                    {"oracle", "priority", 0}}) {
       const std::unique_ptr<Planner> p = trained(job(seed, planner, preset, episodes, kRealisations));
       for (int k = 1; k <= kRealisations; ++k) {
         const Metrics flown = greedy_episode(*p, fire_realisation(field, unseen_fire_seed(field, k))).metrics;
@@ -142,9 +144,9 @@ TEST_F(UnseenCeiling, TheReportsLeadingColumnsAgreeWithFlyingByHand) {
                                 (best_sum - sum) / n)),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find(fmt::format("| clairvoyant ceiling | oracle (best) | {} | {:.2f} ± ", 2 * kRealisations,
-                                best_sum / n)),
-            std::string::npos)
+  EXPECT_NE(
+      md.find(fmt::format("| clairvoyant ceiling | oracle (best) | {} | {:.2f} ± ", 2 * kRealisations, best_sum / n)),
+      std::string::npos)
       << md;
 }
 
