@@ -2,6 +2,7 @@
 #include <limits>
 
 #include "sim/episode.h"
+#include "sim/flee.h"
 #include "sim/world.h"
 
 namespace farlab {
@@ -32,31 +33,13 @@ struct DynamicWorld {
   Risk risk(int poi) const { return poi_risk(field, state, poi); }
 };
 
-// Each waiting PoI in index order moves to the 4-neighbour farthest from the fire (N, E, S, W
-// breaking ties) if that is strictly farther than where it stands.
-void flee(const Field& field, EpisodeState& s) {
-  const FireTimeline& fire = field.fire();
-  const auto taken = [&](int cell) {
-    for (std::int16_t c : s.poi_cells)
-      if (c == cell) return true;
-    return false;
-  };
-  for (int poi = 0; poi < field.poi_count(); ++poi) {
-    if (!poi_waiting(s, poi)) continue;
-    const int from = s.poi_cells[poi];
-    int best = from;
-    long farthest = fire.fire_distance2(from, s.tick);
-    for (Action a : {Action::North, Action::East, Action::South, Action::West}) {
-      const int to = field.target(from, a);
-      if (to < 0 || field.kind(to) != CellKind::Free || fire.burning(to, s.tick) || to == s.cell || taken(to)) continue;
-      if (const long d = fire.fire_distance2(to, s.tick); d > farthest) {
-        farthest = d;
-        best = to;
-      }
-    }
-    s.poi_cells[poi] = static_cast<std::int16_t>(best);
-  }
-}
+// The realisation's fire at one tick, as flee() reads it.
+struct FireAt {
+  const FireTimeline& fire;
+  int tick;
+  bool burning(int cell) const { return fire.burning(cell, tick); }
+  long fire_distance2(int cell) const { return fire.fire_distance2(cell, tick); }
+};
 
 }  // namespace
 
@@ -70,12 +53,9 @@ void fire_tick(const Field& field, EpisodeState& s) {
     s.unvisited_low = field.low_pois(s.tick).minus(s.visited).minus(s.lost).size();
     return;
   }
-  for (int poi = 0; poi < field.poi_count(); ++poi)
-    if (poi_waiting(s, poi) && field.fire().burning(s.poi_cells[poi], s.tick)) {
-      s.lost.insert(poi);
-      ++s.lost_count;
-    }
-  flee(field, s);
+  const FireAt fire{field.fire(), s.tick};
+  lose_pois_on_fire(field, fire, s, [](int) {});
+  flee(field, fire, s);
   s.unvisited_low = 0;
   for (int poi = 0; poi < field.poi_count(); ++poi)
     if (poi_waiting(s, poi) && poi_risk(field, s, poi) == Risk::Low) ++s.unvisited_low;

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
-#include "sim/fire_random.h"
+#include "sim/fire_spread.h"
 #include "sim/portable_math.h"
 
 namespace farlab {
@@ -29,46 +28,19 @@ FireTimeline::FireTimeline(const Scenario& s) : width_(s.width) {
   const int n = s.width * s.height;
   const Dynamics& d = *s.dynamics;
   const auto index = [&](Cell c) { return c.y * s.width + c.x; };
-  arrival_.assign(n, kNeverBurns);
-  std::vector<char> burnable(n, 1);
+  std::vector<std::uint8_t> burnable(n, 1);
   for (Cell c : s.obstacles) burnable[index(c)] = 0;
   for (Cell c : s.no_fly) burnable[index(c)] = 0;  // SPEC section 8: fire does not burn there
   burnable[index(s.base)] = 0;
-  for (Cell c : s.fires) arrival_[index(c)] = 0;
-
-  // The chance of not igniting from a neighbour at each offset (dx, dy) = (c - n), offsets in row-major order.
-  std::array<double, 9> keep{};
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      if (dx != 0 || dy != 0) keep[(dy + 1) * 3 + dx + 1] = 1 - spread_probability(d, dx, dy);
+  const FireSpread rule(s.width, s.height, std::move(burnable), d);
+  FireFront fire = rule.no_fire();
+  for (Cell c : s.fires) rule.ignite(fire, index(c), 0);
 
   const int ticks = static_cast<int>(std::min(fire_tick_bound(s), static_cast<double>(kMaxFireTicks)));
-  std::vector<int> ignited;
-  for (int k = 1; k <= ticks && d.p_burn > 0; ++k) {
-    ignited.clear();
-    bool front = false;  // some burnable cell touches the fire: it may still spread
-    for (int c = 0; c < n; ++c) {
-      if (!burnable[c] || arrival_[c] < k) continue;
-      const int x = c % s.width, y = c / s.width;
-      double none = 1;
-      bool touches = false;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x - dx, ny = y - dy;  // the neighbour n, with c - n = (dx, dy)
-          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= s.width || ny >= s.height) continue;
-          if (arrival_[ny * s.width + nx] >= k) continue;  // decided on the map before the tick
-          touches = true;
-          none *= keep[(dy + 1) * 3 + dx + 1];
-        }
-      if (!touches) continue;
-      front = true;
-      if (fire_uniform(d.seed, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(c)) < 1 - none)
-        ignited.push_back(c);
-    }
-    if (!front) break;
-    for (int c : ignited) arrival_[c] = k;
-    if (!ignited.empty()) last_tick_ = k;
-  }
+  // An empty front: no burnable cell touches the fire any more, nothing can ignite.
+  for (int k = 1; k <= ticks && d.p_burn > 0 && !fire.front.empty(); ++k)
+    if (rule.spread(fire, d.seed, k) > 0) last_tick_ = k;
+  arrival_ = std::move(fire.arrival);
 
   for (int c = 0; c < n; ++c)
     if (arrival_[c] != kNeverBurns) order_.push_back(c);
@@ -86,13 +58,7 @@ std::span<const int> FireTimeline::burning_cells(int tick) const {
 }
 
 long FireTimeline::fire_distance2(int cell, int tick) const {
-  const int x = cell % width_, y = cell / width_;
-  long best = kNoFire;
-  for (int c : burning_cells(tick)) {
-    const long dx = c % width_ - x, dy = c / width_ - y;
-    best = std::min(best, dx * dx + dy * dy);
-  }
-  return best;
+  return farlab::fire_distance2(width_, cell, burning_cells(tick));
 }
 
 }  // namespace farlab

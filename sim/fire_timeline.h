@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "sim/fire_distance.h"
 #include "sim/scenario.h"
 
 namespace farlab {
@@ -12,8 +13,6 @@ namespace farlab {
 inline constexpr int kNeverBurns = INT_MAX;
 // The most ticks an episode may have: beyond it, compiling the fire would take too long.
 inline constexpr int kMaxFireTicks = 20000;
-// A squared distance to the fire where nothing burns.
-inline constexpr long kNoFire = LONG_MAX;
 
 // p_n of SPEC section 7: the chance that a burning cell ignites its neighbour at offset (dx, dy)
 // on one tick, with the wind (cos theta between the wind and the offset, in doubles).
