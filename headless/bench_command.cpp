@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "headless/bench_forecast.h"
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
 #include "headless/command.h"
@@ -57,6 +58,7 @@ void register_benchmarks() {
                                Dynamics{});
   register_qlearning_and_oracle_benchmarks();
   register_ddqn_a2c_ga_benchmarks();
+  register_forecast_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {

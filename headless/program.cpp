@@ -16,6 +16,7 @@ void build_program(CLI::App& app, CommandRun& run) {
   add_video_command(app, run);
   add_plot_command(app, run);
   add_experiment_command(app, run);
+  add_forecast_command(app, run);
   add_map_commands(app, run);
 }
 
