@@ -90,18 +90,24 @@ const std::set<std::string> kWords = {
     "import --name",
     "export scenario",
     "export --output",
+    "forecast --scenario",
+    "forecast --trajectory",
+    "forecast --output",
 };
 
 class NumericFlags : public ::testing::Test {
  protected:
-  // The files the command lines below read, made once: a small field, an oracle's run on it.
+  // The files the command lines below read, made once: a small field, an oracle's run on it, and
+  // the same with spreading fire.
   static void SetUpTestSuite() {
     inputs_ = new fs::path(fs::temp_directory_path() / ("farlab-numeric-flags-" + std::to_string(::getpid())));
     fs::remove_all(*inputs_);
     fs::create_directories(*inputs_ / "fields");
     for (const std::string& args :
          {"generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + input("fields/f.json"),
-          "train --scenario " + input("fields/f.json") + " --planner oracle --out " + input("run")}) {
+          "train --scenario " + input("fields/f.json") + " --planner oracle --out " + input("run"),
+          "generate --size 4x4 --pois 2 --fires 1 --seed 1 --dynamic -o " + input("fire.json"),
+          "train --scenario " + input("fire.json") + " --planner oracle --out " + input("fire-run")}) {
       const auto made = testing::run_headless(args, input("stderr"));
       ASSERT_EQ(made.status, 0) << args << "\n" << made.err;
     }
@@ -129,6 +135,8 @@ class NumericFlags : public ::testing::Test {
         {"experiment",
          "experiment --scenarios " + input("fields") + " --planners oracle --seeds 1 --out " + out + "/e"},
         {"import", "import " + input("m.txt") + " -o " + out + "/s.json"},
+        {"forecast", "forecast --trajectory " + input("fire-run/trajectory.json") + " --members 10 --ticks 3 -o " + out +
+                         "/forecast.json"},
     };
     const auto it = lines.find(subcommand);
     return it == lines.end() ? "" : it->second;
