@@ -43,7 +43,8 @@ void add_forecast_command(CLI::App& app, CommandRun& run) {
       "Forecast a spreading fire from the present of a scenario or a trajectory (SPEC section 11): N members "
       "continue the fire of now; writes farlab-forecast/1 with per tick the share of members in which each cell "
       "burns and each waiting PoI is lost");
-  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/2 with dynamics): forecast from its start");
+  sub->add_option("--scenario", o->scenario,
+                  "scenario file (farlab-scenario/2 with dynamics): forecast from its start");
   sub->add_option("--trajectory", o->trajectory,
                   "trajectory file (farlab-trajectory/2); carries its scenario, so --scenario may be left out");
   add_number_flag(*sub, "--step", o->step,

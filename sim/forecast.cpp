@@ -49,7 +49,7 @@ Forecast forecast_fire(const Present& present, const ForecastRequest& request) {
 
   f.lost_ticks_.resize(pois);
   for (int poi = 0; poi < pois; ++poi)
-    f.lost_ticks_[poi] = present.waiting(poi) ? Forecast::kWaitingNow
+    f.lost_ticks_[poi] = present.waiting(poi)     ? Forecast::kWaitingNow
                          : now.lost.contains(poi) ? f.from_tick_
                                                   : kNeverBurns;
 

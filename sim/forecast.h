@@ -70,12 +70,12 @@ class Forecast {
   std::uint64_t seed_ = 0;
   int cell_count_ = 0;
   int poi_count_ = 0;
-  std::vector<int> ignitions_;       // member-major: [member][cell]
-  std::vector<int> member_lost_;     // member-major: [member][poi]
-  std::vector<int> lost_ticks_;      // per PoI: kWaitingNow, or its lost tick in every member
-  std::vector<int> burning_count_;   // [tick - from_tick][cell]: members in which it burns by then
-  std::vector<int> lost_count_;      // [tick - from_tick][poi]: members in which it is lost by then
-  std::vector<int> median_;          // per cell
+  std::vector<int> ignitions_;      // member-major: [member][cell]
+  std::vector<int> member_lost_;    // member-major: [member][poi]
+  std::vector<int> lost_ticks_;     // per PoI: kWaitingNow, or its lost tick in every member
+  std::vector<int> burning_count_;  // [tick - from_tick][cell]: members in which it burns by then
+  std::vector<int> lost_count_;     // [tick - from_tick][poi]: members in which it is lost by then
+  std::vector<int> median_;         // per cell
 };
 
 // The forecast of `request.members` members from `present` over `request.ticks` ticks. Throws

@@ -31,10 +31,10 @@ TEST(ForecastCommand, WritesAForecastFromAScenario) {
   testing::TempDir dir("farlab-forecast-command");
   const Scenario s = spreading_forest8();
   write_scenario_file(dir.path() / "f.json", s);
-  const auto r = testing::run_headless(
-      "forecast --scenario " + (dir.path() / "f.json").string() + " --members 200 --ticks 5 --seed 4 -o " +
-          (dir.path() / "forecast.json").string(),
-      (dir.path() / "stderr").string());
+  const auto r =
+      testing::run_headless("forecast --scenario " + (dir.path() / "f.json").string() +
+                                " --members 200 --ticks 5 --seed 4 -o " + (dir.path() / "forecast.json").string(),
+                            (dir.path() / "stderr").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = read_json(dir.path() / "forecast.json");
   EXPECT_EQ(j["format"], "farlab-forecast/1");
@@ -52,8 +52,8 @@ TEST(ForecastCommand, FromAStepOfATrajectory) {
   const Field field(s);
   const std::vector<Action> actions(9, Action::East);
   write_trajectory_file(dir.path() / "t.json", make_trajectory(field, "test", replay(field, actions)));
-  const auto r = testing::run_headless("forecast --trajectory " + (dir.path() / "t.json").string() +
-                                           " --step 5 -o " + (dir.path() / "forecast.json").string(),
+  const auto r = testing::run_headless("forecast --trajectory " + (dir.path() / "t.json").string() + " --step 5 -o " +
+                                           (dir.path() / "forecast.json").string(),
                                        (dir.path() / "stderr").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = read_json(dir.path() / "forecast.json");
@@ -72,17 +72,18 @@ TEST(ForecastCommand, BadInputExitsTwoWithOneLineAndWritesNothing) {
   write_scenario_file(dir.path() / "static.json", still);
   write_scenario_file(dir.path() / "f.json", spreading_forest8());
   const std::string f = (dir.path() / "f.json").string();
-  for (const std::string& args : {"--scenario " + (dir.path() / "static.json").string(), "--scenario " + f + " --step 2",
-                                 "--scenario " + f + " --members 0", "--scenario " + f + " --ticks x", std::string()}) {
+  for (const std::string& args :
+       {"--scenario " + (dir.path() / "static.json").string(), "--scenario " + f + " --step 2",
+        "--scenario " + f + " --members 0", "--scenario " + f + " --ticks x", std::string()}) {
     const auto r = testing::run_headless("forecast " + args + " -o " + (dir.path() / "forecast.json").string(),
                                          (dir.path() / "stderr").string());
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "forecast.json")) << args;
   }
-  const auto r = testing::run_headless("forecast --scenario " + (dir.path() / "static.json").string() + " -o " +
-                                           (dir.path() / "forecast.json").string(),
-                                       (dir.path() / "stderr").string());
+  const auto r = testing::run_headless(
+      "forecast --scenario " + (dir.path() / "static.json").string() + " -o " + (dir.path() / "forecast.json").string(),
+      (dir.path() / "stderr").string());
   EXPECT_NE(r.err.find("forecast needs a spreading fire"), std::string::npos) << r.err;
 }
 

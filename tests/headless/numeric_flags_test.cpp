@@ -135,8 +135,8 @@ class NumericFlags : public ::testing::Test {
         {"experiment",
          "experiment --scenarios " + input("fields") + " --planners oracle --seeds 1 --out " + out + "/e"},
         {"import", "import " + input("m.txt") + " -o " + out + "/s.json"},
-        {"forecast", "forecast --trajectory " + input("fire-run/trajectory.json") + " --members 10 --ticks 3 -o " + out +
-                         "/forecast.json"},
+        {"forecast", "forecast --trajectory " + input("fire-run/trajectory.json") + " --members 10 --ticks 3 -o " +
+                         out + "/forecast.json"},
     };
     const auto it = lines.find(subcommand);
     return it == lines.end() ? "" : it->second;

@@ -93,8 +93,10 @@ TEST(Forecast, PBurningAgreesWithIndependentRealisations) {
   for (int r = 0; r < kRealisations; ++r) {
     const Field realisation = fire_realisation(field, 1000 + static_cast<std::uint64_t>(r));
     for (int t = 1; t <= kTicks; ++t) {
-      for (int c = 0; c < field.cell_count(); ++c) burning[(t - 1) * field.cell_count() + c] += realisation.fire().burning(c, t);
-      for (int poi = 0; poi < field.poi_count(); ++poi) lost[(t - 1) * field.poi_count() + poi] += realisation.burnt_pois(t).contains(poi);
+      for (int c = 0; c < field.cell_count(); ++c)
+        burning[(t - 1) * field.cell_count() + c] += realisation.fire().burning(c, t);
+      for (int poi = 0; poi < field.poi_count(); ++poi)
+        lost[(t - 1) * field.poi_count() + poi] += realisation.burnt_pois(t).contains(poi);
     }
   }
   const auto agree = [](double p, double q) {
@@ -132,7 +134,8 @@ TEST(Forecast, ReadsThePresentNeverTheRealisationsFuture) {
     if (now.size() < 3) continue;
     std::sort(now.begin(), now.end());
     const auto [at, inserted] = first_seed.try_emplace(now, seed);
-    if (!inserted && !std::ranges::equal(fire_realisation(field, at->second).fire().arrival_ticks(), r.fire().arrival_ticks()))
+    if (!inserted &&
+        !std::ranges::equal(fire_realisation(field, at->second).fire().arrival_ticks(), r.fire().arrival_ticks()))
       pair.emplace(at->second, seed);
   }
   ASSERT_TRUE(pair);
