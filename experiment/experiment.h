@@ -32,7 +32,7 @@ struct ExperimentOptions {
   bool resume = false;
   // A dynamic experiment (SPEC section 7): every field's fire spreads so, the fire seed the job's.
   std::optional<Dynamics> dynamics;
-  std::string fires = "one";  // --fires: train on the field's fire ("one"), a fresh one each episode, or "both"
+  std::string fires = "fresh";  // --fires: train on a fresh fire each episode (SPEC section 11), the field's ("one"), or "both"
   // --unseen N: fly each greedy policy on N realisations it never saw, beside the clairvoyant
   // ceiling on each; none given: kDefaultUnseen with spreading fire, 0 without.
   std::optional<int> unseen;

@@ -33,7 +33,7 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
                                     CeilingCache& ceilings, std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
   PlannerValues values = job_values(registry, job.id.planner, job.id.planner_preset);
-  if (job.id.fresh_fire) values.set("fresh_fire", ParameterValue(true));
+  if (values.has("fresh_fire")) values.set("fresh_fire", ParameterValue(job.id.fresh_fire));
   const std::unique_ptr<Planner> planner = registry.make(field, std::move(values), job.id.seed);
 
   const auto start = std::chrono::steady_clock::now();

@@ -154,8 +154,9 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
   add_dynamics_flags(*sub, f->dynamics, nullptr);
   const char* fire = kDynamicsGroup;
   sub->add_option("--fires", o.fires,
-                  "with spreading fire: train each planner on the field's own realisation (one; its seed is the "
-                  "job's), on a fresh one every episode (fresh: planners with a fresh_fire parameter), or both")
+                  "with spreading fire: train each planner on a fresh realisation every episode (fresh, the default: "
+                  "planners with a fresh_fire parameter, SPEC section 11), on the field's own (one; its seed is the "
+                  "job's), or both")
       ->group(fire);
   add_number_flag(*sub, "--unseen", o.unseen,
                   fmt::format("with spreading fire: also fly each greedy policy closed-loop on N realisations "

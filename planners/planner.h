@@ -71,6 +71,9 @@ class Planner {
   // planner without foresight sees. The oracle's clairvoyant presets act on their own field's
   // realisation, which is their privilege.
   virtual Action act(const Present& present) const = 0;
+  // Whether act() reads the future of its own field's fire (the oracle's clairvoyant presets on
+  // a spreading fire): its flight is a ceiling for that realisation, not a policy for others.
+  virtual bool clairvoyant() const { return false; }
   // Values and greedy actions for drawing; empty vectors when the planner has none.
   virtual CellOverlay inspect(const EpisodeState& state) const = 0;
 

@@ -22,6 +22,7 @@ class OraclePlanner final : public Planner {
   std::string_view name() const override { return "oracle"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
   Action act(const Present& present) const override;
+  bool clairvoyant() const override { return field().dynamic() && params_.forecast; }
   CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;
