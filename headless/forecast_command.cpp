@@ -4,6 +4,7 @@
 
 #include "headless/command.h"
 #include "headless/episode_input.h"
+#include "headless/forecast_flags.h"
 #include "headless/numeric_flags.h"
 #include "headless/output_path.h"
 #include "sim/forecast_file.h"
@@ -50,12 +51,7 @@ void add_forecast_command(CLI::App& app, CommandRun& run) {
   add_number_flag(*sub, "--step", o->step,
                   "forecast from the episode of --trajectory as it is after this many steps (default: its last step)",
                   IntegerRange<int>{0});
-  add_number_flag(*sub, "--members", o->request.members, "how many members (default 1000)",
-                  IntegerRange<int>{1, 10000});
-  add_number_flag(*sub, "--ticks", o->request.ticks, "how many fire ticks to come (default 30)",
-                  IntegerRange<int>{1, 1000});
-  add_number_flag(*sub, "--seed", o->request.seed,
-                  "the forecaster's seed: member j draws from mix(seed ^ j), never the fire's own (default 0)", kSeeds);
+  add_forecast_flags(*sub, o->request);
   sub->add_option("-o,--output", o->output, "forecast file to write (JSON)")->required();
   sub->callback([o, &run] { run = [o] { return run_forecast(*o); }; });
 }

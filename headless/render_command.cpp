@@ -1,16 +1,20 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <span>
 
 #include "headless/command.h"
 #include "headless/episode_input.h"
 #include "headless/figure_png.h"
+#include "headless/forecast_flags.h"
 #include "headless/numeric_flags.h"
 #include "planners/planner_file.h"
 #include "render/legend.h"
 #include "render/scene_figure.h"
+#include "sim/fire_chances.h"
+#include "sim/forecast.h"
 #include "sim/trajectory.h"
 
 namespace farlab::headless {
@@ -26,6 +30,8 @@ struct RenderOptions {
   std::string overlay;
   std::string planner_state;
   int step = -1;  // -1: not given
+  ForecastRequest forecast;
+  bool forecast_flags = false;  // any of --members, --ticks, --seed given
   int width = 1024;
   int height = 1024;
   std::string output;
@@ -38,11 +44,16 @@ void check_step_flags(const RenderOptions& o) {
 
 bool planner_overlay_asked(const RenderOptions& o) { return o.overlay == "policy" || o.overlay == "value"; }
 
+// The overlays of the fire itself: its arrival times, or a forecast from the state drawn.
+bool fire_overlay_asked(const RenderOptions& o) { return o.overlay == "arrival" || o.overlay == "forecast"; }
+
 void check_overlay_flags(const RenderOptions& o) {
-  if (o.overlay == "arrival" && !o.planner_state.empty())
-    throw UsageError(
-        fmt::format("--planner-state {}: --overlay arrival draws the fire, not a planner: drop one", o.planner_state));
-  if (o.overlay == "arrival") return check_step_flags(o);
+  if (o.forecast_flags && o.overlay != "forecast")
+    throw UsageError("--members, --ticks and --seed set the forecast of --overlay forecast: add it or drop them");
+  if (fire_overlay_asked(o) && !o.planner_state.empty())
+    throw UsageError(fmt::format("--planner-state {}: --overlay {} draws the fire, not a planner: drop one",
+                                 o.planner_state, o.overlay));
+  if (fire_overlay_asked(o)) return check_step_flags(o);
   if (o.overlay.empty() && !o.planner_state.empty())
     throw UsageError(
         fmt::format("--planner-state {}: give --overlay policy or --overlay value to draw it", o.planner_state));
@@ -86,14 +97,20 @@ int run_render(const RenderOptions& o) {
   const EpisodeInput in = read_episode_input(o.scenario, o.trajectory);
   const int steps = in.episode.steps();
   if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
-  if (o.overlay == "arrival" && !in.field->dynamic())
-    throw UsageError("--overlay arrival: the scenario has no dynamics (SPEC section 7): nothing spreads");
+  if (fire_overlay_asked(o) && !in.field->dynamic())
+    throw UsageError(
+        fmt::format("--overlay {}: the scenario has no dynamics (SPEC section 7): nothing spreads", o.overlay));
   // With --step, the episode as it stands then, the picture of a video's frame of that step: the path so
   // far, on a dynamic field the fire and the PoIs, and the status line.
   render::SceneFigure figure = o.step >= 0 ? render::episode_frame(*in.field, in.episode, in.planner, o.step)
                                            : render::episode_figure(*in.field, in.episode, in.planner);
   if (planner_overlay_asked(o)) figure.scene.overlay = planner_overlay(o, in);
   figure.scene.arrival = o.overlay == "arrival";
+  // The forecast starts from the state whose fire the picture shows, so that the cells burning
+  // in it are the forecast's certain ones.
+  if (o.overlay == "forecast")
+    figure.scene.forecast =
+        fire_chances(forecast_fire(Present(*in.field, in.episode.states[o.step >= 0 ? o.step : steps]), o.forecast));
   figure.legend = render::scene_legend(figure.scene);
   write_figure_png(o.output, figure, o.width, o.height);
   return 0;
@@ -111,19 +128,26 @@ void add_render_command(CLI::App& app, CommandRun& run) {
                   "trajectory file (farlab-trajectory/1 or /2); carries its scenario, so --scenario may be left out");
   sub->add_option("--overlay", o->overlay,
                   "also draw the --planner-state planner's greedy action (policy) or value (value) in each cell, or, "
-                  "on a dynamic field, the step after which each cell catches fire (arrival)")
-      ->check(CLI::IsMember({"policy", "value", "arrival"}));
+                  "on a dynamic field, the step after which each cell catches fire (arrival) or, forecast from the "
+                  "state drawn (SPEC section 11), each cell's chance to be burning within --ticks ticks and each "
+                  "waiting PoI's chance to be lost by then (forecast)")
+      ->check(CLI::IsMember({"policy", "value", "arrival", "forecast"}));
   sub->add_option("--planner-state", o->planner_state,
                   "a trained planner, as train --save-planner writes it (planner.json), trained on this scenario");
   add_number_flag(*sub, "--step", o->step,
                   "draw the episode of --trajectory as it is after this many steps: the path so far, the fire and "
-                  "the PoIs then; a planner overlay for the PoIs visited by then (default: the whole episode, and "
-                  "the overlay for the start)",
+                  "the PoIs then; a planner overlay for the PoIs visited by then, a forecast from then (default: the "
+                  "whole episode, a planner overlay for the start and a forecast from the end)",
                   IntegerRange<int>{0});
+  const std::array<CLI::Option*, 3> forecast_flags = add_forecast_flags(*sub, o->forecast);
   add_number_flag(*sub, "--width", o->width, "image width in pixels (default 1024)", kImageSides);
   add_number_flag(*sub, "--height", o->height, "image height in pixels (default 1024)", kImageSides);
   sub->add_option("-o,--output", o->output, "PNG file to write")->required();
-  sub->callback([o, &run] { run = [o] { return run_render(*o); }; });
+  sub->callback([o, &run, forecast_flags] {
+    o->forecast_flags =
+        std::any_of(forecast_flags.begin(), forecast_flags.end(), [](const CLI::Option* f) { return f->count() > 0; });
+    run = [o] { return run_render(*o); };
+  });
 }
 
 }  // namespace farlab::headless

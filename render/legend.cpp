@@ -34,6 +34,7 @@ float swatch_width(LegendSymbol s, const LegendMetrics& m) {
     case LegendSymbol::Line:
     case LegendSymbol::FaintLine:
     case LegendSymbol::ArrivalHeat:
+    case LegendSymbol::ForecastHeat:
     case LegendSymbol::ValueHeat: return std::round(2.2f * m.swatch);
     default: return m.swatch;
   }
@@ -127,6 +128,17 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
                                   im(palette::kArrivalLate), im(palette::kArrivalLate), im(palette::kArrivalSoon));
       add_rect(dl, min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
       break;
+    case LegendSymbol::ForecastHeat:
+      dl->AddRectFilledMultiColor(min, ImVec2(min.x + w, min.y + s), im(palette::kForecastFire, 0),
+                                  im(palette::kForecastFire), im(palette::kForecastFire),
+                                  im(palette::kForecastFire, 0));
+      add_rect(dl, min, ImVec2(min.x + w, min.y + s), im(palette::kGrid));
+      break;
+    case LegendSymbol::LostChance:
+      // A neutral disc, as for rescues: the ring is the same for every class.
+      add_circle_filled(dl, ImVec2(min.x + 0.5f * s, min.y + 0.5f * s), 0.30f * s, im(palette::kMutedInk), 32);
+      draw_lost_chance(dl, min, s, 0.4, fonts);
+      break;
     case LegendSymbol::Bar:
       dl->AddRectFilled(ImVec2(min.x, min.y + 0.1f * s), ImVec2(min.x + s, min.y + 0.9f * s), im(item.color));
       break;
@@ -181,6 +193,16 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
     if (const auto range = arrival_range(arrival_steps(field)))
       items.push_back({LegendSymbol::ArrivalHeat, "Catches fire after step n (" + std::to_string(range->first) +
                                                       " \u2192 " + std::to_string(range->second) + ")"});
+  if (scene.forecast) {
+    const int ticks = scene.forecast->ticks;
+    items.push_back({LegendSymbol::ForecastHeat, "Chance of fire within " + std::to_string(ticks) + " ticks (" +
+                                                     std::to_string(ticks * field.tick_every()) +
+                                                     " steps): clear 0 \u2192 deep red 1"});
+    const std::vector<double>& lost = scene.forecast->lost;
+    if (std::any_of(lost.begin(), lost.end(), [](double p) { return std::isfinite(p); }))
+      items.push_back({LegendSymbol::LostChance, "Chance a PoI is lost by then (ring, %; " +
+                                                     std::to_string(scene.forecast->members) + " members)"});
+  }
   return items;
 }
 

@@ -32,6 +32,10 @@ enum class LegendSymbol {
   Bar,        // a filled block of `color`
   Line,       // a bold line of `color`
   FaintLine,  // a thin, pale line of `color`
+  // After the chart's symbols, so that the pinned picture of every symbol up to FaintLine
+  // (tests/render/golden_pixels_test.cpp) keeps its pixels.
+  ForecastHeat,
+  LostChance,
 };
 
 struct LegendItem {

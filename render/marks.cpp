@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "render/palette.h"
@@ -100,6 +102,36 @@ void draw_lost_poi(ImDrawList* dl, ImVec2 min, float size) {
   const float t = std::max(1.5f, 0.06f * size);
   add_line(dl, point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), ash, t);
   add_line(dl, point(min, size, 0.62f, 0.38f), point(min, size, 0.38f, 0.62f), ash, t);
+}
+
+void draw_lost_chance(ImDrawList* dl, ImVec2 min, float size, double chance, const Fonts& fonts) {
+  const ImVec2 c = point(min, size, 0.5f, 0.5f);
+  const float r = 0.40f * size;
+  const float t = std::max(1.5f, 0.07f * size);
+  // The white ring is wider than the arc, so the arc keeps an edge on the deep red of a cell
+  // sure to burn.
+  add_circle(dl, c, r, im(0xFFFFFF), 48, t + std::max(2.0f, 0.05f * size));
+  const float share = std::clamp(static_cast<float>(chance), 0.0f, 1.0f);
+  if (share >= 1) {
+    add_circle(dl, c, r, im(palette::kForecastFire), 48, t);
+  } else if (share > 0) {
+    std::vector<ImVec2> arc;
+    const float top = -0.5f * std::numbers::pi_v<float>;
+    append_arc(arc, c, r, top, top + 2 * std::numbers::pi_v<float> * share,
+               std::max(2, static_cast<int>(std::ceil(48 * share))));
+    add_polyline(dl, arc, im(palette::kForecastFire), false, t);
+  }
+  constexpr float kSmallestLabelPx = 7;
+  const long percent = std::lround(100 * share);
+  const std::string label = percent == 0 && share > 0 ? "<1%" : std::to_string(percent) + "%";
+  Fonts fit = fonts;
+  float px = std::min(fonts.px(TextRole::Strong), 0.24f * size);
+  fit.size[static_cast<int>(TextRole::Strong)] = px;
+  const float room = 0.52f * size;
+  if (const float width = text_size(fit, TextRole::Strong, label).x; width > room) px *= room / width;
+  if (px < kSmallestLabelPx) return;
+  fit.size[static_cast<int>(TextRole::Strong)] = px;
+  draw_text(dl, fit, TextRole::Strong, c, im(0xFFFFFF), label, Align::Centre, Align::Centre);
 }
 
 void draw_uav(ImDrawList* dl, ImVec2 min, float size) {

@@ -23,6 +23,10 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
               const Fonts& fonts);
 // A PoI lost to the fire: a charred disc, crossed.
 void draw_lost_poi(ImDrawList* dl, ImVec2 min, float size);
+// Round a waiting PoI's disc, the chance (0..1) a forecast gives that it is lost: a deep red arc
+// of that share of a white ring, from twelve o'clock clockwise, and the chance in per cent
+// inside the disc where it is large enough to read.
+void draw_lost_chance(ImDrawList* dl, ImVec2 min, float size, double chance, const Fonts& fonts);
 void draw_uav(ImDrawList* dl, ImVec2 min, float size);
 // A cross centred on `centre` (a cell's side): where the UAV hit fire or an obstacle.
 void draw_collision(ImDrawList* dl, ImVec2 centre, float size);

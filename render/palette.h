@@ -55,6 +55,7 @@ inline constexpr Rgb kArrivalSoon = 0xF08A5D;  // arrival-time heat: cells the f
 inline constexpr Rgb kArrivalLate = 0xFFF6E0;  // ... to those it reaches last (paler than fire)
 inline constexpr Rgb kChartGrid = 0xE3E3E3;
 inline constexpr Rgb kLegendBox = 0xA0A0A0;
+inline constexpr Rgb kForecastFire = 0xA50F15;  // a forecast's chance of fire: clear at 0, this deep red at 1
 }  // namespace palette
 
 // The colour of a PoI of that risk class.

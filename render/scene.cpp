@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "render/marks.h"
@@ -178,6 +179,20 @@ void draw_arrival(ImDrawList* dl, const FieldView& v, const Scene& scene, const 
   }
 }
 
+// Cells burning in the scene's state are left to the fire, and a cell no member burns to the
+// paper: the tint's alpha is the chance.
+void draw_forecast_heat(ImDrawList* dl, const FieldView& v, const Scene& scene) {
+  const Field& field = *scene.field;
+  const std::vector<double>& chance = scene.forecast->burning;
+  for (int i = 0; i < std::min<int>(field.cell_count(), static_cast<int>(chance.size())); ++i) {
+    if (field.kind(i) != CellKind::Free || !(chance[i] > 0)) continue;
+    if (scene.state && burning(field, *scene.state, i)) continue;
+    const auto alpha = static_cast<std::uint8_t>(std::lround(255 * std::min(chance[i], 1.0)));
+    const Cell c = field.cell(i);
+    dl->AddRectFilled(v.corner(c), v.at(c, 1, 1), im(palette::kForecastFire, alpha));
+  }
+}
+
 }  // namespace
 
 std::optional<std::pair<double, double>> value_range(const CellOverlay& overlay) {
@@ -251,6 +266,7 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
   }
   if (scene.overlay) draw_value_heat(dl, v, field, *scene.overlay);
   if (scene.arrival) draw_arrival(dl, v, scene, fonts);
+  if (scene.forecast) draw_forecast_heat(dl, v, scene);
   draw_grid(dl, v);
   if (field.scenario().no_fly.empty()) {
     draw_frame(dl, v);
@@ -270,6 +286,8 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
     const int at = p < static_cast<int>(scene.rescue_step.size()) ? scene.rescue_step[p] : -1;
     const std::string label = at >= 0 && scene.number_rescues ? std::to_string(at) : std::string();
     draw_poi(dl, v.corner(cell), v.cell, now ? poi_risk(field, *scene.state, p) : poi.risk, at >= 0, label, fonts);
+    if (scene.forecast && p < static_cast<int>(scene.forecast->lost.size()) && std::isfinite(scene.forecast->lost[p]))
+      draw_lost_chance(dl, v.corner(cell), v.cell, scene.forecast->lost[p], fonts);
   }
   for (const CollisionMark& c : scene.collisions) {
     const ImVec2 a = v.centre(c.from), b = v.centre(c.into);

@@ -11,6 +11,7 @@
 #include "sim/cell_overlay.h"
 #include "sim/episode_record.h"
 #include "sim/field.h"
+#include "sim/fire_chances.h"
 
 namespace farlab::render {
 
@@ -37,6 +38,10 @@ struct Scene {
   // The arrival-time overlay of a dynamic field: each cell the fire reaches later, tinted by
   // when and labelled with the step after which it ignites.
   bool arrival = false;
+  // A forecast from the state shown (SPEC section 11): each cell tinted by its chance to be
+  // burning some ticks ahead, clear at 0 to deep red at 1, and round each waiting PoI its
+  // chance to be lost by then.
+  std::optional<FireChances> forecast;
   bool number_rescues = true;  // the step inside each visited PoI; false: a check mark
 };
 

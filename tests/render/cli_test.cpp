@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -12,6 +13,8 @@
 #include "render/palette.h"
 #include "render/scene_figure.h"
 #include "render/video_file.h"
+#include "sim/fire_chances.h"
+#include "sim/forecast.h"
 #include "sim/generation.h"
 #include "sim/scenario_file.h"
 #include "sim/trajectory_file.h"
@@ -317,6 +320,48 @@ TEST_F(RenderCli, AVideosFrameKIsRenderStepKOnASpreadingFire) {
     std::snprintf(frame, sizeof frame, "frames/frame-%06d.png", k);
     EXPECT_EQ(testing::load_png(path(frame)).rgba, testing::load_png(still).rgba) << "step " << k;
   }
+}
+
+// render --overlay forecast draws the forecast of the state it draws, --step's, with the flags of
+// farlab-headless forecast: the very picture of that forecast's chances on the frame.
+TEST_F(RenderCli, ForecastOverlayDrawsTheForecastOfTheStepShown) {
+  ASSERT_EQ(run("generate --preset forest8 --pois 8 --seed 3 --every 2 --p-burn 0.6 --wind-to SE --wind-speed 5 -o " +
+                path("fire.json"))
+                .status,
+            0);
+  // A flight by hand: out and back over the field, ten steps.
+  const Field drawn(read_scenario_file(path("fire.json")));
+  using A = Action;
+  const std::vector<Action> hand = {A::East,  A::East,  A::South, A::South, A::East,
+                                    A::North, A::West,  A::West,  A::North, A::West};
+  write_trajectory_file(path("hand.json"), make_trajectory(drawn, "hand", replay(drawn, hand)));
+  inputs_ = count_files();
+  const std::string flight = path("hand.json");
+  const auto r = run("render --trajectory " + flight +
+                     " --step 6 --overlay forecast --members 200 --ticks 4 --seed 9 --width 500 --height 520 -o " +
+                     path("forecast.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+
+  const Trajectory t = read_trajectory_file(flight);
+  const Field field(t.scenario);
+  const EpisodeRecord episode = replay(field, t.actions);
+  render::SceneFigure figure = render::episode_frame(field, episode, t.planner, 6);
+  figure.scene.forecast = fire_chances(forecast_fire(Present(field, episode.states[6]), {200, 4, 9}));
+  figure.legend = render::scene_legend(figure.scene);
+  render::OffscreenRenderer renderer(500, 520);
+  EXPECT_EQ(testing::load_png(path("forecast.png")).rgba, render::render_scene_figure(renderer, figure).rgba);
+  const auto& burning = figure.scene.forecast->burning;
+  EXPECT_TRUE(std::any_of(burning.begin(), burning.end(), [](double p) { return p > 0 && p < 1; }))
+      << "a forecast with no doubt in it tests little";
+  fs::remove(path("forecast.png"));
+
+  const std::string args = "render --trajectory " + flight + " --step 6 ";
+  expect_refused(args + "--members 10 -o " + path("o.png"), "--overlay forecast: add it or drop them");
+  expect_refused(args + "--overlay policy --seed 3 -o " + path("o.png"), "--overlay forecast: add it or drop them");
+  expect_refused(args + "--overlay forecast --planner-state " + path("hand.json") + " -o " + path("o.png"),
+                 "--overlay forecast draws the fire, not a planner");
+  expect_refused("render --scenario " + path("f.json") + " --overlay forecast -o " + path("o.png"), "no dynamics");
+  expect_refused(args + "--overlay forecast --members 0 -o " + path("o.png"), "--members");
 }
 
 TEST_F(RenderCli, VideoRefusesBadUsageAndSaysWhenFfmpegIsMissing) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/png_file.h"
@@ -242,6 +244,87 @@ TEST_F(ScenePixels, AFramesLegendDescribesItsStep) {
         .field.origin.y;
   };
   EXPECT_EQ(field_top(0), field_top(2));
+}
+
+// A forecast as plain numbers on the spreading 4x2 field at its start: (2, 1) sure to burn,
+// (1, 1) in half the members, (0, 1) in none, the fire source (3, 0) burning now; the PoI on
+// (2, 0) lost in a quarter of them. Drawn on the same rectangle as the field without it.
+TEST_F(ScenePixels, AForecastTintsCellsByTheirChanceAndLeavesTheRestAsTheyWere) {
+  Scenario s;
+  s.name = "spreading";
+  s.width = 4;
+  s.height = 2;
+  s.fires = {{3, 0}};
+  s.pois = {{2, 0}};
+  s.dynamics = Dynamics{1, 1.0, Wind::E, 0.0, 7, false};
+  const Field field(s);
+  FireChances chances;
+  chances.ticks = 2;
+  chances.members = 100;
+  chances.burning.assign(field.cell_count(), 0.0);
+  chances.burning[field.index({3, 0})] = 1;
+  chances.burning[field.index({2, 1})] = 1;
+  chances.burning[field.index({1, 1})] = 0.5;
+  chances.lost = {0.25};
+  const int w = 800, h = 440;
+  const FieldView view = fit_field(ImVec2(0, 0), ImVec2(w, h), 4, 2);
+  ASSERT_GE(view.cell, 150);
+  const auto draw = [&](const Scene& scene, const std::string& name) {
+    OffscreenRenderer renderer(w, h);
+    write_png_file(path(name), renderer.render([&](ImDrawList* dl, ImVec2, const Fonts& fonts) {
+      draw_scene(dl, view, scene, fonts);
+    }));
+    return testing::load_png(path(name));
+  };
+  Scene scene = episode_scene(field, {});
+  const Image plain = draw(scene, "plain.png");
+  scene.forecast = chances;
+  const Image forecast = draw(scene, "forecast.png");
+  const auto same_cell = [&](Cell c) {
+    for (int y = static_cast<int>(view.corner(c).y); y < static_cast<int>(view.corner(c).y + view.cell); ++y)
+      for (int x = static_cast<int>(view.corner(c).x); x < static_cast<int>(view.corner(c).x + view.cell); ++x)
+        if (plain.rgb(x, y) != forecast.rgb(x, y)) return false;
+    return true;
+  };
+  // No member burns (0, 1) and (0, 0); the fire source burns now and is drawn as fire.
+  EXPECT_TRUE(same_cell({0, 1}));
+  EXPECT_TRUE(same_cell({0, 0}));
+  EXPECT_TRUE(same_cell({3, 0}));
+  const auto at_view = [&](const Image& image, Cell c, float fx, float fy) { return at(image, view, c, fx, fy); };
+  EXPECT_TRUE(testing::near_color(at_view(forecast, {2, 1}, 0.5f, 0.5f), palette::kForecastFire));
+  EXPECT_TRUE(
+      testing::near_color(at_view(forecast, {1, 1}, 0.5f, 0.5f), mix(palette::kPaper, palette::kForecastFire, 0.5f)));
+  // The PoI's ring: deep red from twelve to three o'clock (at one and two here), the white track
+  // on from there; its disc keeps its class's colour beside the per cent.
+  EXPECT_TRUE(testing::near_color(at_view(forecast, {2, 0}, 0.70f, 0.154f), palette::kForecastFire, 12));
+  EXPECT_TRUE(testing::near_color(at_view(forecast, {2, 0}, 0.846f, 0.30f), palette::kForecastFire, 12));
+  EXPECT_TRUE(testing::near_color(at_view(forecast, {2, 0}, 0.10f, 0.5f), palette::kPaper));
+  EXPECT_TRUE(testing::near_color(at_view(forecast, {2, 0}, 0.5f, 0.90f), palette::kPaper));
+  EXPECT_TRUE(testing::near_color(at_view(forecast, {2, 0}, 0.25f, 0.5f), palette::kHighRisk));
+}
+
+// The legend says what the tint and the ring mean, over how many ticks; a PoI no longer waiting
+// (NaN) gets no ring and, with none waiting, no ring in the legend.
+TEST_F(ScenePixels, AForecastsLegendSaysTheScaleAndTheHorizon) {
+  Scenario s;
+  s.name = "spreading";
+  s.width = 4;
+  s.height = 2;
+  s.fires = {{3, 0}};
+  s.pois = {{2, 0}};
+  s.dynamics = Dynamics{2, 1.0, Wind::E, 0.0, 7, false};
+  const Field field(s);
+  Scene scene = episode_scene(field, {});
+  scene.forecast = FireChances{5, 300, std::vector<double>(field.cell_count(), 0.0), {0.5}};
+  std::string texts;
+  for (const LegendItem& item : scene_legend(scene)) texts += item.label + "; ";
+  EXPECT_NE(texts.find("Chance of fire within 5 ticks (10 steps): clear 0 \u2192 deep red 1"), std::string::npos)
+      << texts;
+  EXPECT_NE(texts.find("Chance a PoI is lost by then (ring, %; 300 members)"), std::string::npos) << texts;
+  scene.forecast->lost = {std::nan("")};
+  texts.clear();
+  for (const LegendItem& item : scene_legend(scene)) texts += item.label + "; ";
+  EXPECT_EQ(texts.find("lost by then"), std::string::npos) << texts;
 }
 
 }  // namespace
