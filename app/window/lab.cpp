@@ -110,6 +110,7 @@ void Lab::sync() {
   // An episode, overlay and comparison belong to the field they were flown on.
   player_.clear();
   overlay_.clear();
+  forecast_.clear();
   training_.field_changed();
   if (settings_.keep_training && training_.running() && document_.field()) training_.continue_on(document_.field());
   preview_.show(document_.field());
@@ -307,6 +308,7 @@ render::SceneFigure Lab::current_figure() const {
                                    preview_.step(), preview_.tick(), preview_.state().lost_count);
   }
   figure.scene.arrival = arrival_overlay_ && document_.field()->dynamic();
+  if (forecast_overlay_ && forecast_.shown()) figure.scene.forecast = *forecast_.shown();
   const CellOverlay* inspection = overlay_.inspection();
   if (inspection && overlay_mode_ != OverlayMode::None && training_.trained_on(document_.field())) {
     // The inspection holds both; the figure draws the one chosen (the tooltip shows both).
@@ -329,7 +331,8 @@ void Lab::record_frame_time(double seconds) {
 }
 
 bool Lab::animating() const {
-  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value();
+  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value() ||
+         forecast_.pending();
 }
 
 void Lab::frame() {
@@ -347,6 +350,7 @@ void Lab::frame() {
   if (auto answer = training_.take_inspection()) overlay_.receive(std::move(*answer));
   if (player_.playing()) player_.advance(dt);
   refresh_overlay();
+  refresh_forecast();
   if (video_) {
     try {
       if (!video_->advance(4)) {

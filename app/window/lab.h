@@ -14,6 +14,7 @@
 #include "app/document.h"
 #include "app/episode_player.h"
 #include "app/fire_preview.h"
+#include "app/forecast_view.h"
 #include "app/frame_times.h"
 #include "app/overlay_cache.h"
 #include "app/settings.h"
@@ -95,6 +96,8 @@ class Lab {
   void draw_dynamics_panel();
   void draw_training_panel();
   void draw_player_panel();
+  // The player's Forecast toggle and its members and ticks (lab_forecast_panel.cpp).
+  void draw_forecast_controls();
   void draw_compare_panel();
   void draw_centre(ImVec2 min, ImVec2 size);
   void draw_field_view();
@@ -147,6 +150,10 @@ class Lab {
   // State kept in step with the document and the training each frame.
   void sync();
   void refresh_overlay();
+  // Asks for the forecast of the state on screen while the overlay is on (lab_forecast_panel.cpp).
+  void refresh_forecast();
+  // The tooltip's lines for a cell: its chance of fire and its PoI's of being lost, if forecast.
+  void forecast_tooltip(int cell) const;
   render::SceneFigure current_figure() const;
   void message(std::string text, bool error = false);
   // The file dialogs open next in the folder of this file.
@@ -172,6 +179,9 @@ class Lab {
   ViewZoom zoom_;
   OverlayMode overlay_mode_ = OverlayMode::None;
   OverlayCache overlay_;
+  bool forecast_overlay_ = false;
+  ForecastRequest forecast_request_;
+  ForecastView forecast_;
 
   std::optional<VideoExport> video_;
   FileDialog dialog_;

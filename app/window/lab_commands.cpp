@@ -20,7 +20,7 @@ const Key kF = key(GLFW_KEY_F, "F"), kO = key(GLFW_KEY_O, "O"), kP = key(GLFW_KE
           kLeft = key(GLFW_KEY_LEFT, "Left"), kRight = key(GLFW_KEY_RIGHT, "Right"), kHome = key(GLFW_KEY_HOME, "Home"),
           kEnd = key(GLFW_KEY_END, "End"), kF1 = key(GLFW_KEY_F1, "F1"), kX = key(GLFW_KEY_X, "X"),
           kA = key(GLFW_KEY_A, "A"), kPlus = key(GLFW_KEY_EQUAL, "+"), kMinus = key(GLFW_KEY_MINUS, "-"),
-          k0 = key(GLFW_KEY_0, "0");
+          k0 = key(GLFW_KEY_0, "0"), kR = key(GLFW_KEY_R, "R");
 
 Shortcut ctrl(Key k, bool shift = false) { return {k, true, shift}; }
 Shortcut held(Key k) { return {k, false, false, true}; }
@@ -81,6 +81,14 @@ void Lab::add_commands() {
   c.add("overlay_arrival", "Fire arrival times", [this] { arrival_overlay_ = !arrival_overlay_; })
       .on({{kA}})
       .checked_when([this] { return arrival_overlay_; })
+      .when([this] { return document_.field() && document_.field()->dynamic(); });
+  c.add("overlay_forecast", "Fire forecast",
+        [this] {
+          forecast_overlay_ = !forecast_overlay_;
+          if (!forecast_overlay_) forecast_.clear();
+        })
+      .on({{kR}})
+      .checked_when([this] { return forecast_overlay_; })
       .when([this] { return document_.field() && document_.field()->dynamic(); });
   // From the menu or the keys the view zooms about the pane's centre.
   const auto zoom = [this](float factor) { zoom_.zoom_by(factor, {zoom_.pane().x / 2, zoom_.pane().y / 2}); };

@@ -67,6 +67,7 @@ void Lab::draw_menu_bar() {
   if (ImGui::BeginMenu("View")) {
     for (const char* id : {"overlay_none", "overlay_policy", "overlay_value"}) menu_item(id);
     menu_item("overlay_arrival");
+    menu_item("overlay_forecast");
     ImGui::Separator();
     for (const char* id : {"zoom_in", "zoom_out", "zoom_fit"}) menu_item(id);
     ImGui::Separator();

@@ -202,6 +202,7 @@ void Lab::draw_player_panel() {
   if (ImGui::IsItemHovered()) {
     ImGui::SetTooltip("What the trained planner would do, or how it values each cell, with the PoIs visited so far");
   }
+  draw_forecast_controls();
 }
 
 void Lab::draw_compare_panel() {

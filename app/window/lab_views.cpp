@@ -221,6 +221,7 @@ void Lab::draw_field_view() {
         ImGui::Text("value %.3f", inspection.value[i]);
       }
     }
+    forecast_tooltip(field->index(cell));
     ImGui::TextDisabled("left button: paint %s", std::string(to_string(tool_)).c_str());
     ImGui::EndTooltip();
   }
