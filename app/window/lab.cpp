@@ -331,8 +331,7 @@ void Lab::record_frame_time(double seconds) {
 }
 
 bool Lab::animating() const {
-  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value() ||
-         forecast_.pending();
+  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value() || forecast_.pending();
 }
 
 void Lab::frame() {
