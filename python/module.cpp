@@ -37,4 +37,5 @@ PYBIND11_MODULE(_farlab, m) {
   bind_files(m);
   bind_environments(m);
   bind_planners(m);
+  bind_forecasts(m);
 }

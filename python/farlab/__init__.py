@@ -9,13 +9,15 @@ Observations are float32 arrays (planes, height, width): the planes of SPEC sect
 of farlab.PLANES, the last one the battery fraction in every cell. Actions are 0..4 = N, E, S, W, L,
 or those letters, as trajectory files write them. With Gymnasium installed, Env is a gymnasium.Env
 and the spaces are Gymnasium's; without it they are farlab.spaces' stand-ins with the same names
-and methods. See docs/python.md.
+and methods. farlab.forecast(env) forecasts a spreading fire from the present (SPEC section 11), as
+NumPy arrays. See docs/python.md.
 """
 
 from ._farlab import ACTIONS, EVENTS, PLANES, REWARD_PARTS, FileError
 from .env import Env
 from .files import (check_trajectory, generate, presets, read_scenario, read_trajectory, replay, write_scenario,
                     write_trajectory)
+from .forecasts import forecast
 from .gymnasium_api import spaces
 from .planners import Planner, planners
 from .registration import register
@@ -23,6 +25,6 @@ from .vector_env import VectorEnv
 
 N, E, S, W, L = range(5)
 
-__all__ = ["ACTIONS", "EVENTS", "PLANES", "REWARD_PARTS", "FileError", "Planner", "check_trajectory", "generate",
-           "planners", "presets", "read_scenario", "read_trajectory", "register", "replay", "write_scenario",
+__all__ = ["ACTIONS", "EVENTS", "PLANES", "REWARD_PARTS", "FileError", "Planner", "check_trajectory", "forecast",
+           "generate", "planners", "presets", "read_scenario", "read_trajectory", "register", "replay", "write_scenario",
            "write_trajectory", "Env", "VectorEnv", "spaces", "N", "E", "S", "W", "L"]

@@ -12,6 +12,8 @@ import farlab
 
 GOOD = {"format": "farlab-scenario/1", "name": "g", "width": 4, "height": 3, "base": [0, 0], "fires": [[3, 2]],
         "obstacles": [], "pois": [[1, 1]]}
+SPREADING = dict(GOOD, format="farlab-scenario/2", dynamics={"every": 2, "p_burn": 0.3, "wind_to": "E",
+                                                              "wind_speed": 0.0, "seed": 1, "flee": False})
 N = 2  # the VectorEnv's size
 
 # Per argument name, values that must be refused: of a wrong type, out of range, or unknown.
@@ -47,6 +49,9 @@ BAD = {
     "dynamic": [1, "yes"],
     "flee": [1, "yes"],
     "observations": [1, "yes"],
+    "env_or_scenario": [12, None, {}, GOOD, farlab.Env(GOOD)],
+    "members": [0, 10001, 1.5, "10", True, None],
+    "ticks": [0, 1001, 1.5, "3", None],
 }
 # Where the same name means something else, and values only one callable refuses.
 BAD_FOR = {
@@ -57,7 +62,8 @@ BAD_FOR = {
     ("VectorEnv.get_attr", "name"): [5, None, "nosuch"],
 }
 # Messages that may name an argument by another word too: the registry's "unknown planner 'sarsa'".
-NAMED_AS = {("Planner", "name"): ("name", "planner")}
+NAMED_AS = {("Planner", "name"): ("name", "planner"),
+            ("forecast", "env_or_scenario"): ("env_or_scenario", "scenario")}
 # An unknown attribute is an AttributeError, as Gymnasium's vector environments raise.
 RAISES_FOR = {("VectorEnv.call", "name"): (TypeError, AttributeError),
               ("VectorEnv.get_attr", "name"): (TypeError, AttributeError)}
@@ -83,7 +89,8 @@ def good_arguments(callable_name, files):
             "fires": None, "obstacles": None, "every": None, "p_burn": None, "wind_to": None, "wind_speed": None,
             "fire_seed": None, "dynamic": False, "flee": False, "observations": False,
             "actions": ["E"] * N if callable_name == "VectorEnv.step" else "ES",
-            "trajectory": files["trajectory"], "path": files.get(callable_name)}
+            "trajectory": files["trajectory"], "path": files.get(callable_name), "env_or_scenario": SPREADING,
+            "members": 10, "ticks": 3}
     if callable_name == "Planner":
         good.update(name="qlearning", preset="")
     if callable_name.startswith("VectorEnv."):
