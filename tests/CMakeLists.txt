@@ -43,6 +43,8 @@ if(TARGET farlab)
   set_tests_properties(app.window_paint PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
   add_test(NAME app.window_train COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_train.sh $<TARGET_FILE:farlab>)
   set_tests_properties(app.window_train PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  add_test(NAME app.window_forecast COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/window_forecast.sh $<TARGET_FILE:farlab>)
+  set_tests_properties(app.window_forecast PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # render: pixel checks on PNGs read back with stb_image, charts, videos, and the render, video and
