@@ -7,7 +7,6 @@
 #include "python/bindings.h"
 #include "python/env.h"
 #include "python/python_values.h"
-#include "python/vector_env.h"
 #include "sim/fire_timeline.h"
 #include "sim/forecast.h"
 
@@ -59,12 +58,6 @@ py::dict forecast_dict(const Field& field, const Forecast& f) {
   return out;
 }
 
-// The forecast from the present of an episode (an Env, or one of a VectorEnv's) or of a scenario's start.
-template <typename Episodic>
-py::dict forecast_of(const Episodic& e, const ForecastRequest& request) {
-  return forecast_dict(e.field(), forecast_fire(Present(e.field(), e.episode().state()), request));
-}
-
 void check_spreading(const Field& field) {
   if (!field.dynamic())
     throw py::value_error(
@@ -83,12 +76,7 @@ void bind_forecasts(py::module_& m) {
     if (py::isinstance<Env>(env_or_scenario)) {
       const Env& env = env_or_scenario.cast<const Env&>();
       check_spreading(env.field());
-      return forecast_of(env, request);
-    }
-    if (py::isinstance<VectorEnvSlot>(env_or_scenario)) {
-      const VectorEnvSlot& slot = env_or_scenario.cast<const VectorEnvSlot&>();
-      check_spreading(slot.field());
-      return forecast_of(slot, request);
+      return forecast_dict(env.field(), forecast_fire(Present(env.field(), env.episode().state()), request));
     }
     if (!is_path(env_or_scenario) && !py::isinstance<py::dict>(env_or_scenario))
       throw py::type_error(

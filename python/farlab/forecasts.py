@@ -4,9 +4,9 @@ from . import _farlab
 
 
 def forecast(env_or_scenario, members=1000, ticks=30, seed=0):
-    """The forecast from the present of a farlab.Env (or one of a VectorEnv's environments) or from a
-    scenario's start (a dict or a path), as farlab-headless forecast makes it: `members` continuations of
-    the fire of now for `ticks` ticks, member j drawing from mix(seed ^ j), never the fire's own seed.
+    """The forecast from the present of a farlab.Env or from a scenario's start (a dict or a path), as
+    farlab-headless forecast makes it: `members` continuations of the fire of now for `ticks` ticks,
+    member j drawing from mix(seed ^ j), never the fire's own seed.
 
     Returns a dict: "ticks", the tick numbers to come (int, (ticks,)); "p_burning", the share of members
     in which each cell burns at each of them (float64, (ticks, height, width)), 1 for cells burning now;

@@ -59,6 +59,14 @@ def test_the_forecast_of_an_env_is_that_of_its_present(spreading, headless, tmp_
     assert got["ticks"].tolist() == [4, 5, 6, 7, 8]
 
 
+def test_the_forecast_knows_nothing_of_the_realisation_flown(spreading):
+    """At the start two realisations of one field have the same present, hence the same forecast."""
+    env = farlab.Env(spreading)
+    env.reset(options={"fire_seed": 99})
+    np.testing.assert_array_equal(farlab.forecast(env, members=100, ticks=4)["p_burning"],
+                                  farlab.forecast(spreading, members=100, ticks=4)["p_burning"])
+
+
 def test_the_shares_say_what_section_11_says(spreading):
     got = farlab.forecast(spreading, members=400, ticks=10)
     p = got["p_burning"]
