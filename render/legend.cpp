@@ -195,9 +195,10 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
                                                       " \u2192 " + std::to_string(range->second) + ")"});
   if (scene.forecast) {
     const int ticks = scene.forecast->ticks;
-    items.push_back({LegendSymbol::ForecastHeat, "Chance of fire within " + std::to_string(ticks) + " ticks (" +
-                                                     std::to_string(ticks * field.tick_every()) +
-                                                     " steps): clear 0 \u2192 deep red 1"});
+    const std::string steps =
+        field.dynamic() ? " (" + std::to_string(ticks * field.tick_every()) + " steps)" : std::string();
+    items.push_back({LegendSymbol::ForecastHeat, "Chance of fire within " + std::to_string(ticks) + " ticks" + steps +
+                                                     ": clear 0 \u2192 deep red 1"});
     const std::vector<double>& lost = scene.forecast->lost;
     if (std::any_of(lost.begin(), lost.end(), [](double p) { return std::isfinite(p); }))
       items.push_back({LegendSymbol::LostChance, "Chance a PoI is lost by then (ring, %; " +

@@ -123,7 +123,10 @@ void draw_lost_chance(ImDrawList* dl, ImVec2 min, float size, double chance, con
   }
   constexpr float kSmallestLabelPx = 7;
   const long percent = std::lround(100 * share);
-  const std::string label = percent == 0 && share > 0 ? "<1%" : std::to_string(percent) + "%";
+  // Rounding must not make a chance look nil or certain when it is neither.
+  const std::string label = percent == 0 && share > 0     ? "<1%"
+                            : percent == 100 && share < 1 ? ">99%"
+                                                          : std::to_string(percent) + "%";
   Fonts fit = fonts;
   float px = std::min(fonts.px(TextRole::Strong), 0.24f * size);
   fit.size[static_cast<int>(TextRole::Strong)] = px;

@@ -16,6 +16,9 @@ namespace {
 constexpr int kMostMembers = 10000;
 constexpr int kMostTicks = 1000;
 
+// A share as the count of members it is of: exact, where a per cent rounds 999 of 1000 to 100.
+long members_of(const FireChances& chances, double share) { return std::lround(share * chances.members); }
+
 }  // namespace
 
 void Lab::draw_forecast_controls() {
@@ -61,13 +64,14 @@ void Lab::forecast_tooltip(int cell) const {
   const FireChances* chances = forecast_overlay_ ? forecast_.shown() : nullptr;
   if (!chances) return;
   if (cell < static_cast<int>(chances->burning.size()))
-    ImGui::Text("forecast: on fire within %d ticks in %.1f%% of %d members", chances->ticks,
-                100 * chances->burning[cell], chances->members);
+    ImGui::Text("forecast: on fire within %d ticks in %ld of %d members", chances->ticks,
+                members_of(*chances, chances->burning[cell]), chances->members);
   const Field& field = forecast_.shown_field();
   const EpisodeState& state = forecast_.shown_state();
   for (int p = 0; p < static_cast<int>(chances->lost.size()); ++p)
     if (std::isfinite(chances->lost[p]) && poi_cell(field, state, p) == cell)
-      ImGui::Text("PoI %d: lost by then in %.1f%%", p, 100 * chances->lost[p]);
+      ImGui::Text("PoI %d: lost by then in %ld of %d members", p, members_of(*chances, chances->lost[p]),
+                  chances->members);
 }
 
 }  // namespace farlab::app

@@ -105,6 +105,30 @@ TEST_F(RenderGolden, Figure6Scene) {
   EXPECT_EQ(fnv1a(encode_png(image)), "4a05c0b6efe20c96") << drawn_by();
 }
 
+// A forecast's chances as plain numbers from integer arithmetic on the same field: every tint
+// from clear to deep red, and rings from none to full round PoIs of each class; above it the
+// rings at three sizes.
+TEST_F(RenderGolden, ForecastScene) {
+  const Field field(golden_scenario());
+  SceneFigure figure = episode_figure(field, {}, "");
+  FireChances chances{4, 1000, {}, {0.0, 0.004, 0.25, 0.5, 0.995, 1.0}};
+  for (int i = 0; i < field.cell_count(); ++i) chances.burning.push_back((i * 7 % 11) / 10.0);
+  figure.scene.forecast = chances;
+  figure.legend = scene_legend(figure.scene);
+  const Image image = render("forecast", 900, 980, [&](ImDrawList* dl, ImVec2 size, const Fonts& fonts) {
+    draw_scene_figure(dl, ImVec2(0, 80), size, figure, fonts, false);
+    float x = 10;
+    for (const float side : {14.0f, 30.0f, 64.0f}) {
+      for (const double chance : chances.lost) {
+        draw_poi(dl, ImVec2(x, 10), side, Risk::Low, false, {}, fonts);
+        draw_lost_chance(dl, ImVec2(x, 10), side, chance, fonts);
+        x += side + 6;
+      }
+    }
+  });
+  EXPECT_EQ(fnv1a(image), "a024f1f346992f70") << drawn_by();
+}
+
 TEST_F(RenderGolden, EveryMarkAndLegendSymbol) {
   std::vector<LegendItem> legend;
   for (int s = 0; s <= static_cast<int>(LegendSymbol::FaintLine); ++s)
