@@ -9,6 +9,7 @@
 #include "python/python_values.h"
 #include "sim/fire_timeline.h"
 #include "sim/forecast.h"
+#include "sim/largest_forecast.h"
 
 namespace farlab::python {
 
@@ -70,9 +71,8 @@ void check_spreading(const Field& field) {
 // defaults and documentation are farlab/forecasts.py's.
 void bind_forecasts(py::module_& m) {
   m.def("forecast", [](py::handle env_or_scenario, py::handle members, py::handle ticks, py::handle seed) {
-    // The bounds of farlab-headless forecast's --members and --ticks.
-    const ForecastRequest request{int_argument(members, "members", 1, 10000), int_argument(ticks, "ticks", 1, 1000),
-                                  seed_argument(seed)};
+    const ForecastRequest request{int_argument(members, "members", 1, kMostForecastMembers),
+                                  int_argument(ticks, "ticks", 1, kMostForecastTicks), seed_argument(seed)};
     if (py::isinstance<Env>(env_or_scenario)) {
       const Env& env = env_or_scenario.cast<const Env&>();
       check_spreading(env.field());

@@ -6,15 +6,12 @@
 #include <cmath>
 
 #include "app/window/lab.h"
+#include "sim/largest_forecast.h"
 #include "sim/world.h"
 
 namespace farlab::app {
 
 namespace {
-
-// The bounds of farlab-headless forecast's --members and --ticks.
-constexpr int kMostMembers = 10000;
-constexpr int kMostTicks = 1000;
 
 // A share as the count of members it is of: exact, where a per cent rounds 999 of 1000 to 100.
 long members_of(const FireChances& chances, double share) { return std::lround(share * chances.members); }
@@ -29,11 +26,11 @@ void Lab::draw_forecast_controls() {
   const float width = 7 * ImGui::GetFontSize();
   ImGui::SetNextItemWidth(width);
   ImGui::InputInt("members", &forecast_request_.members, 100, 1000);
-  forecast_request_.members = std::clamp(forecast_request_.members, 1, kMostMembers);
+  forecast_request_.members = std::clamp(forecast_request_.members, 1, kMostForecastMembers);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("How many continuations of the fire of now the shares are of");
   ImGui::SetNextItemWidth(width);
   ImGui::InputInt("ticks", &forecast_request_.ticks, 1, 10);
-  forecast_request_.ticks = std::clamp(forecast_request_.ticks, 1, kMostTicks);
+  forecast_request_.ticks = std::clamp(forecast_request_.ticks, 1, kMostForecastTicks);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("How far ahead, in fire ticks of %d steps each", player_.field().tick_every());
   ImGui::SetNextItemWidth(width);
