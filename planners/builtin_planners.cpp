@@ -1,6 +1,7 @@
 #include "planners/a2c/a2c_planner.h"
 #include "planners/ddqn/ddqn_planner.h"
 #include "planners/ga/ga_planner.h"
+#include "planners/mpc/mpc_planner.h"
 #include "planners/oracle/oracle_planner.h"
 #include "planners/qlearning/qlearning_planner.h"
 #include "planners/registry.h"
@@ -36,6 +37,10 @@ void register_builtin_planners(PlannerRegistry& registry) {
   registry.add(entry<OraclePlanner>(
       "oracle", "full-knowledge route planner: the most PoIs that still land, least energy (the ceiling)",
       oracle_parameters(), oracle_presets()));
+  registry.add(entry<MpcPlanner>("mpc",
+                                 "plans on a forecast of the fire from the present, replanning at every step: the "
+                                 "route that rescues the most and lands on the fire of `risk` of the members",
+                                 mpc_parameters(), mpc_presets()));
 }
 
 }  // namespace farlab

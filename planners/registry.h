@@ -56,7 +56,7 @@ class PlannerRegistry {
   std::vector<PlannerInfo> planners_;
 };
 
-// qlearning, ddqn, a2c, ga and oracle.
+// qlearning, ddqn, a2c, ga, oracle and mpc.
 void register_builtin_planners(PlannerRegistry& registry);
 
 }  // namespace farlab

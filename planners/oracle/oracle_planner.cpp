@@ -57,10 +57,8 @@ void OraclePlanner::fly_timed() {
   EpisodeState s = start_episode(f);
   while (!s.done()) {
     const TimedProblem problem(Present(f, s), planning_fire(Present(f, s)));
-    const bool exact = problem.candidate_count() <= exact_limit;
-    exact_all = exact_all && exact;
-    const TimedRoute route = exact ? exact_timed_route(problem, params_.priority_first)
-                                   : heuristic_timed_route(problem, params_.priority_first);
+    exact_all = exact_all && problem.candidate_count() <= exact_limit;
+    const TimedRoute route = timed_route(problem, params_.priority_first, exact_limit);
     // No way home (the fire of the moment has closed it): hover, and look again.
     const std::vector<Action> plan =
         route.end >= 0 ? timed_route_actions(problem, route) : std::vector<Action>{Action::Land};

@@ -24,6 +24,10 @@ TimedRoute heuristic_timed_route(const TimedProblem& problem, bool priority_firs
 // off the planned flight.
 TimedRoute greedy_timed_route(const TimedProblem& problem, bool priority_first);
 
+// The exact route up to `exact_limit` candidates (at most kMaxTimedExactPois), the heuristic's
+// beyond.
+TimedRoute timed_route(const TimedProblem& problem, bool priority_first, int exact_limit);
+
 // Whether `order` (candidates) takes a PoI of a lower class only once every candidate of the
 // higher classes is in it.
 bool respects_timed_priority(const TimedProblem& problem, const std::vector<int>& order);

@@ -38,6 +38,8 @@ class Conformance : public ::testing::TestWithParam<std::string> {
         "irregular");
     return std::make_shared<const Field>(map_scenario(map, MapFormat::Text, "irregular", "irregular"));
   }
+  // The planners that plan rather than learn: their training is one flight, one record.
+  static bool plans(const std::string& name) { return name == "oracle" || name == "mpc"; }
   static int budget(const std::string& name) {
     if (name == "qlearning") return 3000;
     if (name == "ga") return 40;
@@ -130,7 +132,7 @@ TEST_P(Conformance, FliesAnIrregularFieldBetterThanChance) {
   for (Cell c : flight.cells) EXPECT_NE(f.kind(f.index(c)), CellKind::NoFly) << to_string(c);
   EXPECT_GT(flight.metrics.reward, random_policy_reward(f));
   // The planners that know the map find the whole route around the strip.
-  if (GetParam() == "oracle" || GetParam() == "ga") {
+  if (plans(GetParam()) || GetParam() == "ga") {
     EXPECT_EQ(flight.metrics.coverage, 1.0);
     EXPECT_TRUE(flight.metrics.returned);
   }
@@ -142,8 +144,8 @@ TEST_P(Conformance, StopsWhenAskedWithoutAnotherEpisode) {
     std::stop_source stop;
     stop.request_stop();
     p->train({budget(GetParam()), 0}, {}, stop.get_token());
-    // The oracle's training is one planning step, which a stop does not cut.
-    EXPECT_EQ(p->records().size(), GetParam() == "oracle" ? 1u : 0u);
+    // A planner's training is one planning step, which a stop does not cut.
+    EXPECT_EQ(p->records().size(), plans(GetParam()) ? 1u : 0u);
   }
   auto p = registry().make(GetParam(), small_field(), 2);
   std::stop_source stop;
@@ -158,7 +160,7 @@ TEST_P(Conformance, StopsWhenAskedWithoutAnotherEpisode) {
       stop.get_token());
   EXPECT_EQ(after_stop, 0);
   EXPECT_EQ(p->records().size(), static_cast<std::size_t>(calls));
-  EXPECT_EQ(calls, GetParam() == "oracle" ? 1 : 2);
+  EXPECT_EQ(calls, plans(GetParam()) ? 1 : 2);
 }
 
 TEST_P(Conformance, ParametersRoundTripThroughTextAndJson) {
