@@ -19,6 +19,22 @@ TimedRoute way_home(const TimedProblem& problem) {
   return {{}, home >= 0 && problem.lands(home, 0) ? home : -1};
 }
 
+// Whether, after `action` from the problem's start, a flight home still lands on its fire.
+bool keeps_way_home(const TimedProblem& problem, const Present& present, Action action) {
+  const FieldDefinition& f = problem.field();
+  const EpisodeState& s = problem.start();
+  if (action == Action::Land) return s.cell == f.base_index() || way_home(problem).end >= 0;
+  const int to = f.target(s.cell, action);
+  if (to < 0 || problem.blocks(to, s.steps)) return way_home(problem).end >= 0;
+  int visits = 0;
+  for (int poi = 0; poi < f.poi_count(); ++poi)
+    if (present.waiting(poi) && present.poi_cell(poi) == to) visits = 1;
+  std::vector<int> arrival;
+  problem.earliest(to, s.steps + 1, PoiSet{}, arrival);
+  const int home = arrival[f.base_index()];
+  return home >= 0 && problem.lands(home, visits);
+}
+
 }  // namespace
 
 MpcPlanner::MpcPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
@@ -61,16 +77,14 @@ Action MpcPlanner::act(const Present& present) const {
     return route.end < 0 ? Action::Land : timed_route_actions(problem, route).front();
   }
   const Forecast future = forecast(present);
-  // Moves keep clear of the fire in nearly every member; a PoI is worth heading for while most
-  // members keep it, since reaching it too late costs time but no collision: the fire of the
-  // moment is seen before every move.
-  std::vector<int> fire = chance_constrained_fire(future, params_.risk);
-  const std::vector<int> poi_fire = chance_constrained_fire(future, params_.poi_risk);
-  for (int poi = 0; poi < present.field().poi_count(); ++poi)
-    if (present.waiting(poi)) fire[present.poi_cell(poi)] = poi_fire[present.poi_cell(poi)];
-  const TimedProblem problem(present, std::move(fire));
-  if (const TimedRoute route = timed_route(problem, params_.priority_first, params_.exact_limit); route.end >= 0)
-    return timed_route_actions(problem, route).front();
+  const TimedProblem cautious(present, chance_constrained_fire(future, params_.risk));
+  if (params_.route_risk > params_.risk) {
+    const TimedProblem bold(present, chance_constrained_fire(future, params_.route_risk));
+    if (const TimedRoute route = timed_route(bold, params_.priority_first, params_.exact_limit); route.end >= 0)
+      if (const Action a = timed_route_actions(bold, route).front(); keeps_way_home(cautious, present, a)) return a;
+  }
+  if (const TimedRoute route = timed_route(cautious, params_.priority_first, params_.exact_limit); route.end >= 0)
+    return timed_route_actions(cautious, route).front();
   // No route lands on the cautious fire: home alone on bolder and bolder fires, up to the one
   // that burns a cell only where every member burns it.
   for (const double bolder : {0.5, 1.0}) {

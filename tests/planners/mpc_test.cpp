@@ -49,24 +49,32 @@ TEST(Mpc, TakesTheSameActionsUntilThePresentDiffers) {
     }
     if (step < on_a.actions.size() && step < on_b.actions.size()) ++fields_that_differ;
   }
-  // The test means something: many steps in common, and fires that do part the flights.
-  EXPECT_GT(steps_compared, 12 * 5);
+  // The test means something: steps in common (the presents are one until the first tick, after
+  // step 5), and fires that do part the flights.
+  EXPECT_GE(steps_compared, 12 * 5);
   EXPECT_GT(fields_that_differ, 6);
 }
 
-// On small spreading fields it lands, never flies into the fire and rescues PoIs.
+// On small spreading fields it lands, never flies into the fire and rescues at least half of
+// what the clairvoyant ceiling rescues on the same realisations.
 TEST(Mpc, LandsAndRescuesOnSmallSpreadingFields) {
+  double rescued = 0, ceiling = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const auto field = testing::forest8_fire(4, seed);
     const MpcPlanner mpc(field, values_of("mpc"), 1);
     for (int k = 0; k <= 2; ++k) {
-      const Field world = fire_realisation(*field, field->scenario().dynamics->seed + k);
-      const Metrics m = greedy_episode(mpc, world).metrics;
+      const auto world = std::make_shared<const Field>(fire_realisation(*field, field->scenario().dynamics->seed + k));
+      const Metrics m = greedy_episode(mpc, *world).metrics;
       EXPECT_TRUE(m.returned) << "field " << seed << " realisation " << k;
       EXPECT_EQ(m.collisions, 0) << "field " << seed << " realisation " << k;
-      EXPECT_GT(m.coverage, 0.0) << "field " << seed << " realisation " << k;
+      OraclePlanner clairvoyant(world, values_of("oracle"), 1);
+      clairvoyant.train({}, {}, {});
+      rescued += m.coverage;
+      ceiling += testing::greedy_metrics(clairvoyant).coverage;
     }
   }
+  EXPECT_GT(rescued, 0.0);
+  EXPECT_GE(rescued, ceiling / 2) << "ceiling " << ceiling;
 }
 
 TEST(Mpc, SameSeedSameFlight) {
