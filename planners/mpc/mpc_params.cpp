@@ -19,7 +19,7 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
 }
 
 std::vector<PlannerPreset> mpc_presets() {
-  return {{"chance", {}}, {"cautious", {{"route_risk", 0.01}}}, {"bold", {{"risk", 0.2}}}};
+  return {{"chance", {}}, {"split", {{"route_risk", 0.5}}}, {"bold", {{"risk", 0.2}, {"route_risk", 0.5}}}};
 }
 
 }  // namespace farlab

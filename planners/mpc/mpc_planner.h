@@ -12,9 +12,9 @@ namespace farlab {
 // A planner without foresight (SPEC section 11) that plans on a forecast: at every step it draws
 // a forecast of the fire from the present and turns it into chance-constrained fires (each cell
 // burning from the tick by which a share of the members burn it). It plans the timed route that
-// rescues the most PoIs and lands on the bold fire of `route_risk`, and takes its first action
-// if a way home stays open after it on the cautious fire of `risk`; else the first action of
-// the route planned on the cautious fire. Needs no training.
+// rescues the most PoIs and lands on the fire of `route_risk`, and takes its first action if a
+// way home stays open after it on the cautious fire of `risk`; else the first action of the
+// route planned on the cautious fire (by default the two fires are one). Needs no training.
 class MpcPlanner final : public Planner {
  public:
   // `values` of mpc_parameters().
