@@ -8,10 +8,8 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
   using P = MpcParams;
   static const ParameterSchema<MpcParams> schema{
       {"members", "forecast members drawn at each decision", &P::members, 1, 100000},
-      {"risk", "keep a way home on the fire by which at least this share of the members burn each cell", &P::risk, 0,
-       1},
-      {"route_risk", "plan the route on the fire by which at least this share of the members burn each cell",
-       &P::route_risk, 0, 1},
+      {"risk", "the share of the members in which the flight may fail to come home", &P::risk, 0, 1},
+      {"route_members", "candidate routes planned on the fires of this many members", &P::route_members, 0, 100000},
       {"priority_first", "every HR before any MR before any LR", &P::priority_first},
       {"exact_limit", "exact search up to this many PoIs, heuristic beyond", &P::exact_limit, 0, kMaxTimedExactPois},
   };
@@ -19,7 +17,7 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
 }
 
 std::vector<PlannerPreset> mpc_presets() {
-  return {{"chance", {}}, {"split", {{"route_risk", 0.5}}}, {"bold", {{"risk", 0.2}, {"route_risk", 0.5}}}};
+  return {{"average", {}}, {"chance", {{"route_members", 0}}}, {"bold", {{"risk", 0.05}}}};
 }
 
 }  // namespace farlab

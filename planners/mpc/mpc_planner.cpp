@@ -4,38 +4,11 @@
 #include <chrono>
 
 #include "planners/mpc/chance_constrained_fire.h"
+#include "planners/mpc/guarded_move.h"
 #include "planners/oracle/timed_route.h"
 #include "sim/fire_random.h"
 
 namespace farlab {
-
-namespace {
-
-// The route home alone, landing on `problem`'s fire: end -1 if there is none.
-TimedRoute way_home(const TimedProblem& problem) {
-  std::vector<int> arrival;
-  problem.earliest(problem.start().cell, problem.start().steps, PoiSet{}, arrival);
-  const int home = arrival[problem.field().base_index()];
-  return {{}, home >= 0 && problem.lands(home, 0) ? home : -1};
-}
-
-// Whether, after `action` from the problem's start, a flight home still lands on its fire.
-bool keeps_way_home(const TimedProblem& problem, const Present& present, Action action) {
-  const FieldDefinition& f = problem.field();
-  const EpisodeState& s = problem.start();
-  if (action == Action::Land) return s.cell == f.base_index() || way_home(problem).end >= 0;
-  const int to = f.target(s.cell, action);
-  if (to < 0 || problem.blocks(to, s.steps)) return way_home(problem).end >= 0;
-  int visits = 0;
-  for (int poi = 0; poi < f.poi_count(); ++poi)
-    if (present.waiting(poi) && present.poi_cell(poi) == to) visits = 1;
-  std::vector<int> arrival;
-  problem.earliest(to, s.steps + 1, PoiSet{}, arrival);
-  const int home = arrival[f.base_index()];
-  return home >= 0 && problem.lands(home, visits);
-}
-
-}  // namespace
 
 MpcPlanner::MpcPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : Planner(std::move(field), values, seed), params_(mpc_parameters().params(values_)) {}
@@ -70,6 +43,30 @@ Forecast MpcPlanner::forecast(const Present& present) const {
   return forecast_fire(present, {.members = params_.members, .ticks = ticks, .seed = seed});
 }
 
+std::vector<std::vector<int>> MpcPlanner::candidate_orders(const Present& present, const Forecast& future,
+                                                           const MemberProblems& members) const {
+  std::vector<std::vector<int>> orders = {{}};
+  const auto add = [&](const TimedProblem& problem) {
+    const TimedRoute route = timed_route(problem, params_.priority_first, params_.exact_limit);
+    if (route.end < 0) return;
+    std::vector<int>& cells = orders.emplace_back();
+    for (int k : route.order) cells.push_back(problem.candidate_cell(k));
+  };
+  for (int m = 0; m < std::min(params_.route_members, members.size()); ++m) add(members.problem(m));
+  std::vector<int> median(static_cast<std::size_t>(future.cell_count()));
+  for (int cell = 0; cell < future.cell_count(); ++cell) median[cell] = future.median_ignition(cell);
+  add(TimedProblem(present, std::move(median)));
+  add(TimedProblem(present, chance_constrained_fire(future, params_.risk)));
+  std::sort(orders.begin(), orders.end());
+  orders.erase(std::unique(orders.begin(), orders.end()), orders.end());
+  return orders;
+}
+
+RouteChoice MpcPlanner::choose_route(const Present& present, const Forecast& future,
+                                     const MemberProblems& members) const {
+  return choose_order(members, candidate_orders(present, future, members), params_.risk);
+}
+
 Action MpcPlanner::act(const Present& present) const {
   if (!present.field().dynamic()) {
     const TimedProblem problem(present, fire_of_now(present));
@@ -77,23 +74,10 @@ Action MpcPlanner::act(const Present& present) const {
     return route.end < 0 ? Action::Land : timed_route_actions(problem, route).front();
   }
   const Forecast future = forecast(present);
-  const TimedProblem cautious(present, chance_constrained_fire(future, params_.risk));
-  if (params_.route_risk > params_.risk) {
-    const TimedProblem bold(present, chance_constrained_fire(future, params_.route_risk));
-    if (const TimedRoute route = timed_route(bold, params_.priority_first, params_.exact_limit); route.end >= 0)
-      if (const Action a = timed_route_actions(bold, route).front(); keeps_way_home(cautious, present, a)) return a;
-  }
-  if (const TimedRoute route = timed_route(cautious, params_.priority_first, params_.exact_limit); route.end >= 0)
-    return timed_route_actions(cautious, route).front();
-  // No route lands on the cautious fire: home alone on bolder and bolder fires, up to the one
-  // that burns a cell only where every member burns it.
-  for (const double bolder : {0.5, 1.0}) {
-    if (bolder <= params_.risk) continue;
-    const TimedProblem home(present, chance_constrained_fire(future, bolder));
-    if (const TimedRoute route = way_home(home); route.end >= 0) return timed_route_actions(home, route).front();
-  }
-  // No way home at all: hover, safe from the fire, and look again.
-  return Action::Land;
+  const MemberProblems members(present, future);
+  const RouteChoice choice = choose_route(present, future, members);
+  const int target = choice.order.empty() ? present.field().base_index() : choice.order.front();
+  return guarded_move(present, members, target, params_.risk);
 }
 
 CellOverlay MpcPlanner::inspect(const EpisodeState& state) const {
