@@ -18,17 +18,17 @@ struct MoveOutcome {
 MoveOutcome judge_move(const Present& present, const MemberProblems& members, Action action, int to, int target) {
   const FieldDefinition& f = present.field();
   const EpisodeState& s = present.state();
-  int visit = -1;
+  bool visit = false;
   for (int poi = 0; poi < f.poi_count(); ++poi)
-    if (to != s.cell && present.waiting(poi) && present.poi_cell(poi) == to) visit = poi;
+    if (to != s.cell && present.waiting(poi) && present.poi_cell(poi) == to) visit = true;
   MoveOutcome out{.action = action};
   std::vector<int> arrival;
   for (int m = 0; m < members.size(); ++m) {
     const TimedProblem& p = members.problem(m);
     PoiSet routed;
-    if (visit >= 0 && members.candidate_at(m, to) >= 0) routed.insert(members.candidate_at(m, to));
+    if (visit) routed.insert(members.candidate_at(m, to));
     p.earliest(to, s.steps + 1, routed, arrival);
-    if (const int home = arrival[f.base_index()]; home >= 0 && p.lands(home, visit >= 0 ? 1 : 0)) {
+    if (const int home = arrival[f.base_index()]; home >= 0 && p.lands(home, visit ? 1 : 0)) {
       ++out.kept;
       out.home += home;
     }

@@ -8,7 +8,8 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
   using P = MpcParams;
   static const ParameterSchema<MpcParams> schema{
       {"members", "forecast members drawn at each decision", &P::members, 1, 100000},
-      {"risk", "the share of the members in which the flight may fail to come home", &P::risk, 0, 1},
+      {"risk", "the share of the members in which a move may close the way home", &P::risk, 0, 1},
+      {"route_risk", "the share of the members in which the route chosen may fail to land", &P::route_risk, 0, 1},
       {"route_members", "candidate routes planned on the fires of this many members", &P::route_members, 0, 100000},
       {"priority_first", "every HR before any MR before any LR", &P::priority_first},
       {"exact_limit", "exact search up to this many PoIs, heuristic beyond", &P::exact_limit, 0, kMaxTimedExactPois},
@@ -17,7 +18,7 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
 }
 
 std::vector<PlannerPreset> mpc_presets() {
-  return {{"average", {}}, {"chance", {{"route_members", 0}}}, {"bold", {{"risk", 0.05}}}};
+  return {{"average", {}}, {"chance", {{"route_members", 0}}}, {"bold", {{"risk", 0.05}, {"route_risk", 0.05}}}};
 }
 
 }  // namespace farlab

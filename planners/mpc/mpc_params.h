@@ -9,9 +9,11 @@ namespace farlab {
 // The knobs of mpc: how large a forecast it draws and how much of it a plan may ignore.
 struct MpcParams {
   int members = 64;  // forecast members drawn at each decision
-  // The share of the members in which the flight may fail to come home: the route chosen lands
-  // in at least 1 - risk of them, and every move keeps a way home in as many.
+  // The share of the members in which a move may close the way home: every move keeps one in
+  // at least 1 - risk of them.
   double risk = 0.01;
+  // The share of the members in which the route chosen may fail to land, flown as planned.
+  double route_risk = 0.01;
   // Candidate routes are planned on the fires of this many members (and on the median and the
   // chance-constrained fires), then judged on every member.
   int route_members = 12;

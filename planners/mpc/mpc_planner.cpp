@@ -43,8 +43,7 @@ Forecast MpcPlanner::forecast(const Present& present) const {
   return forecast_fire(present, {.members = params_.members, .ticks = ticks, .seed = seed});
 }
 
-std::vector<std::vector<int>> MpcPlanner::candidate_orders(const Present& present, const Forecast& future,
-                                                           const MemberProblems& members) const {
+std::vector<std::vector<int>> MpcPlanner::candidate_orders(const Present& present, const Forecast& future) const {
   std::vector<std::vector<int>> orders = {{}};
   const auto add = [&](const TimedProblem& problem) {
     const TimedRoute route = timed_route(problem, params_.priority_first, params_.exact_limit);
@@ -52,7 +51,10 @@ std::vector<std::vector<int>> MpcPlanner::candidate_orders(const Present& presen
     std::vector<int>& cells = orders.emplace_back();
     for (int k : route.order) cells.push_back(problem.candidate_cell(k));
   };
-  for (int m = 0; m < std::min(params_.route_members, members.size()); ++m) add(members.problem(m));
+  for (int m = 0; m < std::min(params_.route_members, future.members()); ++m) {
+    const std::span<const int> fire = future.ignition_ticks(m);
+    add(TimedProblem(present, std::vector<int>(fire.begin(), fire.end())));
+  }
   std::vector<int> median(static_cast<std::size_t>(future.cell_count()));
   for (int cell = 0; cell < future.cell_count(); ++cell) median[cell] = future.median_ignition(cell);
   add(TimedProblem(present, std::move(median)));
@@ -64,7 +66,7 @@ std::vector<std::vector<int>> MpcPlanner::candidate_orders(const Present& presen
 
 RouteChoice MpcPlanner::choose_route(const Present& present, const Forecast& future,
                                      const MemberProblems& members) const {
-  return choose_order(members, candidate_orders(present, future, members), params_.risk);
+  return choose_order(members, candidate_orders(present, future), params_.route_risk);
 }
 
 Action MpcPlanner::act(const Present& present) const {

@@ -39,8 +39,7 @@ class MpcPlanner final : public Planner {
  private:
   // The empty order, and the routes planned on the first route_members members' fires, the
   // median fire and the chance-constrained fire, as PoI cells, each once.
-  std::vector<std::vector<int>> candidate_orders(const Present& present, const Forecast& future,
-                                                 const MemberProblems& members) const;
+  std::vector<std::vector<int>> candidate_orders(const Present& present, const Forecast& future) const;
 
   MpcParams params_;
 };

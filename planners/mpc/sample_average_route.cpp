@@ -22,35 +22,35 @@ int members_allowed_to_fail(int members, double risk) {
   return static_cast<int>(std::floor(risk * members));
 }
 
-std::vector<OrderOutcome> judge_order(const MemberProblems& members, const std::vector<int>& order) {
-  const int n = static_cast<int>(order.size());
-  std::vector<OrderOutcome> prefixes(n + 1);
-  for (int j = 0; j <= n; ++j) prefixes[j].length = j;
-  std::vector<int> arrival;
+OrderOutcome judge_order(const MemberProblems& members, const std::vector<int>& order) {
+  OrderOutcome out;
+  std::vector<int> arrival, after;
   for (int m = 0; m < members.size(); ++m) {
     const TimedProblem& p = members.problem(m);
     const int base = p.field().base_index();
-    int cell = p.start().cell, visits = 0;
+    int visits = 0;
     PoiSet routed;
-    p.earliest(cell, p.start().steps, routed, arrival);
-    for (int j = 0;; ++j) {
-      // Each BFS from where the flight stands gives both the way home now and the next leg.
-      if (const int home = arrival[base]; home >= 0 && p.lands(home, visits)) {
-        ++prefixes[j].landed;
-        prefixes[j].rescued += visits;
-        prefixes[j].end += home;
-      }
-      if (j == n) break;
-      const int k = members.candidate_at(m, order[j]);
-      if (k < 0 || arrival[order[j]] < 0) continue;
-      const int steps = arrival[order[j]];
-      cell = order[j];
-      routed.insert(k);
+    p.earliest(p.start().cell, p.start().steps, routed, arrival);
+    for (std::size_t j = 0; j < order.size(); ++j) {
+      // Lost before the flight gets there, in this member.
+      if (arrival[order[j]] < 0) continue;
+      PoiSet then = routed;
+      then.insert(members.candidate_at(m, order[j]));
+      p.earliest(order[j], arrival[order[j]], then, after);
+      // Past the first leg the flight is a later decision, made on the fire seen by then: it
+      // takes a PoI only if it can still come home from it in this member.
+      if (j > 0 && !(after[base] >= 0 && p.lands(after[base], visits + 1))) continue;
+      routed = then;
       ++visits;
-      p.earliest(cell, steps, routed, arrival);
+      arrival.swap(after);
+    }
+    if (const int home = arrival[base]; home >= 0 && p.lands(home, visits)) {
+      ++out.landed;
+      out.rescued += visits;
+      out.end += home;
     }
   }
-  return prefixes;
+  return out;
 }
 
 RouteChoice choose_order(const MemberProblems& members, const std::vector<std::vector<int>>& orders, double risk) {
@@ -58,13 +58,12 @@ RouteChoice choose_order(const MemberProblems& members, const std::vector<std::v
   RouteChoice best;
   bool any = false;
   for (const std::vector<int>& order : orders)
-    for (const OrderOutcome& prefix : judge_order(members, order))
-      if (!any || better_choice(prefix, best.outcome, need)) {
-        any = true;
-        best.order.assign(order.begin(), order.begin() + prefix.length);
-        best.outcome = prefix;
-      }
-  best.lands_enough = any && best.outcome.landed >= need;
+    if (const OrderOutcome judged = judge_order(members, order); !any || better_choice(judged, best.outcome, need)) {
+      any = true;
+      best.order = order;
+      best.outcome = judged;
+    }
+  best.lands_enough = best.outcome.landed >= need;
   return best;
 }
 

@@ -6,19 +6,18 @@
 
 namespace farlab {
 
-// What flying a PoI order does over the members: the order's first `length` PoIs, each flown to
-// on the member's fire at the earliest (a PoI lost or out of reach in a member is skipped
-// there), then home.
+// What flying a PoI order does over the members.
 struct OrderOutcome {
-  int length = 0;
-  int landed = 0;        // members in which the flight lands
-  int rescued = 0;       // PoIs rescued, summed over the members in which it lands
-  long long end = 0;     // the step of the last move home, summed over the same members
+  int landed = 0;     // members in which the flight lands
+  int rescued = 0;    // PoIs rescued, summed over the members in which it lands
+  long long end = 0;  // the step of the last move home, summed over the same members
 };
 
-// The outcome of every prefix of `order` (PoI cells), from the empty one (home at once) to the
-// whole order.
-std::vector<OrderOutcome> judge_order(const MemberProblems& members, const std::vector<int>& order);
+// The order (PoI cells) flown on each member's fire, each PoI at the earliest, then home. The
+// first leg is the decision at hand and is flown in every member; past it each PoI is taken
+// only where the flight still comes home from it (a later decision, on the fire seen by then).
+// A PoI lost before the flight reaches it is skipped.
+OrderOutcome judge_order(const MemberProblems& members, const std::vector<int>& order);
 
 // The order a sample-average choice flies.
 struct RouteChoice {
@@ -27,9 +26,9 @@ struct RouteChoice {
   bool lands_enough = false;  // it lands in at least 1 - risk of the members
 };
 
-// Of every prefix of every order in `orders` (PoI cells), the one with the most rescues over the
-// members among those landing in at least 1 - risk of them, ties home sooner on average; if none
-// lands that often, the one that lands most often (the way home first).
+// Of `orders` (PoI cells), the one with the most rescues over the members among those landing
+// in at least 1 - risk of them, ties home sooner on average; if none lands that often, the one
+// that lands most often (the way home first).
 RouteChoice choose_order(const MemberProblems& members, const std::vector<std::vector<int>>& orders, double risk);
 
 // The most members whose flight may fail to land within a share `risk` of them.

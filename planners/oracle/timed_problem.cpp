@@ -6,7 +6,7 @@
 
 namespace farlab {
 
-TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_ticks)
+TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_ticks, Candidates candidates)
     : field_(&present.field()),
       start_(present.state()),
       ignition_(std::move(ignition_ticks)),
@@ -17,18 +17,20 @@ TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_tic
   std::vector<int> waiting;
   for (int poi = 0; poi < field.poi_count(); ++poi)
     if (poi_waiting(from, poi)) waiting.push_back(poi);
-  // A PoI no flight through all the others can take and bring home is in no route that lands.
   std::vector<int> there, back;
-  earliest_through(from.cell, from.steps, there);
-  for (int poi : waiting) {
-    const int cell = present.poi_cell(poi);
-    if (there[cell] < 0) continue;
+  if (candidates == Candidates::Landing) earliest_through(from.cell, from.steps, there);
+  // A PoI no flight through all the others can take and bring home is in no route that lands.
+  const auto in_a_landing_route = [&](int cell) {
+    if (there[cell] < 0) return false;
     earliest_through(cell, there[cell], back);
     const int home = back[field.base_index()];
-    if (home >= 0 && lands(home, 1)) {
-      cells_.push_back(cell);
-      risk_.push_back(present.risk(poi));
-    }
+    return home >= 0 && lands(home, 1);
+  };
+  for (int poi : waiting) {
+    const int cell = present.poi_cell(poi);
+    if (candidates == Candidates::Landing && !in_a_landing_route(cell)) continue;
+    cells_.push_back(cell);
+    risk_.push_back(present.risk(poi));
   }
   for (int poi : waiting) node_at_[present.poi_cell(poi)] = kOtherPoi;
   for (int k = 0; k < candidate_count(); ++k) node_at_[cells_[k]] = k;

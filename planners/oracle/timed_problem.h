@@ -13,11 +13,17 @@ namespace farlab {
 // is lost when its cell ignites, as entering a burning cell is a collision.
 class TimedProblem {
  public:
-  TimedProblem(const Present& from, std::vector<int> ignition_ticks);
+  // Which waiting PoIs are candidates: those a route that lands could take (a route search
+  // needs no others), or every waiting one (to fly a given order, which may take a PoI it
+  // cannot come home from).
+  enum class Candidates { Landing, Waiting };
+
+  TimedProblem(const Present& from, std::vector<int> ignition_ticks, Candidates candidates = Candidates::Landing);
 
   const FieldDefinition& field() const { return *field_; }
   const EpisodeState& start() const { return start_; }
-  // Candidates are the waiting PoIs a route that lands could take: reachable, and home again.
+  // Candidates are the waiting PoIs a route that lands could take: reachable, and home again
+  // (or, with Candidates::Waiting, every waiting PoI).
   int candidate_count() const { return static_cast<int>(cells_.size()); }
   int candidate_cell(int k) const { return cells_[k]; }
   Risk candidate_risk(int k) const { return risk_[k]; }
