@@ -18,7 +18,7 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
 }
 
 std::vector<PlannerPreset> mpc_presets() {
-  return {{"average", {}}, {"chance", {{"route_members", 0}}}, {"bold", {{"risk", 0.05}, {"route_risk", 0.05}}}};
+  return {{"average", {}}, {"chance", {{"route_members", 0}}}, {"bold", {{"risk", 0.2}, {"route_risk", 0.2}}}};
 }
 
 }  // namespace farlab

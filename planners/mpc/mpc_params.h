@@ -24,7 +24,7 @@ struct MpcParams {
 // mpc's parameters by name, with their ranges and docs.
 const ParameterSchema<MpcParams>& mpc_parameters();
 // average (the default), chance (the chance-constrained and median routes only) and bold (a
-// flight home in 95 % of the members only).
+// way home kept in 80 % of the members only).
 std::vector<PlannerPreset> mpc_presets();
 
 }  // namespace farlab

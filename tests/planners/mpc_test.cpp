@@ -84,6 +84,45 @@ TEST(Mpc, SameSeedSameFlight) {
   EXPECT_EQ(greedy_episode(a, world).actions, greedy_episode(b, world).actions);
 }
 
+// The route chosen is a decision about its first leg: flown to its first PoI at the earliest and
+// then home, on every member it was judged on, it lands in at least 1 - risk of them.
+TEST(Mpc, ChosenRouteLandsInEnoughMembers) {
+  constexpr double kRisk = 0.01;
+  int judged = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto field = testing::forest8_fire(seed % 2 ? 8 : 16, seed);
+    const MpcPlanner mpc(field, values_of("mpc"), seed);
+    const Field world = fire_realisation(*field, seed + 50);
+    const EpisodeRecord flown = greedy_episode(mpc, world);
+    for (std::size_t step = 0; step < flown.states.size(); step += 3) {
+      const Present present(world, flown.states[step]);
+      const Forecast future = mpc.forecast(present);
+      const MemberProblems members(present, future);
+      const RouteChoice choice = mpc.choose_route(present, future, members);
+      if (!choice.lands_enough || choice.order.empty()) continue;
+      int landed = 0;
+      for (int m = 0; m < members.size(); ++m) {
+        const TimedProblem& p = members.problem(m);
+        std::vector<int> arrival;
+        p.earliest(p.start().cell, p.start().steps, PoiSet{}, arrival);
+        const int first = choice.order.front();
+        if (arrival[first] < 0) {
+          landed += arrival[field->base_index()] >= 0 && p.lands(arrival[field->base_index()], 0);
+          continue;
+        }
+        PoiSet routed;
+        routed.insert(members.candidate_at(m, first));
+        p.earliest(first, arrival[first], routed, arrival);
+        landed += arrival[field->base_index()] >= 0 && p.lands(arrival[field->base_index()], 1);
+      }
+      EXPECT_GE(landed, members.size() - members_allowed_to_fail(members.size(), kRisk))
+          << "field " << seed << " step " << step;
+      ++judged;
+    }
+  }
+  EXPECT_GT(judged, 6);
+}
+
 // With nothing to forecast the route is the oracle's: as many PoIs, and home as soon.
 TEST(Mpc, FliesTheOraclesRouteOnAStaticField) {
   std::vector<std::shared_ptr<const Field>> fields = {testing::small_learning_field()};
