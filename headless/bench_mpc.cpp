@@ -43,7 +43,8 @@ void mpc_flight_forest12(benchmark::State& bench) {
     for (EpisodeState state = start_episode(*field); !state.done(); ++decisions) {
       const auto start = std::chrono::steady_clock::now();
       const Action action = mpc->act(Present(*field, state));
-      slowest = std::max(slowest, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      slowest = std::max(slowest,
+                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       step(*field, state, action);
     }
   }

@@ -18,9 +18,7 @@ bool better_choice(const OrderOutcome& a, const OrderOutcome& b, int need) {
 
 }  // namespace
 
-int members_allowed_to_fail(int members, double risk) {
-  return static_cast<int>(std::floor(risk * members));
-}
+int members_allowed_to_fail(int members, double risk) { return static_cast<int>(std::floor(risk * members)); }
 
 OrderOutcome judge_order(const MemberProblems& members, const std::vector<int>& order) {
   OrderOutcome out;
