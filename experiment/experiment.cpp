@@ -76,12 +76,13 @@ ExperimentPlan make_plan(const ExperimentOptions& o, const PlannerRegistry& regi
   }
   std::tie(plan.first_seed, plan.last_seed) = parse_seeds(o.seeds);
   plan.dynamics = o.dynamics;
-  if (o.fires != "one" && o.fires != "fresh" && o.fires != "both")
-    throw std::invalid_argument(fmt::format("--fires {}: expected one, fresh or both", o.fires));
-  if (o.fires != "one" && !o.dynamics)
-    throw std::invalid_argument(fmt::format("--fires {}: the fields' fire does not spread; add --dynamic", o.fires));
-  plan.on_one_fire = o.fires != "fresh";
-  plan.on_fresh_fires = o.fires != "one";
+  const std::string fires = o.fires.value_or(o.dynamics ? "fresh" : "one");
+  if (fires != "one" && fires != "fresh" && fires != "both")
+    throw std::invalid_argument(fmt::format("--fires {}: expected one, fresh or both", fires));
+  if (fires != "one" && !o.dynamics)
+    throw std::invalid_argument(fmt::format("--fires {}: the fields' fire does not spread; add --dynamic", fires));
+  plan.on_one_fire = fires != "fresh";
+  plan.on_fresh_fires = fires != "one";
   const int unseen = o.unseen.value_or(o.dynamics ? kDefaultUnseen : 0);
   if (unseen < 0) throw std::invalid_argument(fmt::format("--unseen {}: must be 0 or more", unseen));
   if (unseen > 0 && !o.dynamics)

@@ -32,7 +32,9 @@ struct ExperimentOptions {
   bool resume = false;
   // A dynamic experiment (SPEC section 7): every field's fire spreads so, the fire seed the job's.
   std::optional<Dynamics> dynamics;
-  std::string fires = "fresh";  // --fires: train on a fresh fire each episode (SPEC section 11), the field's ("one"), or "both"
+  // --fires: train on a fresh fire each episode (SPEC section 11), the field's ("one"), or "both";
+  // unset: fresh where the fire spreads, else one.
+  std::optional<std::string> fires;
   // --unseen N: fly each greedy policy on N realisations it never saw, beside the clairvoyant
   // ceiling on each; none given: kDefaultUnseen with spreading fire, 0 without.
   std::optional<int> unseen;

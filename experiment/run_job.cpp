@@ -14,6 +14,12 @@ PlannerValues job_values(const PlannerRegistry& registry, std::string_view plann
   return values;
 }
 
+PlannerValues job_values(const PlannerRegistry& registry, const JobIdentity& job) {
+  PlannerValues values = job_values(registry, job.planner, job.planner_preset);
+  if (values.has("fresh_fire")) values.set("fresh_fire", ParameterValue(job.fresh_fire));
+  return values;
+}
+
 namespace {
 
 std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const EpisodeState& end) {
@@ -32,9 +38,7 @@ std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const Ep
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
                                     CeilingCache& ceilings, std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
-  PlannerValues values = job_values(registry, job.id.planner, job.id.planner_preset);
-  if (values.has("fresh_fire")) values.set("fresh_fire", ParameterValue(job.id.fresh_fire));
-  const std::unique_ptr<Planner> planner = registry.make(field, std::move(values), job.id.seed);
+  const std::unique_ptr<Planner> planner = registry.make(field, job_values(registry, job.id), job.id.seed);
 
   const auto start = std::chrono::steady_clock::now();
   planner->train(job.budget, {}, stop);

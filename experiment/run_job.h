@@ -15,6 +15,9 @@ namespace farlab::experiment {
 // `threads` parameter, if it has one, is 1: the experiment's parallelism is one job per worker).
 // Throws std::invalid_argument for an unknown planner or preset.
 PlannerValues job_values(const PlannerRegistry& registry, std::string_view planner, std::string_view preset);
+// The values of the job's planner: job_values() training on the field's own fire or on fresh
+// ones as the job says.
+PlannerValues job_values(const PlannerRegistry& registry, const JobIdentity& job);
 
 // Runs one job: builds its field, makes its planner with job_values() seeded with the job's seed,
 // trains it within the budget, and flies one greedy episode. On a dynamic field with job.unseen,

@@ -233,9 +233,9 @@ TEST(DynamicExperiment, TinyGridOnSpreadingFireWritesTheDynamicReport) {
   }
   EXPECT_EQ(count, 4);
   const std::string md = read_text(dir / "out" / "dynamic.md");
-  EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned | 40 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned, fresh fires | 40 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| clairvoyant ceiling | oracle (best) | 40 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned, fresh fires | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| oracle (clairvoyant ceiling) | best | 2 |"), std::string::npos) << md;
   EXPECT_NE(read_text(dir / "out" / "table4.md").find("| clairvoyant ceiling; exact 2 of 2 |"), std::string::npos);
   const std::string manifest = read_text(dir / "out" / "manifest.json");

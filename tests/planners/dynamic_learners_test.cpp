@@ -21,33 +21,39 @@ using testing::forest8_fire;
 using testing::visited;
 using testing::with;
 
+// The tuned values trained on the field's own fire, as these tests compare against it (fresh
+// fires are the default on spreading fire, SPEC section 11).
+PlannerValues on_own_fire(std::string_view planner) {
+  return with(testing::values_of(planner, "tuned"), {{"fresh_fire", "false"}});
+}
+
 // The state holds the tick: one cell and visited set is several states, and the table saves them.
 TEST(QLearningDynamic, StatesHoldTheFireTickAndRoundTrip) {
   const auto field = forest8_fire(8, 2);
-  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
+  QLearningPlanner q(field, on_own_fire("qlearning"), 1);
   q.train({300, 0}, {}, {});
   int late = 0;
   for (int r = 0; r < q.table().size(); ++r) late += q.table().state(r).tick > 0;
   EXPECT_GT(late, q.table().size() / 2);
   testing::expect_deterministic_and_round_trip(
       [&](std::uint64_t seed) {
-        return std::make_unique<QLearningPlanner>(field, testing::values_of("qlearning", "tuned"), seed);
+        return std::make_unique<QLearningPlanner>(field, on_own_fire("qlearning"), seed);
       },
       300);
-  QLearningPlanner timeless(field, with(testing::values_of("qlearning", "tuned"), {{"fire_tick", "false"}}), 1);
+  QLearningPlanner timeless(field, with(on_own_fire("qlearning"), {{"fire_tick", "false"}}), 1);
   timeless.train({300, 0}, {}, {});
   for (int r = 0; r < timeless.table().size(); ++r) ASSERT_EQ(timeless.table().state(r).tick, 0);
 }
 
 // With the mask, the fire of the moment is masked too: no training flight ever collides.
 TEST(QLearningDynamic, MaskedTrainingNeverFliesIntoTheSpreadingFire) {
-  QLearningPlanner q(forest8_fire(16, 3), testing::values_of("qlearning", "tuned"), 2);
+  QLearningPlanner q(forest8_fire(16, 3), on_own_fire("qlearning"), 2);
   q.train({3000, 0}, {}, {});
   for (const TrainingRecord& r : q.records()) ASSERT_EQ(r.collisions, 0) << r.episode;
 }
 
 std::unique_ptr<Planner> make_qlearning(std::shared_ptr<const Field> field, std::uint64_t seed) {
-  return std::make_unique<QLearningPlanner>(std::move(field), testing::values_of("qlearning", "tuned"), seed);
+  return std::make_unique<QLearningPlanner>(std::move(field), on_own_fire("qlearning"), seed);
 }
 
 // Fields where the best flight lands with several PoIs (on seeds 2 and 4 the fire cuts the base
@@ -61,11 +67,11 @@ TEST(QLearningDynamic, TunedRescuesAtLeast95PercentOfTheBestFlight) {
 // is the first episode of a planner trained on that realisation alone.
 TEST(QLearningDynamic, FreshFireFliesTheTrainingRealisationOfEachEpisode) {
   const auto field = forest8_fire(16, 4);
-  const PlannerValues fresh = with(testing::values_of("qlearning", "tuned"), {{"fresh_fire", "true"}});
+  const PlannerValues fresh = with(on_own_fire("qlearning"), {{"fresh_fire", "true"}, {"fire_pool", "0"}});
   QLearningPlanner q(field, fresh, 7);
   q.train({40, 0}, {}, {});
   const auto first = std::make_shared<const Field>(fire_realisation(*field, training_fire_seed(7, 0)));
-  QLearningPlanner single(first, testing::values_of("qlearning", "tuned"), 7);
+  QLearningPlanner single(first, on_own_fire("qlearning"), 7);
   single.train({1, 0}, {}, {});
   EXPECT_EQ(q.records()[0].reward, single.records()[0].reward);
   EXPECT_EQ(q.records()[0].steps, single.records()[0].steps);
@@ -74,7 +80,7 @@ TEST(QLearningDynamic, FreshFireFliesTheTrainingRealisationOfEachEpisode) {
   pooled.train({2, 0}, {}, {});
   for (int e = 0; e < 2; ++e) EXPECT_EQ(pooled.records()[e].reward, q.records()[e].reward) << e;
   // The realisations differ from episode to episode, and the planner's own fire is not among them.
-  QLearningPlanner own(field, testing::values_of("qlearning", "tuned"), 7);
+  QLearningPlanner own(field, on_own_fire("qlearning"), 7);
   own.train({40, 0}, {}, {});
   double fresh_sum = 0, own_sum = 0;
   for (int e = 0; e < 40; ++e) {
@@ -87,8 +93,8 @@ TEST(QLearningDynamic, FreshFireFliesTheTrainingRealisationOfEachEpisode) {
 TEST(QLearningDynamic, FreshFireChangesNothingOnAStaticField) {
   Scenario s = generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3);
   const auto field = std::make_shared<const Field>(s);
-  QLearningPlanner a(field, testing::values_of("qlearning", "tuned"), 1),
-      b(field, with(testing::values_of("qlearning", "tuned"), {{"fresh_fire", "true"}}), 1);
+  QLearningPlanner a(field, on_own_fire("qlearning"), 1),
+      b(field, with(on_own_fire("qlearning"), {{"fresh_fire", "true"}}), 1);
   a.train({2000, 0}, {}, {});
   b.train({2000, 0}, {}, {});
   EXPECT_EQ(greedy_actions(a), greedy_actions(b));
@@ -101,7 +107,7 @@ TEST(GaDynamic, FliesClearOfTheFireAndRescuesMostOfTheBest) {
   int learnt = 0, best = 0;
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const auto field = forest8_fire(8, seed);
-    GaPlanner ga(field, testing::values_of("ga", "tuned"), seed);
+    GaPlanner ga(field, on_own_fire("ga"), seed);
     ga.train({300, 0}, {}, {});
     const Metrics m = replay(*field, greedy_actions(ga)).metrics;
     EXPECT_EQ(m.safety, 1.0);
@@ -115,10 +121,10 @@ TEST(GaDynamic, FliesClearOfTheFireAndRescuesMostOfTheBest) {
 
 TEST(GaDynamic, FreshFireEvaluatesEachGenerationOnAnotherFire) {
   const auto field = forest8_fire(8, 5);
-  const PlannerValues fresh = with(testing::values_of("ga", "tuned"), {{"fresh_fire", "true"}, {"population", "20"}});
+  const PlannerValues fresh = with(on_own_fire("ga"), {{"fresh_fire", "true"}, {"population", "20"}});
   testing::expect_deterministic_and_round_trip(
       [&](std::uint64_t seed) { return std::make_unique<GaPlanner>(field, fresh, seed); }, 20);
-  GaPlanner a(field, fresh, 1), own(field, with(testing::values_of("ga", "tuned"), {{"population", "20"}}), 1);
+  GaPlanner a(field, fresh, 1), own(field, with(on_own_fire("ga"), {{"population", "20"}}), 1);
   a.train({20, 0}, {}, {});
   own.train({20, 0}, {}, {});
   EXPECT_FALSE(a.converged());
@@ -139,9 +145,9 @@ namespace {
 // Closed-loop on fires they never trained on, the learners keep out of the fire of that world.
 TEST(LearnersDynamic, FlownOnAnotherFireTheyKeepOutOfIt) {
   const auto field = forest8_fire(16, 6);
-  QLearningPlanner q(field, testing::values_of("qlearning", "tuned"), 1);
+  QLearningPlanner q(field, on_own_fire("qlearning"), 1);
   q.train({20000, 0}, {}, {});
-  GaPlanner ga(field, testing::values_of("ga", "tuned"), 1);
+  GaPlanner ga(field, on_own_fire("ga"), 1);
   ga.train({100, 0}, {}, {});
   for (std::uint64_t k = 1; k <= 10; ++k) {
     const Field world = fire_realisation(*field, field->scenario().dynamics->seed + k);
@@ -162,7 +168,7 @@ namespace {
 // On a static field time_bucket k puts steps / k in the state, saved and loaded with it.
 TEST(QLearningTimeBucket, StatesHoldTheBucketOfStepsAndRoundTrip) {
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest8"), {8, 4, 2}, 3));
-  const PlannerValues values = with(testing::values_of("qlearning", "tuned"), {{"time_bucket", "10"}});
+  const PlannerValues values = with(on_own_fire("qlearning"), {{"time_bucket", "10"}});
   QLearningPlanner q(field, values, 1);
   q.train({300, 0}, {}, {});
   int most = 0;

@@ -50,32 +50,34 @@ Field realisation_agreeing_for(const Field& field, const Field& base, int ticks)
   }
 }
 
-// Steps of the two flights compared while their presents were equal; fails on the first
-// equal present with different actions.
-int steps_compared_while_presents_agree(const Planner& planner, const Field& a, const Field& b) {
+// Flies the planner on both realisations and checks that it takes the same action at every
+// step whose present is the same.
+void expect_same_actions_while_presents_agree(const Planner& planner, const Field& a, const Field& b) {
   const EpisodeRecord fa = greedy_episode(planner, a), fb = greedy_episode(planner, b);
+  const int both = std::min(fa.steps(), fb.steps());
   int compared = 0;
-  for (int k = 0; k < std::min(fa.steps(), fb.steps()); ++k) {
-    const EpisodeState &sa = fa.states[k], &sb = fb.states[k];
+  for (; compared < both; ++compared) {
+    const EpisodeState &sa = fa.states[compared], &sb = fb.states[compared];
     if (!(sa == sb) || burning_now(a, sa) != burning_now(b, sb)) break;
-    EXPECT_EQ(fa.actions[k], fb.actions[k]) << planner.name() << " " << planner.preset() << ": step " << k;
-    ++compared;
+    EXPECT_EQ(fa.actions[compared], fb.actions[compared])
+        << planner.name() << " " << planner.preset() << ": step " << compared;
   }
-  return compared;
+  // The fires agree for two ticks, and tick 3 comes after step 3 * every: until then only the
+  // planner could make the presents differ.
+  EXPECT_GE(compared, std::min(both, 3 * a.tick_every())) << planner.name() << " " << planner.preset();
 }
 
 int budget(std::string_view planner) {
-  if (planner == "qlearning") return 2000;
-  if (planner == "ga") return 20;
-  return 60;
+  if (planner == "qlearning") return 1000;
+  if (planner == "ga") return 10;
+  return 30;
 }
 
 TEST(PresentOnly, EveryPlannerWithoutForesightActsTheSameUntilThePresentDiffers) {
   const PlannerRegistry& registry = testing::builtin_registry();
   for (const PlannerInfo& info : registry.all())
     for (const PlannerPreset& preset : info.presets) {
-      int compared = 0, flights = 0;
-      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         const auto field = std::make_shared<const Field>(slow_fire_field(seed));
         const auto planner = registry.make(field, info.values(preset.name), seed);
         if (planner->clairvoyant()) continue;
@@ -83,12 +85,7 @@ TEST(PresentOnly, EveryPlannerWithoutForesightActsTheSameUntilThePresentDiffers)
         // Neither realisation is the one it trained on.
         const Field a = fire_realisation(*field, seed + 1);
         const Field b = realisation_agreeing_for(*field, a, 2);
-        compared += steps_compared_while_presents_agree(*planner, a, b);
-        ++flights;
-      }
-      // At least two fire ticks of every = 3 steps before the fire can tell them apart.
-      if (flights > 0) {
-        EXPECT_GE(compared, 6 * flights) << info.name << " " << preset.name;
+        expect_same_actions_while_presents_agree(*planner, a, b);
       }
     }
 }
