@@ -1,5 +1,7 @@
 #include "planners/planner.h"
 
+#include "planners/way_home_shield.h"
+
 #include <limits>
 
 namespace farlab {
@@ -12,7 +14,16 @@ EpisodeRecord greedy_episode(const Planner& planner) {
 std::vector<Action> greedy_actions(const Planner& planner) { return greedy_episode(planner).actions; }
 
 EpisodeRecord greedy_episode(const Planner& planner, const Field& world) {
-  return fly(world, [&](const EpisodeState& state) { return planner.act(Present(world, state)); });
+  const WayHomeShield shield(planner, world);
+  std::vector<int> shielded;
+  EpisodeRecord record = fly(world, [&](const EpisodeState& state) {
+    const Present present(world, state);
+    const ShieldedAction a = shield.filter(present, planner.act(present));
+    if (a.overrode) shielded.push_back(state.steps + 1);
+    return a.action;
+  });
+  record.shielded = std::move(shielded);
+  return record;
 }
 
 CellOverlay inspect_actions(const Field& field, const EpisodeState& state,

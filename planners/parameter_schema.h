@@ -8,12 +8,15 @@
 #include <vector>
 
 #include "planners/parameter_spec.h"
+#include "planners/shield_params.h"
 
 namespace farlab {
 
 // A planner's parameter struct bound by name: each parameter is written once (name, member,
 // range, doc), its default is the member's default (Box2D's b2DefaultWorldDef), and complete
-// PlannerValues turn back into the struct the planner runs on.
+// PlannerValues turn back into the struct the planner runs on. The spec ends with the
+// parameters every planner has, its flights' way-home shield (ShieldParams), written once here
+// so that no planner kind, built in or added later, goes without them.
 template <typename Params>
 class ParameterSchema {
  public:
@@ -32,6 +35,7 @@ class ParameterSchema {
     for (const Binding& b : bindings_)
       spec->push_back(
           {b.name, b.doc, std::visit([&](auto m) { return ParameterValue(defaults.*m); }, b.member), b.min, b.max});
+    spec->insert(spec->end(), shield_parameter_specs().begin(), shield_parameter_specs().end());
     spec_ = std::move(spec);
   }
 

@@ -62,6 +62,8 @@ class Planner {
   // The values it was made with, and the preset they started from.
   const PlannerValues& values() const { return values_; }
   const std::string& preset() const { return values_.preset(); }
+  // The seed it was made with: its random generators' and its forecasts' (the shield's).
+  std::uint64_t seed() const { return seed_; }
 
   // Learns the field until the budget is spent or `stop` is requested; results so far are kept
   // and training may be resumed by calling again.
@@ -71,6 +73,9 @@ class Planner {
   // planner without foresight sees. The oracle's clairvoyant presets act on their own field's
   // realisation, which is their privilege.
   virtual Action act(const Present& present) const = 0;
+  // Whether it knows the fire to come of a world it flies in (the clairvoyant oracle on its own
+  // field's realisation): its flight there is its exact way home, and no shield second-guesses it.
+  virtual bool foresees(const Field&) const { return false; }
   // Values and greedy actions for drawing; empty vectors when the planner has none.
   virtual CellOverlay inspect(const EpisodeState& state) const = 0;
 
@@ -100,7 +105,9 @@ class Planner {
   std::vector<TrainingRecord> records_;
 };
 
-// The planner's greedy episode from the start, recorded; the battery bounds its length.
+// The planner's greedy episode from the start, recorded; the battery bounds its length. Every
+// greedy flight flies through the planner's way-home shield (planners/way_home_shield.h), and
+// the record names the steps where the shield overrode the policy.
 EpisodeRecord greedy_episode(const Planner& planner);
 // Its actions.
 std::vector<Action> greedy_actions(const Planner& planner);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planners/registry.h"
+#include "planners/way_home_shield.h"
 #include "python/bindings.h"
 #include "python/env.h"
 #include "python/python_values.h"
@@ -76,7 +77,9 @@ class PythonPlanner {
     const Env& env = given.cast<const Env&>();
     if (env.field().scenario() != field_->scenario())
       throw py::value_error("act: the environment's scenario is not the one this planner was made for");
-    return static_cast<int>(planner_->act(Present(env.field(), env.episode().state())));
+    // As every greedy flight does (greedy_episode): the policy through the planner's shield.
+    const Present present(env.field(), env.episode().state());
+    return static_cast<int>(WayHomeShield(*planner_, env.field()).filter(present, planner_->act(present)).action);
   }
 
   std::vector<int> greedy() const {

@@ -104,7 +104,7 @@ struct StaticWorld {
 // The action of a step resolved on the fire and PoIs as they are (SPEC section 2), counted,
 // with the battery's charge; `world` says what blocks and where PoIs wait.
 template <class World>
-StepResult resolve_action(const Field& field, EpisodeState& state, Action action, const World& world) {
+StepResult resolve_action(const FieldDefinition& field, EpisodeState& state, Action action, const World& world) {
   const Params& p = field.params();
   StepResult r;
   r.energy = p.E_base;

@@ -20,8 +20,11 @@ struct EpisodeRecord {
   std::vector<Metrics> metrics_after;  // the metrics of the first k steps, k = 0..steps()
   std::vector<Cell> cells;             // the UAV's cell in each state
   std::vector<int> rescue_step;        // per PoI: the step it was visited at, or -1
-  EpisodeState final_state;            // states.back()
-  Metrics metrics;                     // metrics_after.back(): of the whole episode
+  // The steps (from 1, in order) whose action a planner's way-home shield chose over its
+  // policy's (SPEC section 11); empty for a replay, which has no policy.
+  std::vector<int> shielded;
+  EpisodeState final_state;  // states.back()
+  Metrics metrics;           // metrics_after.back(): of the whole episode
 
   int steps() const { return static_cast<int>(results.size()); }
   // Steps taken; fewer than the actions given when the episode ended early.

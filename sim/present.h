@@ -38,4 +38,10 @@ class Present {
   const EpisodeState* state_;
 };
 
+// The step of `action` from the present, resolved on the fire and the PoIs of now (SPEC
+// section 2) without the tick that may follow it: exact, as a step's tick comes after its
+// action, and all of it a planner without foresight may know. `state` becomes the present's
+// state after the action.
+StepResult resolve_in_present(const Present& present, Action action, EpisodeState& state);
+
 }  // namespace farlab

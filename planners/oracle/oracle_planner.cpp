@@ -119,6 +119,10 @@ bool OraclePlanner::on_plan(const Present& present) const {
   return now == then;
 }
 
+bool OraclePlanner::foresees(const Field& world) const {
+  return params_.forecast && world.dynamic() && world.scenario() == field().scenario();
+}
+
 Action OraclePlanner::act(const Present& present) const {
   if (on_plan(present)) return actions_[static_cast<std::size_t>(present.state().steps)];
   return fallback(present);

@@ -22,6 +22,9 @@ class OraclePlanner final : public Planner {
   std::string_view name() const override { return "oracle"; }
   void train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) override;
   Action act(const Present& present) const override;
+  // The clairvoyant presets (forecast) on their own field's realisation: the flight planned on
+  // it is the exact way home, which a forecast's members could only blur.
+  bool foresees(const Field& world) const override;
   CellOverlay inspect(const EpisodeState& state) const override;
   nlohmann::json save() const override;
   void load(const nlohmann::json& saved) override;

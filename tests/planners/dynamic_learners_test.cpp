@@ -2,6 +2,8 @@
 // on fresh fires, and the flights against the best any flight can do.
 #include <gtest/gtest.h>
 
+#include <string_view>
+
 #include "planners/ga/ga_planner.h"
 #include "planners/qlearning/qlearning_planner.h"
 #include "sim/fire_realisation.h"
@@ -46,8 +48,15 @@ TEST(QLearningDynamic, MaskedTrainingNeverFliesIntoTheSpreadingFire) {
   for (const TrainingRecord& r : q.records()) ASSERT_EQ(r.collisions, 0) << r.episode;
 }
 
+// The policy as learnt, without its shield: on these fires the shield cuts short flights whose
+// way home closes in a few of its forecast's members (2-3 % at some steps of field 6's), which
+// this field's realisation happens to leave open (tests/planners/way_home_shield_test.cpp).
+PlannerValues unshielded(std::string_view planner) {
+  return with(testing::values_of(planner, "tuned"), {{"shield", "false"}});
+}
+
 std::unique_ptr<Planner> make_qlearning(std::shared_ptr<const Field> field, std::uint64_t seed) {
-  return std::make_unique<QLearningPlanner>(std::move(field), testing::values_of("qlearning", "tuned"), seed);
+  return std::make_unique<QLearningPlanner>(std::move(field), unshielded("qlearning"), seed);
 }
 
 // Fields where the best flight lands with several PoIs (on seeds 2 and 4 the fire cuts the base
@@ -101,7 +110,7 @@ TEST(GaDynamic, FliesClearOfTheFireAndRescuesMostOfTheBest) {
   int learnt = 0, best = 0;
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const auto field = forest8_fire(8, seed);
-    GaPlanner ga(field, testing::values_of("ga", "tuned"), seed);
+    GaPlanner ga(field, unshielded("ga"), seed);
     ga.train({300, 0}, {}, {});
     const Metrics m = replay(*field, greedy_actions(ga)).metrics;
     EXPECT_EQ(m.safety, 1.0);

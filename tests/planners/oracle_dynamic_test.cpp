@@ -128,8 +128,11 @@ TEST(OracleDynamic, ReplanAndPriorityNeverCollideAndNeverBeatTheForecast) {
       if (crew.metrics.returned && visited(crew.metrics, field) == visited(oracle.metrics, field)) {
         EXPECT_GE(crew.metrics.steps, oracle.metrics.steps) << preset;
       }
-      if (preset == "replan")
-        replan_behind += visited(crew.metrics, field) < visited(oracle.metrics, field) || !crew.metrics.returned;
+      // The plan's own worth: the shield, on by default, brings many such flights home.
+      if (preset == "replan") {
+        const Flown plan = fly(s, preset, {"shield=false"});
+        replan_behind += visited(plan.metrics, field) < visited(oracle.metrics, field) || !plan.metrics.returned;
+      }
     }
   }
   EXPECT_GE(replan_behind, 25);  // what the forecast is worth

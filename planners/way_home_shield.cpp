@@ -1,0 +1,53 @@
+#include "planners/way_home_shield.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planners/way_home.h"
+#include "sim/fire_random.h"
+
+namespace farlab {
+
+ForecastRequest shield_forecast(const Present& present, const ShieldParams& params, std::uint64_t seed) {
+  const EpisodeState& now = present.state();
+  // The last move a flight may make reads the fire of the tick after its previous step.
+  const int last_tick = (WayHome::last_move(present) - 1) / present.field().tick_every();
+  return {params.shield_members, std::max(0, last_tick - now.tick),
+          mix(mix(seed) ^ static_cast<std::uint64_t>(now.steps))};
+}
+
+ShieldedAction shield_action(const Present& present, Action policy, const ShieldParams& params, std::uint64_t seed) {
+  if (!params.shield || !present.field().dynamic()) return {policy, false};
+  const Forecast forecast = forecast_fire(present, shield_forecast(present, params, seed));
+  const WayHome home(present, forecast);
+  // Holds in at least 1 - shield_risk of the members: closes in at most shield_risk of them.
+  const int closed = static_cast<int>(std::floor(params.shield_risk * params.shield_members));
+  if (home.keeps(policy, closed)) return {policy, false};
+  const int needed = params.shield_members - closed;
+  ShieldedAction best{policy, false};
+  WayHomeCount best_count;
+  for (Action a : {Action::North, Action::East, Action::South, Action::West, Action::Land}) {
+    if (a == policy) continue;
+    const WayHomeCount c = home.count(a);
+    if (c.holds < needed) continue;
+    const bool better = !best.overrode || c.holds > best_count.holds ||
+                        (c.holds == best_count.holds && c.landing_steps < best_count.landing_steps);
+    if (better) {
+      best = {a, true};
+      best_count = c;
+    }
+  }
+  return best;
+}
+
+WayHomeShield::WayHomeShield(const Planner& planner, const Field& world)
+    : params_(shield_params(planner.values())),
+      seed_(planner.seed()),
+      active_(params_.shield && world.dynamic() && !planner.foresees(world)) {}
+
+ShieldedAction WayHomeShield::filter(const Present& present, Action policy) const {
+  if (!active_) return {policy, false};
+  return shield_action(present, policy, params_, seed_);
+}
+
+}  // namespace farlab

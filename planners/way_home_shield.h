@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+
+#include "planners/planner.h"
+#include "planners/shield_params.h"
+#include "sim/forecast.h"
+
+namespace farlab {
+
+// What the shield made of a policy's action.
+struct ShieldedAction {
+  Action action = Action::Land;
+  bool overrode = false;  // the shield chose another action than the policy's
+};
+
+// The forecast the shield judges a present on: `params.shield_members` members over the ticks
+// the battery can still reach, drawn with the planner's seed mixed with the step, so that a
+// flight is reproducible and each step's members are new.
+ForecastRequest shield_forecast(const Present& present, const ShieldParams& params, std::uint64_t seed);
+
+// The way-home shield (SPEC section 11) on one step: the policy's action if it keeps a way home
+// in at least 1 - shield_risk of the forecast's members; else the substitute that keeps one in
+// the most members (ties: the one whose flights home land soonest, summed over the members; then
+// N, E, S, W, L); else, when no action keeps one, the policy's. The policy's action stands
+// untouched on a static field, whose way home never closes, and with the shield off.
+ShieldedAction shield_action(const Present& present, Action policy, const ShieldParams& params, std::uint64_t seed);
+
+// A planner's shield on its flights in one world: on where the planner's values turn it on, the
+// world's fire spreads and the planner does not foresee that fire (Planner::foresees).
+class WayHomeShield {
+ public:
+  // Both must outlive it.
+  WayHomeShield(const Planner& planner, const Field& world);
+  bool active() const { return active_; }
+  // The action to fly in `present`, a present of the world, instead of the policy's `policy`.
+  ShieldedAction filter(const Present& present, Action policy) const;
+
+ private:
+  ShieldParams params_;
+  std::uint64_t seed_;
+  bool active_;
+};
+
+}  // namespace farlab
