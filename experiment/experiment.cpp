@@ -87,6 +87,7 @@ ExperimentPlan make_plan(const ExperimentOptions& o, const PlannerRegistry& regi
   if (unseen > 0 && !o.dynamics)
     throw std::invalid_argument(fmt::format("--unseen {}: the fields' fire does not spread; add --dynamic", unseen));
   plan.unseen = unseen;
+  plan.shield = o.shield;
   return plan;
 }
 

@@ -36,6 +36,8 @@ struct ExperimentOptions {
   // --unseen N: fly each greedy policy on N realisations it never saw, beside the clairvoyant
   // ceiling on each; none given: kDefaultUnseen with spreading fire, 0 without.
   std::optional<int> unseen;
+  // --no-shield: fly every policy without its way-home shield (SPEC section 11), to measure it.
+  bool shield = true;
   std::string program = "farlab-headless";  // with its version: written into every line and the manifest
   std::string command_line;
 };

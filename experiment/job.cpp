@@ -14,7 +14,8 @@ std::string JobIdentity::key() const {
   const std::string field = preset.empty() ? scenario_file
                                            : fmt::format("{} {}-{}-{}", preset, configuration.pois, configuration.fires,
                                                          configuration.obstacles);
-  return fmt::format("{} seed {} {} ({}){}", field, seed, planner, planner_preset, fresh_fire ? " on fresh fires" : "");
+  return fmt::format("{} seed {} {} ({}){}{}", field, seed, planner, planner_preset,
+                     fresh_fire ? " on fresh fires" : "", shield ? "" : " without shield");
 }
 
 Scenario job_scenario(const JobSpec& job) {
@@ -49,6 +50,7 @@ nlohmann::ordered_json job_to_json(const JobSpec& job) {
   j["planner_preset"] = id.planner_preset;
   j["budget"] = {{"episodes", job.budget.episodes}, {"seconds", job.budget.seconds}};
   j["fresh_fire"] = id.fresh_fire;
+  j["shield"] = id.shield;
   if (job.dynamics) j["dynamics"] = dynamics_to_json(*job.dynamics);
   j["unseen"] = job.unseen;
   return j;
@@ -71,6 +73,7 @@ JobSpec job_from_json(const nlohmann::json& j) {
     id.planner_preset = j.at("planner_preset").get<std::string>();
     job.budget = {j.at("budget").at("episodes").get<int>(), j.at("budget").at("seconds").get<double>()};
     id.fresh_fire = j.at("fresh_fire").get<bool>();
+    id.shield = j.at("shield").get<bool>();
     if (j.contains("dynamics")) job.dynamics = read_dynamics(JsonField(j.at("dynamics"), "job"));
     job.unseen = j.at("unseen").get<int>();
     return job;

@@ -24,6 +24,7 @@ struct JobIdentity {
   std::string planner;
   std::string planner_preset;  // always named, the default preset too
   bool fresh_fire = false;     // trained on a fresh realisation of the fire every episode
+  bool shield = true;          // flown through the planner's way-home shield (its default); false: --no-shield
 
   // One line naming the job, e.g. "forest8 16-8-4 seed 3 qlearning (tuned)".
   std::string key() const;

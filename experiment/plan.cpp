@@ -30,6 +30,7 @@ std::vector<JobSpec> plan_jobs(const ExperimentPlan& plan) {
           job.id.planner = p.planner;
           job.id.planner_preset = p.preset;
           job.id.fresh_fire = fresh;
+          job.id.shield = plan.shield;
           job.scenario = scenario;
           job.budget = plan.budgets.of(p.planner, p.preset);
           job.dynamics = plan.dynamics;

@@ -43,7 +43,8 @@ struct ExperimentPlan {
   std::optional<Dynamics> dynamics;
   bool on_one_fire = true;
   bool on_fresh_fires = false;
-  int unseen = 0;  // realisations each greedy policy is flown on after training
+  int unseen = 0;      // realisations each greedy policy is flown on after training
+  bool shield = true;  // false: every policy flies without its way-home shield
 
   // The configurations of a preset the plan runs.
   std::vector<Configuration> configurations(const Preset& preset) const;

@@ -15,12 +15,12 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::string_view, 31> kKnownKeys = {
-    "format",     "program",        "preset",  "configuration", "scenario_file", "scenario",         "seed",
-    "planner",    "planner_preset", "budget",  "coverage",      "safety",        "energy",           "steps",
-    "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",   "episodes_trained", "train_seconds",
-    "host",       "rank",           "summary", "lost",          "visited",       "dynamics",         "fresh_fire",
-    "start_risk", "unseen",         "ceiling"};
+constexpr std::array<std::string_view, 33> kKnownKeys = {
+    "format",     "program",        "preset",  "configuration", "scenario_file",   "scenario",         "seed",
+    "planner",    "planner_preset", "budget",  "coverage",      "safety",          "energy",           "steps",
+    "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",     "episodes_trained", "train_seconds",
+    "host",       "rank",           "summary", "lost",          "visited",         "dynamics",         "fresh_fire",
+    "start_risk", "unseen",         "ceiling", "shield",        "shield_overrides"};
 
 bool known_key(std::string_view key) {
   for (std::string_view k : kKnownKeys)
@@ -46,7 +46,8 @@ ordered_json unseen_json(const UnseenFlights& u) {
           {"safety", mean_std_json(u.safety)},
           {"energy", mean_std_json(u.energy)},
           {"returned", u.returned},
-          {"rescued", u.rescued}};
+          {"rescued", u.rescued},
+          {"shield_overrides", u.shield_overrides}};
 }
 
 UnseenFlights read_unseen(const JsonField& f) {
@@ -60,6 +61,8 @@ UnseenFlights read_unseen(const JsonField& f) {
   // Lines written before the ceiling have no per-flight counts.
   if (const auto rescued = f.optional_member("rescued"))
     for (std::size_t i = 0; i < rescued->array_size(); ++i) u.rescued.push_back(rescued->element(i).as_int());
+  // Lines written before the shield have no overrides.
+  if (const auto overrides = f.optional_member("shield_overrides")) u.shield_overrides = overrides->as_int();
   return u;
 }
 
@@ -93,8 +96,10 @@ std::string result_line(const ResultRecord& r) {
       start[std::string(risk_name(k))] = {{"pois", o.pois}, {"rescued", o.rescued}, {"lost", o.lost}};
     }
     j["start_risk"] = std::move(start);
+    j["shield_overrides"] = r.shield_overrides;
   }
   if (r.id.fresh_fire) j["fresh_fire"] = true;
+  if (!r.id.shield) j["shield"] = false;
   if (r.unseen) j["unseen"] = unseen_json(*r.unseen);
   if (r.ceiling) {
     j["ceiling"] = unseen_json(r.ceiling->flights);
@@ -157,6 +162,8 @@ ResultRecord record_from_json(const nlohmann::json& line, std::string_view sourc
                                            c.member("lost").as_int()};
     }
   if (const auto fresh = f.optional_member("fresh_fire")) r.id.fresh_fire = fresh->as_bool();
+  if (const auto shield = f.optional_member("shield")) r.id.shield = shield->as_bool();
+  if (const auto overrides = f.optional_member("shield_overrides")) r.shield_overrides = overrides->as_int();
   if (const auto unseen = f.optional_member("unseen")) r.unseen = read_unseen(*unseen);
   if (const auto ceiling = f.optional_member("ceiling"))
     r.ceiling = Ceiling{read_unseen(*ceiling), ceiling->member("exact").as_bool()};

@@ -29,6 +29,7 @@ struct StartRiskOutcome {
 // and std of their metrics, and the PoIs each rescued, in seed order (to pair two sets of flights).
 struct UnseenFlights : MetricsSpread {
   std::vector<int> rescued;
+  int shield_overrides = 0;  // steps where the way-home shield overrode the policy, over all the flights
 };
 
 // SPEC section 11: the clairvoyant ceiling on the unseen realisations, the oracle's flight planned
@@ -55,6 +56,7 @@ struct ResultRecord {
   // closed-loop on realisations it never saw (none for the ceiling itself), and the ceiling there.
   std::optional<Dynamics> dynamics;
   std::array<StartRiskOutcome, kRiskCount> start_risk{};
+  int shield_overrides = 0;  // steps of the greedy flight where the way-home shield overrode the policy
   std::optional<UnseenFlights> unseen;
   std::optional<Ceiling> ceiling;
 };
@@ -65,8 +67,9 @@ struct ResultRecord {
 // reward, reward_parts, rescue_step {HR, MR, LR}), episodes_trained, train_seconds, host, rank,
 // and the planner's summary members (exact). On a dynamic field also lost, visited {HR, MR, LR}
 // (the class at the visit), dynamics, start_risk {HR: {pois, rescued, lost}, ...}, fresh_fire (when
-// true), unseen {count, coverage, lost, safety, energy as {mean, std}, returned, rescued [per
-// flight]} (when flown) and ceiling {the same members, exact} (when computed).
+// true), shield (false, when flown without), shield_overrides, unseen {count, coverage, lost,
+// safety, energy as {mean, std}, returned, rescued [per flight], shield_overrides} (when flown) and ceiling {the same
+// members, exact} (when computed).
 std::string result_line(const ResultRecord& record);
 
 // Reads a line's object back; throws FileError naming `source` and the field.

@@ -34,6 +34,7 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   const auto field = std::make_shared<const Field>(job_scenario(job));
   PlannerValues values = job_values(registry, job.id.planner, job.id.planner_preset);
   if (job.id.fresh_fire) values.set("fresh_fire", ParameterValue(true));
+  if (!job.id.shield) values.set("shield", ParameterValue(false));
   const std::unique_ptr<Planner> planner = registry.make(field, std::move(values), job.id.seed);
 
   const auto start = std::chrono::steady_clock::now();
@@ -55,6 +56,7 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   if (field->dynamic()) {
     r.dynamics = field->scenario().dynamics;
     r.start_risk = start_risk(*field, episode.final_state);
+    r.shield_overrides = static_cast<int>(episode.shielded.size());
     if (job.unseen > 0) {
       if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
       r.ceiling = ceilings.of(job, *field, registry);

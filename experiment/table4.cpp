@@ -25,9 +25,10 @@ struct RowKey {
   int preset_rank;
   std::string planner_preset;
   bool fresh_fire;
+  bool unshielded;
   auto tie() const {
     return std::tie(group_rank, group, pois, fires, obstacles, planner_rank, planner, preset_rank, planner_preset,
-                    fresh_fire);
+                    fresh_fire, unshielded);
   }
   bool operator<(const RowKey& o) const { return tie() < o.tie(); }
 };
@@ -48,6 +49,7 @@ RowKey row_key(const ResultRecord& r, const PlannerRegistry& registry) {
   k.preset_rank = 1 << 20;
   k.planner_preset = r.id.planner_preset;
   k.fresh_fire = r.id.fresh_fire;
+  k.unshielded = !r.id.shield;
   for (std::size_t i = 0; i < planners.size(); ++i) {
     if (planners[i].name != r.id.planner) continue;
     k.planner_rank = static_cast<int>(i);
@@ -261,6 +263,7 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     row.planner = id.planner;
     row.planner_preset = id.planner_preset;
     row.fresh_fire = id.fresh_fire;
+    row.shield = id.shield;
     row.seeds = static_cast<int>(s.runs.size());
     std::vector<double> energy, safety, coverage;
     for (const ResultRecord* r : s.runs) {

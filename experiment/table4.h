@@ -62,6 +62,7 @@ struct Table4Row {
   std::string planner;
   std::string planner_preset;
   bool fresh_fire = false;  // trained on a fresh fire every episode
+  bool shield = true;       // flown through the way-home shield (--no-shield: false)
   int seeds = 0;
   MeanStd energy, safety, coverage;       // EC, SR, CR
   int returned = 0;                       // seeds whose UAV landed back on the base
@@ -69,8 +70,10 @@ struct Table4Row {
   std::optional<PaperRow> paper;          // the paper's Table IV, beside the qlearning rows
   std::optional<DynamicColumns> dynamic;  // the row's fields spread their fire
 
-  // The preset as the tables name it: "tuned", or "tuned, fresh fires".
-  std::string preset_label() const { return fresh_fire ? planner_preset + ", fresh fires" : planner_preset; }
+  // The preset as the tables name it: "tuned", "tuned, fresh fires", "tuned, no shield".
+  std::string preset_label() const {
+    return planner_preset + (fresh_fire ? ", fresh fires" : "") + (shield ? "" : ", no shield");
+  }
 
   // The row's field: "forest8" or the scenario file.
   const std::string& group() const { return preset.empty() ? scenario_file : preset; }

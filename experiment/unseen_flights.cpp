@@ -19,9 +19,15 @@ UnseenFlights unseen_flights(std::span<const Metrics> flights) {
 UnseenFlights fly_unseen(const Planner& planner, int count) {
   const Field& field = planner.field();
   std::vector<Metrics> flights;
-  for (int k = 1; k <= count; ++k)
-    flights.push_back(greedy_episode(planner, fire_realisation(field, unseen_fire_seed(field, k))).metrics);
-  return unseen_flights(flights);
+  int overrides = 0;
+  for (int k = 1; k <= count; ++k) {
+    const EpisodeRecord flight = greedy_episode(planner, fire_realisation(field, unseen_fire_seed(field, k)));
+    flights.push_back(flight.metrics);
+    overrides += static_cast<int>(flight.shielded.size());
+  }
+  UnseenFlights u = unseen_flights(flights);
+  u.shield_overrides = overrides;
+  return u;
 }
 
 }  // namespace farlab::experiment

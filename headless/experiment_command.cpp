@@ -164,6 +164,11 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
                               experiment::kDefaultUnseen),
                   IntegerRange<int>{0})
       ->group(fire);
+  sub->add_flag(
+         "--no-shield", [&o](std::int64_t) { o.shield = false; },
+         "with spreading fire: fly every policy without its way-home shield (the planners' shield "
+         "parameter), to measure what the shield is worth; results go in their own --out")
+      ->group(fire);
   sub->add_option("--report", f->report,
                   "only (re)write the report of the experiment in this folder from its results.jsonl (safe while "
                   "it runs)");
