@@ -7,6 +7,7 @@
 #include "headless/bench_forecast.h"
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
+#include "headless/bench_shield.h"
 #include "headless/command.h"
 #include "sim/episode.h"
 #include "sim/generation.h"
@@ -59,6 +60,7 @@ void register_benchmarks() {
   register_qlearning_and_oracle_benchmarks();
   register_ddqn_a2c_ga_benchmarks();
   register_forecast_benchmarks();
+  register_shield_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {
