@@ -107,6 +107,10 @@ std::optional<Action> EpisodePlayer::last_action() const {
   return record_.actions[step_ - 1];
 }
 
+bool EpisodePlayer::last_shielded() const {
+  return step_ > 0 && std::binary_search(record_.shielded.begin(), record_.shielded.end(), step_);
+}
+
 Metrics EpisodePlayer::metrics_so_far() const { return empty() ? Metrics{} : record_.metrics_after[step_]; }
 
 }  // namespace farlab::app

@@ -76,6 +76,8 @@ class EpisodePlayer {
   const StepResult* last_result() const;
   // The action of that step; none at step 0.
   std::optional<Action> last_action() const;
+  // Whether the planner's way-home shield chose that action over its policy's (SPEC section 11).
+  bool last_shielded() const;
   // The metrics of the first step() steps: the full replay's metrics at the end; default metrics when empty.
   Metrics metrics_so_far() const;
   // The whole episode as recorded; an empty record when nothing is loaded.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "app/window/lab.h"
@@ -34,6 +35,23 @@ const char* event_name(StepEvent event) {
     case StepEvent::Hover: return "hover (r_pow)";
   }
   return "";
+}
+
+const ImVec4 kShieldColor(0.95f, 0.65f, 0.15f, 1);
+
+// Under the scrub slider just drawn: a tick where the way-home shield overrode the policy, at
+// that step's place along the slider, so that a user finds them without scrubbing through.
+void draw_shielded_marks(std::span<const int> shielded, int steps) {
+  if (shielded.empty() || steps <= 0) return;
+  const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+  const float height = 0.25f * (max.y - min.y);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (int step : shielded) {
+    const float x = min.x + (max.x - min.x) * static_cast<float>(step) / static_cast<float>(steps);
+    dl->AddLine(ImVec2(x, max.y - height), ImVec2(x, max.y), ImGui::GetColorU32(kShieldColor), 2.0f);
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%zu steps where the way-home shield overrode the policy (marked)", shielded.size());
 }
 
 }  // namespace
@@ -153,6 +171,7 @@ void Lab::draw_player_panel() {
   int step = player_.step();
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderInt("##scrub", &step, 0, player_.steps(), "step %d")) drive_player().seek(step);
+  draw_shielded_marks(player_.record().shielded, player_.steps());
   float speed = static_cast<float>(player_.speed());
   ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
   if (ImGui::SliderFloat("speed", &speed, 0.25f, 240.0f, "%.2g steps/s", ImGuiSliderFlags_Logarithmic)) {
@@ -170,6 +189,8 @@ void Lab::draw_player_panel() {
     const std::optional<Action> a = player_.last_action();
     ImGui::Text("action %s   reward %+.4f", a ? kActionNames[static_cast<int>(*a)] : "-", r->reward);
     ImGui::TextDisabled("%s, energy %.3f", event_name(r->event), r->energy);
+    if (player_.last_shielded())
+      ImGui::TextColored(kShieldColor, "shield: the policy's action would have closed the way home");
   } else {
     ImGui::TextDisabled("at the start, on the base");
   }
