@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "planners/shield_params.h"
+
 namespace farlab {
 
 namespace {
@@ -36,7 +38,14 @@ std::unique_ptr<Planner> PlannerInfo::make(std::shared_ptr<const Field> field, c
   return make_planner(std::move(field), values, seed);
 }
 
-void PlannerRegistry::add(PlannerInfo info) { planners_.push_back(std::move(info)); }
+void PlannerRegistry::add(PlannerInfo info) {
+  const PlannerValues defaults(info.name, "", info.parameters);
+  for (const ParameterSpec& s : shield_parameter_specs())
+    if (!defaults.has(s.name))
+      throw std::invalid_argument(
+          fmt::format("{}: its parameters lack every planner's {} (ParameterSchema adds them)", info.name, s.name));
+  planners_.push_back(std::move(info));
+}
 
 const PlannerInfo* PlannerRegistry::find(std::string_view name) const {
   for (const PlannerInfo& p : planners_)

@@ -38,6 +38,7 @@ struct PlannerInfo {
 // self-registration, which a linker may silently drop from a static library.
 class PlannerRegistry {
  public:
+  // Throws std::invalid_argument for a kind whose parameters lack the shield's (shield_params.h).
   void add(PlannerInfo info);
   const PlannerInfo* find(std::string_view name) const;
   // The named planner kind; throws std::invalid_argument naming an unknown one and listing the known.

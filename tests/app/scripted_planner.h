@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "planners/registry.h"
+#include "planners/shield_params.h"
 #include "sim/field.h"
 
 namespace farlab::testing {
@@ -104,12 +105,12 @@ class ScriptedPlanner final : public Planner {
   bool refuses_load_;
 };
 
-// A registry entry of scripted planners: no parameters, one preset "only".
+// A registry entry of scripted planners: no parameters but every planner's (the shield's), one preset "only".
 inline PlannerInfo scripted_planner(std::string name, std::string description, std::shared_ptr<Gate> gate,
                                     int fail_after, bool refuses_load = false) {
   return {std::move(name),
           std::move(description),
-          std::make_shared<const ParameterSpecs>(),
+          std::make_shared<const ParameterSpecs>(shield_parameter_specs()),
           {{"only", {}}},
           [gate, fail_after, refuses_load](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
             return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after, refuses_load);
