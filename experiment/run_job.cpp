@@ -17,6 +17,7 @@ PlannerValues job_values(const PlannerRegistry& registry, std::string_view plann
 PlannerValues job_values(const PlannerRegistry& registry, const JobIdentity& job) {
   PlannerValues values = job_values(registry, job.planner, job.planner_preset);
   if (values.has("fresh_fire")) values.set("fresh_fire", ParameterValue(job.fresh_fire));
+  if (!job.shield) values.set("shield", ParameterValue(false));
   return values;
 }
 
@@ -59,6 +60,7 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   if (field->dynamic()) {
     r.dynamics = field->scenario().dynamics;
     r.start_risk = start_risk(*field, episode.final_state);
+    r.shield_overrides = static_cast<int>(episode.shielded.size());
     if (job.unseen > 0) {
       if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
       r.ceiling = ceilings.of(job, *field, registry);

@@ -8,6 +8,7 @@
 #include "headless/bench_mpc.h"
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
+#include "headless/bench_shield.h"
 #include "headless/command.h"
 #include "sim/episode.h"
 #include "sim/generation.h"
@@ -61,6 +62,7 @@ void register_benchmarks() {
   register_ddqn_a2c_ga_benchmarks();
   register_forecast_benchmarks();
   register_mpc_benchmarks();
+  register_shield_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {

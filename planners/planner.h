@@ -62,6 +62,8 @@ class Planner {
   // The values it was made with, and the preset they started from.
   const PlannerValues& values() const { return values_; }
   const std::string& preset() const { return values_.preset(); }
+  // The seed it was made with: its random generators' and its forecasts' (the shield's).
+  std::uint64_t seed() const { return seed_; }
 
   // Learns the field until the budget is spent or `stop` is requested; results so far are kept
   // and training may be resumed by calling again.
@@ -103,7 +105,9 @@ class Planner {
   std::vector<TrainingRecord> records_;
 };
 
-// The planner's greedy episode from the start, recorded; the battery bounds its length.
+// The planner's greedy episode from the start, recorded; the battery bounds its length. Every
+// greedy flight flies through the planner's way-home shield (planners/way_home_shield.h), and
+// the record names the steps where the shield overrode the policy.
 EpisodeRecord greedy_episode(const Planner& planner);
 // Its actions.
 std::vector<Action> greedy_actions(const Planner& planner);
