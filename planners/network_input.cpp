@@ -117,8 +117,7 @@ void NetworkInput::write(const Present& now, std::span<float> out) const {
     out[at++] = static_cast<float>(state.steps % field.tick_every()) / static_cast<float>(field.tick_every());
   }
   if (parts_.distances) at = write_distances(now, out, at);
-  if (parts_.action_features)
-    write_action_features(now, out.subspan(static_cast<std::size_t>(at), kActionFeatures));
+  if (parts_.action_features) write_action_features(now, out.subspan(static_cast<std::size_t>(at), kActionFeatures));
 }
 
 int NetworkInput::write_distances(const Present& now, std::span<float> out, int at) const {

@@ -26,8 +26,10 @@ std::vector<typename ParameterSchema<Params>::Binding> network_input_parameters(
        "with mask_actions: once no PoI is waiting (visited or lost), only the moves a step closer to "
        "the base and L on it",
        &P::home_when_done},
-      {"fresh_fire", "dynamic field: train each episode on another realisation of the fire, drawn from the planner's seed "
-       "(SPEC section 11); false: the field's own", &P::fresh_fire},
+      {"fresh_fire",
+       "dynamic field: train each episode on another realisation of the fire, drawn from the planner's seed "
+       "(SPEC section 11); false: the field's own",
+       &P::fresh_fire},
       {"shaping", "weight of the potential-based shaping (visits and distance to the next PoI); 0: none", &P::shaping,
        0, 1000},
   };

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "planners/shaping_potential.h"
-#include "sim/fire_realisation.h"
 
 namespace farlab {
 
@@ -20,7 +19,7 @@ constexpr double kNoReturn = -std::numeric_limits<double>::infinity();
 NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed)
     : Planner(std::move(field), std::move(values), seed),
       keep_best_{std::get<bool>(values_.value("keep_best")), std::get<int>(values_.value("eval_interval"))},
-      fresh_fire_(std::get<bool>(values_.value("fresh_fire"))),
+      training_fires_(field_, seed, std::get<bool>(values_.value("fresh_fire"))),
       shaping_(std::get<double>(values_.value("shaping"))),
       rng_(seed),
       mask_(*field_, std::get<bool>(values_.value("mask_actions")), std::get<bool>(values_.value("home_when_done"))),
@@ -29,12 +28,6 @@ NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues
                        .action_features = std::get<bool>(values_.value("action_features"))}),
       best_return_(kNoReturn),
       one_obs_(1, input_.size()) {}
-
-std::shared_ptr<const Field> NetworkPlanner::episode_world(int episode) const {
-  if (!fresh_fire_ || !field_->dynamic()) return field_;
-  return std::make_shared<const Field>(
-      fire_realisation(*field_, training_fire_seed(seed_, static_cast<std::uint64_t>(episode))));
-}
 
 void NetworkPlanner::write_input(const Present& now, nn::Matrix& m, int row) const {
   input_.write(now, std::span<float>(m.data() + row * m.cols(), static_cast<std::size_t>(m.cols())));

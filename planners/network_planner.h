@@ -4,6 +4,7 @@
 #include "planners/network_input.h"
 #include "planners/nn/mlp.h"
 #include "planners/planner.h"
+#include "planners/training_fires.h"
 #include "sim/random.h"
 
 namespace farlab {
@@ -26,9 +27,6 @@ class NetworkPlanner : public Planner {
  protected:
   NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed);
 
-  // The field a training episode (from 1) flies: with fresh_fire on a dynamic field another
-  // realisation of its fire, fire_realisation(field, training_fire_seed(seed, episode)); else the field.
-  std::shared_ptr<const Field> episode_world(int episode) const;
   // Writes the network input of the present into row `row` of `m`.
   void write_input(const Present& now, nn::Matrix& m, int row) const;
   // The shaping potential (planners/shaping_potential.h) of the present at the preset's weight; 0 without shaping.
@@ -60,7 +58,7 @@ class NetworkPlanner : public Planner {
     int eval_interval;
   };
   const KeepBest keep_best_;
-  const bool fresh_fire_;
+  TrainingFires training_fires_;  // what each training episode flies
   const double shaping_;
   Rng rng_;
   ActionMask mask_;

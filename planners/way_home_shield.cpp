@@ -43,8 +43,9 @@ ShieldedAction shield_action(const Present& present, Action policy, const Shield
 WayHomeShield::WayHomeShield(const Planner& planner, const Field& world)
     : params_(shield_params(planner.values())),
       seed_(planner.seed()),
-            // The clairvoyant oracle's flight on its own realisation is that fire's exact way home.
-      active_(params_.shield && world.dynamic() && !(planner.clairvoyant() && world.scenario() == planner.field().scenario())) {}
+      // The clairvoyant oracle's flight on its own realisation is that fire's exact way home.
+      active_(params_.shield && world.dynamic() &&
+              !(planner.clairvoyant() && world.scenario() == planner.field().scenario())) {}
 
 ShieldedAction WayHomeShield::filter(const Present& present, Action policy) const {
   if (!active_) return {policy, false};

@@ -116,7 +116,13 @@ void Lab::draw_training_panel() {
     command_button("train", button, "Train (T)");
     ImGui::SameLine();
     command_button("oracle", button);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The best route any planner could fly (exact up to 20 PoIs)");
+    if (ImGui::IsItemHovered()) {
+      // On a spreading fire the oracle knows the realisation no crew knows (SPEC section 11).
+      ImGui::SetTooltip("%s", document_.scenario().dynamics
+                                  ? "The clairvoyant ceiling: the best flight for this realisation of the fire,\n"
+                                    "planned knowing how it will burn (no planner without foresight can)"
+                                  : "The best route any planner could fly (exact up to 20 PoIs)");
+    }
     ImGui::SameLine();
     command_button("compare_all", button);
     if (ImGui::IsItemHovered()) {
@@ -247,7 +253,9 @@ void Lab::draw_compare_panel() {
       const RunResult& r = runs[i];
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      const std::string label = fmt::format("{} ({})##run{}", r.planner, r.preset, i);
+      const bool ceiling = document_.scenario().dynamics && r.planner == "oracle" && r.preset == "best";
+      const std::string label = ceiling ? fmt::format("clairvoyant ceiling ({} {})##run{}", r.planner, r.preset, i)
+                                        : fmt::format("{} ({})##run{}", r.planner, r.preset, i);
       if (ImGui::Selectable(label.c_str(), player_.source() == fmt::format("{} ({})", r.planner, r.preset),
                             ImGuiSelectableFlags_SpanAllColumns)) {
         show_run(i);

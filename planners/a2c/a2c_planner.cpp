@@ -106,13 +106,13 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
 
   const int envs = params_.environments, n = params_.n_steps;
   const int horizon = episodes_done_ + (budget.episodes > 0 ? budget.episodes : params_.episodes);
-  // Episodes are numbered from 1 as they start: fresh_fire gives each its own realisation.
+  // Episodes are numbered as they start: fresh_fire gives each its own realisation.
   int started = episodes_done_;
   std::vector<std::shared_ptr<const Field>> worlds(envs);
   std::vector<EpisodeState> states(envs);
   std::vector<double> potentials(envs);
   const auto begin_episode = [&](int e) {
-    worlds[e] = episode_world(++started);
+    worlds[e] = training_fires_.of_episode(static_cast<std::uint64_t>(started++));
     states[e] = start_episode(*worlds[e]);
     potentials[e] = potential(Present(*worlds[e], states[e]));
   };

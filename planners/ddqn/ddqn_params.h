@@ -35,7 +35,7 @@ struct DdqnParams {
   bool distance_features = false;   // add flight distances to the waiting PoIs and home to the input
   bool observation_planes = false;  // the seven planes of SPEC section 4 in the input (false: the battery only)
   bool action_features = true;  // add per action its PoI class, steps closer to the next PoI and home, battery to spare
-  bool fresh_fire = true;      // dynamic field: each training episode on another realisation of the fire
+  bool fresh_fire = true;       // dynamic field: each training episode on another realisation of the fire
   double shaping = 0;           // weight of the potential-based shaping (planners/shaping_potential.h)
 };
 

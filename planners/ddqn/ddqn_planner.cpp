@@ -52,7 +52,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     double loss_sum = 0;
     int updates = 0;
     bool cut = false;
-    const std::shared_ptr<const Field> world = episode_world(e + 1);
+    const std::shared_ptr<const Field> world = training_fires_.of_episode(static_cast<std::uint64_t>(e));
     EpisodeState s = start_episode(*world);
     double phi = potential(Present(*world, s));
     while (!s.done()) {

@@ -16,7 +16,8 @@ const ParameterSchema<GaParams>& ga_parameters() {
       {"mask_actions", "decoding skips genes naming a move off the field, into fire or obstacles, L off base",
        &P::mask_actions},
       {"threads", "fitness evaluation threads; 0: every core", &P::threads, 0, 1024},
-      {"fresh_fire", "on a dynamic field each generation is evaluated on another realisation of the fire, drawn from the "
+      {"fresh_fire",
+       "on a dynamic field each generation is evaluated on another realisation of the fire, drawn from the "
        "planner's seed (SPEC section 11); false: the field's own",
        &P::fresh_fire},
   };

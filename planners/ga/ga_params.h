@@ -19,7 +19,7 @@ struct GaParams {
   int patience = 200;           // stop after this many generations without a better best fitness
   bool mask_actions = true;     // decoding skips genes that cannot help there (see GenomeDecoder)
   int threads = 0;              // fitness evaluation threads; 0: every core (results do not depend on it)
-  bool fresh_fire = true;      // on a dynamic field each generation is evaluated on another realisation of the fire
+  bool fresh_fire = true;       // on a dynamic field each generation is evaluated on another realisation of the fire
 };
 
 // The GA parameters by name, with their ranges and docs.

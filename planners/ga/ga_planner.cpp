@@ -9,7 +9,6 @@
 
 #include "planners/episode_record.h"
 #include "planners/ga/parallel_for.h"
-#include "sim/fire_realisation.h"
 
 namespace farlab {
 
@@ -43,6 +42,7 @@ GaPlanner::GaPlanner(std::shared_ptr<const Field> field, const PlannerValues& va
       rng_(seed),
       home_(*field_),
       mask_(*field_, params_.mask_actions),
+      training_fires_(field_, seed, params_.fresh_fire),
       best_fitness_(kNoFitness),
       best_flight_(genome_flight(decoder(), best_)) {}  // the home policy alone until trained
 
@@ -76,11 +76,6 @@ void GaPlanner::adopt_best(int i) {
   best_flight_ = genome_flight(decoder(), best_);
 }
 
-const Field& GaPlanner::generation_fire(int generation, std::optional<Field>& fresh) const {
-  if (!params_.fresh_fire || !field().dynamic()) return field();
-  return fresh.emplace(fire_realisation(field(), training_fire_seed(seed_, static_cast<std::uint64_t>(generation))));
-}
-
 void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -94,10 +89,11 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
   const auto gene_count = static_cast<std::size_t>(pop) * length;
   ParallelFor workers(params_.threads);
   const bool fresh_fire = params_.fresh_fire && field().dynamic();
-  std::optional<Field> fresh;
+  std::shared_ptr<const Field> fire;
   GenomeDecoder dec = decoder();
   const auto evaluate = [&](const std::vector<Gene>& pool, std::vector<double>& out) {
-    dec.field = &generation_fire(generations_done_, fresh);
+    fire = training_fires_.of_episode(static_cast<std::uint64_t>(generations_done_));
+    dec.field = fire.get();
     out.resize(static_cast<std::size_t>(pop));
     workers.run(pop, [&](int i) { out[static_cast<std::size_t>(i)] = genome_fitness(dec, genome(pool, i)); });
   };
@@ -179,8 +175,8 @@ Action GaPlanner::act(const Present& present) const {
     const Action a = best_flight_.actions[at];
     // On another realisation of the fire the evolved flight still fits where the UAV stands
     // where the flight put it, with the same PoIs visited, and the fire of now lets it go on.
-    if (planned == state ||
-        (planned.cell == state.cell && planned.visited == state.visited && ((mask_.bits(present) >> static_cast<int>(a)) & 1u)))
+    if (planned == state || (planned.cell == state.cell && planned.visited == state.visited &&
+                             ((mask_.bits(present) >> static_cast<int>(a)) & 1u)))
       return a;
   }
   return home_.act(present);

@@ -7,6 +7,7 @@
 #include "planners/ga/genome_flight.h"
 #include "planners/ga/home_policy.h"
 #include "planners/planner.h"
+#include "planners/training_fires.h"
 
 namespace farlab {
 
@@ -38,8 +39,6 @@ class GaPlanner final : public Planner {
 
  private:
   GenomeDecoder decoder() const { return {&field(), &mask_, &home_}; }
-  // The fire generation `generation` is evaluated on: the field's, or with fresh_fire its own realisation.
-  const Field& generation_fire(int generation, std::optional<Field>& fresh) const;
   std::span<const Gene> genome(const std::vector<Gene>& pool, int i) const;
   int tournament();
   void adopt_best(int i);
@@ -48,6 +47,7 @@ class GaPlanner final : public Planner {
   Rng rng_;
   HomePolicy home_;
   ActionMask mask_;
+  TrainingFires training_fires_;  // generation g is evaluated on training episode g's fire
   std::vector<Gene> population_;  // population x genome_length genes, genome after genome
   std::vector<double> fitness_;
   std::vector<Gene> best_;  // the fittest genome so far

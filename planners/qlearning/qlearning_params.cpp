@@ -24,8 +24,10 @@ const ParameterSchema<QLearningParams>& qlearning_parameters() {
       {"fire_tick", "on a dynamic field the state holds the fire tick (SPEC section 7)", &P::fire_tick},
       {"time_bucket", "where the state holds no fire tick, k > 0: it holds steps / k, a bucket of the battery spent",
        &P::time_bucket, 0, 1000000},
-      {"fresh_fire", "on a dynamic field each training episode flies another realisation of the fire, drawn from the planner's seed "
-       "(SPEC section 11: never the one it is judged on); false: the field's own", &P::fresh_fire},
+      {"fresh_fire",
+       "on a dynamic field each training episode flies another realisation of the fire, drawn from the planner's seed "
+       "(SPEC section 11: never the one it is judged on); false: the field's own",
+       &P::fresh_fire},
       {"fire_pool",
        "with fresh_fire: 0, a new realisation every episode; k, episode e flies the (e mod k)-th, compiled once",
        &P::fire_pool, 0, 1000000},

@@ -22,7 +22,7 @@ struct QLearningParams {
   bool replay_best = false;  // after each episode, also replay the best episode so far backwards
   bool fire_tick = true;     // on a dynamic field the state holds the fire tick
   int time_bucket = 0;       // elsewhere, k > 0: the state holds steps / k, a bucket of the battery spent
-  bool fresh_fire = true;   // on a dynamic field each episode flies another realisation of the fire
+  bool fresh_fire = true;    // on a dynamic field each episode flies another realisation of the fire
   int fire_pool = 1000;      // with fresh_fire: 0, a new realisation every episode; k, episode e flies the (e mod k)-th
   bool polish = false;       // on a static field, after training: improve the best flight's PoI order by local search
   int polish_flights = 20000;  // with polish: the most candidate flights it flies

@@ -9,7 +9,6 @@
 #include "planners/flight_letters.h"
 #include "planners/qlearning/route_polish.h"
 #include "planners/qlearning/table_memory.h"
-#include "sim/fire_realisation.h"
 
 namespace farlab {
 
@@ -20,6 +19,7 @@ QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, const Pla
       mask_(*field_, params_.mask_useless),
       time_in_state_(field_->dynamic() && params_.fire_tick),
       fire_mask_(field_->dynamic() && params_.mask_useless),
+      training_fires_(field_, seed, params_.fresh_fire, params_.fire_pool),
       rng_(seed),
       epsilon_(params_.epsilon_start) {
   avoid_none_.assign(this->field().poi_count(), false);
@@ -50,8 +50,7 @@ QRow QLearningPlanner::initial_row(const QState& s, const Present& now) const {
       const bool landing = s.cell == f.base_index();
       if (landing) visits = k;
       steps = landing && left == 0 ? 0 : to_go(s.cell, gone) + 1;
-    } else if (const int to = f.target(s.cell, a);
-               to < 0 || f.blocked(to) || (time_in_state_ && now.burning(to))) {
+    } else if (const int to = f.target(s.cell, a); to < 0 || f.blocked(to) || (time_in_state_ && now.burning(to))) {
       steps = to_go(s.cell, gone) + 1;
     } else {
       PoiSet after = gone;
@@ -71,18 +70,6 @@ void QLearningPlanner::update(int row, Action a, double reward, int next_row, st
   q += params_.learning_rate * (reward + future - q);
 }
 
-const Field& QLearningPlanner::episode_fire(std::optional<Field>& fresh) {
-  if (!params_.fresh_fire || !field().dynamic()) return field();
-  const std::uint64_t episode = records_.size();
-  if (params_.fire_pool == 0) return fresh.emplace(fire_realisation(field(), training_fire_seed(seed_, episode)));
-  // Compiling a realisation costs several episodes' worth of flight (its fire timeline): a pool
-  // of them, each compiled once, keeps the cost per episode that of the flight.
-  const auto k = static_cast<std::size_t>(episode % static_cast<std::uint64_t>(params_.fire_pool));
-  if (fire_pool_.size() <= k) fire_pool_.resize(k + 1);
-  if (!fire_pool_[k]) fire_pool_[k].emplace(fire_realisation(field(), training_fire_seed(seed_, k)));
-  return *fire_pool_[k];
-}
-
 void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   const Field& home = field();
   const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
@@ -95,10 +82,10 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
   // must fault in afresh (a tenth of the loop's time on forest8); capped, since the window trains
   // with an endless budget and would otherwise ask for a hundred megabytes at every start.
   records_.reserve(records_.size() + static_cast<std::size_t>(std::min(episodes, 1 << 17)));
-  std::optional<Field> fresh;
   for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
     if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
-    const Field& f = episode_fire(fresh);
+    const std::shared_ptr<const Field> fire = training_fires_.of_episode(records_.size());
+    const Field& f = *fire;
     EpisodeState s = start_episode(f);
     const Present now(f, s);
     const auto initial = [this, &now](const QState& q) { return initial_row(q, now); };

@@ -9,6 +9,7 @@
 #include "planners/planner.h"
 #include "planners/qlearning/q_table.h"
 #include "planners/qlearning/qlearning_params.h"
+#include "planners/training_fires.h"
 #include "sim/random.h"
 
 namespace farlab {
@@ -68,8 +69,6 @@ class QLearningPlanner final : public Planner {
   // Q of the present's actions when first met (see QLearningParams::optimism and guide); `state`
   // is the present's key.
   QRow initial_row(const QState& state, const Present& now) const;
-  // The fire one training episode flies: the field's, or with fresh_fire a realisation of its own.
-  const Field& episode_fire(std::optional<Field>& fresh);
 
   QLearningParams params_;
   QTable table_;
@@ -77,6 +76,7 @@ class QLearningPlanner final : public Planner {
   ActionMask mask_;     // with mask_useless
   bool time_in_state_;  // the fire tick
   bool fire_mask_;      // the mask also keeps out of the fire of the moment
+  TrainingFires training_fires_;
   Rng rng_;
   double epsilon_;
   // Eq. 15 applied from the last transition to the first.
@@ -93,9 +93,8 @@ class QLearningPlanner final : public Planner {
   double best_return_ = -std::numeric_limits<double>::infinity();
   long updates_ = 0;
   std::vector<bool> avoid_none_;
-  std::vector<std::optional<Field>> fire_pool_;  // with fire_pool: the realisations compiled so far
-  std::vector<Action> flight_;                   // with polish
-  std::vector<EpisodeState> flight_states_;      // before each of its actions
+  std::vector<Action> flight_;               // with polish
+  std::vector<EpisodeState> flight_states_;  // before each of its actions
   long episodes_loaded_ = 0;
 };
 

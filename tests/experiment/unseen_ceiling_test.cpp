@@ -36,8 +36,8 @@ class UnseenCeiling : public ::testing::Test {
 
   // The job's planner as run_job makes and trains it, made again by hand.
   std::unique_ptr<Planner> trained(const JobSpec& j) const {
-    auto planner = registry_.make(std::make_shared<const Field>(job_scenario(j)),
-                                  job_values(registry_, j.id), j.id.seed);
+    auto planner =
+        registry_.make(std::make_shared<const Field>(job_scenario(j)), job_values(registry_, j.id), j.id.seed);
     planner->train(j.budget, {}, {});
     return planner;
   }

@@ -38,9 +38,7 @@ TEST(QLearningDynamic, StatesHoldTheFireTickAndRoundTrip) {
   for (int r = 0; r < q.table().size(); ++r) late += q.table().state(r).tick > 0;
   EXPECT_GT(late, q.table().size() / 2);
   testing::expect_deterministic_and_round_trip(
-      [&](std::uint64_t seed) {
-        return std::make_unique<QLearningPlanner>(field, on_own_fire("qlearning"), seed);
-      },
+      [&](std::uint64_t seed) { return std::make_unique<QLearningPlanner>(field, on_own_fire("qlearning"), seed); },
       300);
   QLearningPlanner timeless(field, with(on_own_fire("qlearning"), {{"fire_tick", "false"}}), 1);
   timeless.train({300, 0}, {}, {});

@@ -133,7 +133,8 @@ TEST(ActionMask, WhenNoPoiIsWaitingOnlyTheWayHomeIsLeft) {
   const ActionMask home(f, true, true), usual(f, true);
   EpisodeState s = start_episode(f);
   s.cell = f.index({3, 1});
-  EXPECT_EQ(home.bits(Present(f, s)), usual.bits(Present(f, s)));  // the PoI waits (it is under the UAV, not yet visited)
+  EXPECT_EQ(home.bits(Present(f, s)),
+            usual.bits(Present(f, s)));  // the PoI waits (it is under the UAV, not yet visited)
   s.visited.insert(0);
   s.visited_count = 1;
   EXPECT_EQ(home.bits(Present(f, s)), 0b00100);  // S: the way round the obstacle (N leads to a dead end)

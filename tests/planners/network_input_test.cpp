@@ -168,7 +168,7 @@ TEST(ActionMask, OnSpreadingFireLeavesOutMovesIntoTheFireOfTheMoment) {
   EpisodeState s = start_episode(f);
   s.cell = f.index({1, 1});
   EXPECT_EQ(mask.bits(Present(f, s)), mask.bits(s.cell));  // tick 0: only the source burns, not next to (1, 1)
-  s.tick = 1;                                     // (2, 1), (3, 1) and (2, 2) burn: E is shut
+  s.tick = 1;                                              // (2, 1), (3, 1) and (2, 2) burn: E is shut
   const auto bit = [](Action a) { return static_cast<std::uint8_t>(1u << static_cast<int>(a)); };
   EXPECT_EQ(mask.bits(Present(f, s)), bit(Action::North) | bit(Action::South) | bit(Action::West));
   EXPECT_EQ(none.bits(Present(f, s)), none.bits(s.cell));  // no masking: everything stays allowed
