@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
+#include "render/png_chunks.h"
 #include "render/png_file.h"
 #include "sim/atomic_write.h"
 #include "sim/file_error.h"
@@ -18,6 +20,8 @@
 namespace farlab::render {
 
 FieldMap decode_map_png(std::string_view bytes, std::string_view source) {
+  if (const std::optional<PngSize> declared = declared_png_size(bytes, source))
+    check_map_image_size(declared->width, declared->height, source);
   int width = 0, height = 0, channels = 0;
   const std::unique_ptr<stbi_uc, void (*)(void*)> pixels(
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &width,

@@ -24,12 +24,16 @@ std::optional<MapCell> map_cell_of_colour(std::uint32_t rgb) {
   return std::nullopt;
 }
 
-FieldMap map_of_pixels(int width, int height, std::span<const std::uint8_t> rgba, std::string_view source) {
-  const std::string file(source);
+void check_map_image_size(long width, long height, std::string_view source) {
   if (width > kMaxFieldSide || height > kMaxFieldSide)
-    throw FileError(file, "",
+    throw FileError(std::string(source), "",
                     fmt::format("the image is {} x {} pixels, a map has at most {} x {} (one pixel a cell)", width,
                                 height, kMaxFieldSide, kMaxFieldSide));
+}
+
+FieldMap map_of_pixels(int width, int height, std::span<const std::uint8_t> rgba, std::string_view source) {
+  const std::string file(source);
+  check_map_image_size(width, height, source);
   FieldMap map{width, height, {}};
   map.cells.reserve(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y)

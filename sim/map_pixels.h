@@ -19,6 +19,8 @@ std::optional<MapCell> map_cell_of_colour(std::uint32_t rgb);
 // `source`) naming the pixel row and column of an unknown colour or a pixel that is not opaque,
 // or an image over 64 x 64.
 FieldMap map_of_pixels(int width, int height, std::span<const std::uint8_t> rgba, std::string_view source);
+// Throws FileError naming `source` when an image of width x height pixels is too large to be a map.
+void check_map_image_size(long width, long height, std::string_view source);
 
 // The map as opaque RGBA pixels, one per cell.
 std::vector<std::uint8_t> map_pixels(const FieldMap& map);

@@ -36,6 +36,30 @@ TEST_F(MapFile, CorruptedImageDataIsOneLineNamingTheFile) {
   }
 }
 
+TEST_F(MapFile, AChunkDeclaredPastTheEndIsRefusedBeforeStbAllocatesForIt) {
+  // A fuzz finding: a second IDAT chunk declaring a gigabyte made stb reallocate 2 GiB.
+  const std::string bytes = read_file_bytes(FARLAB_FUZZ_REGRESSIONS "/map_png/chunk-past-the-end.png");
+  try {
+    decode_map_png(bytes, "river.png");
+    FAIL() << "a PNG whose chunk runs past its end decoded";
+  } catch (const FileError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "river.png: not a PNG image (the chunk at byte 154 declares 1073741933 bytes, past the end of the file)");
+  }
+}
+
+TEST_F(MapFile, AHeaderTooLargeForAMapIsRefusedBeforeDecoding) {
+  // The header of a 20000 x 20000 image and nothing else: stb would allocate for its pixels.
+  std::string bytes("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x4e\x20\0\0\x4e\x20\x08\x02\0\0\0\0\0\0\0", 33);
+  try {
+    decode_map_png(bytes, "huge.png");
+    FAIL() << "a 20000 x 20000 header decoded";
+  } catch (const FileError& e) {
+    EXPECT_STREQ(e.what(), "huge.png: the image is 20000 x 20000 pixels, a map has at most 64 x 64 (one pixel a cell)");
+  }
+}
+
 TEST_F(MapFile, PngImportThenExportGivesTheSameImage) {
   const Scenario river = map_scenario(parse_map_text(kRiver, "river.txt"), MapFormat::Text, "river.txt", "river");
   write_map_file(path("river.png"), river);
