@@ -98,6 +98,9 @@ class Planner {
   // Throws std::invalid_argument unless `saved` holds this planner's name and values (save()'s
   // "planner" and "parameters").
   void check_saved(const nlohmann::json& saved) const;
+  // For planners that train on nothing (they plan): `flown` as the one training record of a
+  // train() that began `seconds` ago, reported to `progress`.
+  void record_flight(const EpisodeRecord& flown, double seconds, const ProgressCallback& progress);
 
   std::shared_ptr<const Field> field_;
   PlannerValues values_;

@@ -16,17 +16,7 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const Field> field, const PlannerValues& 
 void MpcPlanner::train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) {
   const auto start = std::chrono::steady_clock::now();
   const EpisodeRecord flown = greedy_episode(*this);
-  TrainingRecord r;
-  r.episode = static_cast<int>(records_.size()) + 1;
-  r.steps = flown.metrics.steps;
-  r.collisions = flown.metrics.collisions;
-  r.reward = flown.metrics.reward;
-  r.reward_parts = flown.metrics.reward_parts;
-  r.visited = flown.final_state.visited_count;
-  records_.push_back(r);
-  if (progress)
-    progress({r.episode, r.episode, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-              &records_.back()});
+  record_flight(flown, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), progress);
 }
 
 Forecast MpcPlanner::forecast(const Present& present) const {

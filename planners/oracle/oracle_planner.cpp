@@ -23,17 +23,7 @@ void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progres
     plan_static();
 
   const EpisodeRecord flown = replay(field(), actions_);
-  TrainingRecord r;
-  r.episode = static_cast<int>(records_.size()) + 1;
-  r.steps = flown.metrics.steps;
-  r.collisions = flown.metrics.collisions;
-  r.reward = flown.metrics.reward;
-  r.reward_parts = flown.metrics.reward_parts;
-  r.visited = flown.final_state.visited_count;
-  records_.push_back(r);
-  if (progress)
-    progress({r.episode, r.episode, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-              &records_.back()});
+  record_flight(flown, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), progress);
 }
 
 void OraclePlanner::plan_static() {
