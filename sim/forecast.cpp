@@ -62,7 +62,7 @@ Forecast forecast_fire(const Present& present, const ForecastRequest& request) {
   for (std::size_t j = 0; j < members; ++j) {
     fire = start;  // into the buffers of the member before: no allocation per member or tick
     const std::uint64_t seed = mix(request.seed ^ j);
-    int* lost = &f.member_lost_[j * pois];
+    int* lost = f.member_lost_.data() + j * pois;  // no element to take the address of without PoIs
     if (field.flee()) state = now;
     // Once the front is empty nothing can ignite, and no PoI can be lost.
     for (int k = f.from_tick_ + 1; k <= horizon && !fire.front.empty(); ++k) {
