@@ -1,6 +1,5 @@
 #pragma once
 
-#include <optional>
 
 #include "planners/action_mask.h"
 #include "planners/ga/ga_params.h"
