@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "planners/oracle/class_gate.h"
+
 namespace farlab {
 
 namespace {
@@ -16,22 +18,8 @@ Route exact_route(const RouteProblem& problem, bool priority_first) {
   const int n = static_cast<int>(problem.candidates.size());
   const std::uint32_t full = (std::uint32_t{1} << n) - 1;
   const auto& d = problem.distance;  // node k + 1 is bit k
-  // The PoIs of each class, for the priority rule: bit k may join only once every
-  // candidate of a higher class is in.
-  std::uint32_t needed_before[3] = {0, 0, 0};
-  if (priority_first) {
-    std::uint32_t high = 0, moderate = 0;
-    for (int k = 0; k < n; ++k) {
-      if (problem.risk(k + 1) == Risk::High) high |= 1u << k;
-      if (problem.risk(k + 1) == Risk::Moderate) moderate |= 1u << k;
-    }
-    needed_before[1] = high;
-    needed_before[2] = high | moderate;
-  }
-  const auto allowed = [&](std::uint32_t mask, int k) {
-    const std::uint32_t need = needed_before[static_cast<int>(problem.risk(k + 1))];
-    return (mask & need) == need;
-  };
+  const ClassGate gate(problem, priority_first);
+  const auto allowed = [&](std::uint32_t mask, int k) { return gate.allows(mask, k); };
 
   // best[mask * n + last]: fewest steps from the base visiting exactly `mask`, ending at `last`.
   std::vector<std::uint16_t> best(static_cast<std::size_t>(full + 1) * n, kUnreached);

@@ -8,6 +8,10 @@ const ParameterSchema<OracleParams>& oracle_parameters() {
   using P = OracleParams;
   static const ParameterSchema<OracleParams> schema{
       {"priority_first", "every HR before any MR before any LR", &P::priority_first},
+      {"best_return",
+       "the landing flight of the largest return (Eqs. 10-14) instead of the most PoIs, then the fewest steps "
+       "(static fields; on a spreading fire the timed routes are planned as without)",
+       &P::best_return},
       {"exact_limit", "exact search up to this many PoIs (at most 16 on a dynamic field), heuristic beyond",
        &P::exact_limit, 0, kMaxExactPois},
       {"restarts", "perturbations the heuristic tries beyond exact_limit (static fields)", &P::restarts, 0, 1000000},
@@ -21,6 +25,7 @@ std::vector<PlannerPreset> oracle_presets() {
   // On a static field priority and replan plan once, as there is no tick: priority is the
   // static risk-first route and replan the best route.
   return {{"best", {}},
+          {"return", {{"best_return", true}}},
           {"priority", {{"priority_first", true}, {"forecast", false}, {"replan", true}}},
           {"replan", {{"forecast", false}, {"replan", true}}}};
 }

@@ -9,6 +9,9 @@ namespace farlab {
 // The oracle's knobs.
 struct OracleParams {
   bool priority_first = false;  // every HR before any MR before any LR, as the reward intends
+  // The largest return (Eqs. 10-14, SPEC section 12) instead of the most PoIs, then the fewest
+  // steps; on a spreading fire it plans the timed routes as without (docs/planners.md).
+  bool best_return = false;
   int exact_limit = 20;         // exact search up to this many PoIs, heuristic beyond
   int restarts = 300;           // perturbations the heuristic tries
   // On a dynamic field (SPEC section 7): plan with the fire's realisation (the ceiling), or
@@ -21,7 +24,8 @@ struct OracleParams {
 
 // The oracle's parameters by name, with their ranges and docs.
 const ParameterSchema<OracleParams>& oracle_parameters();
-// best (the default), priority (risk first, on the fire of the moment) and replan (no forecast).
+// best (the default), return (the largest return), priority (risk first, on the fire of the
+// moment) and replan (no forecast).
 std::vector<PlannerPreset> oracle_presets();
 
 }  // namespace farlab

@@ -5,7 +5,10 @@
 #include <stdexcept>
 
 #include "planners/flight_letters.h"
+#include "planners/oracle/around_waiting.h"
+#include "planners/oracle/exact_return_route.h"
 #include "planners/oracle/exact_route.h"
+#include "planners/oracle/heuristic_return_route.h"
 #include "planners/oracle/heuristic_route.h"
 #include "planners/oracle/timed_route.h"
 #include "sim/trajectory.h"
@@ -29,13 +32,34 @@ void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progres
 void OraclePlanner::plan_static() {
   const RouteProblem problem(field());
   const bool exact = static_cast<int>(problem.candidates.size()) <= params_.exact_limit;
+  // On a dynamic field this is the plan on the fire of the start, flown as it is: no ceiling.
+  const bool ceiling = exact && !field().dynamic();
+  const bool prio = params_.priority_first;
   Rng rng(seed_);
-  const Route route = exact ? exact_route(problem, params_.priority_first)
-                            : heuristic_route(problem, params_.priority_first, params_.restarts, rng);
+  if (!params_.best_return) {
+    const Route route = exact ? exact_route(problem, prio) : heuristic_route(problem, prio, params_.restarts, rng);
+    adopt(poi_order(problem, route), ceiling);
+    return;
+  }
+  Route route;
+  bool proven = ceiling;
+  if (exact) {
+    const LegLengths legs(problem);
+    route = exact_return_route(problem, legs, prio);
+    proven = proven && !legs.approximate();
+  } else {
+    route = heuristic_return_route(problem, prio, params_.restarts, rng);
+  }
+  const std::vector<int> order = poi_order(problem, route);
+  adopt_flight(route_actions_around_waiting(field(), order), proven);
+  // Proven best only if it flies the route as planned.
+  if (poi_order_ != order || static_cast<int>(actions_.size()) != route.length + 1) exact_ = false;
+}
+
+std::vector<int> OraclePlanner::poi_order(const RouteProblem& problem, const Route& route) {
   std::vector<int> order;
   for (int node : route.order) order.push_back(problem.candidates[node - 1]);
-  // On a dynamic field this is the plan on the fire of the start, flown as it is: no ceiling.
-  adopt(order, exact && !field().dynamic());
+  return order;
 }
 
 void OraclePlanner::fly_timed() {
@@ -59,7 +83,8 @@ void OraclePlanner::fly_timed() {
       if (s.done() || (again && s.tick != tick)) break;
     }
   }
-  adopt_flight(std::move(flight), exact_all);
+  // The timed routes are the most PoIs', whatever best_return says (docs/planners.md).
+  adopt_flight(std::move(flight), exact_all && !params_.best_return);
 }
 
 void OraclePlanner::adopt_flight(std::vector<Action> actions, bool exact) {

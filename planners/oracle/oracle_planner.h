@@ -3,13 +3,15 @@
 #include <memory>
 
 #include "planners/oracle/oracle_params.h"
+#include "planners/oracle/route_problem.h"
 #include "planners/planner.h"
 #include "planners/route_flight.h"
 
 namespace farlab {
 
 // A full-knowledge route planner: the reference ceiling. It sees the whole field, plans the
-// route that rescues the most PoIs and still lands (ties: least energy), and flies it. On a
+// route that rescues the most PoIs and still lands (ties: least energy), or with best_return the
+// route of the largest return (SPEC section 12), and flies it. On a
 // spreading fire it plans with the fire's realisation (forecast: the clairvoyant ceiling of that
 // realisation, exact without flee, and meaningful on that realisation only), or as a crew
 // without a forecast on the fire of now, planning again at every fire tick (replan, priority:
@@ -38,6 +40,8 @@ class OraclePlanner final : public Planner {
   void plan_static();
   // On a dynamic field: timed routes from the start and, with replan or flee, from each tick.
   void fly_timed();
+  // The PoIs (by index) of a route's nodes.
+  static std::vector<int> poi_order(const RouteProblem& problem, const Route& route);
   void adopt(const std::vector<int>& poi_order, bool exact);
   // Takes a flight from the start: its states, and the PoIs it visits in order.
   void adopt_flight(std::vector<Action> actions, bool exact);

@@ -4,7 +4,7 @@ namespace farlab {
 
 const ParameterSchema<QLearningParams>& qlearning_parameters() {
   using P = QLearningParams;
-  static const ParameterSchema<QLearningParams> schema{
+  static const ParameterSchema<QLearningParams> schema(with_reward_weights<P>({
       {"learning_rate", "alpha of Eq. 15", &P::learning_rate, 0, 1},
       {"discount", "gamma of Eq. 15", &P::discount, 0, 1},
       {"epsilon_start", "exploration rate of the first episode (Eq. 1)", &P::epsilon_start, 0, 1},
@@ -39,7 +39,7 @@ const ParameterSchema<QLearningParams>& qlearning_parameters() {
        100000000},
       {"polish_restarts", "with polish: perturbations of the best order, each searched again (iterated local search)",
        &P::polish_restarts, 0, 1000000},
-  };
+  }));
   return schema;
 }
 

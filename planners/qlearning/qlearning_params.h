@@ -3,11 +3,13 @@
 #include <vector>
 
 #include "planners/parameter_schema.h"
+#include "planners/reward_weights.h"
 
 namespace farlab {
 
-// The knobs of tabular Q-learning (Algorithm 1). Defaults are Table III: the `paper` preset.
-struct QLearningParams {
+// The knobs of tabular Q-learning (Algorithm 1). Defaults are Table III: the `paper` preset. The
+// reward weights reweigh what it learns from (and what replay_best and polish compare).
+struct QLearningParams : RewardWeights {
   double learning_rate = 0.001;  // alpha of Eq. 15
   double discount = 0.97;        // gamma of Eq. 15
   double epsilon_start = 1.0;    // Eq. 1

@@ -93,6 +93,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     if (fixed_successors) start_row = row;
     std::uint8_t allowed_now = allowed(now);
     TrainingRecord record;
+    double learnt_return = 0;  // under the reward weights, which replay_best compares
     record.episode = static_cast<int>(records_.size()) + 1;
     record.epsilon = epsilon_;
     episode_.clear();
@@ -127,8 +128,10 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
         }
       }
       allowed_now = allowed(now);
-      update(row, a, r.reward, next_row, allowed_now);
-      if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, r.reward, next_row, allowed_now});
+      const double learnt = params_.of(r);
+      update(row, a, learnt, next_row, allowed_now);
+      if (params_.backward_replay || params_.replay_best) episode_.push_back({row, a, learnt, next_row, allowed_now});
+      learnt_return += learnt;
       record.reward += r.reward;
       record.reward_parts.add(r);
       row = next_row;
@@ -139,8 +142,8 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     // The battery is not part of the state, so a state met later in another flight can
     // overwrite what the best flight taught; replaying the best flight keeps it (self-imitation).
     if (params_.replay_best) {
-      if (record.reward > best_return_) {
-        best_return_ = record.reward;
+      if (learnt_return > best_return_) {
+        best_return_ = learnt_return;
         best_episode_ = episode_;
       }
       replay_backwards(best_episode_);
@@ -159,14 +162,15 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
 void QLearningPlanner::polish() {
   flight_.clear();
   flight_states_.clear();
-  const FlownFlight greedy = fly_flight(field(), greedy_actions(*this));
+  const FlownFlight greedy = fly_flight(field(), greedy_actions(*this), params_);
   std::vector<Action> start = greedy.actions;
   if (!best_episode_.empty() && best_return_ > greedy.reward) {
     start.clear();
     for (const Transition& t : best_episode_) start.push_back(t.action);
   }
   Rng rng(seed_);
-  FlownFlight polished = polish_flight(field(), paths_, start, {params_.polish_flights, params_.polish_restarts}, rng);
+  FlownFlight polished =
+      polish_flight(field(), paths_, start, {params_.polish_flights, params_.polish_restarts}, rng, params_);
   std::vector<Transition> flown = transitions_of(polished.actions);
   replay_backwards(flown);
   if (params_.replay_best) {
@@ -186,7 +190,7 @@ std::vector<QLearningPlanner::Transition> QLearningPlanner::transitions_of(std::
   for (Action a : flight) {
     const StepResult r = step(f, s, a);
     const int next_row = r.done() ? -1 : table_.row(key(s), initial);
-    out.push_back({row, a, r.reward, next_row, allowed(now)});
+    out.push_back({row, a, params_.of(r), next_row, allowed(now)});
     row = next_row;
   }
   return out;

@@ -9,14 +9,14 @@
 
 namespace farlab {
 
-FlownFlight fly_flight(const Field& field, std::span<const Action> actions) {
+FlownFlight fly_flight(const Field& field, std::span<const Action> actions, const RewardWeights& weights) {
   FlownFlight out;
   EpisodeState s = start_episode(field);
   for (Action a : actions) {
     if (s.done()) break;
     const StepResult r = step(field, s, a);
     out.actions.push_back(a);
-    out.reward += r.reward;
+    out.reward += weights.of(r);
     if (r.poi >= 0) out.poi_order.push_back(r.poi);
   }
   out.landed = s.end == EpisodeEnd::Landed;
@@ -34,8 +34,8 @@ constexpr double kTie = 1e-9;
 // only those that would beat the current flight are flown; flying decides.
 class OrderSearch {
  public:
-  OrderSearch(const Field& field, const FlightPaths& paths, FlownFlight start, int budget)
-      : f_(field), paths_(paths), current_(start), best_(std::move(start)), budget_(budget) {
+  OrderSearch(const Field& field, const FlightPaths& paths, const RewardWeights& weights, FlownFlight start, int budget)
+      : f_(field), paths_(paths), weights_(weights), current_(start), best_(std::move(start)), budget_(budget) {
     for (const Poi& poi : f_.pois()) cell_.push_back(f_.index(poi.cell));
   }
 
@@ -47,7 +47,7 @@ class OrderSearch {
     for (int r = 0; r < restarts && budget_ > 0; ++r) {
       const std::vector<int> start =
           r == 0 || best_.poi_order.empty() ? std::vector<int>{} : perturbed(best_.poi_order, rng);
-      current_ = fly_flight(f_, route_actions(f_, paths_, start));
+      current_ = fly_flight(f_, route_actions(f_, paths_, start), weights_);
       --budget_;
       climb();
     }
@@ -59,19 +59,20 @@ class OrderSearch {
   double modelled(const std::vector<int>& order) const {
     const Params& p = f_.params();
     int at = f_.base_index(), length = 0, low = f_.count(Risk::Low);
+    const double blind = f_.blind_reward() * weights_.weight_step;
     double reward = 0;
     for (int poi : order) {
       const int d = paths_.steps(at, poi);
       if (d <= 0) return kNever;
       length += d;
       const Risk risk = f_.pois()[poi].risk;
-      reward += (d - 1) * f_.blind_reward() + visit_reward(p, risk, low);
+      reward += (d - 1) * blind + visit_reward(p, risk, low) * weights_.visit(risk);
       if (risk == Risk::Low) --low;
       at = cell_[poi];
     }
     const int home = paths_.steps(at, -1);
     if (home < 0 || !route_lands(p, length + home, static_cast<int>(order.size()))) return kNever;
-    return reward + home * f_.blind_reward() + 2.0 * static_cast<double>(order.size());
+    return reward + home * blind + 2.0 * static_cast<double>(order.size());
   }
 
   // Improving moves from the current flight until none is left.
@@ -82,7 +83,7 @@ class OrderSearch {
   // Flies the order's flight and moves on to it if it lands with a higher reward than the current one.
   bool fly(const std::vector<int>& order) {
     --budget_;
-    FlownFlight flown = fly_flight(f_, route_actions(f_, paths_, order));
+    FlownFlight flown = fly_flight(f_, route_actions(f_, paths_, order), weights_);
     if (!flown.landed || flown.reward <= current_.reward + kTie) return false;
     current_ = std::move(flown);
     if (current_.reward > best_.reward + kTie) best_ = current_;
@@ -160,6 +161,7 @@ class OrderSearch {
 
   const Field& f_;
   const FlightPaths& paths_;
+  const RewardWeights& weights_;
   std::vector<int> cell_;  // of each PoI
   FlownFlight current_;
   FlownFlight best_;  // the best flight that lands, or the start
@@ -169,8 +171,9 @@ class OrderSearch {
 }  // namespace
 
 FlownFlight polish_flight(const Field& field, const FlightPaths& paths, std::span<const Action> flight,
-                          const PolishBudget& budget, Rng& rng) {
-  return OrderSearch(field, paths, fly_flight(field, flight), budget.flights).run(budget.restarts, rng);
+                          const PolishBudget& budget, Rng& rng, const RewardWeights& weights) {
+  return OrderSearch(field, paths, weights, fly_flight(field, flight, weights), budget.flights)
+      .run(budget.restarts, rng);
 }
 
 }  // namespace farlab

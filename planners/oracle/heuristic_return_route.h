@@ -1,0 +1,15 @@
+#pragma once
+
+#include "planners/oracle/route_problem.h"
+#include "sim/random.h"
+
+namespace farlab {
+
+// A route of large return (RouteReturn) without a guarantee, for fields with too many PoIs for
+// exact_return_route: the most-PoIs routes of heuristic_route (as they are and risk first),
+// improved by moves judged on the return (insert, drop, exchange, Or-opt, 2-opt) under the
+// battery, iterated from `restarts` perturbations of the best (iterated local search).
+// Route::length is the flight's moves back to the base.
+Route heuristic_return_route(const RouteProblem& problem, bool priority_first, int restarts, Rng& rng);
+
+}  // namespace farlab
