@@ -1,4 +1,5 @@
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <optional>
 
@@ -60,25 +61,26 @@ void qlearning_train_forest8(benchmark::State& bench) {
   }
 }
 
-// The exact oracle (Held-Karp over subsets) at its default limit of 20 PoIs on a 10x10 field.
-void oracle_exact_20_pois(benchmark::State& bench) {
+// The exact oracle (Held-Karp over subsets) of `preset` on a 10x10 field with `pois` PoIs, 8 fires
+// and 4 obstacles (20: the default exact_limit).
+void oracle_exact_10x10(benchmark::State& bench, const char* preset, int pois) {
   GenerationRequest r;
   r.width = r.height = 10;
-  r.counts = {20, 8, 4};
+  r.counts = {pois, 8, 4};
   r.seed = 1;
   const auto field = std::make_shared<const Field>(generate_scenario(r));
   for (auto _ : bench) {
-    OraclePlanner oracle(field, builtin_values("oracle", "best"), 1);
+    OraclePlanner oracle(field, builtin_values("oracle", preset), 1);
     oracle.train({}, {}, {});
     bench.counters["exact"] = oracle.exact();
   }
 }
 
-// The heuristic oracle on the densest Table IV row.
-void oracle_heuristic_forest12_64(benchmark::State& bench) {
+// The heuristic oracle of `preset` on the densest Table IV row.
+void oracle_heuristic_forest12_64(benchmark::State& bench, const char* preset) {
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*find_preset("forest12"), {64, 32, 16}, 1));
   for (auto _ : bench) {
-    OraclePlanner oracle(field, builtin_values("oracle", "best"), 1);
+    OraclePlanner oracle(field, builtin_values("oracle", preset), 1);
     oracle.train({}, {}, {});
   }
 }
@@ -104,8 +106,15 @@ void register_qlearning_and_oracle_benchmarks() {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("oracle_heuristic/forest12-dynamic-24-6-3", oracle_dynamic_forest12, 24)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("oracle_exact/10x10-20-pois", oracle_exact_20_pois)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("oracle_heuristic/forest12-64-32-16", oracle_heuristic_forest12_64)
+  benchmark::RegisterBenchmark("oracle_exact/10x10-20-pois", oracle_exact_10x10, "best", 20)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("oracle_heuristic/forest12-64-32-16", oracle_heuristic_forest12_64, "best")
+      ->Unit(benchmark::kMillisecond);
+  for (int pois : {16, 20})
+    benchmark::RegisterBenchmark(fmt::format("oracle_return_exact/10x10-{}-pois", pois).c_str(), oracle_exact_10x10,
+                                 "return", pois)
+        ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("oracle_return_heuristic/forest12-64-32-16", oracle_heuristic_forest12_64, "return")
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("qlearning_updates/forest8", qlearning_updates)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("qlearning_paper/forest8-alpha0.5-100k", qlearning_paper_steps)

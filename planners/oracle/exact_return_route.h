@@ -14,6 +14,6 @@ namespace farlab {
 // every HR before any MR before any LR. Each leg is as long as `legs` says: a flight through the
 // route crosses no PoI out of its order. Route::length is the flight's moves back to the base.
 // Precondition: problem.candidates.size() <= kMaxExactPois.
-Route exact_return_route(const RouteProblem& problem, const LegLengths& legs, bool priority_first);
+Route exact_return_route(const RouteProblem& problem, LegLengths& legs, bool priority_first);
 
 }  // namespace farlab

@@ -1,8 +1,10 @@
 #include "planners/oracle/heuristic_return_route.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "planners/oracle/heuristic_route.h"
+#include "planners/oracle/leg_lengths.h"
 #include "planners/oracle/route_return.h"
 #include "planners/route_moves.h"
 #include "planners/route_perturbation.h"
@@ -13,28 +15,33 @@ namespace {
 
 // Returns differ by sums of Eq. 13's halves and r_pow's steps; below this they are one return.
 constexpr double kTie = 1e-9;
+constexpr double kNever = -std::numeric_limits<double>::infinity();
 
 // A route being improved on its return: the first move that raises it is taken, until none does.
 class ReturnSearch {
  public:
   ReturnSearch(const RouteProblem& problem, bool priority_first)
-      : p_(problem), value_(problem), priority_(priority_first) {}
+      : p_(problem), legs_(problem), value_(problem), priority_(priority_first) {}
 
-  bool valid(const std::vector<int>& order) const {
-    return p_.lands(p_.length(order), static_cast<int>(order.size())) && (!priority_ || respects_priority(p_, order));
+  // The return of the order's flight, or kNever if it does not land or breaks the priority rule.
+  double value(const std::vector<int>& order) {
+    const int length = legs_.length(order);
+    if (length < 0 || !p_.lands(length, static_cast<int>(order.size())) ||
+        (priority_ && !respects_priority(p_, order)))
+      return kNever;
+    return value_.of(order, length);
   }
-  double value(const std::vector<int>& order) const { return value_.of(order); }
+  int length(const std::vector<int>& order) { return legs_.length(order); }
 
-  void improve(std::vector<int>& order) const {
+  void improve(std::vector<int>& order) {
     double current = value(order);
     while (step(order, current)) {
     }
   }
 
  private:
-  // Takes `trial` if it is valid and pays more.
-  bool take(std::vector<int>& order, double& current, std::vector<int> trial) const {
-    if (!valid(trial)) return false;
+  // Takes `trial` if it pays more.
+  bool take(std::vector<int>& order, double& current, std::vector<int> trial) {
     const double v = value(trial);
     if (v <= current + kTie) return false;
     order = std::move(trial);
@@ -42,7 +49,7 @@ class ReturnSearch {
     return true;
   }
 
-  bool step(std::vector<int>& order, double& current) const {
+  bool step(std::vector<int>& order, double& current) {
     const int n = static_cast<int>(order.size());
     std::vector<bool> in(p_.node_count(), false);
     for (int node : order) in[node] = true;
@@ -79,6 +86,7 @@ class ReturnSearch {
   }
 
   const RouteProblem& p_;
+  LegLengths legs_;
   RouteReturn value_;
   bool priority_;
 };
@@ -86,23 +94,26 @@ class ReturnSearch {
 }  // namespace
 
 Route heuristic_return_route(const RouteProblem& problem, bool priority_first, int restarts, Rng& rng) {
-  const ReturnSearch search(problem, priority_first);
-  std::vector<int> best = heuristic_route(problem, priority_first, restarts, rng).order;
-  search.improve(best);
-  if (!priority_first) {
-    std::vector<int> risk_first = heuristic_route(problem, true, restarts, rng).order;
-    search.improve(risk_first);
-    if (search.value(risk_first) > search.value(best) + kTie) best = std::move(risk_first);
+  ReturnSearch search(problem, priority_first);
+  // Local optima of the return lie far apart: the search starts from several most-PoIs routes
+  // (the first local optimum, the iterated one, and risk first) and keeps the best it climbs to.
+  std::vector<std::vector<int>> starts = {heuristic_route(problem, priority_first, 0, rng).order,
+                                          heuristic_route(problem, priority_first, restarts, rng).order};
+  if (!priority_first) starts.push_back(heuristic_route(problem, true, restarts, rng).order);
+  std::vector<int> best;  // the empty route lands
+  for (std::vector<int>& start : starts) {
+    search.improve(start);
+    if (search.value(start) > search.value(best) + kTie) best = std::move(start);
   }
   for (int restart = 0; restart < restarts && !best.empty(); ++restart) {
     std::vector<int> trial = perturbed(best, rng);
-    if (!search.valid(trial)) continue;
+    if (search.value(trial) == kNever) continue;
     search.improve(trial);
     // Equal routes are taken too: the search walks a plateau instead of circling one route.
     if (search.value(trial) >= search.value(best) - kTie) best = std::move(trial);
   }
   Route route;
-  route.length = problem.length(best);
+  route.length = search.length(best);
   route.order = std::move(best);
   return route;
 }

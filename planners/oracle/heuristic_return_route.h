@@ -6,7 +6,8 @@
 namespace farlab {
 
 // A route of large return (RouteReturn) without a guarantee, for fields with too many PoIs for
-// exact_return_route: the most-PoIs routes of heuristic_route (as they are and risk first),
+// exact_return_route: the most-PoIs routes of heuristic_route (its first local optimum, the
+// iterated one and the risk-first one),
 // improved by moves judged on the return (insert, drop, exchange, Or-opt, 2-opt) under the
 // battery, iterated from `restarts` perturbations of the best (iterated local search).
 // Route::length is the flight's moves back to the base.

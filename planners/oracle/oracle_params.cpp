@@ -25,7 +25,10 @@ std::vector<PlannerPreset> oracle_presets() {
   // On a static field priority and replan plan once, as there is no tick: priority is the
   // static risk-first route and replan the best route.
   return {{"best", {}},
-          {"return", {{"best_return", true}}},
+          // The exact search of the return keeps many routes per state: 16 PoIs take a fraction
+          // of a second, 20 several seconds; beyond, 30 restarts of its heuristic take about 2 s
+          // on 64 PoIs (docs/planners.md).
+          {"return", {{"best_return", true}, {"exact_limit", 16}, {"restarts", 30}}},
           {"priority", {{"priority_first", true}, {"forecast", false}, {"replan", true}}},
           {"replan", {{"forecast", false}, {"replan", true}}}};
 }

@@ -42,16 +42,14 @@ void OraclePlanner::plan_static() {
     return;
   }
   Route route;
-  bool proven = ceiling;
   if (exact) {
-    const LegLengths legs(problem);
+    LegLengths legs(problem);
     route = exact_return_route(problem, legs, prio);
-    proven = proven && !legs.approximate();
   } else {
     route = heuristic_return_route(problem, prio, params_.restarts, rng);
   }
   const std::vector<int> order = poi_order(problem, route);
-  adopt_flight(route_actions_around_waiting(field(), order), proven);
+  adopt_flight(route_actions_around_waiting(field(), order), ceiling);
   // Proven best only if it flies the route as planned.
   if (poi_order_ != order || static_cast<int>(actions_.size()) != route.length + 1) exact_ = false;
 }

@@ -20,14 +20,14 @@ double RouteReturn::of(std::uint32_t halves, int visits, int length) const {
   return 0.5 * halves + 2.0 * visits + problem_.field->blind_reward() * (length - visits);
 }
 
-double RouteReturn::of(const std::vector<int>& order) const {
+double RouteReturn::of(const std::vector<int>& order, int length) const {
   std::uint32_t halves = 0;
   int low_visited = 0;
   for (int node : order) {
     halves += visit_halves(node, low_visited);
     low_visited += problem_.risk(node) == Risk::Low;
   }
-  return of(halves, static_cast<int>(order.size()), problem_.length(order));
+  return of(halves, static_cast<int>(order.size()), length);
 }
 
 }  // namespace farlab

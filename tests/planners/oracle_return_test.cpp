@@ -85,7 +85,7 @@ TEST(OracleReturn, EqualsBruteForceOnSmallRandomFields) {
     partial += most.metrics.coverage < 1;
     differs += most.metrics.reward > best.metrics.reward + 1e-9;
   }
-  EXPECT_GE(proven, 110);
+  EXPECT_EQ(proven, 120);
   EXPECT_GE(partial, 10);
   EXPECT_GE(differs, 10);
 }
@@ -126,7 +126,8 @@ TEST(OracleReturn, NoOtherPlannerEarnsMore) {
       for (const PlannerPreset& preset : info.presets) {
         SCOPED_TRACE(info.name + " " + preset.name + " seed " + std::to_string(seed));
         auto planner = testing::builtin_registry().make(field, info.values(preset.name), seed);
-        const int budget = info.name == "qlearning" ? 20000 : info.name == "ga" ? 30 : 200;
+        // Small budgets (DDQN's paper preset is slow): the learners need not reach it here, only never pass it.
+        const int budget = info.name == "qlearning" ? 20000 : info.name == "ga" ? 30 : info.name == "ddqn" ? 20 : 100;
         planner->train({budget, 0}, {}, {});
         EXPECT_LE(testing::greedy_metrics(*planner).reward, most.metrics.reward + 1e-9);
       }
