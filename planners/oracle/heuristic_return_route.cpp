@@ -6,6 +6,7 @@
 #include "planners/oracle/heuristic_route.h"
 #include "planners/oracle/leg_lengths.h"
 #include "planners/oracle/route_return.h"
+#include "planners/route_flight.h"
 #include "planners/route_moves.h"
 #include "planners/route_perturbation.h"
 
@@ -91,6 +92,21 @@ class ReturnSearch {
   bool priority_;
 };
 
+// The PoI nodes in the order route_actions' flight through `order` visits them.
+std::vector<int> flown_order(const RouteProblem& problem, const FlightPaths& paths, const std::vector<int>& order) {
+  const Field& f = *problem.field;
+  std::vector<int> pois, node_of(f.poi_count(), -1), out;
+  for (int node : order) pois.push_back(problem.candidates[node - 1]);
+  for (int node = 1; node < problem.node_count(); ++node) node_of[problem.candidates[node - 1]] = node;
+  EpisodeState s = start_episode(f);
+  for (Action a : route_actions(f, paths, pois)) {
+    if (s.done()) break;
+    // A PoI met on the way lies on a route that lands, so it is a candidate.
+    if (const StepResult r = step(f, s, a); r.poi >= 0 && node_of[r.poi] > 0) out.push_back(node_of[r.poi]);
+  }
+  return out;
+}
+
 }  // namespace
 
 Route heuristic_return_route(const RouteProblem& problem, bool priority_first, int restarts, Rng& rng) {
@@ -100,6 +116,10 @@ Route heuristic_return_route(const RouteProblem& problem, bool priority_first, i
   std::vector<std::vector<int>> starts = {heuristic_route(problem, priority_first, 0, rng).order,
                                           heuristic_route(problem, priority_first, restarts, rng).order};
   if (!priority_first) starts.push_back(heuristic_route(problem, true, restarts, rng).order);
+  // Each also as route_actions flies it, meeting PoIs on the way: the oracle's own flight is
+  // among the starts, so the result never earns less than it.
+  const FlightPaths paths(*problem.field);
+  for (std::size_t i = 0, n = starts.size(); i < n; ++i) starts.push_back(flown_order(problem, paths, starts[i]));
   std::vector<int> best;  // the empty route lands
   for (std::vector<int>& start : starts) {
     search.improve(start);
