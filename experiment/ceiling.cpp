@@ -33,29 +33,8 @@ Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& regist
 }
 
 Ceiling CeilingCache::of(const JobSpec& job, const Field& field, const PlannerRegistry& registry) {
-  // The field, whoever flies it: the job's identity without its planner.
-  const JobIdentity& id = job.id;
-  const std::string key =
-      fmt::format("{} {}-{}-{} {} seed {} unseen {}", id.preset, id.configuration.pois, id.configuration.fires,
-                  id.configuration.obstacles, id.scenario_file, id.seed, job.unseen);
-  std::promise<Ceiling> promise;
-  std::shared_future<Ceiling> ceiling;
-  bool first = false;
-  {
-    const std::lock_guard lock(mutex_);
-    const auto [it, inserted] = ceilings_.try_emplace(key);
-    if (inserted) it->second = promise.get_future().share();
-    ceiling = it->second;
-    first = inserted;
-  }
-  if (first) {
-    try {
-      promise.set_value(fly_ceiling(field, job.unseen, registry, id.seed));
-    } catch (...) {
-      promise.set_exception(std::current_exception());
-    }
-  }
-  return ceiling.get();
+  return cache_.of(fmt::format("{} unseen {}", field_key(job.id), job.unseen),
+                   [&] { return fly_ceiling(field, job.unseen, registry, job.id.seed); });
 }
 
 }  // namespace farlab::experiment

@@ -1,11 +1,8 @@
 #pragma once
 
-#include <future>
-#include <map>
-#include <mutex>
-#include <string>
 #include <string_view>
 
+#include "experiment/field_cache.h"
 #include "experiment/job.h"
 #include "experiment/result_record.h"
 #include "planners/registry.h"
@@ -25,15 +22,13 @@ Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& regist
 
 // The ceilings of an experiment's fields, each computed once in this process: every job of a field
 // (planner, preset, seed of a field's fire) compares its unseen flights with the same realisations.
-// The first job to ask computes it; the others of that field wait for it, on any thread.
 class CeilingCache {
  public:
   // The ceiling of the job's field on its job.unseen realisations.
   Ceiling of(const JobSpec& job, const Field& field, const PlannerRegistry& registry);
 
  private:
-  std::mutex mutex_;
-  std::map<std::string, std::shared_future<Ceiling>> ceilings_;
+  FieldCache<Ceiling> cache_;
 };
 
 }  // namespace farlab::experiment

@@ -211,9 +211,9 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o, const PlannerRegist
   std::unique_ptr<ProcessGroup> group = join_process_group(threads);
   const int rank = group->rank();
   const std::string host = this_process(threads).host;
-  CeilingCache ceilings;
+  FieldReferences references;
   const JobRunner runner = [&](const JobSpec& job, std::stop_token stop) -> std::optional<std::string> {
-    auto record = run_job(job, registry, o.program, ceilings, stop);
+    auto record = run_job(job, registry, o.program, references, stop);
     if (!record) return std::nullopt;
     record->host = host;
     record->rank = rank;

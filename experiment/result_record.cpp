@@ -15,12 +15,12 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::string_view, 33> kKnownKeys = {
-    "format",     "program",        "preset",  "configuration", "scenario_file",   "scenario",         "seed",
-    "planner",    "planner_preset", "budget",  "coverage",      "safety",          "energy",           "steps",
-    "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",     "episodes_trained", "train_seconds",
-    "host",       "rank",           "summary", "lost",          "visited",         "dynamics",         "fresh_fire",
-    "start_risk", "unseen",         "ceiling", "shield",        "shield_overrides"};
+constexpr std::array<std::string_view, 34> kKnownKeys = {
+    "format",     "program",        "preset",  "configuration", "scenario_file",    "scenario",         "seed",
+    "planner",    "planner_preset", "budget",  "coverage",      "safety",           "energy",           "steps",
+    "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",      "episodes_trained", "train_seconds",
+    "host",       "rank",           "summary", "lost",          "visited",          "dynamics",         "fresh_fire",
+    "start_risk", "unseen",         "ceiling", "shield",        "shield_overrides", "best_return"};
 
 bool known_key(std::string_view key) {
   for (std::string_view k : kKnownKeys)
@@ -105,6 +105,9 @@ std::string result_line(const ResultRecord& r) {
     j["ceiling"] = unseen_json(r.ceiling->flights);
     j["ceiling"]["exact"] = r.ceiling->exact;
   }
+  if (r.best_return)
+    j["best_return"] = {
+        {"reward", r.best_return->reward}, {"energy", r.best_return->energy}, {"exact", r.best_return->exact}};
   j["episodes_trained"] = r.episodes_trained;
   j["train_seconds"] = r.train_seconds;
   j["host"] = r.host;
@@ -167,6 +170,9 @@ ResultRecord record_from_json(const nlohmann::json& line, std::string_view sourc
   if (const auto unseen = f.optional_member("unseen")) r.unseen = read_unseen(*unseen);
   if (const auto ceiling = f.optional_member("ceiling"))
     r.ceiling = Ceiling{read_unseen(*ceiling), ceiling->member("exact").as_bool()};
+  if (const auto best = f.optional_member("best_return"))
+    r.best_return = BestReturn{best->member("reward").as_number(), best->member("energy").as_number(),
+                               best->member("exact").as_bool()};
   for (const auto& [key, value] : line.items())
     if (!known_key(key)) r.summary[key] = value;
   if (const auto nested = line.find("summary"); nested != line.end() && nested->is_object())

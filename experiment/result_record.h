@@ -39,6 +39,14 @@ struct Ceiling {
   bool exact = false;
 };
 
+// SPEC section 12: the best return of a static field, the flight of the oracle's `return` preset;
+// exact when proven.
+struct BestReturn {
+  double reward = 0;
+  double energy = 0;  // its EC
+  bool exact = false;
+};
+
 // One finished job, as a line of results.jsonl holds it.
 struct ResultRecord {
   JobIdentity id;
@@ -59,6 +67,7 @@ struct ResultRecord {
   int shield_overrides = 0;  // steps of the greedy flight where the way-home shield overrode the policy
   std::optional<UnseenFlights> unseen;
   std::optional<Ceiling> ceiling;
+  std::optional<BestReturn> best_return;  // on a static field
 };
 
 // The record as one line of results.jsonl: a JSON object on one line, then '\n'. Keys: format,
@@ -69,7 +78,7 @@ struct ResultRecord {
 // (the class at the visit), dynamics, start_risk {HR: {pois, rescued, lost}, ...}, fresh_fire (when
 // true), shield (false, when flown without), shield_overrides, unseen {count, coverage, lost,
 // safety, energy as {mean, std}, returned, rescued [per flight], shield_overrides} (when flown) and ceiling {the same
-// members, exact} (when computed).
+// members, exact} (when computed). On a static field best_return {reward, energy, exact} (when computed).
 std::string result_line(const ResultRecord& record);
 
 // Reads a line's object back; throws FileError naming `source` and the field.

@@ -37,7 +37,7 @@ std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const Ep
 }  // namespace
 
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
-                                    CeilingCache& ceilings, std::stop_token stop) {
+                                    FieldReferences& references, std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
   const std::unique_ptr<Planner> planner = registry.make(field, job_values(registry, job.id), job.id.seed);
 
@@ -63,8 +63,10 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
     r.shield_overrides = static_cast<int>(episode.shielded.size());
     if (job.unseen > 0) {
       if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
-      r.ceiling = ceilings.of(job, *field, registry);
+      r.ceiling = references.ceilings.of(job, *field, registry);
     }
+  } else if (registry.find(kCeilingPlanner)) {
+    r.best_return = references.best_returns.of(job, *field, registry);
   }
   return r;
 }

@@ -4,6 +4,7 @@
 #include <stop_token>
 #include <string_view>
 
+#include "experiment/best_return.h"
 #include "experiment/ceiling.h"
 #include "experiment/job.h"
 #include "experiment/result_record.h"
@@ -19,14 +20,21 @@ PlannerValues job_values(const PlannerRegistry& registry, std::string_view plann
 // ones as the job says.
 PlannerValues job_values(const PlannerRegistry& registry, const JobIdentity& job);
 
+// What a job compares itself with, beside its own flight: each computed once per field.
+struct FieldReferences {
+  CeilingCache ceilings;         // on a dynamic field's unseen fires
+  BestReturnCache best_returns;  // on a static field
+};
+
 // Runs one job: builds its field, makes its planner with job_values() seeded with the job's seed,
 // trains it within the budget, and flies one greedy episode. On a dynamic field with job.unseen,
 // it also flies the policy on that many other realisations of the fire (greedy_episode(planner,
-// world)) and takes the clairvoyant ceiling on them from `ceilings`; the ceiling's own job (the
+// world)) and takes the clairvoyant ceiling on them from `references`; the ceiling's own job (the
 // oracle's default preset) takes the ceiling alone, its flight on a realisation being the ceiling.
+// On a static field it takes the field's best return from `references`.
 // The same job gives the same record on every run, but for train_seconds. Nothing when `stop` was
 // requested: a planner cut short is not the job's result.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
-                                    CeilingCache& ceilings, std::stop_token stop);
+                                    FieldReferences& references, std::stop_token stop);
 
 }  // namespace farlab::experiment

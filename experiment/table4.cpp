@@ -232,6 +232,53 @@ void add_oracle_gaps(Table4& table, const PlannerRegistry& registry) {
   }
 }
 
+// A static field of a row, whoever flew it.
+using FieldOfSeed = std::tuple<std::string, int, int, int, std::uint64_t>;
+FieldOfSeed field_of_seed(const ResultRecord& r) {
+  return {r.id.preset.empty() ? r.id.scenario_file : r.id.preset, r.id.configuration.pois, r.id.configuration.fires,
+          r.id.configuration.obstacles, r.id.seed};
+}
+
+// The oracle best row's EC on each static field it flew.
+std::map<FieldOfSeed, double> oracle_energies(std::span<const ResultRecord> records, const PlannerRegistry& registry) {
+  std::map<FieldOfSeed, double> out;
+  for (const ResultRecord& r : records)
+    if (!r.dynamics && is_ceiling(registry, r.id.planner, r.id.planner_preset))
+      out.try_emplace(field_of_seed(r), r.metrics.energy);
+  return out;
+}
+
+// A row beside both optima, from its lines in seed order; none without a best return in them.
+std::optional<OptimaColumns> optima_columns(const std::vector<const ResultRecord*>& runs,
+                                            const std::map<FieldOfSeed, double>& oracle) {
+  OptimaColumns o;
+  double energy = 0, best_energy = 0, reward = 0, best_reward = 0, oracle_row = 0, oracle_energy = 0;
+  for (const ResultRecord* r : runs) {
+    if (const auto at = oracle.find(field_of_seed(*r)); at != oracle.end()) {
+      oracle_row += r->metrics.energy;
+      oracle_energy += at->second;
+    }
+    if (!r->best_return) continue;
+    const BestReturn& best = *r->best_return;
+    ++o.fields;
+    o.exact += best.exact;
+    energy += r->metrics.energy;
+    best_energy += best.energy;
+    reward += r->metrics.reward;
+    best_reward += best.reward;
+    if (best.reward > 0 &&
+        (!o.worst_return_of_best_return || r->metrics.reward / best.reward < *o.worst_return_of_best_return)) {
+      o.worst_return_of_best_return = r->metrics.reward / best.reward;
+      o.worst_seed = r->id.seed;
+    }
+  }
+  if (o.fields == 0) return std::nullopt;
+  if (oracle_energy > 0) o.energy_of_oracle = oracle_row / oracle_energy;
+  o.energy_of_best_return = best_energy > 0 ? energy / best_energy : 0;
+  o.return_of_best_return = best_reward > 0 ? reward / best_reward : 0;
+  return o;
+}
+
 }  // namespace
 
 Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry& registry) {
@@ -243,6 +290,7 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     std::vector<const ResultRecord*> runs;
   };
   std::map<RowKey, Series> rows;
+  const std::map<FieldOfSeed, double> oracle = oracle_energies(records, registry);
   for (const ResultRecord& r : records) {
     programs.insert(r.program);
     Series& s = rows[row_key(r, registry)];
@@ -279,6 +327,8 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     if (row.planner == "qlearning" && row.configuration) row.paper = paper_table4(row.preset, *row.configuration);
     if (std::all_of(s.runs.begin(), s.runs.end(), [](const ResultRecord* r) { return r->dynamics.has_value(); }))
       row.dynamic = dynamic_columns(s.runs);
+    else
+      row.optima = optima_columns(s.runs, oracle);
     table.rows.push_back(std::move(row));
   }
   add_oracle_gaps(table, registry);
@@ -296,6 +346,43 @@ bool several_presets(const Table4& table, const std::string& planner) {
 std::string planner_label(const Table4Row& row) {
   return row.dynamic && row.dynamic->ceiling ? "oracle (clairvoyant ceiling)" : row.planner;
 }
+
+namespace {
+
+// The rows against both optima, where the lines hold the best return; empty elsewhere.
+std::string optima_markdown(const Table4& table) {
+  if (std::none_of(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.optima.has_value(); }))
+    return "";
+  std::string out =
+      "\n## Against both optima\n\n"
+      "SPEC section 12: the oracle's `best` flight rescues the most PoIs in the fewest steps (the ceiling of CR and "
+      "EC), the best return (the oracle's `return` preset, on the same field) earns the most of Eqs. 10-14, and "
+      "Eq. 13 may make that a longer flight. Each ratio is the row's sum over the fields both flew by the "
+      "reference's; the worst field is the lowest return over its best return.\n\n"
+      "| Environment | PoI, fires, obstacles | planner | preset | fields | EC / oracle EC | EC / best return's EC | "
+      "return / best return | worst field | best return proven |\n"
+      "|---|---|---|---|---:|---:|---:|---:|---|---:|\n";
+  std::string last_group, last_configuration;
+  for (const Table4Row& r : table.rows) {
+    if (!r.optima) continue;
+    const OptimaColumns& o = *r.optima;
+    const std::string group = group_text(r), configuration = configuration_text(r);
+    const bool new_group = group != last_group;
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {:.4f} | {:.4f} | {} | {} of {} |\n", new_group ? group : "",
+                       new_group || configuration != last_configuration ? configuration : "", planner_label(r),
+                       r.preset_label(), o.fields, o.energy_of_oracle ? fmt::format("{:.4f}", *o.energy_of_oracle) : "",
+                       o.energy_of_best_return, o.return_of_best_return,
+                       o.worst_return_of_best_return
+                           ? fmt::format("{:.4f} (seed {})", *o.worst_return_of_best_return, o.worst_seed)
+                           : "",
+                       o.exact, o.fields);
+    last_group = group;
+    last_configuration = configuration;
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string table4_markdown(const Table4& table) {
   std::string programs;
@@ -334,6 +421,7 @@ std::string table4_markdown(const Table4& table) {
     last_group = group;
     last_configuration = configuration;
   }
+  out += optima_markdown(table);
   return out;
 }
 
@@ -437,7 +525,9 @@ std::string table4_csv(const Table4& table) {
       "safety_std,coverage_mean,coverage_std,returned,exact,paper_energy,paper_safety,paper_coverage,fresh_fire,"
       "rescued_mean,rescued_std,lost_mean,lost_std,oracle_gap_mean,oracle_gap_std,unseen_flights,"
       "unseen_coverage_mean,unseen_coverage_std,unseen_lost_mean,unseen_lost_std,unseen_rescued_mean,"
-      "unseen_rescued_std,unseen_returned,ceiling_share,foresight_mean,foresight_std\n";
+      "unseen_rescued_std,unseen_returned,ceiling_share,foresight_mean,foresight_std,energy_of_oracle,"
+      "best_return_fields,best_return_exact,energy_of_best_return,return_of_best_return,worst_return_of_best_return,"
+      "worst_seed\n";
   const auto quoted = [](const std::string& s) {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
     std::string q = "\"";
@@ -462,12 +552,18 @@ std::string table4_csv(const Table4& table) {
                pair(u ? std::optional(u->rescued) : std::nullopt) + (u ? fmt::format(",{}", u->returned) : ",") +
                (u && u->ceiling_share ? fmt::format(",{}", *u->ceiling_share) : ",") +
                pair(u ? u->foresight : std::nullopt);
+    std::string optima = ",,,,,,,";
+    if (const OptimaColumns* o = r.optima ? &*r.optima : nullptr)
+      optima = fmt::format(",{},{},{},{},{},{},{}", o->energy_of_oracle ? fmt::format("{}", *o->energy_of_oracle) : "",
+                           o->fields, o->exact, o->energy_of_best_return, o->return_of_best_return,
+                           o->worst_return_of_best_return ? fmt::format("{}", *o->worst_return_of_best_return) : "",
+                           o->worst_return_of_best_return ? fmt::format("{}", o->worst_seed) : "");
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(r.preset),
                        count(&Configuration::pois), count(&Configuration::fires), count(&Configuration::obstacles),
                        quoted(r.scenario_file), quoted(r.planner), quoted(r.planner_preset), r.seeds, r.energy.mean,
                        r.energy.std, r.safety.mean, r.safety.std, r.coverage.mean, r.coverage.std, r.returned,
                        r.exact ? fmt::format("{}", *r.exact) : "", paper(&PaperRow::energy), paper(&PaperRow::safety),
-                       paper(&PaperRow::coverage), dynamic);
+                       paper(&PaperRow::coverage), dynamic + optima);
   }
   return out;
 }

@@ -54,6 +54,19 @@ struct DynamicColumns {
   std::vector<std::pair<std::uint64_t, int>> rescued_by_seed;
 };
 
+// A static row beside both optima (SPEC section 12, issue 26): the oracle's `best` flight (the most
+// PoIs in the fewest steps, the ceiling of CR and EC) and the best return (its `return` preset).
+struct OptimaColumns {
+  std::optional<double> energy_of_oracle;  // the row's EC over the oracle best row's, summed on the seeds both ran
+  int fields = 0;                          // the row's fields with a best return
+  int exact = 0;                           // of them, the best return proven
+  double energy_of_best_return = 0;        // the row's EC over the best return's, summed on those fields
+  double return_of_best_return = 0;        // the row's return over the best return, summed likewise
+  // The field of the lowest return over its best return (of those whose best return is positive).
+  std::optional<double> worst_return_of_best_return;
+  std::uint64_t worst_seed = 0;
+};
+
 // One row of Table IV: a planner (with one preset) on one configuration, over its seeds.
 struct Table4Row {
   std::string preset;                          // the scenario preset; empty for a scenario file
@@ -69,6 +82,7 @@ struct Table4Row {
   std::optional<int> exact;               // seeds whose route was proven best, for a planner that says (the oracle)
   std::optional<PaperRow> paper;          // the paper's Table IV, beside the qlearning rows
   std::optional<DynamicColumns> dynamic;  // the row's fields spread their fire
+  std::optional<OptimaColumns> optima;    // static rows whose lines hold the best return
 
   // The preset as the tables name it: "tuned", "tuned, fresh fires", "tuned, no shield".
   std::string preset_label() const {
@@ -94,7 +108,9 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
 
 // Table IV in Markdown, in the paper's layout (Environment, PoI / fires / obstacles, EC, SR, CR)
 // with a row per planner and preset, the paper's numbers beside the qlearning rows and the
-// oracle's rows marked as the ceiling. Nothing in it depends on timing.
+// oracle's rows marked as the ceiling; then, where the lines hold the best return, each row against
+// both optima (EC over the oracle's and over the best return's, return over the best return, the
+// worst field). Nothing in it depends on timing.
 std::string table4_markdown(const Table4& table);
 // The same rows as CSV, numbers in full precision, one header line.
 std::string table4_csv(const Table4& table);

@@ -72,7 +72,8 @@ Route exact_return_route(const RouteProblem& problem, LegLengths& legs, bool pri
           if (lands(l.length + d[last + 1][0], count)) fresh.push_back(l);
         };
         if (rest == 0)
-          if (const int leg = legs.steps(LegLengths::in(0), 0, last + 1); leg >= 0) offer({paid, static_cast<std::uint32_t>(leg)});
+          if (const int leg = legs.steps(LegLengths::in(0), 0, last + 1); leg >= 0)
+            offer({paid, static_cast<std::uint32_t>(leg)});
         for (std::uint32_t open = rest; open; open &= open - 1) {
           const int p = std::countr_zero(open);
           const int leg = legs.steps(LegLengths::in(rest), p + 1, last + 1);

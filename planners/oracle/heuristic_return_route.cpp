@@ -27,8 +27,7 @@ class ReturnSearch {
   // The return of the order's flight, or kNever if it does not land or breaks the priority rule.
   double value(const std::vector<int>& order) {
     const int length = legs_.length(order);
-    if (length < 0 || !p_.lands(length, static_cast<int>(order.size())) ||
-        (priority_ && !respects_priority(p_, order)))
+    if (length < 0 || !p_.lands(length, static_cast<int>(order.size())) || (priority_ && !respects_priority(p_, order)))
       return kNever;
     return value_.of(order, length);
   }

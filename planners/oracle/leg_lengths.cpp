@@ -39,8 +39,7 @@ LegLengths::LegLengths(const RouteProblem& problem) : problem_(problem), nodes_(
       // A PoI shortens the leg only if the way through it is shorter than the clear one.
       Detour detour;
       for (int c = 1; c < nodes_; ++c)
-        if (c != a && c != b && d[a][c] >= 0 && d[c][b] >= 0 &&
-            (clear_[a][b] < 0 || d[a][c] + d[c][b] < clear_[a][b]))
+        if (c != a && c != b && d[a][c] >= 0 && d[c][b] >= 0 && (clear_[a][b] < 0 || d[a][c] + d[c][b] < clear_[a][b]))
           detour.bits.push_back(c - 1);
       if (static_cast<int>(detour.bits.size()) <= kMostKeptPois)
         detour.steps.assign(std::size_t{1} << detour.bits.size(), kUnknown);

@@ -12,8 +12,8 @@ struct OracleParams {
   // The largest return (Eqs. 10-14, SPEC section 12) instead of the most PoIs, then the fewest
   // steps; on a spreading fire it plans the timed routes as without (docs/planners.md).
   bool best_return = false;
-  int exact_limit = 20;         // exact search up to this many PoIs, heuristic beyond
-  int restarts = 300;           // perturbations the heuristic tries
+  int exact_limit = 20;  // exact search up to this many PoIs, heuristic beyond
+  int restarts = 300;    // perturbations the heuristic tries
   // On a dynamic field (SPEC section 7): plan with the fire's realisation (the ceiling), or
   // with the fire as it burns at the moment of planning.
   bool forecast = true;

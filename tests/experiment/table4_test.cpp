@@ -96,6 +96,46 @@ TEST_F(Table, TheSameBitForBitWhateverTheOrderOfTheLines) {
   }
 }
 
+TEST_F(Table, EveryStaticRowBesideBothOptima) {
+  // Two fields; the oracle's best flight (EC 0.8, 0.6) and the best return (return 10 and 20, EC
+  // 0.7 and 0.5, proven on the first) on each. Q-learning: EC 0.75 and 0.5, return 9.9 and 20.
+  std::vector<ResultRecord> records = {
+      record("forest8", {16, 8, 4}, 1, "qlearning", "tuned", 0.75, 1.0),
+      record("forest8", {16, 8, 4}, 2, "qlearning", "tuned", 0.5, 1.0),
+      record("forest8", {16, 8, 4}, 1, "oracle", "best", 0.8, 1.0, true),
+      record("forest8", {16, 8, 4}, 2, "oracle", "best", 0.6, 1.0, true),
+  };
+  records[0].metrics.reward = 9.9;
+  records[1].metrics.reward = 20;
+  records[2].metrics.reward = 9;
+  records[3].metrics.reward = 19;
+  for (ResultRecord& r : records)
+    r.best_return = r.id.seed == 1 ? BestReturn{10, 0.7, true} : BestReturn{20, 0.5, false};
+  const Table4 t = make_table4(records, registry_);
+  ASSERT_EQ(t.rows.size(), 2u);
+  ASSERT_TRUE(t.rows[0].optima);
+  const OptimaColumns& q = *t.rows[0].optima;
+  EXPECT_EQ(q.fields, 2);
+  EXPECT_EQ(q.exact, 1);
+  EXPECT_DOUBLE_EQ(*q.energy_of_oracle, 1.25 / 1.4);
+  EXPECT_DOUBLE_EQ(q.energy_of_best_return, 1.25 / 1.2);
+  EXPECT_DOUBLE_EQ(q.return_of_best_return, 29.9 / 30);
+  EXPECT_DOUBLE_EQ(*q.worst_return_of_best_return, 0.99);
+  EXPECT_EQ(q.worst_seed, 1u);
+  EXPECT_DOUBLE_EQ(*t.rows[1].optima->energy_of_oracle, 1.0);
+  EXPECT_DOUBLE_EQ(t.rows[1].optima->return_of_best_return, 28.0 / 30);
+  const std::string md = table4_markdown(t);
+  EXPECT_NE(md.find("| Forest 8 (8x8) | 16, 8, 4 | qlearning | tuned | 2 | 0.8929 | 1.0417 | 0.9967 | 0.9900 (seed 1) "
+                    "| 1 of 2 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(table4_csv(t).find(",2,1,1.0416666666666667,0.9966666666666666,0.99,1\n"), std::string::npos)
+      << table4_csv(t);
+  // Lines from before the best return: no such section.
+  for (ResultRecord& r : records) r.best_return.reset();
+  EXPECT_EQ(table4_markdown(make_table4(records, registry_)).find("Against both optima"), std::string::npos);
+}
+
 TEST(PaperTable4, EveryRowOfThePaper) {
   EXPECT_EQ(paper_table4("forest12", {64, 32, 16})->energy, 0.03);
   EXPECT_EQ(paper_table4("forest10", {8, 4, 0})->coverage, 0.98);
