@@ -106,7 +106,8 @@ void ga_fitness(benchmark::State& bench) {
   }
   const ActionMask mask(*field, true);
   const HomePolicy home(*field);
-  const GenomeDecoder decoder{field.get(), &mask, &home};
+  const RewardWeights paper;
+  const GenomeDecoder decoder{field.get(), &mask, &home, &paper};
   std::size_t i = 0;
   long steps = 0;
   for (auto _ : bench) {

@@ -21,6 +21,7 @@ NetworkPlanner::NetworkPlanner(std::shared_ptr<const Field> field, PlannerValues
       keep_best_{std::get<bool>(values_.value("keep_best")), std::get<int>(values_.value("eval_interval"))},
       training_fires_(field_, seed, std::get<bool>(values_.value("fresh_fire"))),
       shaping_(std::get<double>(values_.value("shaping"))),
+      weights_(reward_weights(values_)),
       rng_(seed),
       mask_(*field_, std::get<bool>(values_.value("mask_actions")), std::get<bool>(values_.value("home_when_done"))),
       input_(*field_, {.planes = std::get<bool>(values_.value("observation_planes")),
@@ -72,7 +73,7 @@ double NetworkPlanner::evaluate_greedy() {
   while (!s.done()) {
     write_input(now, one_obs_, 0);
     const Action a = best_allowed(trained().forward(one_obs_, ws_one_).data(), mask_.bits(now));
-    total += step(field(), s, a).reward;
+    total += weights_.of(step(field(), s, a));
   }
   if (keep_best_.enabled && total >= best_return_) {
     best_return_ = total;

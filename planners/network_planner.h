@@ -4,6 +4,7 @@
 #include "planners/network_input.h"
 #include "planners/nn/mlp.h"
 #include "planners/planner.h"
+#include "planners/reward_weights.h"
 #include "planners/training_fires.h"
 #include "sim/random.h"
 
@@ -14,7 +15,7 @@ namespace farlab {
 // action the mask allows under the acting network, which is the trained network as it ended
 // training or, with keep_best, the one whose greedy episode earned the most so far. Both
 // learners' parameters include mask_actions, keep_best, eval_interval, distance_features,
-// fresh_fire and shaping, read here.
+// fresh_fire, shaping and the reward weights, read here.
 class NetworkPlanner : public Planner {
  public:
   Action act(const Present& present) const override;
@@ -60,6 +61,7 @@ class NetworkPlanner : public Planner {
   const KeepBest keep_best_;
   TrainingFires training_fires_;  // what each training episode flies
   const double shaping_;
+  const RewardWeights weights_;  // of the reward it learns from and keeps its best network by
   Rng rng_;
   ActionMask mask_;
   NetworkInput input_;

@@ -58,6 +58,13 @@ std::vector<typename ParameterSchema<Params>::Binding> reward_weight_bindings() 
   };
 }
 
+// The weights among a learner's values (by name, for code shared by several learners).
+inline RewardWeights reward_weights(const PlannerValues& values) {
+  const auto weight = [&](const char* name) { return std::get<double>(values.value(name)); };
+  return {weight("weight_hr"), weight("weight_mr"), weight("weight_lr"), weight("weight_collision"),
+          weight("weight_step")};
+}
+
 // `bindings` followed by the reward weights'.
 template <class Params>
 std::vector<typename ParameterSchema<Params>::Binding> with_reward_weights(

@@ -6,7 +6,7 @@ namespace farlab {
 
 const ParameterSchema<A2cParams>& a2c_parameters() {
   using P = A2cParams;
-  static const ParameterSchema<A2cParams> schema(with_network_input_parameters<A2cParams>({
+  static const ParameterSchema<A2cParams> schema(with_reward_weights<A2cParams>(with_network_input_parameters<A2cParams>({
       {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
       {"hidden_layers", "hidden ReLU layers of each network", &P::hidden_layers, 1, 8},
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
@@ -23,7 +23,7 @@ const ParameterSchema<A2cParams>& a2c_parameters() {
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the policy whose greedy episode earned the most", &P::keep_best},
-  }));
+  })));
   return schema;
 }
 

@@ -3,12 +3,13 @@
 #include <vector>
 
 #include "planners/parameter_schema.h"
+#include "planners/reward_weights.h"
 
 namespace farlab {
 
 // The A2C planner's knobs. Defaults are the `tuned` preset; `paper` follows Eqs. 20-21 literally
 // (docs/ddqn_a2c_ga.md).
-struct A2cParams {
+struct A2cParams : RewardWeights {
   int episodes = 15000;                // training episodes when the budget names none
   int hidden_layers = 2;               // ReLU layers of each network
   int hidden_units = 64;               // width of each hidden layer

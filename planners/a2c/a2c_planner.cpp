@@ -143,7 +143,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         const StepResult r = step(world, s, a);
         ++steps_;
         const double phi = potential(now);  // shaping: F = gamma Phi(s') - Phi(s)
-        rewards_[i] = static_cast<float>(r.reward + gamma * phi - potentials[e]);
+        rewards_[i] = static_cast<float>(weights_.of(r) + gamma * phi - potentials[e]);
         potentials[e] = phi;
         dones_[i] = r.done();
         record_step(running[e], r);

@@ -6,7 +6,7 @@ namespace farlab {
 
 const ParameterSchema<DdqnParams>& ddqn_parameters() {
   using P = DdqnParams;
-  static const ParameterSchema<DdqnParams> schema(with_network_input_parameters<DdqnParams>({
+  static const ParameterSchema<DdqnParams> schema(with_reward_weights<DdqnParams>(with_network_input_parameters<DdqnParams>({
       {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
       {"hidden_layers", "hidden ReLU layers of the Q-network", &P::hidden_layers, 1, 8},
       {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
@@ -31,7 +31,7 @@ const ParameterSchema<DdqnParams>& ddqn_parameters() {
        &P::mask_actions},
       {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
       {"keep_best", "act with the network whose greedy episode earned the most", &P::keep_best},
-  }));
+  })));
   return schema;
 }
 

@@ -3,12 +3,13 @@
 #include <vector>
 
 #include "planners/parameter_schema.h"
+#include "planners/reward_weights.h"
 
 namespace farlab {
 
 // The DDQN planner's knobs. Defaults are the `tuned` preset; `paper` is Table V where it
 // speaks (docs/ddqn_a2c_ga.md).
-struct DdqnParams {
+struct DdqnParams : RewardWeights {
   int episodes = 900;           // training episodes when the budget names none
   int hidden_layers = 2;        // ReLU layers between the observation and the five Q-values
   int hidden_units = 64;        // width of each hidden layer

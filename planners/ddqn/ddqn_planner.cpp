@@ -66,7 +66,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
       const StepResult r = step(*world, s, a);
       record_step(rec, r);
       const double phi_next = potential(Present(*world, s));
-      const double learnt = r.reward + params_.gamma * phi_next - phi;  // shaping: F = gamma Phi(s') - Phi(s)
+      const double learnt = weights_.of(r) + params_.gamma * phi_next - phi;  // shaping: F = gamma Phi(s') - Phi(s)
       phi = phi_next;
       n_step_.push(world, before, a, learnt, s, r.done(), [&](const Transition& t) { learner_.remember(t); });
       ++steps_;

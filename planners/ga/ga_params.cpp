@@ -4,7 +4,7 @@ namespace farlab {
 
 const ParameterSchema<GaParams>& ga_parameters() {
   using P = GaParams;
-  static const ParameterSchema<GaParams> schema{
+  static const ParameterSchema<GaParams> schema(with_reward_weights<GaParams>({
       {"generations", "generations when the budget names none", &P::generations, 1, 100000000},
       {"population", "genomes per generation", &P::population, 2, 1000000},
       {"genome_length", "actions per genome; 0: twice the steps a full battery allows", &P::genome_length, 0, 1000000},
@@ -20,7 +20,7 @@ const ParameterSchema<GaParams>& ga_parameters() {
        "on a dynamic field each generation is evaluated on another realisation of the fire, drawn from the "
        "planner's seed (SPEC section 11); false: the field's own",
        &P::fresh_fire},
-  };
+  }));
   return schema;
 }
 

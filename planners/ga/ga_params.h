@@ -3,12 +3,13 @@
 #include <vector>
 
 #include "planners/parameter_schema.h"
+#include "planners/reward_weights.h"
 
 namespace farlab {
 
 // The GA planner's knobs. Defaults are the `tuned` preset; `paper` flies raw genes
 // (docs/ddqn_a2c_ga.md).
-struct GaParams {
+struct GaParams : RewardWeights {
   int generations = 2000;       // generations when the budget names none
   int population = 200;         // genomes per generation
   int genome_length = 0;        // genes (actions) per genome; 0: twice the steps a full battery allows

@@ -37,7 +37,7 @@ class GaPlanner final : public Planner {
   int genome_length() const;
 
  private:
-  GenomeDecoder decoder() const { return {&field(), &mask_, &home_}; }
+  GenomeDecoder decoder() const { return {&field(), &mask_, &home_, &params_}; }
   std::span<const Gene> genome(const std::vector<Gene>& pool, int i) const;
   int tournament();
   void adopt_best(int i);

@@ -13,7 +13,7 @@ double fly(const GenomeDecoder& d, std::span<const Gene> genes, OnStep on_step) 
   double reward = 0;
   const auto take = [&](Action a) {
     on_step(s, a);
-    reward += step(f, s, a).reward;
+    reward += d.weights->of(step(f, s, a));
   };
   for (std::size_t g = 0; g < genes.size() && !s.done(); ++g) {
     const auto a = static_cast<Action>(genes[g]);

@@ -6,6 +6,7 @@
 
 #include "planners/action_mask.h"
 #include "planners/ga/home_policy.h"
+#include "planners/reward_weights.h"
 #include "sim/episode.h"
 
 namespace farlab {
@@ -22,9 +23,10 @@ struct GenomeDecoder {
   const Field* field;
   const ActionMask* mask;
   const HomePolicy* home;
+  const RewardWeights* weights;  // of the reward the fitness sums
 };
 
-// The fitness of a genome: the total reward of its episode under the paper's reward (Sec. IV-D).
+// The fitness of a genome: the total reward of its episode (Sec. IV-D), under the decoder's weights.
 // Allocation-free on a static field; safe to call from several threads at once.
 double genome_fitness(const GenomeDecoder& decoder, std::span<const Gene> genes);
 

@@ -88,14 +88,15 @@ TEST(Ga, MaskedDecodingSkipsUselessGenesAndRawDecodingFliesThem) {
   const Field f(testing::ascii_field({"BPF", "..."}));
   const HomePolicy home(f);
   const ActionMask masked(f, true), raw(f, false);
+  const RewardWeights paper;
   const std::vector<Gene> genes = {1, 1, 4, 3, 4};  // E E L W L
-  const GenomeFlight skip = genome_flight({&f, &masked, &home}, genes);
+  const GenomeFlight skip = genome_flight({&f, &masked, &home, &paper}, genes);
   EXPECT_EQ(skip.actions, (std::vector<Action>{Action::East, Action::West, Action::Land}));
-  const GenomeFlight all = genome_flight({&f, &raw, &home}, genes);
+  const GenomeFlight all = genome_flight({&f, &raw, &home, &paper}, genes);
   EXPECT_EQ(all.actions, (std::vector<Action>{Action::East, Action::East, Action::Land, Action::West, Action::Land}));
-  EXPECT_DOUBLE_EQ(genome_fitness({&f, &masked, &home}, genes), skip.reward);
+  EXPECT_DOUBLE_EQ(genome_fitness({&f, &masked, &home, &paper}, genes), skip.reward);
   // Out of genes in the air: the home policy lands it.
-  const GenomeFlight cut = genome_flight({&f, &masked, &home}, std::vector<Gene>{1});
+  const GenomeFlight cut = genome_flight({&f, &masked, &home, &paper}, std::vector<Gene>{1});
   EXPECT_EQ(cut.actions, (std::vector<Action>{Action::East, Action::West, Action::Land}));
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planners/ga/genome_flight.h"
 #include "planners/qlearning/qlearning_planner.h"
 #include "sim/trajectory.h"
 #include "tests/planners/builtin_values.h"
@@ -64,6 +65,20 @@ TEST(RewardWeights, TheHighRiskWeightDecidesWhetherQLearningGoesRoundForTheHrFir
   const double r_pow = 0.15 / 14;
   EXPECT_NEAR(replay(*field, paper).metrics.reward, 2 + 0.5 + 4 - 10 * r_pow, 1e-9);
   EXPECT_NEAR(replay(*field, none).metrics.reward, 0.5 + 0 + 4 - 8 * r_pow, 1e-9);
+}
+
+TEST(RewardWeights, GaSumsItsFitnessUnderThem) {
+  // E visits the LR PoI (0.5), W flies back blind (-0.15 / 3), L lands (2 x 1).
+  const Field f(testing::ascii_field({"BP."}));
+  const HomePolicy home(f);
+  const ActionMask mask(f, true);
+  RewardWeights w;
+  w.weight_lr = 3;
+  w.weight_step = 10;
+  const std::vector<Gene> genes = {1, 3, 4};
+  EXPECT_DOUBLE_EQ(genome_fitness({&f, &mask, &home, &w}, genes), 3 * 0.5 - 10 * 0.15 / 3 + 2);
+  const RewardWeights paper;
+  EXPECT_DOUBLE_EQ(genome_fitness({&f, &mask, &home, &paper}, genes), 0.5 - 0.15 / 3 + 2);
 }
 
 }  // namespace
