@@ -68,17 +68,17 @@ TEST(RewardWeights, TheHighRiskWeightDecidesWhetherQLearningGoesRoundForTheHrFir
 }
 
 TEST(RewardWeights, GaSumsItsFitnessUnderThem) {
-  // E visits the LR PoI (0.5), W flies back blind (-0.15 / 3), L lands (2 x 1).
-  const Field f(testing::ascii_field({"BP."}));
+  // E visits the LR PoI (0.5), W flies back blind (-0.15 / 6), L lands (2 x 1).
+  const Field f(testing::ascii_field({"BP.", "..."}));
   const HomePolicy home(f);
   const ActionMask mask(f, true);
   RewardWeights w;
   w.weight_lr = 3;
   w.weight_step = 10;
   const std::vector<Gene> genes = {1, 3, 4};
-  EXPECT_DOUBLE_EQ(genome_fitness({&f, &mask, &home, &w}, genes), 3 * 0.5 - 10 * 0.15 / 3 + 2);
+  EXPECT_DOUBLE_EQ(genome_fitness({&f, &mask, &home, &w}, genes), 3 * 0.5 - 10 * 0.15 / 6 + 2);
   const RewardWeights paper;
-  EXPECT_DOUBLE_EQ(genome_fitness({&f, &mask, &home, &paper}, genes), 0.5 - 0.15 / 3 + 2);
+  EXPECT_DOUBLE_EQ(genome_fitness({&f, &mask, &home, &paper}, genes), 0.5 - 0.15 / 6 + 2);
 }
 
 }  // namespace
