@@ -35,7 +35,8 @@ void register_builtin_planners(PlannerRegistry& registry) {
                                 "genetic algorithm over action sequences, the episode's reward as fitness (Sec. IV-D)",
                                 ga_parameters(), ga_presets()));
   registry.add(entry<OraclePlanner>(
-      "oracle", "full-knowledge route planner: the most PoIs that still land, least energy (the ceiling); preset "
+      "oracle",
+      "full-knowledge route planner: the most PoIs that still land, least energy (the ceiling); preset "
       "`return`: the landing flight of the largest return",
       oracle_parameters(), oracle_presets()));
   registry.add(entry<MpcPlanner>("mpc",

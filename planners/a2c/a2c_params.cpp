@@ -6,24 +6,25 @@ namespace farlab {
 
 const ParameterSchema<A2cParams>& a2c_parameters() {
   using P = A2cParams;
-  static const ParameterSchema<A2cParams> schema(with_reward_weights<A2cParams>(with_network_input_parameters<A2cParams>({
-      {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
-      {"hidden_layers", "hidden ReLU layers of each network", &P::hidden_layers, 1, 8},
-      {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
-      {"actor_learning_rate", "beta of Eq. 20: the policy network's Adam step", &P::actor_learning_rate, 0, 10},
-      {"critic_learning_rate", "alpha of Eq. 21: the value network's Adam step", &P::critic_learning_rate, 0, 10},
-      {"gamma", "discount factor", &P::gamma, 0, 1},
-      {"environments", "episodes flown in lockstep", &P::environments, 1, 1024},
-      {"n_steps", "steps per environment per update (n-step returns)", &P::n_steps, 1, 1000},
-      {"entropy_coef", "weight of the entropy bonus at the first episode", &P::entropy_coef, 0, 100},
-      {"entropy_final", "weight of the entropy bonus at the last episode, linear from entropy_coef", &P::entropy_final,
-       0, 100},
-      {"gradient_clip", "cap on each network's gradient norm; 0: none", &P::gradient_clip, 0, 1e9},
-      {"mask_actions", "choose only moves that stay in the field off fire and obstacles, L on the base",
-       &P::mask_actions},
-      {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
-      {"keep_best", "act with the policy whose greedy episode earned the most", &P::keep_best},
-  })));
+  static const ParameterSchema<A2cParams> schema(
+      with_reward_weights<A2cParams>(with_network_input_parameters<A2cParams>({
+          {"episodes", "training episodes when the budget names none", &P::episodes, 1, 100000000},
+          {"hidden_layers", "hidden ReLU layers of each network", &P::hidden_layers, 1, 8},
+          {"hidden_units", "width of each hidden layer", &P::hidden_units, 1, 4096},
+          {"actor_learning_rate", "beta of Eq. 20: the policy network's Adam step", &P::actor_learning_rate, 0, 10},
+          {"critic_learning_rate", "alpha of Eq. 21: the value network's Adam step", &P::critic_learning_rate, 0, 10},
+          {"gamma", "discount factor", &P::gamma, 0, 1},
+          {"environments", "episodes flown in lockstep", &P::environments, 1, 1024},
+          {"n_steps", "steps per environment per update (n-step returns)", &P::n_steps, 1, 1000},
+          {"entropy_coef", "weight of the entropy bonus at the first episode", &P::entropy_coef, 0, 100},
+          {"entropy_final", "weight of the entropy bonus at the last episode, linear from entropy_coef",
+           &P::entropy_final, 0, 100},
+          {"gradient_clip", "cap on each network's gradient norm; 0: none", &P::gradient_clip, 0, 1e9},
+          {"mask_actions", "choose only moves that stay in the field off fire and obstacles, L on the base",
+           &P::mask_actions},
+          {"eval_interval", "episodes between greedy evaluations (keep_best)", &P::eval_interval, 1, 1000000},
+          {"keep_best", "act with the policy whose greedy episode earned the most", &P::keep_best},
+      })));
   return schema;
 }
 

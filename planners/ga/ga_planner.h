@@ -1,6 +1,5 @@
 #pragma once
 
-
 #include "planners/action_mask.h"
 #include "planners/ga/ga_params.h"
 #include "planners/ga/genome_flight.h"

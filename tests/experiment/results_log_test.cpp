@@ -55,6 +55,20 @@ TEST(ResultLine, OneLineThatReadsBack) {
   EXPECT_EQ(exact_of(record(3)), std::nullopt);
 }
 
+TEST(ResultLine, TheBestReturnReadsBackAndOldLinesHaveNone) {
+  ResultRecord r = record(3, "qlearning");
+  EXPECT_FALSE(record_from_json(nlohmann::json::parse(result_line(r)), "results.jsonl").best_return);
+  r.best_return = BestReturn{12.5, 0.75, true};
+  const nlohmann::json j = nlohmann::json::parse(result_line(r));
+  EXPECT_EQ(j["best_return"]["reward"], 12.5);
+  const ResultRecord back = record_from_json(j, "results.jsonl");
+  ASSERT_TRUE(back.best_return);
+  EXPECT_EQ(back.best_return->reward, 12.5);
+  EXPECT_EQ(back.best_return->energy, 0.75);
+  EXPECT_TRUE(back.best_return->exact);
+  EXPECT_FALSE(back.summary.contains("best_return"));
+}
+
 TEST(ResultsLog, ACutShortLastLineIsLeftOutWithAWarning) {
   const std::string good = result_line(record(1)) + result_line(record(2));
   const std::string cut = result_line(record(3)).substr(0, 40);

@@ -90,6 +90,20 @@ TEST(OracleReturn, EqualsBruteForceOnSmallRandomFields) {
   EXPECT_GE(differs, 10);
 }
 
+TEST(OracleReturn, OnSpreadingFireItFliesTheTimedRoutesOfBestUnproven) {
+  GenerationRequest r;
+  r.width = r.height = 6;
+  r.counts = {5, 2, 1};
+  r.seed = 2;
+  Scenario s = generate_scenario(r);
+  s.dynamics = Dynamics{.every = 5, .p_burn = 0.3, .seed = 1};
+  const auto field = std::make_shared<const Field>(s);
+  const Flown best = oracle_flight(field, "best"), most = oracle_flight(field, "return");
+  EXPECT_EQ(most.oracle->route(), best.oracle->route());
+  EXPECT_TRUE(best.oracle->exact());
+  EXPECT_FALSE(most.oracle->exact());
+}
+
 TEST(OracleReturn, HeuristicNeverBeatsExactAndStaysClose) {
   double total_exact = 0, total_heuristic = 0;
   for (std::uint64_t seed = 0; seed < 8; ++seed) {
