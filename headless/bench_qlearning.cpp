@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <optional>
+#include <string>
 
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
@@ -62,15 +63,17 @@ void qlearning_train_forest8(benchmark::State& bench) {
 }
 
 // The exact oracle (Held-Karp over subsets) of `preset` on a 10x10 field with `pois` PoIs, 8 fires
-// and 4 obstacles (20: the default exact_limit).
+// and 4 obstacles, exact_limit raised to `pois` if need be (best's default is 20, return's 16).
 void oracle_exact_10x10(benchmark::State& bench, const char* preset, int pois) {
   GenerationRequest r;
   r.width = r.height = 10;
   r.counts = {pois, 8, 4};
   r.seed = 1;
   const auto field = std::make_shared<const Field>(generate_scenario(r));
+  PlannerValues values = builtin_values("oracle", preset);
+  values.set("exact_limit", std::to_string(pois));
   for (auto _ : bench) {
-    OraclePlanner oracle(field, builtin_values("oracle", preset), 1);
+    OraclePlanner oracle(field, values, 1);
     oracle.train({}, {}, {});
     bench.counters["exact"] = oracle.exact();
   }
