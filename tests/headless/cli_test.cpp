@@ -107,7 +107,9 @@ TEST_F(Cli, TheOraclesFlightSaysWhatItMaximises) {
   // the output says that the return is not what it maximises.
   ASSERT_EQ(run("generate --size 4x4 --pois 2 --fires 1 --seed 1 -o " + path("f.json")).status, 0);
   const auto oracle = run("train --scenario " + path("f.json") + " --planner oracle --out " + path("o"));
-  EXPECT_NE(oracle.out.find("then the fewest steps; not the return"), std::string::npos) << oracle.out;
+  EXPECT_NE(oracle.out.find("then the fewest steps, not the return; its preset `return` maximises the return"),
+            std::string::npos)
+      << oracle.out;
   const auto learner = run("train --scenario " + path("f.json") + " --planner qlearning --episodes 20 --out " + path("q"));
   EXPECT_EQ(learner.out.find("not the return"), std::string::npos) << learner.out;
 }
