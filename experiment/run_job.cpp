@@ -65,6 +65,8 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
       if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
       r.ceiling = references.ceilings.of(job, *field, registry);
     }
+  } else if (job.id.planner == kCeilingPlanner && job.id.planner_preset == kBestReturnPreset) {
+    r.best_return = BestReturn{r.metrics.reward, r.metrics.energy, r.summary.value("exact", false)};  // its own
   } else if (registry.find(kCeilingPlanner)) {
     r.best_return = references.best_returns.of(job, *field, registry);
   }

@@ -124,7 +124,8 @@ Route heuristic_return_route(const RouteProblem& problem, bool priority_first, i
     search.improve(start);
     if (search.value(start) > search.value(best) + kTie) best = std::move(start);
   }
-  for (int restart = 0; restart < restarts && !best.empty(); ++restart) {
+  // The moves on the return cost more than on the length: a tenth as many kicks.
+  for (int restart = 0; restart < restarts / 10 && !best.empty(); ++restart) {
     std::vector<int> trial = perturbed(best, rng);
     if (search.value(trial) == kNever) continue;
     search.improve(trial);

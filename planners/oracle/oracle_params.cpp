@@ -14,7 +14,10 @@ const ParameterSchema<OracleParams>& oracle_parameters() {
        &P::best_return},
       {"exact_limit", "exact search up to this many PoIs (at most 16 on a dynamic field), heuristic beyond",
        &P::exact_limit, 0, kMaxExactPois},
-      {"restarts", "perturbations the heuristic tries beyond exact_limit (static fields)", &P::restarts, 0, 1000000},
+      {"restarts",
+       "perturbations the heuristic tries beyond exact_limit (static fields; with best_return a tenth of them "
+       "perturb the route of the return)",
+       &P::restarts, 0, 1000000},
       {"forecast", "on a dynamic field, plan with the fire's realisation (else the fire of the moment)", &P::forecast},
       {"replan", "on a dynamic field, plan again at every fire tick", &P::replan},
   };
@@ -26,9 +29,8 @@ std::vector<PlannerPreset> oracle_presets() {
   // static risk-first route and replan the best route.
   return {{"best", {}},
           // The exact search of the return keeps many routes per state: 16 PoIs take a fraction
-          // of a second, 20 several seconds; beyond, 30 restarts of its heuristic take about 2 s
-          // on 64 PoIs (docs/planners.md).
-          {"return", {{"best_return", true}, {"exact_limit", 16}, {"restarts", 30}}},
+          // of a second, 20 some fifteen seconds (docs/planners.md).
+          {"return", {{"best_return", true}, {"exact_limit", 16}}},
           {"priority", {{"priority_first", true}, {"forecast", false}, {"replan", true}}},
           {"replan", {{"forecast", false}, {"replan", true}}}};
 }
