@@ -27,6 +27,7 @@ void bind_environments(py::module_& m) {
       .def_property_readonly("width", [](const VectorEnv& e) { return e.field().width(); })
       .def_property_readonly("height", [](const VectorEnv& e) { return e.field().height(); });
   def_render_settings(vector);
+  def_reward_bounds(vector);
 
   py::class_<VectorEnvSlot> slot(m, "VectorEnvSlot", "One of a VectorEnv's episodes (what its call() reaches).");
   slot.def(py::init<VectorEnv&, int>(), py::keep_alive<1, 2>());

@@ -10,6 +10,7 @@
 
 #include "python/observed_episode.h"
 #include "python/python_values.h"
+#include "sim/reward_bounds.h"
 
 namespace farlab::python {
 
@@ -31,6 +32,17 @@ void def_render_settings(Class& c) {
   });
 }
 
+// The bounds of each part of one step's vector reward on the field ((low, high), 4 each), for the
+// Python classes' reward spaces. T gives field().
+template <typename Class>
+void def_reward_bounds(Class& c) {
+  using T = typename Class::type;
+  c.def_property_readonly("_reward_bounds", [](const T& e) {
+    const RewardBounds bounds = reward_bounds(e.field());
+    return py::make_tuple(py::cast(bounds.low), py::cast(bounds.high));
+  });
+}
+
 // What an Env tells of its episode, bound once for Env and for a VectorEnv's episodes (which
 // VectorEnv.call and get_attr reach). T gives field(), episode() (an ObservedEpisode),
 // observation(), render() and renderer(). The methods are private: farlab's Python classes give
@@ -39,6 +51,7 @@ template <typename Class>
 void def_episode_queries(Class& c) {
   using T = typename Class::type;
   def_render_settings(c);
+  def_reward_bounds(c);
   c.def_property_readonly("observation", &T::observation, "The current observation (a copy).")
       .def_property_readonly(
           "cell",

@@ -5,6 +5,7 @@ import numpy as np
 from . import _farlab
 from ._farlab import PLANES
 from .gymnasium_api import EnvBase, spaces
+from .vector_reward import reward_kind, reward_space, step_vector
 
 
 def observation_shape(env):
@@ -44,12 +45,19 @@ class EpisodeQueries:
 
 class Env(_farlab.Env, EpisodeQueries, EnvBase):
     """One UAV episode on a field, Gymnasium's way: reset() -> (obs, info), step(action) ->
-    (obs, reward, terminated, truncated, info); metrics(), trajectory(), render()."""
+    (obs, reward, terminated, truncated, info); metrics(), trajectory(), render().
+
+    With reward="vector" the reward of a step is its four parts (end, poi, col, pow) as a NumPy
+    vector, described by reward_space, as MO-Gymnasium's environments give it; the scalar reward
+    (their sum) is the default."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
-    def __init__(self, scenario, seed=0, render_mode=None, render_size=(512, 512)):
+    def __init__(self, scenario, seed=0, render_mode=None, render_size=(512, 512), reward="scalar"):
+        self._vector_reward = reward_kind(reward)
         _farlab.Env.__init__(self, scenario, seed, render_mode, render_size)
+        if self._vector_reward:
+            self.reward_space = reward_space(self)
         self.observation_space = spaces.Box(0.0, 1.0, observation_shape(self), np.float32, seed=self.seed)
         self.action_space = spaces.Discrete(5, seed=self.seed)
         # np_random too is seeded from the start, as the spaces are, so that an environment is a function
@@ -69,8 +77,11 @@ class Env(_farlab.Env, EpisodeQueries, EnvBase):
     def step(self, action):
         """Flies one step: (observation, reward, terminated, truncated, info), info holding the step's event
         and reward part. `action` is an int 0..4 (farlab.N, E, S, W, L) or its letter in trajectory files,
-        "N", "E", "S", "W" or "L"."""
-        return self._step(action)
+        "N", "E", "S", "W" or "L". With reward="vector" the reward is the step's four parts."""
+        if not self._vector_reward:
+            return self._step(action)
+        observation, reward, terminated, truncated, info = self._step(action)
+        return observation, step_vector(reward, info["reward_part"]), terminated, truncated, info
 
     def close(self):
         pass

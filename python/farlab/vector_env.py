@@ -5,6 +5,7 @@ import numpy as np
 from . import _farlab
 from .env import EpisodeQueries, observation_shape
 from .gymnasium_api import spaces
+from .vector_reward import reward_kind, reward_space, steps_vectors
 
 
 class _Slot(_farlab.VectorEnvSlot, EpisodeQueries):
@@ -22,12 +23,18 @@ class VectorEnv(_farlab.VectorEnv):
     the new episode's first observation, info["final_obs"] the last one where info["_final_obs"] is true.
 
     With copy=True (Gymnasium's default) every call returns new arrays; with copy=False it returns the
-    same read-only arrays each time, overwritten by the next call (fastest: copy what you keep)."""
+    same read-only arrays each time, overwritten by the next call (fastest: copy what you keep).
+
+    With reward="vector" the rewards are (n, 4): each step's four parts (end, poi, col, pow), as
+    Env's reward="vector" gives them, a new array every call; single_reward_space describes a row."""
 
     metadata = {"autoreset_mode": "same_step", "render_modes": ["rgb_array"], "render_fps": 4}
 
-    def __init__(self, scenario, n, seed=0, copy=True, render_mode=None, render_size=(512, 512)):
+    def __init__(self, scenario, n, seed=0, copy=True, render_mode=None, render_size=(512, 512), reward="scalar"):
+        self._vector_reward = reward_kind(reward)
         _farlab.VectorEnv.__init__(self, scenario, n, seed, copy, render_mode, render_size)
+        if self._vector_reward:
+            self.single_reward_space = reward_space(self)
         shape = observation_shape(self)
         self.single_observation_space = spaces.Box(0.0, 1.0, shape, np.float32, seed=self.seed)
         self.single_action_space = spaces.Discrete(5, seed=self.seed)
@@ -43,7 +50,10 @@ class VectorEnv(_farlab.VectorEnv):
     def step(self, actions):
         """Steps every episode with its action, resetting those that end: (observations, rewards, terminated,
         truncated, info). `actions`: n actions, an integer array of shape (n,), a list, or a str of letters."""
-        return self._step(actions)
+        if not self._vector_reward:
+            return self._step(actions)
+        observations, rewards, terminated, truncated, info = self._step(actions)
+        return observations, steps_vectors(rewards, info["reward_part"]), terminated, truncated, info
 
     def metrics(self):
         """Per slot, the metrics of the last episode that ended there, or None before the first."""

@@ -24,6 +24,7 @@ BAD = {
     "render_size": [10, (10, 100), (100, 10**5), ("a", 100), (100, 100, 100), None],
     "n": [0, 2**40, "2", 2.0, True, None],
     "copy": [1, "yes", None],
+    "reward": ["vectors", 5, None],
     "options": [5, [1]],
     "action": [5, -1, 2**70, "X", "", "NE", 1.5, None, True, [0]],
     "actions": [7, None, 1.5, [7], "ESX", [0, "Q"], [True, 0], np.zeros(N), np.zeros((N, 1), np.int64),
@@ -83,7 +84,7 @@ def files(tmp_path):
 
 def good_arguments(callable_name, files):
     """Values each argument may take, for the callable named (as in BAD_FOR)."""
-    good = {"scenario": GOOD, "seed": 0, "render_mode": None, "render_size": (64, 64), "n": N, "copy": True,
+    good = {"scenario": GOOD, "seed": 0, "render_mode": None, "render_size": (64, 64), "n": N, "copy": True, "reward": "scalar",
             "options": None, "action": "E", "planner": "python", "name": None, "preset": "forest8",
             "values": None, "episodes": 1, "seconds": 0, "env": farlab.Env(GOOD), "pois": None, "size": None,
             "fires": None, "obstacles": None, "every": None, "p_burn": None, "wind_to": None, "wind_speed": None,
