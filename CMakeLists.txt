@@ -15,6 +15,15 @@ option(FARLAB_TSAN "Build with ThreadSanitizer (scripts/test --tsan)" OFF)
 option(FARLAB_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang; scripts/fuzz)" OFF)
 option(FARLAB_MPI "Share experiment jobs among MPI processes" OFF)
 option(FARLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Unity builds compile each library's and program's sources 8 to a unit: a build from nothing
+# (scripts/test, CI) takes about half the time. Off for builds a developer edits and rebuilds,
+# where a change recompiles only its own file. The tests are never unity-built: each test file
+# keeps its own small fixtures.
+option(FARLAB_UNITY "Unity builds of farlab's libraries and programs (scripts/test turns it on)" OFF)
+if(FARLAB_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 # The Python module (python/): on when Debian's pybind11 and NumPy are found. It is built for
 # Debian's Python, whose packages (python3-numpy, python3-pytest) it uses, whatever python3 comes
 # first on PATH.

@@ -10,6 +10,9 @@ target_link_libraries(app PUBLIC sim planners render Threads::Threads)
 
 file(GLOB FARLAB_WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/window/*.cpp)
 add_executable(farlab main.cpp ${FARLAB_WINDOW_SOURCES})
+# It declares the framebuffer functions by including GL/glext.h first with GL_GLEXT_PROTOTYPES;
+# in a unit after GLFW's GL/gl.h that include would come too late.
+set_source_files_properties(window/framebuffer_target.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 farlab_defaults(farlab)
 target_compile_definitions(farlab PRIVATE FARLAB_VERSION="${FARLAB_VERSION}"
   FARLAB_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

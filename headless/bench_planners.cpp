@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "headless/bench_fields.h"
 #include "planners/a2c/a2c_planner.h"
 #include "planners/ddqn/double_q_learner.h"
 #include "planners/ga/ga_planner.h"
@@ -16,12 +17,6 @@
 namespace farlab::headless {
 
 namespace {
-
-// The hardest forest8 row (16 PoIs, 8 fires, 4 obstacles), seed 1.
-std::shared_ptr<const Field> forest8_field() {
-  return std::make_shared<const Field>(
-      generate_preset_scenario(*find_preset("forest8"), find_preset("forest8")->configurations.front(), 1));
-}
 
 // Transitions of uniformly random masked flights, as the first DDQN episodes store them.
 void fill_memory(const std::shared_ptr<const Field>& field, const ActionMask& mask, DoubleQLearner& learner, int count,

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "headless/bench_fields.h"
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
 #include "planners/oracle/oracle_planner.h"
@@ -11,11 +12,6 @@
 namespace farlab::headless {
 
 namespace {
-
-std::shared_ptr<const Field> forest8_field() {
-  const Preset& p = *find_preset("forest8");
-  return std::make_shared<const Field>(generate_preset_scenario(p, p.configurations.front(), 1));
-}
 
 // Bellman updates (Eq. 15) per second of the tuned preset, exploration and replays included.
 void qlearning_updates(benchmark::State& bench) {

@@ -28,6 +28,9 @@ struct TrainingBudget {
 
 // One training episode, the data of the paper's Figures 2-5 (and epsilon, and what a
 // planner adds: a loss, a generation's best fitness).
+// A value a training record does not have (an epsilon, an extra column), written as an empty cell.
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
 struct TrainingRecord {
   int episode = 0;  // from 1
   int steps = 0;
@@ -35,7 +38,7 @@ struct TrainingRecord {
   double reward = 0;
   RewardParts reward_parts;
   int visited = 0;  // PoIs visited
-  double epsilon = std::numeric_limits<double>::quiet_NaN();
+  double epsilon = kNoValue;
   std::vector<double> extra;  // one value per Planner::extra_columns()
 };
 

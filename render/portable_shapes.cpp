@@ -6,15 +6,12 @@
 #include <map>
 #include <numbers>
 
+#include "render/vec2_math.h"
 #include "sim/portable_math.h"
 
 namespace farlab::render {
 
 namespace {
-
-ImVec2 operator+(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
-ImVec2 operator-(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
-ImVec2 operator*(ImVec2 a, float k) { return {a.x * k, a.y * k}; }
 
 constexpr float kPi = std::numbers::pi_v<float>;
 // How far a rounded corner's polygon may stray from its arc, in pixels: ImGui's default

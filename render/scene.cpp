@@ -9,15 +9,12 @@
 #include "render/palette.h"
 #include "render/portable_shapes.h"
 #include "render/text.h"
+#include "render/vec2_math.h"
 #include "sim/world.h"
 
 namespace farlab::render {
 
 namespace {
-
-ImVec2 operator+(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
-ImVec2 operator-(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
-ImVec2 operator*(ImVec2 a, float k) { return {a.x * k, a.y * k}; }
 
 // Cell borders as one-pixel rectangles: exact pixels, where anti-aliased lines would smear
 // each border over two.

@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# Each test file is its own unit, unity build or not (FARLAB_UNITY): its fixtures are its own.
+set(CMAKE_UNITY_BUILD OFF)
 include(GoogleTest)
 
 file(GLOB_RECURSE FARLAB_SIM_TESTS CONFIGURE_DEPENDS sim/*_test.cpp)

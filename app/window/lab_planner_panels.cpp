@@ -11,6 +11,7 @@
 
 #include "app/window/lab.h"
 #include "planners/oracle/oracle_objective.h"
+#include "sim/action_words.h"
 
 namespace farlab::app {
 
@@ -22,8 +23,6 @@ std::string duration_text(double seconds) {
   if (seconds < 60) return fmt::format("{:.1f} s", seconds);
   return fmt::format("{}:{:02}", static_cast<int>(seconds) / 60, static_cast<int>(seconds) % 60);
 }
-
-constexpr const char* kActionNames[] = {"north", "east", "south", "west", "land"};
 
 const char* event_name(StepEvent event) {
   switch (event) {
@@ -193,7 +192,7 @@ void Lab::draw_player_panel() {
   ImGui::ProgressBar(static_cast<float>(std::clamp(player_.battery() / ce, 0.0, 1.0)), ImVec2(-1, 0), "");
   if (const StepResult* r = player_.last_result()) {
     const std::optional<Action> a = player_.last_action();
-    ImGui::Text("action %s   reward %+.4f", a ? kActionNames[static_cast<int>(*a)] : "-", r->reward);
+    ImGui::Text("action %s   reward %+.4f", a ? action_word(*a) : "-", r->reward);
     ImGui::TextDisabled("%s, energy %.3f", event_name(r->event), r->energy);
     if (player_.last_shielded())
       ImGui::TextColored(kShieldColor, "shield: the policy's action would have closed the way home");

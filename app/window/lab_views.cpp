@@ -13,6 +13,7 @@
 #include "render/palette.h"
 #include "render/portable_shapes.h"
 #include "render/scene_figure.h"
+#include "sim/action_words.h"
 
 namespace farlab::app {
 
@@ -38,8 +39,6 @@ const char* content_name(CellContent content) {
   }
   return "";
 }
-
-constexpr const char* kActionNames[] = {"north", "east", "south", "west", "land"};
 
 // The window draws the curves from at most this many evenly spaced episodes: some 60 per pixel
 // column of a panel, plenty for the band and the mean, and a redraw of a few milliseconds
@@ -215,7 +214,7 @@ void Lab::draw_field_view() {
       const CellOverlay& inspection = *overlay_.inspection();
       const int i = field->index(cell);
       if (i < static_cast<int>(inspection.greedy.size()) && inspection.greedy[i]) {
-        ImGui::Text("greedy action: %s", kActionNames[static_cast<int>(*inspection.greedy[i])]);
+        ImGui::Text("greedy action: %s", action_word(*inspection.greedy[i]));
       }
       if (i < static_cast<int>(inspection.value.size()) && std::isfinite(inspection.value[i])) {
         ImGui::Text("value %.3f", inspection.value[i]);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <stdexcept>
 
 #include "planners/a2c/masked_softmax.h"
@@ -12,8 +11,6 @@
 namespace farlab {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<int> network_sizes(const NetworkInput& input, const A2cParams& p, int outputs) {
   std::vector<int> sizes{input.size()};
@@ -152,7 +149,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
           TrainingRecord& rec = running[e];
           rec.episode = ++episodes_done_;
           rec.visited = s.visited_count;
-          double greedy = kNaN;
+          double greedy = kNoValue;
           evaluated_last = evaluates_after(rec.episode);
           if (evaluated_last) greedy = evaluate_greedy();
           rec.extra = {actor_loss_, critic_loss_, entropy_, greedy};

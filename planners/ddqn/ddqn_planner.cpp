@@ -2,16 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <stdexcept>
 
 #include "planners/episode_record.h"
 
 namespace farlab {
-
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
 
 DdqnPlanner::DdqnPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
     : NetworkPlanner(std::move(field), values, seed),
@@ -79,10 +74,10 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     if (cut) break;
     if (params_.target_update_steps == 0) learner_.sync_target();  // Algorithm 2 line 21, per episode
     rec.visited = s.visited_count;
-    double greedy = kNaN;
+    double greedy = kNoValue;
     evaluated_last = evaluates_after(e + 1);
     if (evaluated_last) greedy = evaluate_greedy();
-    rec.extra = {updates > 0 ? loss_sum / updates : kNaN, greedy};
+    rec.extra = {updates > 0 ? loss_sum / updates : kNoValue, greedy};
     records_.push_back(std::move(rec));
     ++episodes_done_;
     ++trained;
