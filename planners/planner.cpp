@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "planners/training_run.h"
+
 namespace farlab {
 
 void Planner::check_saved(const nlohmann::json& saved) const {
@@ -15,16 +17,16 @@ void Planner::check_saved(const nlohmann::json& saved) const {
     throw std::invalid_argument(fmt::format("{}: saved with other parameters than this planner's", name()));
 }
 
-void Planner::record_flight(const EpisodeRecord& flown, double seconds, const ProgressCallback& progress) {
+void Planner::record_flight(const EpisodeRecord& flown, const TrainingRun& run, const ProgressCallback& progress) {
   TrainingRecord r;
-  r.episode = static_cast<int>(records_.size()) + 1;
+  r.episode = run.horizon();
   r.steps = flown.metrics.steps;
   r.collisions = flown.metrics.collisions;
   r.reward = flown.metrics.reward;
   r.reward_parts = flown.metrics.reward_parts;
   r.visited = flown.final_state.visited_count;
   records_.push_back(r);
-  if (progress) progress({r.episode, r.episode, seconds, &records_.back()});
+  run.report(progress, records_.back());
 }
 
 }  // namespace farlab

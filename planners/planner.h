@@ -19,6 +19,8 @@
 
 namespace farlab {
 
+class TrainingRun;
+
 // How much a planner may train; zero means "the planner's own default" for episodes and
 // "no limit" for seconds. Whichever runs out first ends training.
 struct TrainingBudget {
@@ -98,9 +100,9 @@ class Planner {
   // Throws std::invalid_argument unless `saved` holds this planner's name and values (save()'s
   // "planner" and "parameters").
   void check_saved(const nlohmann::json& saved) const;
-  // For planners that train on nothing (they plan): `flown` as the one training record of a
-  // train() that began `seconds` ago, reported to `progress`.
-  void record_flight(const EpisodeRecord& flown, double seconds, const ProgressCallback& progress);
+  // For planners that train on nothing (they plan): `flown` as the one training record of `run`,
+  // a run of one episode whatever the budget, reported to `progress`.
+  void record_flight(const EpisodeRecord& flown, const TrainingRun& run, const ProgressCallback& progress);
 
   std::shared_ptr<const Field> field_;
   PlannerValues values_;

@@ -1,13 +1,14 @@
 #include "planners/a2c/a2c_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "planners/a2c/masked_softmax.h"
 #include "planners/episode_record.h"
 #include "planners/nn/gradient_clipping.h"
+#include "planners/training_run.h"
 
 namespace farlab {
 
@@ -99,13 +100,9 @@ void A2cPlanner::learn(float entropy_weight) {
 }
 
 void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const auto must_stop = [&] { return stop.stop_requested() || (budget.seconds > 0 && elapsed() >= budget.seconds); };
-
+  const TrainingRun run(budget, params_.episodes, episodes_done_, std::move(stop));
   const int envs = params_.environments, n = params_.n_steps;
-  const int horizon = episodes_done_ + (budget.episodes > 0 ? budget.episodes : params_.episodes);
+  const int horizon = run.horizon();
   // Episodes are numbered as they start: fresh_fire gives each its own realisation.
   int started = episodes_done_;
   std::vector<std::shared_ptr<const Field>> worlds(envs);
@@ -124,7 +121,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
   while (episodes_done_ < horizon) {
     bool cut = false;
     for (int t = 0; t < n && !cut; ++t) {
-      if (must_stop()) {
+      if (run.must_stop()) {
         cut = true;  // the unfinished rollout is not learnt from, unfinished episodes leave no record
         break;
       }
@@ -158,11 +155,11 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
           rec.extra = {actor_loss_, critic_loss_, entropy_, greedy};
           records_.push_back(std::move(rec));
           ++trained;
-          if (progress) progress({episodes_done_, horizon, elapsed(), &records_.back()});
+          run.report(progress, records_.back());
         }
         running[e] = TrainingRecord{};
         begin_episode(e);
-        if (stop.stop_requested()) {  // asked for after this episode: no more records from this step
+        if (run.stop_requested()) {  // asked for after this episode: no more records from this step
           cut = true;
           break;
         }

@@ -1,11 +1,12 @@
 #include "planners/ddqn/ddqn_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "planners/episode_record.h"
+#include "planners/training_run.h"
 
 namespace farlab {
 
@@ -29,17 +30,11 @@ Action DdqnPlanner::explore_or_exploit(const Field& world, const EpisodeState& s
 }
 
 void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const auto must_stop = [&] { return stop.stop_requested() || (budget.seconds > 0 && elapsed() >= budget.seconds); };
-
-  const int first = episodes_done_;
-  const int planned = budget.episodes > 0 ? budget.episodes : params_.episodes;
-  const int horizon = first + planned;  // the schedules span every episode so far and this budget
+  const TrainingRun run(budget, params_.episodes, episodes_done_, std::move(stop));
+  const int horizon = run.horizon();  // the schedules span every episode so far and this budget
   int trained = 0;
   bool evaluated_last = false;
-  for (int e = first; e < horizon && !must_stop(); ++e) {
+  for (int e = episodes_done_; e < horizon && !run.must_stop(); ++e) {
     const double decay_span = params_.epsilon_decay * horizon;
     const double progress_in_decay = decay_span > 0 ? std::min(1.0, e / decay_span) : 1.0;
     const double epsilon =
@@ -56,7 +51,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     EpisodeState s = start_episode(*world);
     double phi = potential(Present(*world, s));
     while (!s.done()) {
-      if (must_stop()) {
+      if (run.must_stop()) {
         cut = true;  // an unfinished episode leaves no record; its transitions stay in memory
         n_step_.clear();
         break;
@@ -86,7 +81,7 @@ void DdqnPlanner::train(const TrainingBudget& budget, const ProgressCallback& pr
     records_.push_back(std::move(rec));
     ++episodes_done_;
     ++trained;
-    if (progress) progress({e + 1, horizon, elapsed(), &records_.back()});
+    run.report(progress, records_.back());
   }
   finish_training(trained, evaluated_last);
 }

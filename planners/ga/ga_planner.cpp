@@ -1,14 +1,15 @@
 #include "planners/ga/ga_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "planners/episode_record.h"
 #include "planners/ga/parallel_for.h"
+#include "planners/training_run.h"
 
 namespace farlab {
 
@@ -77,10 +78,7 @@ void GaPlanner::adopt_best(int i) {
 }
 
 void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const auto must_stop = [&] { return stop.stop_requested() || (budget.seconds > 0 && elapsed() >= budget.seconds); };
+  const TrainingRun run(budget, params_.generations, generations_done_, std::move(stop));
   converged_ = false;
   stagnant_ = 0;
 
@@ -103,10 +101,9 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
   }
   if (fitness_.size() != static_cast<std::size_t>(pop)) evaluate(population_, fitness_);
 
-  const int horizon = generations_done_ + (budget.episodes > 0 ? budget.episodes : params_.generations);
   std::vector<Gene> next(gene_count);
   std::vector<int> order(static_cast<std::size_t>(pop));
-  while (generations_done_ < horizon && !must_stop()) {
+  while (generations_done_ < run.horizon() && !run.must_stop()) {
     // Elitism: the fittest genomes (ties: the earlier) pass unchanged.
     std::iota(order.begin(), order.end(), 0);
     const int elites = std::min(params_.elites, pop);
@@ -159,7 +156,7 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
     rec.visited = s.visited_count;
     rec.extra = {fitness_[fittest], std::accumulate(fitness_.begin(), fitness_.end(), 0.0) / pop};
     records_.push_back(std::move(rec));
-    if (progress) progress({generations_done_, horizon, elapsed(), &records_.back()});
+    run.report(progress, records_.back());
     if (!fresh_fire && stagnant_ >= params_.patience) {
       converged_ = true;  // Sec. IV-D: no improvement of the maximum fitness for a run of generations
       break;

@@ -1,11 +1,11 @@
 #include "planners/mpc/mpc_planner.h"
 
 #include <algorithm>
-#include <chrono>
 
 #include "planners/mpc/chance_constrained_fire.h"
 #include "planners/mpc/guarded_move.h"
 #include "planners/oracle/timed_route.h"
+#include "planners/training_run.h"
 #include "sim/fire_random.h"
 
 namespace farlab {
@@ -14,9 +14,8 @@ MpcPlanner::MpcPlanner(std::shared_ptr<const Field> field, const PlannerValues& 
     : Planner(std::move(field), values, seed), params_(mpc_parameters().params(values_)) {}
 
 void MpcPlanner::train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) {
-  const auto start = std::chrono::steady_clock::now();
-  const EpisodeRecord flown = greedy_episode(*this);
-  record_flight(flown, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), progress);
+  const TrainingRun run({}, 1, static_cast<int>(records_.size()), {});  // one flight, which a stop does not cut
+  record_flight(greedy_episode(*this), run, progress);
 }
 
 Forecast MpcPlanner::forecast(const Present& present) const {

@@ -1,13 +1,13 @@
 #include "planners/oracle/oracle_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
 #include "planners/flight_letters.h"
 #include "planners/oracle/exact_route.h"
 #include "planners/oracle/heuristic_route.h"
 #include "planners/oracle/timed_route.h"
+#include "planners/training_run.h"
 #include "sim/trajectory.h"
 
 namespace farlab {
@@ -16,14 +16,14 @@ OraclePlanner::OraclePlanner(std::shared_ptr<const Field> field, const PlannerVa
     : Planner(std::move(field), values, seed), params_(oracle_parameters().params(values_)), paths_(*field_) {}
 
 void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progress, std::stop_token) {
-  const auto start = std::chrono::steady_clock::now();
+  const TrainingRun run({}, 1, static_cast<int>(records_.size()), {});  // one planning, which a stop does not cut
   if (field().dynamic() && (params_.forecast || params_.replan))
     fly_timed();
   else
     plan_static();
 
   const EpisodeRecord flown = replay(field(), actions_);
-  record_flight(flown, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), progress);
+  record_flight(flown, run, progress);
 }
 
 void OraclePlanner::plan_static() {

@@ -2,13 +2,14 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "planners/flight_letters.h"
 #include "planners/qlearning/route_polish.h"
 #include "planners/qlearning/table_memory.h"
+#include "planners/training_run.h"
 
 namespace farlab {
 
@@ -72,19 +73,16 @@ void QLearningPlanner::update(int row, Action a, double reward, int next_row, st
 
 void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
   const Field& home = field();
-  const int episodes = budget.episodes > 0 ? budget.episodes : params_.episodes;
-  check_q_table_fits(home, episodes, time_in_state_ ? home.tick_every() : params_.time_bucket);
-  const auto start = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const TrainingRun run(budget, params_.episodes, static_cast<int>(records_.size()), std::move(stop));
+  check_q_table_fits(home, run.planned(), time_in_state_ ? home.tick_every() : params_.time_bucket);
   const bool fixed_successors = !home.dynamic() && params_.time_bucket == 0;
   int start_row = -1;  // with fixed successors, every episode's first row
   // One allocation for the records instead of a doubling series, each of whose pages the kernel
   // must fault in afresh (a tenth of the loop's time on forest8); capped, since the window trains
   // with an endless budget and would otherwise ask for a hundred megabytes at every start.
-  records_.reserve(records_.size() + static_cast<std::size_t>(std::min(episodes, 1 << 17)));
-  for (int e = 0; e < episodes && !stop.stop_requested(); ++e) {
-    if (budget.seconds > 0 && elapsed() >= budget.seconds) break;
-    const std::shared_ptr<const Field> fire = training_fires_.of_episode(records_.size());
+  records_.reserve(records_.size() + static_cast<std::size_t>(std::min(run.planned(), 1 << 17)));
+  for (int e = static_cast<int>(records_.size()); e < run.horizon() && !run.must_stop(); ++e) {
+    const std::shared_ptr<const Field> fire = training_fires_.of_episode(static_cast<std::uint64_t>(e));
     const Field& f = *fire;
     EpisodeState s = start_episode(f);
     const Present now(f, s);
@@ -93,7 +91,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     if (fixed_successors) start_row = row;
     std::uint8_t allowed_now = allowed(now);
     TrainingRecord record;
-    record.episode = static_cast<int>(records_.size()) + 1;
+    record.episode = e + 1;
     record.epsilon = epsilon_;
     episode_.clear();
     bool homing = false;
@@ -151,7 +149,7 @@ void QLearningPlanner::train(const TrainingBudget& budget, const ProgressCallbac
     record.extra = {static_cast<double>(table_.size())};
     records_.push_back(std::move(record));
     epsilon_ = std::max(params_.epsilon_min, epsilon_ * params_.epsilon_decay);  // Eq. 1
-    if (progress) progress({e + 1, episodes, elapsed(), &records_.back()});
+    run.report(progress, records_.back());
   }
   if (params_.polish && !home.dynamic()) polish();
 }

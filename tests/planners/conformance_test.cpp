@@ -163,6 +163,29 @@ TEST_P(Conformance, StopsWhenAskedWithoutAnotherEpisode) {
   EXPECT_EQ(calls, plans(GetParam()) ? 1 : 2);
 }
 
+// Episodes are counted over the planner's life, the same for every planner: a second train()
+// goes on from the first's, in its records and in its progress (planners/training_run.h).
+TEST_P(Conformance, CountsEpisodesOverItsLife) {
+  auto p = registry().make(GetParam(), small_field(), 3);
+  std::vector<int> episodes, totals;
+  const auto progress = [&](const TrainingProgress& pr) {
+    episodes.push_back(pr.episode);
+    totals.push_back(pr.total_episodes);
+    ASSERT_NE(pr.last, nullptr);
+    EXPECT_EQ(pr.last->episode, pr.episode);
+  };
+  p->train({2, 0}, progress, {});
+  p->train({3, 0}, progress, {});
+  if (plans(GetParam())) {  // one flight a call
+    EXPECT_EQ(episodes, (std::vector<int>{1, 2}));
+    EXPECT_EQ(totals, (std::vector<int>{1, 2}));
+  } else {
+    EXPECT_EQ(episodes, (std::vector<int>{1, 2, 3, 4, 5}));
+    EXPECT_EQ(totals, (std::vector<int>{2, 2, 5, 5, 5}));
+  }
+  for (std::size_t i = 0; i < p->records().size(); ++i) EXPECT_EQ(p->records()[i].episode, static_cast<int>(i) + 1);
+}
+
 TEST_P(Conformance, ParametersRoundTripThroughTextAndJson) {
   for (const PlannerPreset& preset : info().presets) {
     SCOPED_TRACE(preset.name);
