@@ -25,11 +25,13 @@ class Env {
   // (observation, reward, terminated, truncated, info) for an action (action_argument).
   py::tuple step(py::handle action);
   // The episode so far as farlab-headless render draws it, or None without a render mode.
-  py::object render() { return renderer_.render(*field_, episode_.actions()); }
+  py::object render() { return renderer_.render(*field_, actions()); }
 
   py::array_t<float> observation() const;
   const Field& field() const { return *field_; }
-  const ObservedEpisode& episode() const { return episode_; }
+  const EpisodeState& state() const { return episode_.state(); }
+  const std::vector<Action>& actions() const { return episode_.actions(); }
+  Metrics metrics() const { return episode_.metrics(); }
   const EpisodeRenderer& renderer() const { return renderer_; }
   std::uint64_t seed() const { return seed_; }
 

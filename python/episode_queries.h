@@ -32,7 +32,7 @@ void def_render_settings(Class& c) {
 }
 
 // What an Env tells of its episode, bound once for Env and for a VectorEnv's episodes (which
-// VectorEnv.call and get_attr reach). T gives field(), episode() (an ObservedEpisode),
+// VectorEnv.call and get_attr reach). T gives field(), state(), actions(), metrics(),
 // observation(), render() and renderer(). The methods are private: farlab's Python classes give
 // them their signatures.
 template <typename Class>
@@ -43,22 +43,22 @@ void def_episode_queries(Class& c) {
       .def_property_readonly(
           "cell",
           [](const T& e) {
-            const Cell cell = e.field().cell(e.episode().state().cell);
+            const Cell cell = e.field().cell(e.state().cell);
             return py::make_tuple(cell.x, cell.y);
           },
           "The UAV's cell (x, y).")
       .def_property_readonly(
-          "visited", [](const T& e) { return visited_bits(e.episode().state()); },
+          "visited", [](const T& e) { return visited_bits(e.state()); },
           "The visited PoIs as a bit mask (bit k: PoI k): with cell, the tabular state of SPEC section 4.")
-      .def_property_readonly("steps", [](const T& e) { return e.episode().state().steps; })
+      .def_property_readonly("steps", [](const T& e) { return e.state().steps; })
       .def_property_readonly(
-          "battery", [](const T& e) { return e.episode().state().battery; }, "En_T (Eq. 6).")
-      .def_property_readonly("done", [](const T& e) { return e.episode().state().done(); })
+          "battery", [](const T& e) { return e.state().battery; }, "En_T (Eq. 6).")
+      .def_property_readonly("done", [](const T& e) { return e.state().done(); })
       .def_property_readonly(
           "actions",
           [](const T& e) {
             py::list out;
-            for (Action a : e.episode().actions()) out.append(static_cast<int>(a));
+            for (Action a : e.actions()) out.append(static_cast<int>(a));
             return out;
           },
           "The actions of the episode so far, as ints.")
@@ -72,9 +72,9 @@ void def_episode_queries(Class& c) {
             return e.field().scenario().dynamics->seed;
           },
           "The realisation of the spreading fire the episode flies (SPEC section 7), None on a static field.")
-      .def("_metrics", [](const T& e) { return metrics_dict(e.episode().metrics(), e.field()); })
+      .def("_metrics", [](const T& e) { return metrics_dict(e.metrics(), e.field()); })
       .def("_trajectory",
-           [](const T& e, py::handle planner) { return trajectory_object(e.field(), e.episode().actions(), planner); })
+           [](const T& e, py::handle planner) { return trajectory_object(e.field(), e.actions(), planner); })
       .def("_render", &T::render);
 }
 

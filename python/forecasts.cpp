@@ -76,7 +76,7 @@ void bind_forecasts(py::module_& m) {
     if (py::isinstance<Env>(env_or_scenario)) {
       const Env& env = env_or_scenario.cast<const Env&>();
       check_spreading(env.field());
-      return forecast_dict(env.field(), forecast_fire(Present(env.field(), env.episode().state()), request));
+      return forecast_dict(env.field(), forecast_fire(Present(env.field(), env.state()), request));
     }
     if (!is_path(env_or_scenario) && !py::isinstance<py::dict>(env_or_scenario))
       throw py::type_error(

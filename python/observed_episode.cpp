@@ -30,57 +30,53 @@ void clear_poi(const Field& field, int cell, std::span<float> obs) {
 
 }  // namespace
 
-void ObservedEpisode::restart(const Field& field) {
-  state_ = start_episode(field);
-  tracker_ = MetricsTracker(field);
-  actions_.clear();
-}
-
-void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
-  restart(field);
+void write_planes(const Field& field, const EpisodeState& state, std::span<float> obs) {
   // sim's layout ends in one battery float where our battery plane starts: the plane overwrites it.
-  write_observation(Present(field, state_), obs);
-  write_battery_plane(field, state_, obs);
+  write_observation(Present(field, state), obs);
+  write_battery_plane(field, state, obs);
 }
 
-StepResult ObservedEpisode::step(const Field& field, Action action) {
-  const StepResult r = farlab::step(field, state_, action);
-  tracker_.record(state_, r);
-  actions_.push_back(action);
-  return r;
-}
-
-void ObservedEpisode::observe(const Field& field, std::span<const float> start, std::span<float> obs) const {
-  if (state_.tick > 0) {  // the fire, the PoIs lost, their classes and cells are no longer the start's
-    write_observation(Present(field, state_), obs);
-    write_battery_plane(field, state_, obs);
+void observe(const Field& field, const EpisodeState& state, std::span<const float> start, std::span<float> obs) {
+  if (state.tick > 0) {  // the fire, the PoIs lost, their classes and cells are no longer the start's
+    write_planes(field, state, obs);
     return;
   }
   std::copy(start.begin(), start.end(), obs.begin());
   at(obs, field, static_cast<int>(ObservationPlane::Uav), field.base_index()) = 0;
-  at(obs, field, static_cast<int>(ObservationPlane::Uav), state_.cell) = 1;
-  const auto& words = state_.visited.words();
+  at(obs, field, static_cast<int>(ObservationPlane::Uav), state.cell) = 1;
+  const auto& words = state.visited.words();
   for (std::size_t w = 0; w < words.size(); ++w)
     for (std::uint64_t bits = words[w]; bits; bits &= bits - 1)
-      clear_poi(field, poi_cell(field, state_, static_cast<int>(64 * w) + std::countr_zero(bits)), obs);
-  write_battery_plane(field, state_, obs);
+      clear_poi(field, poi_cell(field, state, static_cast<int>(64 * w) + std::countr_zero(bits)), obs);
+  write_battery_plane(field, state, obs);
+}
+
+void update_planes(const Field& field, int from, int tick, const EpisodeState& after, const StepResult& result,
+                   std::span<float> obs) {
+  if (after.tick != tick) {  // the fire spread: fire, PoIs lost, their classes and cells all change
+    write_planes(field, after, obs);
+    return;
+  }
+  if (after.cell != from) {
+    at(obs, field, static_cast<int>(ObservationPlane::Uav), from) = 0;
+    at(obs, field, static_cast<int>(ObservationPlane::Uav), after.cell) = 1;
+  }
+  if (result.event == StepEvent::Visit) clear_poi(field, poi_cell(field, after, result.poi), obs);
+  write_battery_plane(field, after, obs);
+}
+
+void ObservedEpisode::reset(const Field& field, std::span<float> obs) {
+  state_ = start_episode(field);
+  log_.restart(field);
+  write_planes(field, state_, obs);
 }
 
 StepResult ObservedEpisode::step(const Field& field, Action action, std::span<float> obs) {
   const int from = state_.cell;
   const int tick = state_.tick;
-  const StepResult r = step(field, action);
-  if (state_.tick != tick) {  // the fire spread: fire, PoIs lost, their classes and cells all change
-    write_observation(Present(field, state_), obs);
-    write_battery_plane(field, state_, obs);
-    return r;
-  }
-  if (state_.cell != from) {
-    at(obs, field, static_cast<int>(ObservationPlane::Uav), from) = 0;
-    at(obs, field, static_cast<int>(ObservationPlane::Uav), state_.cell) = 1;
-  }
-  if (r.event == StepEvent::Visit) clear_poi(field, poi_cell(field, state_, r.poi), obs);
-  write_battery_plane(field, state_, obs);
+  const StepResult r = farlab::step(field, state_, action);
+  log_.record(action, state_, r);
+  update_planes(field, from, tick, state_, r, obs);
   return r;
 }
 

@@ -78,7 +78,7 @@ class PythonPlanner {
     if (env.field().scenario() != field_->scenario())
       throw py::value_error("act: the environment's scenario is not the one this planner was made for");
     // As every greedy flight does (greedy_episode): the policy through the planner's shield.
-    const Present present(env.field(), env.episode().state());
+    const Present present(env.field(), env.state());
     return static_cast<int>(WayHomeShield(*planner_, env.field()).filter(present, planner_->act(present)).action);
   }
 

@@ -29,8 +29,9 @@ VectorEnv::VectorEnv(py::handle scenario, py::handle given_n, py::handle seed, p
     : field_(std::make_shared<const Field>(scenario_argument(scenario))),
       seed_(seed_argument(seed)),
       copy_(bool_argument(copy, "copy")),
-      renderer_(render_mode, render_size) {
-  const int n = int_argument(given_n, "n", 1, 1 << 20);
+      renderer_(render_mode, render_size),
+      episodes_(int_argument(given_n, "n", 1, 1 << 20), [field = field_](std::uint64_t) { return field; }) {
+  const int n = size();
   obs_shape_ = {n, kPlanes, field_->height(), field_->width()};
   if (!copy_) obs_ = read_only_buffer<float>(obs_shape_);
   final_obs_.resize(static_cast<std::size_t>(n) * observation_floats(*field_));
@@ -42,18 +43,23 @@ VectorEnv::VectorEnv(py::handle scenario, py::handle given_n, py::handle seed, p
   ended_ = read_only_buffer<bool>({n});
   event_ = read_only_buffer<std::int8_t>({n});
   reward_part_ = read_only_buffer<std::int8_t>({n});
-  episodes_.assign(static_cast<std::size_t>(n), ObservedEpisode(*field_));
+  logs_.assign(static_cast<std::size_t>(n), FlightLog(*field_));
   last_metrics_.resize(static_cast<std::size_t>(n));
+  from_cells_.resize(static_cast<std::size_t>(n));
+  from_ticks_.resize(static_cast<std::size_t>(n));
   start_obs_.resize(final_obs_.size() / n);
-  episodes_.front().reset(*field_, start_obs_);
-  if (!copy_) restart_all(writable(obs_));
+  write_planes(*field_, start_episode(*field_), start_obs_);
+  if (!copy_) write_starts(writable(obs_));
+}
+
+void VectorEnv::write_starts(float* obs) const {
+  for (int i = 0; i < size(); ++i) std::copy(start_obs_.begin(), start_obs_.end(), obs + start_obs_.size() * i);
 }
 
 void VectorEnv::restart_all(float* obs) {
-  for (std::size_t i = 0; i < episodes_.size(); ++i) {
-    episodes_[i].restart(*field_);
-    std::copy(start_obs_.begin(), start_obs_.end(), obs + start_obs_.size() * i);
-  }
+  episodes_.restart();
+  for (FlightLog& log : logs_) log.restart(*field_);
+  write_starts(obs);
 }
 
 py::array_t<float> VectorEnv::observations() const { return copy_ ? py::array_t<float>(obs_shape_) : obs_; }
@@ -66,7 +72,7 @@ py::object VectorEnv::out(const py::array& buffer) const {
 
 py::array_t<float> VectorEnv::observation(int i) const {
   py::array_t<float> out({kPlanes, field_->height(), field_->width()});
-  episode(i).observe(*field_, start_obs_, std::span<float>(out.mutable_data(), start_obs_.size()));
+  observe(*field_, state(i), start_obs_, std::span<float>(out.mutable_data(), start_obs_.size()));
   return out;
 }
 
@@ -84,7 +90,7 @@ py::tuple VectorEnv::step(py::handle actions) {
     throw py::value_error(fmt::format("actions: expected {} actions, one per environment, got {}", n, actions_.size()));
   const std::size_t floats = start_obs_.size();
   // Without copy, the kept observations are updated in place, a few cells each. With copy, each
-  // call's are a new array, written from each episode's state (ObservedEpisode::observe) rather than
+  // call's are a new array, written from each episode's state (observe) rather than
   // copied from kept ones: half the memory traffic.
   py::array_t<float> observations = this->observations();
   float* obs = writable(observations);
@@ -98,10 +104,17 @@ py::tuple VectorEnv::step(py::handle actions) {
   {
     py::gil_scoped_release release;
     for (int i = 0; i < n; ++i) {
+      from_cells_[i] = state(i).cell;
+      from_ticks_[i] = state(i).tick;
+    }
+    episodes_.step(actions_);
+    for (int i = 0; i < n; ++i) {
       const std::span<float> row(obs + floats * i, floats);
-      ObservedEpisode& e = episodes_[i];
-      const Action action = actions_[static_cast<std::size_t>(i)];
-      const StepResult r = copy_ ? e.step(*field_, action) : e.step(*field_, action, row);
+      const StepResult& r = episodes_.last(i);
+      const EpisodeState& after = r.done() ? episodes_.ended_present(i).state() : state(i);
+      FlightLog& log = logs_[static_cast<std::size_t>(i)];
+      log.record(actions_[static_cast<std::size_t>(i)], after, r);
+      if (!copy_) update_planes(*field_, from_cells_[i], from_ticks_[i], after, r, row);
       reward[i] = r.reward;
       term[i] = terminated(r.end);
       trunc[i] = truncated(r.end);
@@ -112,14 +125,14 @@ py::tuple VectorEnv::step(py::handle actions) {
         ended_rows_.push_back(i);
         const std::span<float> last(final_obs_.data() + floats * i, floats);
         if (copy_)
-          e.observe(*field_, start_obs_, last);
+          observe(*field_, after, start_obs_, last);
         else
           std::copy(row.begin(), row.end(), last.begin());
-        last_metrics_[i] = e.metrics();
-        e.restart(*field_);
+        last_metrics_[i] = log.metrics(after);
+        log.restart(*field_);
         std::copy(start_obs_.begin(), start_obs_.end(), row.begin());
       } else if (copy_) {
-        e.observe(*field_, start_obs_, row);
+        observe(*field_, after, start_obs_, row);
       }
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <utility>
 
@@ -9,6 +10,7 @@
 #include "planners/episode_record.h"
 #include "planners/nn/gradient_clipping.h"
 #include "planners/training_run.h"
+#include "sim/lockstep_episodes.h"
 
 namespace farlab {
 
@@ -103,17 +105,12 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
   const TrainingRun run(budget, params_.episodes, episodes_done_, std::move(stop));
   const int envs = params_.environments, n = params_.n_steps;
   const int horizon = run.horizon();
-  // Episodes are numbered as they start: fresh_fire gives each its own realisation.
-  int started = episodes_done_;
-  std::vector<std::shared_ptr<const Field>> worlds(envs);
-  std::vector<EpisodeState> states(envs);
+  // The stepper numbers episodes as they start, from 0: fresh_fire gives each its own realisation.
+  LockstepEpisodes episodes(envs, [this, first = episodes_done_](std::uint64_t k) {
+    return training_fires_.of_episode(static_cast<std::uint64_t>(first) + k);
+  });
   std::vector<double> potentials(envs);
-  const auto begin_episode = [&](int e) {
-    worlds[e] = training_fires_.of_episode(static_cast<std::uint64_t>(started++));
-    states[e] = start_episode(*worlds[e]);
-    potentials[e] = potential(Present(*worlds[e], states[e]));
-  };
-  for (int e = 0; e < envs; ++e) begin_episode(e);
+  for (int e = 0; e < envs; ++e) potentials[e] = potential(episodes.present(e));
   std::vector<TrainingRecord> running(envs);
   const auto gamma = static_cast<float>(params_.gamma);
   int trained = 0;
@@ -125,21 +122,23 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         cut = true;  // the unfinished rollout is not learnt from, unfinished episodes leave no record
         break;
       }
-      for (int e = 0; e < envs; ++e) write_input(Present(*worlds[e], states[e]), step_obs_, e);
+      for (int e = 0; e < envs; ++e) write_input(episodes.present(e), step_obs_, e);
       const nn::Matrix& logits = actor_.forward(step_obs_, ws_step_);
       rollout_obs_.middleRows(t * envs, envs) = step_obs_;
       for (int e = 0; e < envs; ++e) {
         const int i = t * envs + e;
-        EpisodeState& s = states[e];
-        const Field& world = *worlds[e];
-        const Present now(world, s);
-        const std::uint8_t allowed = mask_.bits(now);
-        const Action a = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
+        const std::uint8_t allowed = mask_.bits(episodes.present(e));
         allowed_[i] = allowed;
-        actions_[i] = a;
-        const StepResult r = step(world, s, a);
+        actions_[i] = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
+      }
+      episodes.step(std::span<const Action>(actions_).subspan(static_cast<std::size_t>(t * envs),
+                                                              static_cast<std::size_t>(envs)));
+      for (int e = 0; e < envs; ++e) {
+        const int i = t * envs + e;
+        const StepResult& r = episodes.last(e);
+        const Present after = r.done() ? episodes.ended_present(e) : episodes.present(e);
         ++steps_;
-        const double phi = potential(now);  // shaping: F = gamma Phi(s') - Phi(s)
+        const double phi = potential(after);  // shaping: F = gamma Phi(s') - Phi(s)
         rewards_[i] = static_cast<float>(r.reward + gamma * phi - potentials[e]);
         potentials[e] = phi;
         dones_[i] = r.done();
@@ -148,7 +147,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         if (episodes_done_ < horizon) {  // episodes past the budget in the last rollout are not counted
           TrainingRecord& rec = running[e];
           rec.episode = ++episodes_done_;
-          rec.visited = s.visited_count;
+          rec.visited = after.state().visited_count;
           double greedy = kNaN;
           evaluated_last = evaluates_after(rec.episode);
           if (evaluated_last) greedy = evaluate_greedy();
@@ -158,7 +157,8 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
           run.report(progress, records_.back());
         }
         running[e] = TrainingRecord{};
-        begin_episode(e);
+        // The stepper started the next episode in its place.
+        potentials[e] = potential(episodes.present(e));
         if (run.stop_requested()) {  // asked for after this episode: no more records from this step
           cut = true;
           break;
@@ -167,7 +167,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
     }
     if (cut) break;
     // Bootstrap from V(s_{t+n}) where the episode goes on; a finished one contributes nothing.
-    for (int e = 0; e < envs; ++e) write_input(Present(*worlds[e], states[e]), step_obs_, e);
+    for (int e = 0; e < envs; ++e) write_input(episodes.present(e), step_obs_, e);
     const nn::Matrix& bootstrap = critic_.forward(step_obs_, ws_bootstrap_);
     for (int e = 0; e < envs; ++e) {
       float ret = bootstrap(e, 0);

@@ -7,10 +7,10 @@
 namespace farlab {
 
 // Advantage actor-critic (Sec. IV-D, Eqs. 20-21), synchronous: several episodes are flown in
-// lockstep by sampling the policy network pi(a|s; theta); every n steps both networks learn
-// from the batch, the actor along delta_t * grad log pi (Eq. 20) plus an entropy bonus and the
-// critic V(s; omega) toward the n-step return (Eq. 21), delta_t being the n-step advantage
-// R_t - V(s_t). Separate actor and critic networks, each with its own Adam and learning rate.
+// lockstep (sim/lockstep_episodes.h) by sampling the policy network pi(a|s; theta); every n steps
+// both networks learn from the batch, the actor along delta_t * grad log pi (Eq. 20) plus an
+// entropy bonus and the critic V(s; omega) toward the n-step return (Eq. 21), delta_t being the
+// n-step advantage R_t - V(s_t). Separate actor and critic networks, each with its own Adam and learning rate.
 // Input: planners/network_input.h; rewards learnt from may be shaped (planners/shaping_potential.h).
 // act() is the argmax of the policy over the allowed actions (ActionMask).
 class A2cPlanner final : public NetworkPlanner {
