@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "headless/bench_forecast.h"
+#include "headless/bench_front.h"
 #include "headless/bench_mpc.h"
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
@@ -63,6 +64,7 @@ void register_benchmarks() {
   register_forecast_benchmarks();
   register_mpc_benchmarks();
   register_shield_benchmarks();
+  register_front_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {

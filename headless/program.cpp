@@ -17,6 +17,7 @@ void build_program(CLI::App& app, CommandRun& run) {
   add_plot_command(app, run);
   add_experiment_command(app, run);
   add_forecast_command(app, run);
+  add_front_command(app, run);
   add_map_commands(app, run);
 }
 

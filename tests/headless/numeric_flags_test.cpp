@@ -93,6 +93,9 @@ const std::set<std::string> kWords = {
     "forecast --scenario",
     "forecast --trajectory",
     "forecast --output",
+    "front --scenario",
+    "front --trajectory",
+    "front --output",
 };
 
 class NumericFlags : public ::testing::Test {
