@@ -6,6 +6,7 @@
 #include <bit>
 #include <stdexcept>
 
+#include "planners/front/landing_bound.h"
 #include "planners/front/waiting_legs.h"
 #include "planners/route_flight.h"
 #include "sim/grid_distances.h"
@@ -68,17 +69,17 @@ void add_ending(std::vector<Ending>& stair, const Ending& e) {
 class FrontSearch {
  public:
   FrontSearch(const Field& field, std::vector<int> candidates)
-      : field_(field), n_(static_cast<int>(candidates.size())), legs_(field, candidates) {
+      : n_(static_cast<int>(candidates.size())), legs_(field, candidates) {
     for (int k = 0; k < n_; ++k)
       if (field.pois()[candidates[k]].risk == Risk::High) high_ |= std::uint32_t{1} << k;
     labels_.resize((std::size_t{1} << n_) * n_);
+    for (int v = 0; v <= n_; ++v) most_.push_back(most_moves(field.params(), v));
   }
 
   // The endings of every label that can land, in staircases by PoI count and HR count.
   std::vector<std::vector<Ending>> search() {
-    const Params& p = field_.params();
     std::vector<std::vector<Ending>> endings((n_ + 1) * (n_ + 1));
-    if (route_lands(p, 0, 0)) add_ending(endings[0], {1, 0, 0, 0, 0});
+    if (lands(0, 0)) add_ending(endings[0], {1, 0, 0, 0, 0});
     std::vector<int> leg;
     legs_.legs(0, 0, leg);
     for (int b = 0; b < n_; ++b) push(0, {0, 0}, b, leg[b + 1]);
@@ -92,7 +93,7 @@ class FrontSearch {
         legs_.legs(mask, last + 1, leg);
         if (leg[0] >= 0)
           for (const Label& l : here)
-            if (route_lands(p, l.steps + leg[0], count))
+            if (lands(l.steps + leg[0], count))
               add_ending(endings[count * (n_ + 1) + hr_count],
                          {l.steps + leg[0] + 1, l.hr_sum, mask, last + 1, l.steps});
         for (std::uint32_t open = full & ~mask; open; open &= open - 1) {
@@ -152,6 +153,7 @@ class FrontSearch {
   bool high(int candidate) const { return high_ >> candidate & 1; }
 
  private:
+  bool lands(int moves, int visits) const { return moves <= most_[visits]; }
   std::size_t state(std::uint32_t mask, int last) const { return static_cast<std::size_t>(mask) * n_ + last; }
 
   // Extends a label of `mask` by the leg to candidate `next`, unless even the free way home
@@ -159,15 +161,15 @@ class FrontSearch {
   void push(std::uint32_t mask, const Label& l, int next, int leg) {
     if (leg < 0) return;
     const int steps = l.steps + leg;
-    if (!route_lands(field_.params(), steps + legs_.free_steps(next + 1, 0), std::popcount(mask) + 1)) return;
+    if (!lands(steps + legs_.free_steps(next + 1, 0), std::popcount(mask) + 1)) return;
     add_label(labels_[state(mask | std::uint32_t{1} << next, next)], {steps, l.hr_sum + (high(next) ? steps : 0)});
   }
 
-  const Field& field_;
   int n_;
   WaitingLegs legs_;
   std::uint32_t high_ = 0;
   std::vector<std::vector<Label>> labels_;  // [mask * n + last]
+  std::vector<int> most_;                   // [visits]: most_moves
 };
 
 }  // namespace

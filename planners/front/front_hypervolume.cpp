@@ -2,24 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <limits>
 #include <vector>
 
 #include "planners/front/hypervolume.h"
-#include "planners/route_flight.h"
+#include "planners/front/landing_bound.h"
 
 namespace farlab {
 
-int longest_landing(const Params& params) {
-  // The battery's bound from its quotient, then stepped to the exact edge of route_lands.
-  const double quotient = std::floor((params.CE - kEmptyBattery) / params.E_base);
-  int moves = static_cast<int>(std::clamp(quotient, 0.0, static_cast<double>(std::numeric_limits<int>::max() / 2)));
-  if (params.max_steps) moves = std::min(moves, std::max(0, *params.max_steps - 1));
-  while (moves > 0 && !route_lands(params, moves, 0)) --moves;
-  while (route_lands(params, moves + 1, 0)) ++moves;
-  return moves + 1;
-}
+int longest_landing(const Params& params) { return std::max(0, most_moves(params, 0)) + 1; }
 
 FrontSpace front_space(const Params& params, bool hr_objective) { return {hr_objective, longest_landing(params)}; }
 
