@@ -212,8 +212,9 @@ ExperimentOutcome run_experiment(const ExperimentOptions& o, const PlannerRegist
   const int rank = group->rank();
   const std::string host = this_process(threads).host;
   CeilingCache ceilings;
+  FrontCache fronts;
   const JobRunner runner = [&](const JobSpec& job, std::stop_token stop) -> std::optional<std::string> {
-    auto record = run_job(job, registry, o.program, ceilings, stop);
+    auto record = run_job(job, registry, o.program, ceilings, fronts, stop);
     if (!record) return std::nullopt;
     record->host = host;
     record->rank = rank;

@@ -27,6 +27,10 @@ ReportOutcome write_report(const std::filesystem::path& folder, const PlannerReg
     write_file_atomically(folder / "dynamic.md", dynamic);
     out.files.push_back(folder / "dynamic.md");
   }
+  if (const std::string front = front_markdown(out.table); !front.empty()) {
+    write_file_atomically(folder / "front.md", front);
+    out.files.push_back(folder / "front.md");
+  }
   if (paint)
     for (const ResultFigure& figure : result_figures(out.table)) {
       paint(folder / figure.file, figure);

@@ -15,12 +15,40 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::string_view, 33> kKnownKeys = {
-    "format",     "program",        "preset",  "configuration", "scenario_file",   "scenario",         "seed",
-    "planner",    "planner_preset", "budget",  "coverage",      "safety",          "energy",           "steps",
-    "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",     "episodes_trained", "train_seconds",
-    "host",       "rank",           "summary", "lost",          "visited",         "dynamics",         "fresh_fire",
-    "start_risk", "unseen",         "ceiling", "shield",        "shield_overrides"};
+constexpr std::array<std::string_view, 34> kKnownKeys = {"format",
+                                                         "program",
+                                                         "preset",
+                                                         "configuration",
+                                                         "scenario_file",
+                                                         "scenario",
+                                                         "seed",
+                                                         "planner",
+                                                         "planner_preset",
+                                                         "budget",
+                                                         "coverage",
+                                                         "safety",
+                                                         "energy",
+                                                         "steps",
+                                                         "collisions",
+                                                         "returned",
+                                                         "reward",
+                                                         "reward_parts",
+                                                         "rescue_step",
+                                                         "episodes_trained",
+                                                         "train_seconds",
+                                                         "host",
+                                                         "rank",
+                                                         "summary",
+                                                         "lost",
+                                                         "visited",
+                                                         "dynamics",
+                                                         "fresh_fire",
+                                                         "start_risk",
+                                                         "unseen",
+                                                         "ceiling",
+                                                         "shield",
+                                                         "shield_overrides",
+                                                         "front"};
 
 bool known_key(std::string_view key) {
   for (std::string_view k : kKnownKeys)
@@ -105,6 +133,10 @@ std::string result_line(const ResultRecord& r) {
     j["ceiling"] = unseen_json(r.ceiling->flights);
     j["ceiling"]["exact"] = r.ceiling->exact;
   }
+  if (r.front) {
+    j["front"] = {{"on_front", r.front->on_front}};
+    if (r.front->hypervolume_ratio) j["front"]["hypervolume_ratio"] = *r.front->hypervolume_ratio;
+  }
   j["episodes_trained"] = r.episodes_trained;
   j["train_seconds"] = r.train_seconds;
   j["host"] = r.host;
@@ -167,6 +199,10 @@ ResultRecord record_from_json(const nlohmann::json& line, std::string_view sourc
   if (const auto unseen = f.optional_member("unseen")) r.unseen = read_unseen(*unseen);
   if (const auto ceiling = f.optional_member("ceiling"))
     r.ceiling = Ceiling{read_unseen(*ceiling), ceiling->member("exact").as_bool()};
+  if (const auto front = f.optional_member("front")) {
+    r.front = FrontPlace{front->member("on_front").as_bool(), std::nullopt};
+    if (const auto ratio = front->optional_member("hypervolume_ratio")) r.front->hypervolume_ratio = ratio->as_number();
+  }
   for (const auto& [key, value] : line.items())
     if (!known_key(key)) r.summary[key] = value;
   if (const auto nested = line.find("summary"); nested != line.end() && nested->is_object())

@@ -39,6 +39,15 @@ struct Ceiling {
   bool exact = false;
 };
 
+// SPEC section 12: where the greedy flight stands on its static field's exact front.
+struct FrontPlace {
+  bool on_front = false;  // a landing flight no landing flight dominates
+  // Its hypervolume over the front's (reference point: CR 0, EC 0, hr_first the longest landing);
+  // none when the front spans none.
+  std::optional<double> hypervolume_ratio;
+  friend bool operator==(const FrontPlace&, const FrontPlace&) = default;
+};
+
 // One finished job, as a line of results.jsonl holds it.
 struct ResultRecord {
   JobIdentity id;
@@ -59,6 +68,8 @@ struct ResultRecord {
   int shield_overrides = 0;  // steps of the greedy flight where the way-home shield overrode the policy
   std::optional<UnseenFlights> unseen;
   std::optional<Ceiling> ceiling;
+  // On a static field of at most kMaxFrontPois reachable PoIs: the flight against the exact front.
+  std::optional<FrontPlace> front;
 };
 
 // The record as one line of results.jsonl: a JSON object on one line, then '\n'. Keys: format,
@@ -69,7 +80,8 @@ struct ResultRecord {
 // (the class at the visit), dynamics, start_risk {HR: {pois, rescued, lost}, ...}, fresh_fire (when
 // true), shield (false, when flown without), shield_overrides, unseen {count, coverage, lost,
 // safety, energy as {mean, std}, returned, rescued [per flight], shield_overrides} (when flown) and ceiling {the same
-// members, exact} (when computed).
+// members, exact} (when computed). On a static field with an exact front, front {on_front,
+// hypervolume_ratio (when the front spans a volume)}.
 std::string result_line(const ResultRecord& record);
 
 // Reads a line's object back; throws FileError naming `source` and the field.

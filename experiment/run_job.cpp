@@ -37,7 +37,7 @@ std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const Ep
 }  // namespace
 
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
-                                    CeilingCache& ceilings, std::stop_token stop) {
+                                    CeilingCache& ceilings, FrontCache& fronts, std::stop_token stop) {
   const auto field = std::make_shared<const Field>(job_scenario(job));
   const std::unique_ptr<Planner> planner = registry.make(field, job_values(registry, job.id), job.id.seed);
 
@@ -65,6 +65,8 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
       if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
       r.ceiling = ceilings.of(job, *field, registry);
     }
+  } else if (const auto front = fronts.of(job, *field)) {
+    r.front = front_place(*front, episode);
   }
   return r;
 }

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "experiment/ceiling.h"
+#include "experiment/front_cache.h"
 #include "experiment/job.h"
 #include "experiment/result_record.h"
 #include "planners/registry.h"
@@ -25,8 +26,9 @@ PlannerValues job_values(const PlannerRegistry& registry, const JobIdentity& job
 // world)) and takes the clairvoyant ceiling on them from `ceilings`; the ceiling's own job (the
 // oracle's default preset) takes the ceiling alone, its flight on a realisation being the ceiling.
 // The same job gives the same record on every run, but for train_seconds. Nothing when `stop` was
-// requested: a planner cut short is not the job's result.
+// requested: a planner cut short is not the job's result. On a static field it places the flight
+// on the field's exact front from `fronts`, where there is one.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
-                                    CeilingCache& ceilings, std::stop_token stop);
+                                    CeilingCache& ceilings, FrontCache& fronts, std::stop_token stop);
 
 }  // namespace farlab::experiment

@@ -232,6 +232,22 @@ void add_oracle_gaps(Table4& table, const PlannerRegistry& registry) {
   }
 }
 
+// A row's flights against their fields' exact fronts; none unless every seed's line places its flight.
+std::optional<FrontColumns> front_columns(const std::vector<const ResultRecord*>& runs) {
+  if (!std::all_of(runs.begin(), runs.end(), [](const ResultRecord* r) { return r->front.has_value(); }))
+    return std::nullopt;
+  FrontColumns f;
+  std::vector<double> ratios;
+  for (const ResultRecord* r : runs) {
+    ++f.flights;
+    f.on_front += r->front->on_front;
+    if (r->front->hypervolume_ratio) ratios.push_back(*r->front->hypervolume_ratio);
+  }
+  f.ratio_flights = static_cast<int>(ratios.size());
+  if (!ratios.empty()) f.hypervolume_ratio = mean_std(ratios);
+  return f;
+}
+
 }  // namespace
 
 Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry& registry) {
@@ -279,6 +295,7 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     if (row.planner == "qlearning" && row.configuration) row.paper = paper_table4(row.preset, *row.configuration);
     if (std::all_of(s.runs.begin(), s.runs.end(), [](const ResultRecord* r) { return r->dynamics.has_value(); }))
       row.dynamic = dynamic_columns(s.runs);
+    row.front = front_columns(s.runs);
     table.rows.push_back(std::move(row));
   }
   add_oracle_gaps(table, registry);
@@ -427,6 +444,32 @@ std::string dynamic_markdown(const Table4& table) {
                        c.ceiling      ? "clairvoyant ceiling"
                        : c.oracle_gap ? count_cell(*c.oracle_gap)
                                       : "");
+  }
+  return out;
+}
+
+std::string front_markdown(const Table4& table) {
+  if (std::none_of(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.front; })) return "";
+  std::string out =
+      "# The flights against the exact front\n\n"
+      "On each static field with at most 16 PoIs a landing flight can reach, the exact front of (CR, EC, hr_first) "
+      "(SPEC section 12; docs/objectives.md), computed once per field. On front: the seeds whose greedy flight no "
+      "landing flight dominates. HV ratio: the mean ± std over the seeds of the flight's hypervolume over its "
+      "front's, every objective maximised against the reference point CR 0, EC 0, hr_first = the longest landing "
+      "flight (182 steps on a 10-unit battery); a flight that visits no HR PoI, or does not land, spans none.\n\n"
+      "| Environment | PoI, fires, obstacles | planner | preset | seeds | on front | HV ratio |\n"
+      "|---|---|---|---|---:|---:|---|\n";
+  std::string last_block;
+  for (const Table4Row& r : table.rows) {
+    if (!r.front) continue;
+    const FrontColumns& f = *r.front;
+    const std::string group = group_text(r);
+    const std::string configuration = configuration_text(r);
+    const bool new_block = group + configuration != last_block;
+    last_block = group + configuration;
+    out += fmt::format("| {} | {} | {} | {} | {} | {:.0f} % | {} |\n", new_block ? group : "",
+                       new_block ? configuration : "", planner_label(r), r.preset_label(), r.seeds,
+                       100.0 * f.on_front / f.flights, f.ratio_flights > 0 ? cell(f.hypervolume_ratio) : "");
   }
   return out;
 }

@@ -54,6 +54,14 @@ struct DynamicColumns {
   std::vector<std::pair<std::uint64_t, int>> rescued_by_seed;
 };
 
+// A row on static fields with exact fronts (SPEC section 12): its flights against their fields' fronts.
+struct FrontColumns {
+  int flights = 0;
+  int on_front = 0;           // flights on their field's exact front
+  MeanStd hypervolume_ratio;  // over the flights whose front spans a volume
+  int ratio_flights = 0;      // those flights
+};
+
 // One row of Table IV: a planner (with one preset) on one configuration, over its seeds.
 struct Table4Row {
   std::string preset;                          // the scenario preset; empty for a scenario file
@@ -69,6 +77,7 @@ struct Table4Row {
   std::optional<int> exact;               // seeds whose route was proven best, for a planner that says (the oracle)
   std::optional<PaperRow> paper;          // the paper's Table IV, beside the qlearning rows
   std::optional<DynamicColumns> dynamic;  // the row's fields spread their fire
+  std::optional<FrontColumns> front;      // every seed's field had an exact front
 
   // The preset as the tables name it: "tuned", "tuned, fresh fires", "tuned, no shield".
   std::string preset_label() const {
@@ -105,6 +114,10 @@ std::string table4_csv(const Table4& table);
 // each policy on its own fire: PoIs rescued and lost (by the class they had at the start), CR, SR,
 // EC, and the gap to the clairvoyant ceiling. Empty when no row is dynamic.
 std::string dynamic_markdown(const Table4& table);
+
+// The rows with fronts as Markdown: per planner and row, the share of flights on their field's
+// exact front and the mean hypervolume ratio. Empty when no row has fronts.
+std::string front_markdown(const Table4& table);
 
 // A row's planner as the tables and figures name it: on spreading fire the oracle's default
 // preset is the "oracle (clairvoyant ceiling)"; otherwise the planner's name.

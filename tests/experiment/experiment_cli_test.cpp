@@ -143,8 +143,14 @@ TEST_F(Experiment, TinyRunEndToEnd) {
                             "returned", "reward", "rescue_step", "train_seconds"})
       EXPECT_TRUE(j.contains(key)) << key << " in " << line;
     EXPECT_EQ(j["planner"] == "oracle", j.contains("exact")) << line;
-    // No unseen fires, nor a ceiling on them, where the fire does not spread.
+    // No unseen fires, nor a ceiling on them, where the fire does not spread; the flight against
+    // the field's exact front instead.
     EXPECT_FALSE(j.contains("unseen") || j.contains("ceiling")) << line;
+    EXPECT_TRUE(j["front"]["on_front"].is_boolean()) << line;
+    if (j["front"].contains("hypervolume_ratio")) {
+      EXPECT_GE(j["front"]["hypervolume_ratio"].get<double>(), 0) << line;
+      EXPECT_LE(j["front"]["hypervolume_ratio"].get<double>(), 1) << line;
+    }
     if (j["planner"] == "qlearning") {
       EXPECT_EQ(j["episodes_trained"], 20000);
     }
@@ -186,6 +192,9 @@ TEST_F(Experiment, TinyRunEndToEnd) {
   EXPECT_NE(md.find("| 0.86 | 1.00 | 1.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| oracle | best | 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("ceiling; exact 4 of 4"), std::string::npos) << md;
+
+  const std::string front = read_text(ref / "front.md");
+  EXPECT_NE(front.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned | 4 |"), std::string::npos) << front;
 
   // Figure 7 only: there is no forest10 or forest12 in this experiment.
   EXPECT_EQ(png_size(ref / "fig7.png"), std::make_pair(1800, 740));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "experiment/paper_table4.h"
 #include "experiment/table4.h"
@@ -94,6 +95,37 @@ TEST_F(Table, TheSameBitForBitWhateverTheOrderOfTheLines) {
     EXPECT_EQ(table4_markdown(make_table4(records, registry_)), md);
     EXPECT_EQ(table4_csv(make_table4(records, registry_)), csv);
   }
+}
+
+TEST_F(Table, FrontShareAndMeanHypervolumeRatioPerRow) {
+  std::vector<ResultRecord> records;
+  // Three seeds of qlearning: on the front with ratio 1, dominated at 0.5, dominated spanning
+  // nothing (no HR visit: 0); one of the oracle, on it, on a front that spans no volume.
+  for (const auto& [seed, on, ratio] : {std::tuple{1, true, 1.0}, {2, false, 0.5}, {3, false, 0.0}}) {
+    records.push_back(record("forest8", {4, 2, 0}, seed, "qlearning", "tuned", 0.8, 1.0));
+    records.back().front = FrontPlace{on, ratio};
+  }
+  records.push_back(record("forest8", {4, 2, 0}, 1, "oracle", "best", 0.9, 1.0, true));
+  records.back().front = FrontPlace{true, std::nullopt};
+  // A row where one seed's field had no front (too many PoIs) has no front columns.
+  records.push_back(record("forest10", {32, 16, 8}, 1, "qlearning", "tuned", 0.5, 0.5));
+  records.push_back(record("forest10", {32, 16, 8}, 2, "qlearning", "tuned", 0.5, 0.5));
+  records.back().front = FrontPlace{true, 1.0};
+  const Table4 t = make_table4(records, registry_);
+  ASSERT_EQ(t.rows.size(), 3u);
+  ASSERT_TRUE(t.rows[0].front);
+  EXPECT_EQ(t.rows[0].front->on_front, 1);
+  EXPECT_EQ(t.rows[0].front->flights, 3);
+  EXPECT_DOUBLE_EQ(t.rows[0].front->hypervolume_ratio.mean, 0.5);
+  EXPECT_DOUBLE_EQ(t.rows[0].front->hypervolume_ratio.std, 0.5);
+  EXPECT_EQ(t.rows[1].front->ratio_flights, 0);
+  EXPECT_FALSE(t.rows[2].front);
+  const std::string md = front_markdown(t);
+  EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned | 3 | 33 % | 0.500 ± 0.500 |\n"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("|  |  | oracle | best | 1 | 100 % |  |\n"), std::string::npos) << md;
+  EXPECT_EQ(md.find("32, 16, 8"), std::string::npos) << md;
+  EXPECT_EQ(front_markdown(make_table4(std::vector<ResultRecord>(records.end() - 2, records.end()), registry_)), "");
 }
 
 TEST(PaperTable4, EveryRowOfThePaper) {

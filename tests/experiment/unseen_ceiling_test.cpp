@@ -89,13 +89,14 @@ TEST_F(UnseenCeiling, IsAtLeastEveryLandingFlightOfEveryPlannerOnEachRealisation
 TEST_F(UnseenCeiling, TheReportsLeadingColumnsAgreeWithFlyingByHand) {
   constexpr int kRealisations = 5;
   CeilingCache ceilings;
+  FrontCache fronts;
   std::vector<ResultRecord> records;
   std::vector<int> rescued, best;
   int lost = 0, landed = 0;
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const JobSpec q = job(seed, "qlearning", "tuned", 3000, kRealisations);
-    records.push_back(*run_job(q, registry_, "test", ceilings, {}));
-    records.push_back(*run_job(job(seed, "oracle", "best", 0, kRealisations), registry_, "test", ceilings, {}));
+    records.push_back(*run_job(q, registry_, "test", ceilings, fronts, {}));
+    records.push_back(*run_job(job(seed, "oracle", "best", 0, kRealisations), registry_, "test", ceilings, fronts, {}));
     // The ceiling's own job flies only the ceiling, the same as every other job of its field.
     EXPECT_FALSE(records.back().unseen);
     ASSERT_TRUE(records.back().ceiling && records[records.size() - 2].ceiling);
