@@ -58,7 +58,9 @@ void draw_projection(ImDrawList* dl, ImVec2 min, ImVec2 max, const FrontPoints& 
   };
   const auto [x_lo, x_hi] = span_of(p, some(pr.x), pr.shown);
   const auto [y_lo, y_hi] = span_of(p, some(pr.y), pr.shown);
-  const auto [c_lo, c_hi] = span_of(p, pr.colour, pr.shown);
+  // Plain names, not a structured binding: clang 14 refuses to capture those in a lambda.
+  const std::pair<double, double> colour_span = span_of(p, pr.colour, pr.shown);
+  const double c_lo = colour_span.first, c_hi = colour_span.second;
   const PlotArea a = layout_chart(min, ImVec2(max.x, max.y - bar_h), data_range(x_lo, x_hi, 5),
                                   data_range(y_lo, y_hi, 5), pr.text, fonts);
   draw_chart_axes(dl, a, min, pr.text, fonts);
