@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "render/chart_axes.h"
 #include "render/palette.h"
@@ -91,10 +92,33 @@ void draw_projection(ImDrawList* dl, ImVec2 min, ImVec2 max, const FrontPoints& 
       add_line(dl, ImVec2(c.x - s, c.y - s), ImVec2(c.x + s, c.y + s), im(kFlightMark), line);
       add_line(dl, ImVec2(c.x - s, c.y + s), ImVec2(c.x + s, c.y - s), im(kFlightMark), line);
     }
-    draw_text(dl, fonts, TextRole::Tick, ImVec2(c.x + s + 3, c.y - s), im(palette::kInk), m.label, Align::Start,
-              Align::End);
   }
   dl->PopClipRect();
+  // The labels beside their marks, at the first corner where one stays inside the plot and clear
+  // of the labels before it.
+  std::vector<std::pair<ImVec2, ImVec2>> placed;
+  for (const MarkedFlight& m : p.flights) {
+    if (!pr.shown(m.point)) continue;
+    const ImVec2 c = a.map(pr.x(m.point), pr.y(m.point));
+    const ImVec2 size = text_size(fonts, TextRole::Tick, m.label);
+    const float d = 1.8f * r + 3;
+    // Beside the mark's four corners, then moved away from it a label's height at a time.
+    std::vector<ImVec2> corners;
+    for (int k = 0; k < 4; ++k)
+      for (const auto& [right, below] : {std::pair{true, false}, {false, false}, {true, true}, {false, true}})
+        corners.emplace_back(right ? c.x + d : c.x - d - size.x,
+                             below ? c.y + d + k * size.y : c.y - d - (k + 1) * size.y);
+    const auto clear = [&](ImVec2 at) {
+      if (at.x < a.min.x || at.y < a.min.y || at.x + size.x > a.max.x || at.y + size.y > a.max.y) return false;
+      return std::none_of(placed.begin(), placed.end(), [&](const auto& box) {
+        return at.x < box.second.x && box.first.x < at.x + size.x && at.y < box.second.y && box.first.y < at.y + size.y;
+      });
+    };
+    const auto at = std::find_if(corners.begin(), corners.end(), clear);
+    const ImVec2 where = at == corners.end() ? corners.front() : *at;
+    placed.emplace_back(where, ImVec2(where.x + size.x, where.y + size.y));
+    draw_text(dl, fonts, TextRole::Tick, where, im(palette::kInk), m.label);
+  }
   if (!pr.coloured || c_lo > c_hi) return;
   // The colour bar under the plot, as wide as it, best end first.
   const float top = max.y - bar_h + std::round(0.9f * fonts.px(TextRole::Label));
