@@ -4,12 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <vector>
 
-#include "render/chart_axes.h"
-#include "render/palette.h"
 #include "render/portable_shapes.h"
 #include "render/text.h"
 
@@ -17,97 +14,101 @@ namespace farlab::render {
 
 namespace {
 
-// The colour scale of the third objective: deep violet for its best end, amber for its worst,
-// hues the risk classes of the field do not use.
-constexpr Rgb kScaleBest = 0x3B0F70;
-constexpr Rgb kScaleWorst = 0xF2B134;
 constexpr Rgb kFlightMark = 0x1A1A1A;
-constexpr Rgb kNoColour = 0xB4B4B4;  // a point without the colour's objective
 
-// One projection: which value goes across, which up, which is the colour, and whether a point
-// has a place on it.
-struct Projection {
-  ChartText text;
-  std::function<double(const ObjectiveValues&)> x, y;
-  std::function<std::optional<double>(const ObjectiveValues&)> colour;  // none: grey
-  std::function<bool(const ObjectiveValues&)> shown;
-  std::string colour_label;
-  bool colour_lower_better = false;
-  bool coloured = true;
-};
-
-template <class Value>
-std::pair<double, double> span_of(const FrontPoints& p, const Value& f,
-                                  const std::function<bool(const ObjectiveValues&)>& shown) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  const auto take = [&](const ObjectiveValues& v) {
-    const std::optional<double> value = f(v);
-    if (!shown(v) || !value) return;
-    lo = std::min(lo, *value);
-    hi = std::max(hi, *value);
-  };
-  for (const ObjectiveValues& v : p.front) take(v);
-  for (const MarkedFlight& m : p.flights) take(m.point);
-  return {lo, hi};
+// A point's value across and up a projection; none where it has no place.
+std::optional<std::pair<double, double>> place(FrontProjection projection, const ObjectiveValues& v) {
+  if (projection == FrontProjection::CoverageEnergy) return std::pair{v.energy, v.coverage};
+  if (!v.hr_first) return std::nullopt;
+  return std::pair{*v.hr_first, v.energy};
 }
 
-void draw_projection(ImDrawList* dl, ImVec2 min, ImVec2 max, const FrontPoints& p, const Projection& pr,
-                     const Fonts& fonts) {
-  const float bar_h = pr.coloured ? std::round(2.6f * fonts.px(TextRole::Label)) : 0.0f;
-  const auto some = [](const std::function<double(const ObjectiveValues&)>& f) {
-    return [&f](const ObjectiveValues& v) { return std::optional<double>(f(v)); };
-  };
-  const auto [x_lo, x_hi] = span_of(p, some(pr.x), pr.shown);
-  const auto [y_lo, y_hi] = span_of(p, some(pr.y), pr.shown);
-  // Plain names, not a structured binding: clang 14 refuses to capture those in a lambda.
-  const std::pair<double, double> colour_span = span_of(p, pr.colour, pr.shown);
-  const double c_lo = colour_span.first, c_hi = colour_span.second;
-  const PlotArea a = layout_chart(min, ImVec2(max.x, max.y - bar_h), data_range(x_lo, x_hi, 5),
-                                  data_range(y_lo, y_hi, 5), pr.text, fonts);
-  draw_chart_axes(dl, a, min, pr.text, fonts);
-  const auto colour_of = [&](const ObjectiveValues& v) {
-    if (!pr.coloured) return kScaleBest;
-    const std::optional<double> value = pr.colour(v);
-    if (!value) return kNoColour;
-    float t = c_hi > c_lo ? static_cast<float>((*value - c_lo) / (c_hi - c_lo)) : 0.0f;
-    if (!pr.colour_lower_better) t = 1 - t;
-    return mix(kScaleBest, kScaleWorst, t);
-  };
-  const float r = std::max(3.0f, std::round(0.32f * fonts.px(TextRole::Label)));
-  dl->PushClipRect(ImVec2(a.min.x - 2 * r, a.min.y - 2 * r), ImVec2(a.max.x + 2 * r, a.max.y + 2 * r), true);
-  for (const ObjectiveValues& v : p.front) {
-    if (!pr.shown(v)) continue;
-    const ImVec2 c = a.map(pr.x(v), pr.y(v));
-    add_circle_filled(dl, c, r, im(colour_of(v)), 16);
-    add_circle(dl, c, r, im(palette::kFrame), 16, 1.0f);
+// The third objective's value; none for hr_first of a flight without an HR visit.
+std::optional<double> colour_value(FrontProjection projection, const ObjectiveValues& v) {
+  if (projection == FrontProjection::CoverageEnergy) return v.hr_first;
+  return v.coverage;
+}
+
+ChartText panel_text(FrontProjection projection) {
+  if (projection == FrontProjection::CoverageEnergy)
+    return {"(a) Coverage against energy", "EC (battery left)", "CR", {}};
+  return {"(b) Energy against the HR rescues", "hr_first (mean HR rescue step)", "EC", {}};
+}
+
+std::string colour_label(FrontProjection projection) {
+  return projection == FrontProjection::CoverageEnergy
+             ? "hr_first, mean HR rescue step (dark: sooner; grey: no HR visit)"
+             : "CR (dark: higher)";
+}
+
+// Every point's values, front and flights alike.
+std::vector<ObjectiveValues> all_points(const FrontPoints& p) {
+  std::vector<ObjectiveValues> all = p.front;
+  for (const MarkedFlight& m : p.flights) all.push_back(m.point);
+  return all;
+}
+
+float bar_height(const Fonts& fonts) { return std::round(2.6f * fonts.px(TextRole::Label)); }
+float dot_radius(const Fonts& fonts) { return std::max(3.0f, std::round(0.32f * fonts.px(TextRole::Label))); }
+
+FrontPanel layout_panel(FrontProjection projection, ImVec2 min, ImVec2 max, const FrontPoints& p, bool coloured,
+                        const Fonts& fonts) {
+  FrontPanel panel;
+  panel.projection = projection;
+  panel.min = min;
+  panel.max = max;
+  panel.coloured = coloured;
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo, c_lo = x_lo,
+         c_hi = -x_lo;
+  for (const ObjectiveValues& v : all_points(p)) {
+    const auto xy = place(projection, v);
+    if (!xy) continue;
+    x_lo = std::min(x_lo, xy->first), x_hi = std::max(x_hi, xy->first);
+    y_lo = std::min(y_lo, xy->second), y_hi = std::max(y_hi, xy->second);
+    if (const auto c = colour_value(projection, v)) c_lo = std::min(c_lo, *c), c_hi = std::max(c_hi, *c);
   }
-  const float line = std::max(1.5f, std::round(0.12f * fonts.px(TextRole::Label)));
-  for (const MarkedFlight& m : p.flights) {
-    if (!pr.shown(m.point)) continue;
-    const ImVec2 c = a.map(pr.x(m.point), pr.y(m.point));
-    const float s = 1.8f * r;
-    if (m.on_front) {
-      add_circle(dl, c, s, im(kFlightMark), 24, line);
-    } else {
-      add_line(dl, ImVec2(c.x - s, c.y - s), ImVec2(c.x + s, c.y + s), im(kFlightMark), line);
-      add_line(dl, ImVec2(c.x - s, c.y + s), ImVec2(c.x + s, c.y - s), im(kFlightMark), line);
-    }
-  }
-  dl->PopClipRect();
-  // The labels beside their marks, at the first corner where one stays inside the plot and clear
-  // of the labels before it.
+  panel.coloured = coloured && c_lo <= c_hi;
+  panel.colour_lo = c_lo;
+  panel.colour_hi = c_hi;
+  panel.area = layout_chart(min, ImVec2(max.x, max.y - (coloured ? bar_height(fonts) : 0.0f)),
+                            data_range(x_lo, x_hi, 5), data_range(y_lo, y_hi, 5), panel_text(projection), fonts);
+  return panel;
+}
+
+// The colour bar under a panel's plot, as wide as it, with the scale's ends.
+void draw_colour_bar(ImDrawList* dl, const FrontPanel& panel, const Fonts& fonts) {
+  const PlotArea& a = panel.area;
+  const float top = panel.max.y - bar_height(fonts) + std::round(0.9f * fonts.px(TextRole::Label));
+  const float h = std::round(0.6f * fonts.px(TextRole::Label));
+  // hr_first is best low, CR best high: the bar runs from the low value to the high one.
+  const bool low_best = panel.projection == FrontProjection::CoverageEnergy;
+  const ImU32 left = im(low_best ? kFrontScaleBest : kFrontScaleWorst);
+  const ImU32 right = im(low_best ? kFrontScaleWorst : kFrontScaleBest);
+  dl->AddRectFilledMultiColor(ImVec2(a.min.x, top), ImVec2(a.max.x, top + h), left, right, right, left);
+  // The scale's ends as they are, not rounded to a tick: 1/16 of the PoIs is no 0.1.
+  draw_text(dl, fonts, TextRole::Tick, ImVec2(a.min.x - 4, top + 0.5f * h), im(palette::kInk),
+            fmt::format("{:.4g}", panel.colour_lo), Align::End, Align::Centre);
+  draw_text(dl, fonts, TextRole::Tick, ImVec2(a.max.x + 4, top + 0.5f * h), im(palette::kInk),
+            fmt::format("{:.4g}", panel.colour_hi), Align::Start, Align::Centre);
+  draw_text(dl, fonts, TextRole::Tick, ImVec2(0.5f * (a.min.x + a.max.x), top + h + 2), im(palette::kInk),
+            colour_label(panel.projection), Align::Centre);
+}
+
+// The labels beside their marks, at the first place where one stays inside the plot and clear of
+// the labels before it: beside the mark's four corners, then moved away a label's height at a time.
+void draw_labels(ImDrawList* dl, const FrontPanel& panel, const FrontPoints& p, const Fonts& fonts) {
+  const PlotArea& a = panel.area;
   std::vector<std::pair<ImVec2, ImVec2>> placed;
   for (const MarkedFlight& m : p.flights) {
-    if (!pr.shown(m.point)) continue;
-    const ImVec2 c = a.map(pr.x(m.point), pr.y(m.point));
+    const auto c = front_pixel(panel, m.point);
+    if (!c) continue;
     const ImVec2 size = text_size(fonts, TextRole::Tick, m.label);
-    const float d = 1.8f * r + 3;
-    // Beside the mark's four corners, then moved away from it a label's height at a time.
+    const float d = 1.8f * dot_radius(fonts) + 3;
     std::vector<ImVec2> corners;
     for (int k = 0; k < 4; ++k)
       for (const auto& [right, below] : {std::pair{true, false}, {false, false}, {true, true}, {false, true}})
-        corners.emplace_back(right ? c.x + d : c.x - d - size.x,
-                             below ? c.y + d + k * size.y : c.y - d - (k + 1) * size.y);
+        corners.emplace_back(right ? c->x + d : c->x - d - size.x,
+                             below ? c->y + d + k * size.y : c->y - d - (k + 1) * size.y);
     const auto clear = [&](ImVec2 at) {
       if (at.x < a.min.x || at.y < a.min.y || at.x + size.x > a.max.x || at.y + size.y > a.max.y) return false;
       return std::none_of(placed.begin(), placed.end(), [&](const auto& box) {
@@ -119,68 +120,101 @@ void draw_projection(ImDrawList* dl, ImVec2 min, ImVec2 max, const FrontPoints& 
     placed.emplace_back(where, ImVec2(where.x + size.x, where.y + size.y));
     draw_text(dl, fonts, TextRole::Tick, where, im(palette::kInk), m.label);
   }
-  if (!pr.coloured || c_lo > c_hi) return;
-  // The colour bar under the plot, as wide as it, best end first.
-  const float top = max.y - bar_h + std::round(0.9f * fonts.px(TextRole::Label));
-  const float h = std::round(0.6f * fonts.px(TextRole::Label));
-  const float w = a.max.x - a.min.x;
-  const ImU32 left = im(mix(kScaleBest, kScaleWorst, pr.colour_lower_better ? 0.0f : 1.0f));
-  const ImU32 right = im(mix(kScaleBest, kScaleWorst, pr.colour_lower_better ? 1.0f : 0.0f));
-  dl->AddRectFilledMultiColor(ImVec2(a.min.x, top), ImVec2(a.min.x + w, top + h), left, right, right, left);
-  // The scale's ends as they are, not rounded to a tick: 1/16 of the PoIs is no 0.1.
-  const std::string lo_text = fmt::format("{:.4g}", c_lo), hi_text = fmt::format("{:.4g}", c_hi);
-  draw_text(dl, fonts, TextRole::Tick, ImVec2(a.min.x - 4, top + 0.5f * h), im(palette::kInk), lo_text, Align::End,
-            Align::Centre);
-  draw_text(dl, fonts, TextRole::Tick, ImVec2(a.max.x + 4, top + 0.5f * h), im(palette::kInk), hi_text, Align::Start,
-            Align::Centre);
-  draw_text(dl, fonts, TextRole::Tick, ImVec2(0.5f * (a.min.x + a.max.x), top + h + 2), im(palette::kInk),
-            pr.colour_label, Align::Centre);
+}
+
+void draw_panel(ImDrawList* dl, const FrontPanel& panel, const FrontPoints& p, const Fonts& fonts) {
+  const PlotArea& a = panel.area;
+  draw_chart_axes(dl, a, panel.min, panel_text(panel.projection), fonts);
+  const float r = dot_radius(fonts);
+  dl->PushClipRect(ImVec2(a.min.x - 2 * r, a.min.y - 2 * r), ImVec2(a.max.x + 2 * r, a.max.y + 2 * r), true);
+  for (const ObjectiveValues& v : p.front)
+    if (const auto c = front_pixel(panel, v)) {
+      add_circle_filled(dl, *c, r, im(front_colour(panel, v)), 16);
+      add_circle(dl, *c, r, im(palette::kFrame), 16, 1.0f);
+    }
+  const float line = std::max(1.5f, std::round(0.12f * fonts.px(TextRole::Label)));
+  const float s = 1.8f * r;
+  for (const MarkedFlight& m : p.flights) {
+    const auto c = front_pixel(panel, m.point);
+    if (!c) continue;
+    if (m.on_front) {
+      add_circle(dl, *c, s, im(kFlightMark), 24, line);
+    } else {
+      add_line(dl, ImVec2(c->x - s, c->y - s), ImVec2(c->x + s, c->y + s), im(kFlightMark), line);
+      add_line(dl, ImVec2(c->x - s, c->y + s), ImVec2(c->x + s, c->y - s), im(kFlightMark), line);
+    }
+  }
+  dl->PopClipRect();
+  draw_labels(dl, panel, p, fonts);
+  if (panel.coloured) draw_colour_bar(dl, panel, fonts);
 }
 
 }  // namespace
 
-void draw_front_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const FrontPoints& p, const Fonts& fonts,
-                       bool background) {
-  if (background) dl->AddRectFilled(min, max, im(palette::kPaper));
+FrontLayout layout_front_figure(ImVec2 min, ImVec2 max, const FrontPoints& p, const Fonts& fonts) {
+  FrontLayout l;
   const float margin = std::round(0.025f * std::min(max.x - min.x, max.y - min.y));
   float y = min.y + margin;
-  if (!p.title.empty()) {
-    draw_text(dl, fonts, TextRole::Title, ImVec2(0.5f * (min.x + max.x), y), im(palette::kInk), p.title, Align::Centre);
-    y += std::round(1.4f * fonts.px(TextRole::Title));
+  l.title_y = y;
+  if (!p.title.empty()) y += std::round(1.4f * fonts.px(TextRole::Title));
+  l.key_y = y;
+  y += std::round(1.6f * fonts.px(TextRole::Tick));
+  if (!p.hr_objective) {
+    l.panels.push_back(layout_panel(FrontProjection::CoverageEnergy, ImVec2(min.x + margin, y),
+                                    ImVec2(max.x - margin, max.y - margin), p, false, fonts));
+    return l;
   }
+  const float gap = std::round(1.5f * fonts.px(TextRole::Label));
+  const float half = 0.5f * (max.x - min.x - 2 * margin - gap);
+  l.panels.push_back(layout_panel(FrontProjection::CoverageEnergy, ImVec2(min.x + margin, y),
+                                  ImVec2(min.x + margin + half, max.y - margin), p, true, fonts));
+  l.panels.push_back(layout_panel(FrontProjection::EnergyHrFirst, ImVec2(min.x + margin + half + gap, y),
+                                  ImVec2(max.x - margin, max.y - margin), p, true, fonts));
+  return l;
+}
+
+std::optional<ImVec2> front_pixel(const FrontPanel& panel, const ObjectiveValues& point) {
+  const auto xy = place(panel.projection, point);
+  if (!xy) return std::nullopt;
+  return panel.area.map(xy->first, xy->second);
+}
+
+Rgb front_colour(const FrontPanel& panel, const ObjectiveValues& point) {
+  if (!panel.coloured) return kFrontScaleBest;
+  const std::optional<double> value = colour_value(panel.projection, point);
+  if (!value) return kFrontNoValue;
+  const double span = panel.colour_hi - panel.colour_lo;
+  float t = span > 0 ? static_cast<float>((*value - panel.colour_lo) / span) : 0.0f;
+  // hr_first is best low, CR best high.
+  if (panel.projection == FrontProjection::EnergyHrFirst) t = 1 - t;
+  return mix(kFrontScaleBest, kFrontScaleWorst, t);
+}
+
+int front_point_at(const FrontLayout& layout, const FrontPoints& points, ImVec2 at, float radius) {
+  int best = -1;
+  float best_d2 = radius * radius;
+  for (const FrontPanel& panel : layout.panels)
+    for (std::size_t i = 0; i < points.front.size(); ++i)
+      if (const auto c = front_pixel(panel, points.front[i])) {
+        const float dx = c->x - at.x, dy = c->y - at.y, d2 = dx * dx + dy * dy;
+        if (d2 <= best_d2) best_d2 = d2, best = static_cast<int>(i);
+      }
+  return best;
+}
+
+void draw_front_figure(ImDrawList* dl, ImVec2 min, ImVec2 max, const FrontPoints& p, const Fonts& fonts,
+                       bool background) {
+  const FrontLayout l = layout_front_figure(min, max, p, fonts);
+  if (background) dl->AddRectFilled(min, max, im(palette::kPaper));
+  if (!p.title.empty())
+    draw_text(dl, fonts, TextRole::Title, ImVec2(0.5f * (min.x + max.x), l.title_y), im(palette::kInk), p.title,
+              Align::Centre);
   const std::string key = p.flights.empty()
                               ? "dots: the front"
                               : "dots: the front \u00b7 ring: a flight on it \u00b7 cross: a flight it dominates";
-  draw_text(dl, fonts, TextRole::Tick, ImVec2(0.5f * (min.x + max.x), y), im(palette::kMutedInk), key, Align::Centre);
-  y += std::round(1.6f * fonts.px(TextRole::Tick));
-
-  const auto always = [](const ObjectiveValues&) { return true; };
-  const auto has_hr = [](const ObjectiveValues& v) { return v.hr_first.has_value(); };
-  const auto coverage = [](const ObjectiveValues& v) { return v.coverage; };
-  const auto energy = [](const ObjectiveValues& v) { return v.energy; };
-  const auto hr_first = [](const ObjectiveValues& v) { return v.hr_first.value_or(0.0); };
-  const auto hr_colour = [](const ObjectiveValues& v) { return v.hr_first; };
-  const auto cr_colour = [](const ObjectiveValues& v) { return std::optional<double>(v.coverage); };
-
-  const Projection cr_ec{
-      {"(a) Coverage against energy", "EC (battery left)", "CR", {}},    energy, coverage,      hr_colour, always,
-      "hr_first, mean HR rescue step (dark: sooner; grey: no HR visit)", true,   p.hr_objective};
-  const float gap = std::round(1.5f * fonts.px(TextRole::Label));
-  if (!p.hr_objective) {
-    draw_projection(dl, ImVec2(min.x + margin, y), ImVec2(max.x - margin, max.y - margin), p, cr_ec, fonts);
-    return;
-  }
-  const float half = 0.5f * (max.x - min.x - 2 * margin - gap);
-  const Projection ec_hr{{"(b) Energy against the HR rescues", "hr_first (mean HR rescue step)", "EC", {}},
-                         hr_first,
-                         energy,
-                         cr_colour,
-                         has_hr,
-                         "CR (dark: higher)",
-                         false,
-                         true};
-  draw_projection(dl, ImVec2(min.x + margin, y), ImVec2(min.x + margin + half, max.y - margin), p, cr_ec, fonts);
-  draw_projection(dl, ImVec2(min.x + margin + half + gap, y), ImVec2(max.x - margin, max.y - margin), p, ec_hr, fonts);
+  draw_text(dl, fonts, TextRole::Tick, ImVec2(0.5f * (min.x + max.x), l.key_y), im(palette::kMutedInk), key,
+            Align::Centre);
+  for (const FrontPanel& panel : l.panels) draw_panel(dl, panel, p, fonts);
 }
 
 }  // namespace farlab::render
