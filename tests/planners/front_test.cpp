@@ -92,13 +92,18 @@ TEST(ExactFront, EqualsEveryFlightExhaustedOnSmallRandomFields) {
     r.width = 3 + static_cast<int>(rng.below(4));
     r.height = 3 + static_cast<int>(rng.below(3));
     const int cells = r.width * r.height - 1;
-    r.counts.pois = 1 + static_cast<int>(rng.below(std::min(7, cells / 2)));
     r.counts.fires = 1 + static_cast<int>(rng.below(3));
     r.counts.obstacles = static_cast<int>(rng.below(3));
+    const int room = cells - r.counts.fires - r.counts.obstacles;
+    r.counts.pois = 1 + static_cast<int>(rng.below(std::min(7, std::max(1, room / 2))));
     r.seed = trial;
     r.params.CE = 0.055 * (8 + static_cast<double>(rng.below(24)));
+    // A step cap on some fields; on others visits cost nothing, so that flights of different
+    // coverage tie on energy.
+    if (trial % 3 == 1) r.params.max_steps = 6 + static_cast<int>(rng.below(20));
+    if (trial % 3 == 2) r.params.alpha = 0;
     const Scenario s = generate_scenario(r);
-    SCOPED_TRACE(s.name + " CE " + std::to_string(s.params.CE));
+    SCOPED_TRACE(s.name + " CE " + std::to_string(s.params.CE) + " trial " + std::to_string(trial));
     const Field field(s);
     const ExactFront front = exact_front(field);
     const std::vector<ObjectivePoint> expected = testing::brute_force_front(field);
