@@ -16,23 +16,24 @@ ForecastRequest shield_forecast(const Present& present, const ShieldParams& para
           mix(mix(seed) ^ static_cast<std::uint64_t>(now.steps))};
 }
 
+int members_allowed_to_close(const ShieldParams& params, const Forecast& forecast) {
+  return static_cast<int>(std::floor(params.shield_risk * params.shield_members / std::max(1, forecast.ticks())));
+}
+
 ShieldedAction shield_action(const Present& present, Action policy, const ShieldParams& params, std::uint64_t seed) {
   if (!params.shield || !present.field().dynamic()) return {policy, false};
   const Forecast forecast = forecast_fire(present, shield_forecast(present, params, seed));
   const WayHome home(present, forecast);
-  // Holds in at least 1 - shield_risk of the members: closes in at most shield_risk of them.
-  const int closed = static_cast<int>(std::floor(params.shield_risk * params.shield_members));
-  if (home.keeps(policy, closed)) return {policy, false};
-  const int needed = params.shield_members - closed;
+  if (home.keeps(policy, members_allowed_to_close(params, forecast))) return {policy, false};
+  // The most robust way home, the policy's own action if none is more: while any action keeps a
+  // way home in 1 - shield_risk of the members this is one of them, and when none does it is
+  // still the UAV's best chance (the policy's action may fly on into the pocket).
   ShieldedAction best{policy, false};
-  WayHomeCount best_count;
+  WayHomeCount best_count = home.count(policy);
   for (Action a : {Action::North, Action::East, Action::South, Action::West, Action::Land}) {
     if (a == policy) continue;
     const WayHomeCount c = home.count(a);
-    if (c.holds < needed) continue;
-    const bool better = !best.overrode || c.holds > best_count.holds ||
-                        (c.holds == best_count.holds && c.landing_steps < best_count.landing_steps);
-    if (better) {
+    if (c.holds > best_count.holds || (c.holds == best_count.holds && c.landing_steps < best_count.landing_steps)) {
       best = {a, true};
       best_count = c;
     }

@@ -19,11 +19,17 @@ struct ShieldedAction {
 // flight is reproducible and each step's members are new.
 ForecastRequest shield_forecast(const Present& present, const ShieldParams& params, std::uint64_t seed);
 
+// How many of the forecast's members may lose the policy's way home at one step. shield_risk is
+// the risk of a whole flight: a way home is lost only when the fire spreads, on a tick, and a
+// flight may meet every tick its battery still reaches, so the risk is shared among those ticks
+// (with 100 members and 0.01: none may lose it until the last tick).
+int members_allowed_to_close(const ShieldParams& params, const Forecast& forecast);
+
 // The way-home shield (SPEC section 11) on one step: the policy's action if it keeps a way home
-// in at least 1 - shield_risk of the forecast's members; else the substitute that keeps one in
-// the most members (ties: the one whose flights home land soonest, summed over the members; then
-// N, E, S, W, L); else, when no action keeps one, the policy's. The policy's action stands
-// untouched on a static field, whose way home never closes, and with the shield off.
+// in all but members_allowed_to_close of the forecast's members; else the action that keeps one
+// in the most members (ties: the policy's, then the one whose flights home land soonest, summed
+// over the members; then N, E, S, W, L). The policy's action stands untouched on a static field,
+// whose way home never closes, and with the shield off.
 ShieldedAction shield_action(const Present& present, Action policy, const ShieldParams& params, std::uint64_t seed);
 
 // A planner's shield on its flights in one world: on where the planner's values turn it on, the
