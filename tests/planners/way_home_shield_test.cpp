@@ -1,8 +1,10 @@
-// The way-home shield (SPEC section 11): a pocket the fire closes, a static field it leaves alone,
-// and weak learners brought home on fires they never saw.
+// The way-home shield (SPEC section 11): a pocket the fire closes, a gamble a per-step risk would
+// take, the most robust way home when none holds, a static field it leaves alone, and weak
+// learners brought home on fires they never saw.
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "planners/qlearning/qlearning_planner.h"
@@ -18,8 +20,8 @@ namespace {
 // A policy that knows nothing of fire: its actions by step number, then hovering.
 class ScriptedPlanner final : public Planner {
  public:
-  ScriptedPlanner(std::shared_ptr<const Field> field, std::vector<Action> script, bool shield)
-      : Planner(std::move(field), values(shield), 1), script_(std::move(script)) {}
+  ScriptedPlanner(std::shared_ptr<const Field> field, std::vector<Action> script, bool shield, std::uint64_t seed = 1)
+      : Planner(std::move(field), values(shield), seed), script_(std::move(script)) {}
 
   std::string_view name() const override { return "scripted"; }
   void train(const TrainingBudget&, const ProgressCallback&, std::stop_token) override {}
@@ -42,13 +44,15 @@ class ScriptedPlanner final : public Planner {
   std::vector<Action> script_;
 };
 
-// An 8 x 2 corridor, the base at its west end, a fire source below x = 3 that burns whatever it
-// touches (p_burn 1, no wind: every member is the realisation):
+// An 8 x 2 corridor, the base at its west end, a fire source below x = 3, a tick every 3 steps,
+// no wind:
 //   B.......
 //   OOOFOOOO
-// The fire takes x = 2..4 on tick 1 (after step 3) and spreads a cell a tick: from x = 3 on, the
-// corridor east of it is a pocket with no way home.
-std::shared_ptr<const Field> corridor(bool spreading) {
+// With p_burn 1 every member is the realisation: the fire takes x = 2..4 on tick 1 (after step 3)
+// and spreads a cell a tick, and from x = 3 on the corridor east of it is a pocket with no way
+// home. With p_burn p, each of x = 2..4 ignites on a tick with chance p while x = 3 below burns
+// alone. Without p_burn the fire does not spread.
+std::shared_ptr<const Field> corridor(std::optional<double> p_burn, std::uint64_t fire_seed = 5) {
   Scenario s;
   s.width = 8;
   s.height = 2;
@@ -57,7 +61,7 @@ std::shared_ptr<const Field> corridor(bool spreading) {
   for (int x = 0; x < 8; ++x)
     if (x != 3) s.obstacles.push_back({x, 1});
   s.params.CE = 2.0;  // 36 blind steps
-  if (spreading) s.dynamics = Dynamics{3, 1.0, Wind::E, 0.0, 5, false};
+  if (p_burn) s.dynamics = Dynamics{3, *p_burn, Wind::E, 0.0, fire_seed, false};
   return std::make_shared<const Field>(std::move(s));
 }
 
@@ -70,7 +74,7 @@ std::vector<Action> into_the_pocket() {
 }
 
 TEST(WayHomeShield, TurnsBackBeforeThePocketClosesAndLands) {
-  const auto field = corridor(true);
+  const auto field = corridor(1.0);
   const ScriptedPlanner unshielded(field, into_the_pocket(), false);
   const EpisodeRecord lost = greedy_episode(unshielded);
   EXPECT_FALSE(lost.metrics.returned) << "the pocket closes behind the UAV in every realisation";
@@ -89,7 +93,7 @@ TEST(WayHomeShield, TurnsBackBeforeThePocketClosesAndLands) {
 // The count behind the decision: from the present after step 2 the move east keeps a way home in
 // no member, the move west in all of them.
 TEST(WayHomeShield, CountsTheMembersInWhichTheWayHomeHolds) {
-  const auto field = corridor(true);
+  const auto field = corridor(1.0);
   const EpisodeRecord start = replay(*field, std::vector<Action>{Action::East, Action::East});
   const Present present(*field, start.final_state);
   const ShieldParams params;
@@ -104,8 +108,76 @@ TEST(WayHomeShield, CountsTheMembersInWhichTheWayHomeHolds) {
   EXPECT_EQ(shield_action(present, Action::East, params, 1).action, Action::West);
 }
 
+// A 1 % gamble at a step is lost on 1 % of the fires, and a flight meets many steps. With p_burn
+// 0.01, the step into x = 3 just before tick 1 keeps a way home in 99 of the 100 members of
+// the forecast of planner seed 2: a test of 1 % at each step lets it pass. Realisation 31 is the
+// 1 %: x = 2 ignites on tick 1, and a UAV at x = 3 has no way home left (the unshielded flight
+// is lost). The flight's risk shared among the 11 ticks its battery reaches lets no member lose
+// the way home: the shield turns back at step 3, and the flight lands.
+TEST(WayHomeShield, TakesNoGambleThatARiskPerStepWouldTake) {
+  const auto field = corridor(0.01, 31);
+  ASSERT_EQ(field->fire().ignition_tick(field->index({2, 0})), 1);
+  const EpisodeRecord start = replay(*field, std::vector<Action>{Action::East, Action::East});
+  const Present present(*field, start.final_state);
+  const ShieldParams params;
+  const Forecast forecast = forecast_fire(present, shield_forecast(present, params, 2));
+  const WayHome home(present, forecast);
+  EXPECT_EQ(home.count(Action::East).holds, 99);
+  EXPECT_TRUE(home.keeps(Action::East, 1));
+  EXPECT_EQ(forecast.ticks(), 11);
+  EXPECT_EQ(members_allowed_to_close(params, forecast), 0);
+
+  EXPECT_FALSE(greedy_episode(ScriptedPlanner(field, into_the_pocket(), false, 2)).metrics.returned);
+  const EpisodeRecord shielded = greedy_episode(ScriptedPlanner(field, into_the_pocket(), true, 2));
+  EXPECT_TRUE(shielded.metrics.returned);
+  ASSERT_FALSE(shielded.shielded.empty());
+  EXPECT_EQ(shielded.shielded.front(), 3);
+}
+
+// shield_risk is a flight's: floor(risk * members / ticks ahead) members may lose the way home at a
+// step, all the risk when no tick is ahead.
+TEST(WayHomeShield, SharesTheFlightsRiskAmongTheTicksAhead) {
+  const auto field = corridor(0.01);
+  const Present start(*field, start_episode(*field));
+  ShieldParams params;
+  params.shield_members = 1000;
+  EXPECT_EQ(members_allowed_to_close(params, forecast_fire(start, {1000, 5, 1})), 2);
+  EXPECT_EQ(members_allowed_to_close(params, forecast_fire(start, {1000, 11, 1})), 0);
+  EXPECT_EQ(members_allowed_to_close(params, forecast_fire(start, {1000, 0, 1})), 10);
+}
+
+// When no action keeps a way home in 1 - shield_risk of the members, the shield flies the one that
+// keeps it in the most, not the policy's. With p_burn 0.2 on realisation 4, a UAV flown (without
+// a shield) to x = 5 by tick 1 finds x = 2..4 unburnt; before tick 2 the way home holds in 62 of
+// 100 members by the west and in 44 by the east, its policy's way. West it lands; east and back,
+// as its policy would, it is lost.
+TEST(WayHomeShield, FliesTheMostRobustWayHomeWhenNoneHolds) {
+  const auto field = corridor(0.2, 4);
+  const std::vector<Action> out(5, Action::East);
+  const EpisodeRecord there = replay(*field, out);
+  const Present present(*field, there.final_state);
+  const ShieldParams params;
+  const Forecast forecast = forecast_fire(present, shield_forecast(present, params, 1));
+  const WayHome home(present, forecast);
+  EXPECT_EQ(home.count(Action::West).holds, 62);
+  EXPECT_EQ(home.count(Action::East).holds, 44);
+  for (Action a : {Action::North, Action::South, Action::Land}) EXPECT_LT(home.count(a).holds, 62);
+  const ShieldedAction shielded = shield_action(present, Action::East, params, 1);
+  EXPECT_EQ(shielded.action, Action::West);
+  EXPECT_TRUE(shielded.overrode);
+
+  std::vector<Action> west = out, east = out;
+  west.insert(west.end(), 5, Action::West);
+  west.push_back(Action::Land);
+  east.insert(east.end(), 2, Action::East);
+  east.insert(east.end(), 7, Action::West);
+  east.push_back(Action::Land);
+  EXPECT_TRUE(replay(*field, west).metrics.returned);
+  EXPECT_FALSE(replay(*field, east).metrics.returned);
+}
+
 TEST(WayHomeShield, ChangesNothingOnAStaticField) {
-  const auto field = corridor(false);
+  const auto field = corridor(std::nullopt);
   const EpisodeRecord shielded = greedy_episode(ScriptedPlanner(field, into_the_pocket(), true));
   EXPECT_EQ(shielded, greedy_episode(ScriptedPlanner(field, into_the_pocket(), false)));
   EXPECT_TRUE(shielded.shielded.empty());
