@@ -8,7 +8,7 @@ namespace farlab {
 // ends with them (ParameterSchema adds them), so they are set like any other (--set shield=false).
 struct ShieldParams {
   bool shield = true;         // on a spreading fire, take only actions that keep a way home while any does
-  double shield_risk = 0.01;  // the share of the forecast's members in which the way home may close
+  double shield_risk = 0.01;  // a flight's risk of losing its way home, shared among the ticks ahead
   int shield_members = 100;   // the forecast's members
 };
 
