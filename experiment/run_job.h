@@ -6,6 +6,7 @@
 
 #include "experiment/best_return.h"
 #include "experiment/ceiling.h"
+#include "experiment/front_cache.h"
 #include "experiment/job.h"
 #include "experiment/result_record.h"
 #include "planners/registry.h"
@@ -24,6 +25,7 @@ PlannerValues job_values(const PlannerRegistry& registry, const JobIdentity& job
 struct FieldReferences {
   CeilingCache ceilings;         // on a dynamic field's unseen fires
   BestReturnCache best_returns;  // on a static field
+  FrontCache fronts;             // on a static field with at most kMaxFrontPois reachable PoIs
 };
 
 // Runs one job: builds its field, makes its planner with job_values() seeded with the job's seed,
@@ -31,9 +33,10 @@ struct FieldReferences {
 // it also flies the policy on that many other realisations of the fire (greedy_episode(planner,
 // world)) and takes the clairvoyant ceiling on them from `references`; the ceiling's own job (the
 // oracle's default preset) takes the ceiling alone, its flight on a realisation being the ceiling.
-// On a static field it takes the field's best return from `references`.
-// The same job gives the same record on every run, but for train_seconds. Nothing when `stop` was
-// requested: a planner cut short is not the job's result.
+// On a static field it takes the field's best return from `references`, and places the flight on
+// the field's exact front, where there is one. The same job gives the same record on every run,
+// but for train_seconds. Nothing when `stop` was requested: a planner cut short is not the job's
+// result.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
                                     FieldReferences& references, std::stop_token stop);
 

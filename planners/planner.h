@@ -19,6 +19,8 @@
 
 namespace farlab {
 
+class TrainingRun;
+
 // How much a planner may train; zero means "the planner's own default" for episodes and
 // "no limit" for seconds. Whichever runs out first ends training.
 struct TrainingBudget {
@@ -28,6 +30,9 @@ struct TrainingBudget {
 
 // One training episode, the data of the paper's Figures 2-5 (and epsilon, and what a
 // planner adds: a loss, a generation's best fitness).
+// A value a training record does not have (an epsilon, an extra column), written as an empty cell.
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
 struct TrainingRecord {
   int episode = 0;  // from 1
   int steps = 0;
@@ -35,7 +40,7 @@ struct TrainingRecord {
   double reward = 0;
   RewardParts reward_parts;
   int visited = 0;  // PoIs visited
-  double epsilon = std::numeric_limits<double>::quiet_NaN();
+  double epsilon = kNoValue;
   std::vector<double> extra;  // one value per Planner::extra_columns()
 };
 
@@ -98,9 +103,9 @@ class Planner {
   // Throws std::invalid_argument unless `saved` holds this planner's name and values (save()'s
   // "planner" and "parameters").
   void check_saved(const nlohmann::json& saved) const;
-  // For planners that train on nothing (they plan): `flown` as the one training record of a
-  // train() that began `seconds` ago, reported to `progress`.
-  void record_flight(const EpisodeRecord& flown, double seconds, const ProgressCallback& progress);
+  // For planners that train on nothing (they plan): `flown` as the one training record of `run`,
+  // a run of one episode whatever the budget, reported to `progress`.
+  void record_flight(const EpisodeRecord& flown, const TrainingRun& run, const ProgressCallback& progress);
 
   std::shared_ptr<const Field> field_;
   PlannerValues values_;

@@ -10,6 +10,7 @@
 
 #include "python/observed_episode.h"
 #include "python/python_values.h"
+#include "sim/reward_bounds.h"
 
 namespace farlab::python {
 
@@ -31,34 +32,46 @@ void def_render_settings(Class& c) {
   });
 }
 
+// The bounds of each part of one step's vector reward on the field ((low, high), 4 each), for the
+// Python classes' reward spaces. T gives field().
+template <typename Class>
+void def_reward_bounds(Class& c) {
+  using T = typename Class::type;
+  c.def_property_readonly("_reward_bounds", [](const T& e) {
+    const RewardBounds bounds = reward_bounds(e.field());
+    return py::make_tuple(py::cast(bounds.low), py::cast(bounds.high));
+  });
+}
+
 // What an Env tells of its episode, bound once for Env and for a VectorEnv's episodes (which
-// VectorEnv.call and get_attr reach). T gives field(), episode() (an ObservedEpisode),
+// VectorEnv.call and get_attr reach). T gives field(), state(), actions(), metrics(),
 // observation(), render() and renderer(). The methods are private: farlab's Python classes give
 // them their signatures.
 template <typename Class>
 void def_episode_queries(Class& c) {
   using T = typename Class::type;
   def_render_settings(c);
+  def_reward_bounds(c);
   c.def_property_readonly("observation", &T::observation, "The current observation (a copy).")
       .def_property_readonly(
           "cell",
           [](const T& e) {
-            const Cell cell = e.field().cell(e.episode().state().cell);
+            const Cell cell = e.field().cell(e.state().cell);
             return py::make_tuple(cell.x, cell.y);
           },
           "The UAV's cell (x, y).")
       .def_property_readonly(
-          "visited", [](const T& e) { return visited_bits(e.episode().state()); },
+          "visited", [](const T& e) { return visited_bits(e.state()); },
           "The visited PoIs as a bit mask (bit k: PoI k): with cell, the tabular state of SPEC section 4.")
-      .def_property_readonly("steps", [](const T& e) { return e.episode().state().steps; })
+      .def_property_readonly("steps", [](const T& e) { return e.state().steps; })
       .def_property_readonly(
-          "battery", [](const T& e) { return e.episode().state().battery; }, "En_T (Eq. 6).")
-      .def_property_readonly("done", [](const T& e) { return e.episode().state().done(); })
+          "battery", [](const T& e) { return e.state().battery; }, "En_T (Eq. 6).")
+      .def_property_readonly("done", [](const T& e) { return e.state().done(); })
       .def_property_readonly(
           "actions",
           [](const T& e) {
             py::list out;
-            for (Action a : e.episode().actions()) out.append(static_cast<int>(a));
+            for (Action a : e.actions()) out.append(static_cast<int>(a));
             return out;
           },
           "The actions of the episode so far, as ints.")
@@ -72,9 +85,9 @@ void def_episode_queries(Class& c) {
             return e.field().scenario().dynamics->seed;
           },
           "The realisation of the spreading fire the episode flies (SPEC section 7), None on a static field.")
-      .def("_metrics", [](const T& e) { return metrics_dict(e.episode().metrics(), e.field()); })
+      .def("_metrics", [](const T& e) { return metrics_dict(e.metrics(), e.field()); })
       .def("_trajectory",
-           [](const T& e, py::handle planner) { return trajectory_object(e.field(), e.episode().actions(), planner); })
+           [](const T& e, py::handle planner) { return trajectory_object(e.field(), e.actions(), planner); })
       .def("_render", &T::render);
 }
 

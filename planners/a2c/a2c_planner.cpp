@@ -1,19 +1,19 @@
 #include "planners/a2c/a2c_planner.h"
 
 #include <algorithm>
-#include <chrono>
-#include <limits>
+#include <span>
 #include <stdexcept>
+#include <utility>
 
 #include "planners/a2c/masked_softmax.h"
 #include "planners/episode_record.h"
 #include "planners/nn/gradient_clipping.h"
+#include "planners/training_run.h"
+#include "sim/lockstep_episodes.h"
 
 namespace farlab {
 
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<int> network_sizes(const NetworkInput& input, const A2cParams& p, int outputs) {
   std::vector<int> sizes{input.size()};
@@ -99,24 +99,15 @@ void A2cPlanner::learn(float entropy_weight) {
 }
 
 void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-  const auto must_stop = [&] { return stop.stop_requested() || (budget.seconds > 0 && elapsed() >= budget.seconds); };
-
+  const TrainingRun run(budget, params_.episodes, episodes_done_, std::move(stop));
   const int envs = params_.environments, n = params_.n_steps;
-  const int horizon = episodes_done_ + (budget.episodes > 0 ? budget.episodes : params_.episodes);
-  // Episodes are numbered as they start: fresh_fire gives each its own realisation.
-  int started = episodes_done_;
-  std::vector<std::shared_ptr<const Field>> worlds(envs);
-  std::vector<EpisodeState> states(envs);
+  const int horizon = run.horizon();
+  // The stepper numbers episodes as they start, from 0: fresh_fire gives each its own realisation.
+  LockstepEpisodes episodes(envs, [this, first = episodes_done_](std::uint64_t k) {
+    return training_fires_.of_episode(static_cast<std::uint64_t>(first) + k);
+  });
   std::vector<double> potentials(envs);
-  const auto begin_episode = [&](int e) {
-    worlds[e] = training_fires_.of_episode(static_cast<std::uint64_t>(started++));
-    states[e] = start_episode(*worlds[e]);
-    potentials[e] = potential(Present(*worlds[e], states[e]));
-  };
-  for (int e = 0; e < envs; ++e) begin_episode(e);
+  for (int e = 0; e < envs; ++e) potentials[e] = potential(episodes.present(e));
   std::vector<TrainingRecord> running(envs);
   const auto gamma = static_cast<float>(params_.gamma);
   int trained = 0;
@@ -124,25 +115,27 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
   while (episodes_done_ < horizon) {
     bool cut = false;
     for (int t = 0; t < n && !cut; ++t) {
-      if (must_stop()) {
+      if (run.must_stop()) {
         cut = true;  // the unfinished rollout is not learnt from, unfinished episodes leave no record
         break;
       }
-      for (int e = 0; e < envs; ++e) write_input(Present(*worlds[e], states[e]), step_obs_, e);
+      for (int e = 0; e < envs; ++e) write_input(episodes.present(e), step_obs_, e);
       const nn::Matrix& logits = actor_.forward(step_obs_, ws_step_);
       rollout_obs_.middleRows(t * envs, envs) = step_obs_;
       for (int e = 0; e < envs; ++e) {
         const int i = t * envs + e;
-        EpisodeState& s = states[e];
-        const Field& world = *worlds[e];
-        const Present now(world, s);
-        const std::uint8_t allowed = mask_.bits(now);
-        const Action a = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
+        const std::uint8_t allowed = mask_.bits(episodes.present(e));
         allowed_[i] = allowed;
-        actions_[i] = a;
-        const StepResult r = step(world, s, a);
+        actions_[i] = sample(MaskedSoftmax(logits.data() + e * kActionCount, allowed), allowed, rng_);
+      }
+      episodes.step(std::span<const Action>(actions_).subspan(static_cast<std::size_t>(t * envs),
+                                                              static_cast<std::size_t>(envs)));
+      for (int e = 0; e < envs; ++e) {
+        const int i = t * envs + e;
+        const StepResult& r = episodes.last(e);
+        const Present after = r.done() ? episodes.ended_present(e) : episodes.present(e);
         ++steps_;
-        const double phi = potential(now);  // shaping: F = gamma Phi(s') - Phi(s)
+        const double phi = potential(after);  // shaping: F = gamma Phi(s') - Phi(s)
         rewards_[i] = static_cast<float>(weights_.of(r) + gamma * phi - potentials[e]);
         potentials[e] = phi;
         dones_[i] = r.done();
@@ -151,18 +144,19 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
         if (episodes_done_ < horizon) {  // episodes past the budget in the last rollout are not counted
           TrainingRecord& rec = running[e];
           rec.episode = ++episodes_done_;
-          rec.visited = s.visited_count;
-          double greedy = kNaN;
+          rec.visited = after.state().visited_count;
+          double greedy = kNoValue;
           evaluated_last = evaluates_after(rec.episode);
           if (evaluated_last) greedy = evaluate_greedy();
           rec.extra = {actor_loss_, critic_loss_, entropy_, greedy};
           records_.push_back(std::move(rec));
           ++trained;
-          if (progress) progress({episodes_done_, horizon, elapsed(), &records_.back()});
+          run.report(progress, records_.back());
         }
         running[e] = TrainingRecord{};
-        begin_episode(e);
-        if (stop.stop_requested()) {  // asked for after this episode: no more records from this step
+        // The stepper started the next episode in its place.
+        potentials[e] = potential(episodes.present(e));
+        if (run.stop_requested()) {  // asked for after this episode: no more records from this step
           cut = true;
           break;
         }
@@ -170,7 +164,7 @@ void A2cPlanner::train(const TrainingBudget& budget, const ProgressCallback& pro
     }
     if (cut) break;
     // Bootstrap from V(s_{t+n}) where the episode goes on; a finished one contributes nothing.
-    for (int e = 0; e < envs; ++e) write_input(Present(*worlds[e], states[e]), step_obs_, e);
+    for (int e = 0; e < envs; ++e) write_input(episodes.present(e), step_obs_, e);
     const nn::Matrix& bootstrap = critic_.forward(step_obs_, ws_bootstrap_);
     for (int e = 0; e < envs; ++e) {
       float ret = bootstrap(e, 0);
