@@ -2,23 +2,13 @@
 
 #include <fmt/format.h>
 
-#include <vector>
-
-#include "planners/front/front_hypervolume.h"
-
 namespace farlab::experiment {
 
 namespace {
 
 std::shared_ptr<const FieldFront> compute_front(const Field& field) {
   if (field.dynamic() || static_cast<int>(front_candidates(field).size()) > kMaxFrontPois) return nullptr;
-  auto f = std::make_shared<FieldFront>();
-  f->front = exact_front(field);
-  f->space = front_space(field.params(), f->front.hr_objective);
-  std::vector<ObjectivePoint> points;
-  for (const FrontPoint& p : f->front.points) points.push_back(p.point);
-  f->volume = front_hypervolume(f->space, points);
-  return f;
+  return std::make_shared<const FieldFront>(field_front(field));
 }
 
 }  // namespace

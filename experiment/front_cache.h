@@ -8,17 +8,11 @@
 
 #include "experiment/job.h"
 #include "experiment/result_record.h"
+#include "planners/front/field_front.h"
 #include "planners/front/flight_placement.h"
 #include "sim/episode_record.h"
 
 namespace farlab::experiment {
-
-// A field's exact front (SPEC section 12) with its objective space and hypervolume.
-struct FieldFront {
-  ExactFront front;
-  FrontSpace space;
-  double volume = 0;
-};
 
 // The exact fronts of an experiment's static fields, each computed once in this process (like the
 // ceilings): every job of a field places its flight on the same front. The first job to ask

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "sim/field.h"
+#include "sim/generation.h"
 #include "sim/presets.h"
 
 namespace farlab::headless {

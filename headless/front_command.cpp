@@ -6,6 +6,7 @@
 
 #include "headless/command.h"
 #include "headless/figure_png.h"
+#include "planners/front/field_front.h"
 #include "planners/front/front_file.h"
 #include "render/front_figure.h"
 #include "render/png_file.h"
@@ -84,16 +85,13 @@ int run_front(const FrontOptions& o) {
   const Field field(read_scenario_file(o.scenario));
   std::vector<PlacedFlight> flights;
   for (const std::string& path : o.trajectories) flights.push_back(read_flight(path, field, o.scenario));
-  ExactFront front;
+  FieldFront measured;
   try {
-    front = exact_front(field);
+    measured = field_front(field);
   } catch (const std::invalid_argument& e) {
     throw UsageError(fmt::format("--scenario {}: {}", o.scenario, e.what()));
   }
-  const FrontSpace space = front_space(field.params(), front.hr_objective);
-  std::vector<ObjectivePoint> points;
-  for (const FrontPoint& f : front.points) points.push_back(f.point);
-  const double volume = front_hypervolume(space, points);
+  const auto& [front, space, volume] = measured;
   for (PlacedFlight& f : flights) f.placement = place_flight(front, space, volume, f.placement.point);
 
   // Everything is known good before the first file is written; the picture is drawn first, so

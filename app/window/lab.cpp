@@ -331,7 +331,8 @@ void Lab::record_frame_time(double seconds) {
 }
 
 bool Lab::animating() const {
-  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value() || forecast_.pending();
+  return training_.state() == TrainingState::Training || player_.playing() || video_.has_value() ||
+         forecast_.pending() || (show_tradeoffs_ && front_.pending());
 }
 
 void Lab::frame() {
@@ -350,6 +351,7 @@ void Lab::frame() {
   if (player_.playing()) player_.advance(dt);
   refresh_overlay();
   refresh_forecast();
+  refresh_front();
   if (video_) {
     try {
       if (!video_->advance(4)) {
@@ -411,6 +413,7 @@ void Lab::frame() {
   draw_status_bar();
   ImGui::End();
 
+  draw_tradeoffs_window();
   draw_popups();
 }
 

@@ -16,6 +16,7 @@
 #include "app/fire_preview.h"
 #include "app/forecast_view.h"
 #include "app/frame_times.h"
+#include "app/front_view.h"
 #include "app/overlay_cache.h"
 #include "app/settings.h"
 #include "app/stencil.h"
@@ -99,6 +100,8 @@ class Lab {
   // The player's Forecast toggle and its members and ticks (lab_forecast_panel.cpp).
   void draw_forecast_controls();
   void draw_compare_panel();
+  // The field's exact front with the runs' flights on it (lab_tradeoffs_window.cpp).
+  void draw_tradeoffs_window();
   void draw_centre(ImVec2 min, ImVec2 size);
   void draw_field_view();
   void draw_curves_view();
@@ -154,6 +157,8 @@ class Lab {
   void refresh_forecast();
   // The tooltip's lines for a cell: its chance of fire and its PoI's of being lost, if forecast.
   void forecast_tooltip(int cell) const;
+  // Asks for the front of the field while the Trade-offs window is open (lab_tradeoffs_window.cpp).
+  void refresh_front();
   render::SceneFigure current_figure() const;
   void message(std::string text, bool error = false);
   // The file dialogs open next in the folder of this file.
@@ -182,6 +187,8 @@ class Lab {
   bool forecast_overlay_ = false;
   ForecastRequest forecast_request_;
   ForecastView forecast_;
+  bool show_tradeoffs_ = false;
+  FrontView front_;
 
   std::optional<VideoExport> video_;
   FileDialog dialog_;

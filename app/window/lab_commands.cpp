@@ -20,7 +20,7 @@ const Key kF = key(GLFW_KEY_F, "F"), kO = key(GLFW_KEY_O, "O"), kP = key(GLFW_KE
           kLeft = key(GLFW_KEY_LEFT, "Left"), kRight = key(GLFW_KEY_RIGHT, "Right"), kHome = key(GLFW_KEY_HOME, "Home"),
           kEnd = key(GLFW_KEY_END, "End"), kF1 = key(GLFW_KEY_F1, "F1"), kX = key(GLFW_KEY_X, "X"),
           kA = key(GLFW_KEY_A, "A"), kPlus = key(GLFW_KEY_EQUAL, "+"), kMinus = key(GLFW_KEY_MINUS, "-"),
-          k0 = key(GLFW_KEY_0, "0"), kR = key(GLFW_KEY_R, "R");
+          k0 = key(GLFW_KEY_0, "0"), kR = key(GLFW_KEY_R, "R"), kG = key(GLFW_KEY_G, "G");
 
 Shortcut ctrl(Key k, bool shift = false) { return {k, true, shift}; }
 Shortcut held(Key k) { return {k, false, false, true}; }
@@ -113,6 +113,9 @@ void Lab::add_commands() {
      s.no_fly.clear();
      document_.editor().replace(std::move(s));
    }).when([this] { return !document_.scenario().no_fly.empty(); });
+  c.add("tradeoffs", "Trade-offs", [this] { show_tradeoffs_ = !show_tradeoffs_; }).on({{kG}}).checked_when([this] {
+    return show_tradeoffs_;
+  });
   c.add("curves", "Training curves", [this] { show_curves_ = !show_curves_; }).checked_when([this] {
     return show_curves_;
   });

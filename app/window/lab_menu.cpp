@@ -72,6 +72,7 @@ void Lab::draw_menu_bar() {
     for (const char* id : {"zoom_in", "zoom_out", "zoom_fit"}) menu_item(id);
     ImGui::Separator();
     menu_item("curves");
+    menu_item("tradeoffs");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Train")) {
