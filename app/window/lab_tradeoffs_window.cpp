@@ -87,7 +87,7 @@ void Lab::draw_tradeoffs_window() {
   render::draw_front_figure(ImGui::GetWindowDrawList(), min, max, points, fonts_);
   if (hovered && current) {
     const render::FrontLayout layout = render::layout_front_figure(min, max, points, fonts_);
-    const int k = render::front_point_at(layout, points, ImGui::GetIO().MousePos, 0.6f * em);
+    const int k = render::front_point_at(layout, points, ImGui::GetIO().MousePos, 0.8f * em);
     if (k >= 0) {
       const FrontPoint& p = shown->front->front.points[static_cast<std::size_t>(k)];
       ImGui::SetTooltip("front point %d: %s\nclick to play its flight", k, objectives_text(p.point).c_str());
