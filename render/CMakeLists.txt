@@ -14,9 +14,10 @@ set(FARLAB_FONT_DIR /usr/share/fonts/truetype/dejavu
   CACHE PATH "Folder holding DejaVuSans.ttf and DejaVuSans-Bold.ttf (Debian fonts-dejavu-core)")
 
 add_library(render STATIC ${FARLAB_RENDER_SOURCES})
-# FrameRenderer alone calls the OpenGL3 backend, and so GL: in a unity unit (FARLAB_UNITY) with
-# other files it would be linked into every program that draws a scene, GL or not (app_tests).
-set_source_files_properties(frame_renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Never a unity build (FARLAB_UNITY): render declares GL but links none, and a program that draws
+# scenes without GL (app_tests) must not pull the files that reach FrameRenderer, as a unit of
+# several files would make it do.
+set_target_properties(render PROPERTIES UNITY_BUILD OFF)
 farlab_defaults(render)
 target_link_libraries(render PUBLIC sim imgui PRIVATE imgui_opengl3_backend)
 target_compile_definitions(render PRIVATE FARLAB_FONT_DIR="${FARLAB_FONT_DIR}")
