@@ -138,7 +138,8 @@ TEST(WayHomeShield, TakesNoGambleThatARiskPerStepWouldTake) {
 // step, all the risk when no tick is ahead.
 TEST(WayHomeShield, SharesTheFlightsRiskAmongTheTicksAhead) {
   const auto field = corridor(0.01);
-  const Present start(*field, start_episode(*field));
+  const EpisodeState at_start = start_episode(*field);  // a Present holds the state by reference
+  const Present start(*field, at_start);
   ShieldParams params;
   params.shield_members = 1000;
   EXPECT_EQ(members_allowed_to_close(params, forecast_fire(start, {1000, 5, 1})), 2);
