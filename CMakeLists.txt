@@ -17,8 +17,8 @@ option(FARLAB_MPI "Share experiment jobs among MPI processes" OFF)
 option(FARLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 # Unity builds compile each library's and program's sources 8 to a unit: a build from nothing
 # (scripts/test, CI) takes about half the time. Off for builds a developer edits and rebuilds,
-# where a change recompiles only its own file. The tests (and render) are never unity-built: each test file
-# keeps its own small fixtures.
+# where a change recompiles only its own file. The tests are never unity-built (each test file
+# keeps its own small fixtures), nor is render (render/CMakeLists.txt says why).
 option(FARLAB_UNITY "Unity builds of farlab's libraries and programs (scripts/test turns it on)" OFF)
 if(FARLAB_UNITY)
   set(CMAKE_UNITY_BUILD ON)
