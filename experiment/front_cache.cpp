@@ -1,7 +1,5 @@
 #include "experiment/front_cache.h"
 
-#include <fmt/format.h>
-
 namespace farlab::experiment {
 
 namespace {
@@ -14,28 +12,7 @@ std::shared_ptr<const FieldFront> compute_front(const Field& field) {
 }  // namespace
 
 std::shared_ptr<const FieldFront> FrontCache::of(const JobSpec& job, const Field& field) {
-  // The field, whoever flies it: the job's identity without its planner.
-  const JobIdentity& id = job.id;
-  const std::string key = fmt::format("{} {}-{}-{} {} seed {}", id.preset, id.configuration.pois,
-                                      id.configuration.fires, id.configuration.obstacles, id.scenario_file, id.seed);
-  std::promise<std::shared_ptr<const FieldFront>> promise;
-  std::shared_future<std::shared_ptr<const FieldFront>> front;
-  bool first = false;
-  {
-    const std::lock_guard lock(mutex_);
-    const auto [it, inserted] = fronts_.try_emplace(key);
-    if (inserted) it->second = promise.get_future().share();
-    front = it->second;
-    first = inserted;
-  }
-  if (first) {
-    try {
-      promise.set_value(compute_front(field));
-    } catch (...) {
-      promise.set_exception(std::current_exception());
-    }
-  }
-  return front.get();
+  return cache_.of(field_key(job.id), [&] { return compute_front(field); });
 }
 
 FrontPlace front_place(const FieldFront& front, const EpisodeRecord& flight) {

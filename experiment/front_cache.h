@@ -1,11 +1,8 @@
 #pragma once
 
-#include <future>
-#include <map>
 #include <memory>
-#include <mutex>
-#include <string>
 
+#include "experiment/field_cache.h"
 #include "experiment/job.h"
 #include "experiment/result_record.h"
 #include "planners/front/field_front.h"
@@ -24,8 +21,7 @@ class FrontCache {
   std::shared_ptr<const FieldFront> of(const JobSpec& job, const Field& field);
 
  private:
-  std::mutex mutex_;
-  std::map<std::string, std::shared_future<std::shared_ptr<const FieldFront>>> fronts_;
+  FieldCache<std::shared_ptr<const FieldFront>> cache_;
 };
 
 // Where a flight stands on its field's front, as a result line records it.
