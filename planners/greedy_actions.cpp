@@ -26,6 +26,39 @@ EpisodeRecord greedy_episode(const Planner& planner, const Field& world) {
   return record;
 }
 
+JointAction Planner::act_fleet(const FleetPresent& present) const {
+  JointAction joint{};
+  FleetState moved = present.fleet();
+  for (int u = 0; u < moved.size(); ++u) {
+    if (!moved.uav(u).flying()) continue;
+    const EpisodeState view = moved.view(u);
+    joint[u] = act(present.present(view));
+    present.resolve(moved, u, joint[u]);
+  }
+  return joint;
+}
+
+FleetRecord greedy_fleet_episode(const Planner& planner, const Field& world) {
+  const WayHomeShield shield(planner, world);
+  std::vector<int> shielded;
+  FleetRecord record = fly_fleet(world, [&](const FleetState& state) {
+    const FleetPresent present(world, state);
+    JointAction joint = planner.act_fleet(present);
+    bool overrode = false;
+    for (int u = 0; u < state.size(); ++u) {
+      if (!state.uav(u).flying()) continue;
+      const EpisodeState view = state.view(u);
+      const ShieldedAction a = shield.filter(present.present(view), joint[u]);
+      overrode |= a.overrode;
+      joint[u] = a.action;
+    }
+    if (overrode) shielded.push_back(state.steps() + 1);
+    return joint;
+  });
+  record.shielded = std::move(shielded);
+  return record;
+}
+
 CellOverlay inspect_actions(const Field& field, const EpisodeState& state,
                             const std::function<Action(const EpisodeState&)>& act) {
   CellOverlay out;

@@ -14,6 +14,8 @@
 #include "planners/parameter_spec.h"
 #include "sim/cell_overlay.h"
 #include "sim/episode_record.h"
+#include "sim/fleet_present.h"
+#include "sim/fleet_record.h"
 #include "sim/metrics.h"
 #include "sim/present.h"
 
@@ -78,6 +80,10 @@ class Planner {
   // planner without foresight sees. The oracle's clairvoyant presets act on their own field's
   // realisation, which is their privilege.
   virtual Action act(const Present& present) const = 0;
+  // The joint action of a fleet on this field's definition (SPEC section 10). By default every
+  // UAV flies this planner's own policy (parameter sharing), in UAV order, each on the present
+  // the UAVs before it left in the step: a PoI one takes the next sees taken.
+  virtual JointAction act_fleet(const FleetPresent& present) const;
   // Whether act() reads the future of its own field's fire (the oracle's clairvoyant presets on
   // a spreading fire): its flight is a ceiling for that realisation, not a policy for others.
   virtual bool clairvoyant() const { return false; }
@@ -121,6 +127,12 @@ EpisodeRecord greedy_episode(const Planner& planner);
 std::vector<Action> greedy_actions(const Planner& planner);
 // Its greedy episode flown closed-loop on `world`, another realisation of its field's fire.
 EpisodeRecord greedy_episode(const Planner& planner, const Field& world);
+
+// The planner's greedy fleet episode (SPEC section 10) flown closed-loop on `world`, its field or
+// another realisation of its fire, each UAV's action through the way-home shield; the record
+// names the joint steps where the shield overrode a UAV's.
+FleetRecord greedy_fleet_episode(const Planner& planner, const Field& world);
+inline FleetRecord greedy_fleet_episode(const Planner& planner) { return greedy_fleet_episode(planner, planner.field()); }
 
 // The inspection of a planner that knows actions but no values (routes, flights): per free cell
 // the action `act` takes with the UAV moved there and the same PoIs visited; values all NaN.

@@ -1,9 +1,10 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "sim/episode.h"
 #include "sim/flee.h"
-#include "sim/world.h"
+#include "sim/dynamic_world.h"
 
 namespace farlab {
 
@@ -14,24 +15,6 @@ Risk risk_of(long fire_distance2, const Params& params) {
                                              : std::sqrt(static_cast<double>(fire_distance2));
   return classify_risk(d, params);
 }
-
-// The world of a dynamic field: the fire at the state's tick, the PoIs where they stand.
-struct DynamicWorld {
-  const Field& field;
-  const EpisodeState& state;
-
-  bool blocked(int cell) const { return field.blocked(cell) || field.fire().burning(cell, state.tick); }
-  int waiting_poi(int cell) const {
-    if (!field.flee()) {
-      const int poi = field.poi_at(cell);
-      return poi >= 0 && poi_waiting(state, poi) ? poi : -1;
-    }
-    for (int poi = 0; poi < field.poi_count(); ++poi)
-      if (state.poi_cells[poi] == cell) return poi_waiting(state, poi) ? poi : -1;
-    return -1;
-  }
-  Risk risk(int poi) const { return poi_risk(field, state, poi); }
-};
 
 // The realisation's fire at one tick, as flee() reads it.
 struct FireAt {
@@ -45,7 +28,7 @@ struct FireAt {
 
 // The tick after a step: the fire spreads (compiled in the Field), PoIs on cells that ignite
 // are lost, risk classes and N_LR follow the new fire, and with flee the PoIs move.
-void fire_tick(const Field& field, EpisodeState& s) {
+void fire_tick(const Field& field, EpisodeState& s, std::span<const int> uav_cells) {
   ++s.tick;
   if (!field.flee()) {
     s.lost = field.burnt_pois(s.tick).minus(s.visited);
@@ -55,11 +38,13 @@ void fire_tick(const Field& field, EpisodeState& s) {
   }
   const FireAt fire{field.fire(), s.tick};
   lose_pois_on_fire(field, fire, s, [](int) {});
-  flee(field, fire, s);
+  flee(field, fire, s, [uav_cells](int cell) { return std::ranges::find(uav_cells, cell) != uav_cells.end(); });
   s.unvisited_low = 0;
   for (int poi = 0; poi < field.poi_count(); ++poi)
     if (poi_waiting(s, poi) && poi_risk(field, s, poi) == Risk::Low) ++s.unvisited_low;
 }
+
+void fire_tick(const Field& field, EpisodeState& s) { fire_tick(field, s, std::span<const int>(&s.cell, 1)); }
 
 Risk poi_risk(const Field& field, const EpisodeState& state, int poi) {
   if (!field.dynamic()) return field.pois()[poi].risk;
@@ -68,7 +53,7 @@ Risk poi_risk(const Field& field, const EpisodeState& state, int poi) {
 }
 
 StepResult step_dynamic(const Field& field, EpisodeState& state, Action action) {
-  const StepResult r = detail::resolve_action(field, state, action, DynamicWorld{field, state});
+  const StepResult r = detail::resolve_action(field, state, action, detail::DynamicWorld{field, state});
   // SPEC section 7's order: the action, the end checks, then the tick if one is due and the episode goes on.
   if (!state.done() && state.steps == (state.tick + 1) * field.tick_every()) fire_tick(field, state);
   return r;

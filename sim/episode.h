@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sim/field.h"
@@ -164,6 +165,8 @@ StepResult step_dynamic(const Field& field, EpisodeState& state, Action action);
 // The fire's next tick on a dynamic field (what step_dynamic does when one is due): the fire
 // spreads, PoIs on cells that ignite are lost, classes and N_LR follow, fleeing PoIs move.
 void fire_tick(const Field& field, EpisodeState& state);
+// The same tick with UAVs on `uav_cells`, which fleeing PoIs avoid (SPEC section 10).
+void fire_tick(const Field& field, EpisodeState& state, std::span<const int> uav_cells);
 
 // One flight step of one second (SPEC section 2; section 7 on a dynamic field). Precondition: !state.done().
 inline StepResult step(const Field& field, EpisodeState& state, Action action) {

@@ -64,6 +64,9 @@ class FieldDefinition {
   double blind_reward() const { return blind_reward_; }          // Eq. 14: r_pow
   double collision_reward() const { return collision_reward_; }  // Eq. 12: r_col
 
+  // The UAVs flying from the base (SPEC section 10): 1 unless the scenario carries a fleet.
+  int fleet_size() const { return scenario_.fleet; }
+
   // Spreading fire (SPEC section 7): the scenario has dynamics.
   bool dynamic() const { return scenario_.dynamics.has_value(); }
   bool flee() const { return dynamic() && scenario_.dynamics->flee; }

@@ -20,11 +20,11 @@ void lose_pois_on_fire(const FieldDefinition& field, const Fire& fire, EpisodeSt
 
 // SPEC section 7's fleeing PoIs, after a tick: each waiting PoI of `state` in index order moves
 // to the 4-neighbour farthest from the fire (N, E, S, W breaking ties) if that is strictly
-// farther than where it stands; the cell must be free, not burning, not the UAV's, not another
-// PoI's. `fire` is the fire of the moment, the realisation's or a forecast member's:
-// burning(cell) and fire_distance2(cell).
-template <class Fire>
-void flee(const FieldDefinition& field, const Fire& fire, EpisodeState& state) {
+// farther than where it stands; the cell must be free, not burning, not a flying UAV's
+// (`uav_at(cell)`), not another PoI's. `fire` is the fire of the moment, the realisation's or a
+// forecast member's: burning(cell) and fire_distance2(cell).
+template <class Fire, class UavAt>
+void flee(const FieldDefinition& field, const Fire& fire, EpisodeState& state, UavAt uav_at) {
   const auto taken = [&](int cell) {
     for (const std::int16_t c : state.poi_cells)
       if (c == cell) return true;
@@ -37,7 +37,7 @@ void flee(const FieldDefinition& field, const Fire& fire, EpisodeState& state) {
     long farthest = fire.fire_distance2(from);
     for (const Action a : {Action::North, Action::East, Action::South, Action::West}) {
       const int to = field.target(from, a);
-      if (to < 0 || field.kind(to) != CellKind::Free || fire.burning(to) || to == state.cell || taken(to)) continue;
+      if (to < 0 || field.kind(to) != CellKind::Free || fire.burning(to) || uav_at(to) || taken(to)) continue;
       if (const long d = fire.fire_distance2(to); d > farthest) {
         farthest = d;
         best = to;
@@ -45,6 +45,12 @@ void flee(const FieldDefinition& field, const Fire& fire, EpisodeState& state) {
     }
     state.poi_cells[poi] = static_cast<std::int16_t>(best);
   }
+}
+
+// The same for a lone UAV, on the state's own cell.
+template <class Fire>
+void flee(const FieldDefinition& field, const Fire& fire, EpisodeState& state) {
+  flee(field, fire, state, [cell = state.cell](int c) { return c == cell; });
 }
 
 }  // namespace farlab

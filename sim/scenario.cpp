@@ -42,6 +42,8 @@ std::optional<ScenarioProblem> find_scenario_problem(const Scenario& s) {
   }
   if (s.pois.size() > static_cast<std::size_t>(kMaxPois))
     return ScenarioProblem{"pois", fmt::format("has {} PoIs, more than the {} supported", s.pois.size(), kMaxPois)};
+  if (s.fleet < 1 || s.fleet > kMaxFleet)
+    return ScenarioProblem{"fleet.size", fmt::format("is {}, outside 1..{}", s.fleet, kMaxFleet)};
   if (auto p = find_param_problem(s.params)) return ScenarioProblem{"params." + p->field, p->message};
   if (s.dynamics) {
     if (auto p = find_dynamics_problem(*s.dynamics)) return ScenarioProblem{"dynamics." + p->field, p->message};

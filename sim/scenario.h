@@ -14,6 +14,8 @@ inline constexpr int kMinFieldSide = 2;
 inline constexpr int kMaxFieldSide = 64;
 // Visited sets are fixed-size bitsets so episode states copy cheaply (see poi_set.h).
 inline constexpr int kMaxPois = 256;
+// The largest fleet a scenario may carry (SPEC section 10).
+inline constexpr int kMaxFleet = 8;
 
 // A scenario as a user paints it or a file holds it: plain, editable data.
 // The Field constructor compiles it into the immutable definition an episode runs on.
@@ -28,6 +30,7 @@ struct Scenario {
   std::vector<Cell> no_fly;  // outside the area the UAV may fly (SPEC section 8); nothing stands there
   Params params;
   std::optional<Dynamics> dynamics;  // spreading fire (SPEC section 7); none: a static field
+  int fleet = 1;                      // UAVs flying from the base (SPEC section 10)
 
   friend bool operator==(const Scenario&, const Scenario&) = default;
 };
@@ -41,7 +44,7 @@ struct ScenarioProblem {
 
 // The first problem that makes the scenario impossible to run (SPEC section 5):
 // sizes outside 2..64, cells outside the field, duplicated or shared by two kinds,
-// too many PoIs, out-of-range parameters or dynamics, a fire that would tick too often; a no-fly cell
+// too many PoIs, a fleet outside 1..8, out-of-range parameters or dynamics, a fire that would tick too often; a no-fly cell
 // that holds anything.
 std::optional<ScenarioProblem> find_scenario_problem(const Scenario& scenario);
 
