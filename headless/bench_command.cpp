@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "headless/bench_fleet.h"
 #include "headless/bench_forecast.h"
 #include "headless/bench_front.h"
 #include "headless/bench_mpc.h"
@@ -65,6 +66,7 @@ void register_benchmarks() {
   register_mpc_benchmarks();
   register_shield_benchmarks();
   register_front_benchmarks();
+  register_fleet_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {

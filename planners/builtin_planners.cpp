@@ -1,5 +1,6 @@
 #include "planners/a2c/a2c_planner.h"
 #include "planners/ddqn/ddqn_planner.h"
+#include "planners/fleet/poi_share_planner.h"
 #include "planners/ga/ga_planner.h"
 #include "planners/mpc/mpc_planner.h"
 #include "planners/oracle/oracle_planner.h"
@@ -20,18 +21,31 @@ PlannerInfo entry(std::string name, std::string description, const ParameterSche
           }};
 }
 
+// The same for a learner, which flies a fleet as one learner per UAV on its share of the PoIs.
+template <typename Made, typename Params>
+PlannerInfo learner_entry(std::string name, std::string description, const ParameterSchema<Params>& schema,
+                          std::vector<PlannerPreset> presets) {
+  PlannerInfo info = entry<Made>(std::move(name), std::move(description), schema, std::move(presets));
+  info.make_planner = [lone = info.make_planner](std::shared_ptr<const Field> field, const PlannerValues& values,
+                                                 std::uint64_t seed) -> std::unique_ptr<Planner> {
+    if (field->fleet_size() == 1) return lone(std::move(field), values, seed);
+    return std::make_unique<PoiSharePlanner>(std::move(field), values, seed, lone);
+  };
+  return info;
+}
+
 }  // namespace
 
 void register_builtin_planners(PlannerRegistry& registry) {
-  registry.add(entry<QLearningPlanner>("qlearning",
+  registry.add(learner_entry<QLearningPlanner>("qlearning",
                                        "the paper's method: tabular Q-learning over (UAV cell, visited PoIs), Eq. 15",
                                        qlearning_parameters(), qlearning_presets()));
-  registry.add(entry<DdqnPlanner>("ddqn",
+  registry.add(learner_entry<DdqnPlanner>("ddqn",
                                   "Double DQN with prioritized experience replay (Algorithm 2, Eqs. 16-19, Table V)",
                                   ddqn_parameters(), ddqn_presets()));
-  registry.add(entry<A2cPlanner>("a2c", "advantage actor-critic, lockstep episodes and n-step returns (Eqs. 20-21)",
+  registry.add(learner_entry<A2cPlanner>("a2c", "advantage actor-critic, lockstep episodes and n-step returns (Eqs. 20-21)",
                                  a2c_parameters(), a2c_presets()));
-  registry.add(entry<GaPlanner>("ga",
+  registry.add(learner_entry<GaPlanner>("ga",
                                 "genetic algorithm over action sequences, the episode's reward as fitness (Sec. IV-D)",
                                 ga_parameters(), ga_presets()));
   registry.add(entry<OraclePlanner>(

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sim/fleet.h"
+#include "sim/poi_share.h"
 #include "sim/present.h"
 
 namespace farlab {
@@ -20,6 +21,8 @@ class FleetPresent {
   Present present(const EpisodeState& view) const { return {*world_, view}; }
   // UAV u's action resolved on `state`, this fleet with the UAVs before u moved (resolve_uav).
   StepResult resolve(FleetState& state, int u, Action action) const { return resolve_uav(*world_, state, u, action); }
+  // The share `keep` (PoI indices, ascending) of the world this fleet flies in.
+  PoiShare share(std::vector<int> keep) const { return present(fleet_->shared()).share(std::move(keep)); }
 
  private:
   const Field* world_;

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "sim/episode.h"
 
 namespace farlab {
+
+class PoiShare;
 
 // What a planner without foresight may know when it acts (SPEC section 11): the field as drawn
 // and the fire's model, the cells burning now, the PoIs waiting, visited and lost, where they
@@ -32,6 +35,8 @@ class Present {
   int poi_cell(int poi) const;
   // The class (Eq. 3) of PoI `poi` from the fire of now.
   Risk risk(int poi) const;
+  // The share `keep` (PoI indices, ascending) of the world this present is of (sim/poi_share.h).
+  PoiShare share(std::vector<int> keep) const;
 
  private:
   const Field* world_;

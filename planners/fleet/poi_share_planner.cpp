@@ -1,0 +1,75 @@
+#include "planners/fleet/poi_share_planner.h"
+
+#include "planners/fleet/sweep_shares.h"
+#include "sim/poi_share.h"
+
+namespace farlab {
+
+PoiSharePlanner::PoiSharePlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed,
+                                 const MakeLearner& make)
+    : Planner(std::move(field), std::move(values), seed), shares_(sweep_shares(*field_, field_->fleet_size())) {
+  for (std::size_t u = 0; u < shares_.size(); ++u) {
+    share_fields_.push_back(share_field(*field_, shares_[u]));
+    learners_.push_back(make(share_fields_.back(), values_, seed_ + u));
+  }
+}
+
+void PoiSharePlanner::train(const TrainingBudget& budget, const ProgressCallback& progress, std::stop_token stop) {
+  const int uavs = static_cast<int>(learners_.size());
+  TrainingBudget each = budget;
+  each.seconds = budget.seconds / uavs;
+  for (int u = 0; u < uavs && !stop.stop_requested(); ++u) {
+    const std::size_t before = learners_[u]->records().size();
+    learners_[u]->train(each, [&](const TrainingProgress& p) {
+      if (!progress) return;
+      TrainingProgress all = p;
+      all.episode = u * p.total_episodes + p.episode;
+      all.total_episodes = uavs * p.total_episodes;
+      progress(all);
+    }, stop);
+    const auto& learned = learners_[u]->records();
+    records_.insert(records_.end(), learned.begin() + static_cast<std::ptrdiff_t>(before), learned.end());
+  }
+}
+
+Action PoiSharePlanner::act(const Present& present) const {
+  const PoiShare share = present.share(shares_.front());
+  const EpisodeState state = share.state_of(present.state());
+  return learners_.front()->act(share.present(state));
+}
+
+JointAction PoiSharePlanner::act_fleet(const FleetPresent& present) const {
+  JointAction joint{};
+  FleetState moved = present.fleet();
+  for (int u = 0; u < moved.size(); ++u) {
+    if (!moved.uav(u).flying()) continue;
+    const PoiShare share = present.share(shares_[u]);
+    const EpisodeState state = share.state_of(moved.view(u));
+    joint[u] = learners_[u]->act(share.present(state));
+    present.resolve(moved, u, joint[u]);
+  }
+  return joint;
+}
+
+CellOverlay PoiSharePlanner::inspect(const EpisodeState& state) const {
+  const PoiShare share(share_fields_.front(), shares_.front());
+  return learners_.front()->inspect(share.state_of(state));
+}
+
+nlohmann::json PoiSharePlanner::save() const {
+  nlohmann::json uavs = nlohmann::json::array();
+  for (const auto& learner : learners_) uavs.push_back(learner->save());
+  return {{"planner", name()}, {"parameters", values_.to_json()}, {"uavs", std::move(uavs)}};
+}
+
+void PoiSharePlanner::load(const nlohmann::json& saved) {
+  check_saved(saved);
+  const auto& uavs = saved.at("uavs");
+  if (!uavs.is_array() || uavs.size() != learners_.size())
+    throw std::invalid_argument(std::string(name()) + ": saved for another fleet size");
+  for (std::size_t u = 0; u < learners_.size(); ++u) learners_[u]->load(uavs[u]);
+}
+
+nlohmann::json PoiSharePlanner::summary() const { return {{"poi_shares", shares_}}; }
+
+}  // namespace farlab
