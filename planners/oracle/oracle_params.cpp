@@ -1,6 +1,7 @@
 #include "planners/oracle/oracle_params.h"
 
 #include "planners/oracle/exact_route.h"
+#include "planners/oracle/subset_routes.h"
 
 namespace farlab {
 
@@ -18,6 +19,10 @@ const ParameterSchema<OracleParams>& oracle_parameters() {
        "perturbations the heuristic tries beyond exact_limit (static fields; with best_return a tenth of them "
        "perturb the route of the return)",
        &P::restarts, 0, 1000000},
+      {"fleet_exact_limit",
+       "on a fleet (SPEC section 10), the exact split of the PoIs among the UAVs up to this many PoIs (static fields), "
+       "a local search beyond",
+       &P::fleet_exact_limit, 0, kMaxSubsetPois},
       {"forecast", "on a dynamic field, plan with the fire's realisation (else the fire of the moment)", &P::forecast},
       {"replan", "on a dynamic field, plan again at every fire tick", &P::replan},
   };

@@ -14,6 +14,8 @@ struct OracleParams {
   bool best_return = false;
   int exact_limit = 20;  // exact search up to this many PoIs, heuristic beyond
   int restarts = 300;    // perturbations the heuristic tries
+  // On a fleet (SPEC section 10): the exact split of the PoIs among the UAVs up to this many.
+  int fleet_exact_limit = 16;
   // On a dynamic field (SPEC section 7): plan with the fire's realisation (the ceiling), or
   // with the fire as it burns at the moment of planning.
   bool forecast = true;

@@ -25,6 +25,8 @@ void OraclePlanner::train(const TrainingBudget&, const ProgressCallback& progres
   else
     plan_static();
 
+  if (fleet()) plan_fleet();
+
   const EpisodeRecord flown = replay(field(), actions_);
   record_flight(flown, run, progress);
 }
@@ -118,10 +120,13 @@ std::vector<int> OraclePlanner::planning_fire(const Present& present) const {
 bool OraclePlanner::on_plan(const Present& present) const {
   const EpisodeState& state = present.state();
   const auto at = static_cast<std::size_t>(state.steps);
-  if (at >= actions_.size() || !(planned_states_[at] == state)) return false;
+  return at < actions_.size() && planned_states_[at] == state && fire_as_planned(present);
+}
+
+bool OraclePlanner::fire_as_planned(const Present& present) const {
   if (!field().dynamic() || params_.forecast) return true;
-  // Without foresight the plan was made on the presents of this oracle's own fire: it holds only
-  // while the fire of now is the one it planned on.
+  // Without foresight the plan was made on the presents of this oracle's own fire.
+  const EpisodeState& state = present.state();
   std::vector<int> now(present.burning_cells().begin(), present.burning_cells().end());
   const std::span<const int> planned = field().fire().burning_cells(state.tick);
   std::vector<int> then(planned.begin(), planned.end());
@@ -164,11 +169,23 @@ CellOverlay OraclePlanner::inspect(const EpisodeState& state) const {
 }
 
 nlohmann::json OraclePlanner::save() const {
-  return {{"planner", "oracle"},
-          {"parameters", values_.to_json()},
-          {"poi_order", poi_order_},
-          {"exact", exact_},
-          {"flight", flight_letters(actions_)}};
+  nlohmann::json saved = {{"planner", "oracle"},
+                          {"parameters", values_.to_json()},
+                          {"poi_order", poi_order_},
+                          {"exact", exact_},
+                          {"flight", flight_letters(actions_)}};
+  if (fleet() && fleet_flight_.steps() > 0) {
+    // One flight per UAV, from the base to its landing: the joint flight zips them.
+    nlohmann::json flights = nlohmann::json::array();
+    for (int u = 0; u < fleet_flight_.size(); ++u) {
+      std::vector<Action> own;
+      for (int k = 0; k < fleet_flight_.steps(); ++k)
+        if (fleet_flight_.flew(k, u)) own.push_back(fleet_flight_.actions[k][u]);
+      flights.push_back(flight_letters(own));
+    }
+    saved["fleet"] = {{"flights", flights}, {"exact", fleet_exact_}};
+  }
+  return saved;
 }
 
 void OraclePlanner::load(const nlohmann::json& saved) {
@@ -178,6 +195,25 @@ void OraclePlanner::load(const nlohmann::json& saved) {
     adopt_flight(flight_of(saved.at("flight"), "oracle"), saved.at("exact").get<bool>());
   else
     adopt(saved.at("poi_order").get<std::vector<int>>(), saved.at("exact").get<bool>());
+  fleet_flight_ = {};
+  fleet_exact_ = false;
+  if (!fleet() || !saved.contains("fleet")) return;
+  const nlohmann::json& flights = saved.at("fleet").at("flights");
+  if (!flights.is_array() || static_cast<int>(flights.size()) != field().fleet_size())
+    throw std::invalid_argument("oracle: the saved fleet's flights do not fit this field's fleet");
+  std::vector<std::vector<Action>> own;
+  std::size_t steps = 0;
+  for (const nlohmann::json& letters : flights) {
+    own.push_back(flight_of(letters, "oracle"));
+    steps = std::max(steps, own.back().size());
+  }
+  std::vector<JointAction> joint(steps);
+  for (std::size_t k = 0; k < steps; ++k) {
+    joint[k].fill(Action::Land);
+    for (std::size_t u = 0; u < own.size(); ++u)
+      if (k < own[u].size()) joint[k][u] = own[u][k];
+  }
+  adopt_fleet(joint, saved.at("fleet").at("exact").get<bool>());
 }
 
 }  // namespace farlab

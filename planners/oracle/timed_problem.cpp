@@ -6,7 +6,8 @@
 
 namespace farlab {
 
-TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_ticks, Candidates candidates)
+TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_ticks, Candidates candidates,
+                           const PoiSet* only)
     : field_(&present.field()),
       start_(present.state()),
       ignition_(std::move(ignition_ticks)),
@@ -28,8 +29,10 @@ TimedProblem::TimedProblem(const Present& present, std::vector<int> ignition_tic
   };
   for (int poi : waiting) {
     const int cell = present.poi_cell(poi);
+    if (only && !only->contains(poi)) continue;
     if (candidates == Candidates::Landing && !in_a_landing_route(cell)) continue;
     cells_.push_back(cell);
+    pois_.push_back(poi);
     risk_.push_back(present.risk(poi));
   }
   for (int poi : waiting) node_at_[present.poi_cell(poi)] = kOtherPoi;

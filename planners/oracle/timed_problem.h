@@ -18,7 +18,10 @@ class TimedProblem {
   // cannot come home from).
   enum class Candidates { Landing, Waiting };
 
-  TimedProblem(const Present& from, std::vector<int> ignition_ticks, Candidates candidates = Candidates::Landing);
+  // With `only`, the candidates are among its PoIs, and the other waiting PoIs are never entered:
+  // one UAV's part of a fleet's plan.
+  TimedProblem(const Present& from, std::vector<int> ignition_ticks, Candidates candidates = Candidates::Landing,
+               const PoiSet* only = nullptr);
 
   const FieldDefinition& field() const { return *field_; }
   const EpisodeState& start() const { return start_; }
@@ -26,6 +29,7 @@ class TimedProblem {
   // (or, with Candidates::Waiting, every waiting PoI).
   int candidate_count() const { return static_cast<int>(cells_.size()); }
   int candidate_cell(int k) const { return cells_[k]; }
+  int candidate_poi(int k) const { return pois_[k]; }  // the PoI's index
   Risk candidate_risk(int k) const { return risk_[k]; }
 
   // Whether a move into `cell` made after `steps` steps of the episode is a collision.
@@ -58,6 +62,7 @@ class TimedProblem {
   EpisodeState start_;
   std::vector<int> ignition_;
   std::vector<int> cells_;
+  std::vector<int> pois_;
   std::vector<Risk> risk_;
   std::vector<int> node_at_;  // per cell: candidate k, kOtherPoi for another waiting PoI, or -1
   int last_move_ = 0;         // the most steps an episode may have flown at its last move
