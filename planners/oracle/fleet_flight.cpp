@@ -1,6 +1,7 @@
 #include "planners/oracle/fleet_flight.h"
 
 #include <algorithm>
+#include <array>
 #include <optional>
 
 #include "sim/present.h"
@@ -35,9 +36,14 @@ class FleetFlier {
       return view.battery - (moves * p.E_base + static_cast<double>(order.size()) * p.alpha) > kEmptyBattery;
     };
     while (lands_after(last + 1)) ++last;
-    std::vector<std::uint8_t> closed(f_.cell_count(), 0);
+    // Of the earliest legs, one that crosses no waiting PoI; else none of another UAV's or of no
+    // UAV's (its own further PoIs are then visited early); else any.
+    std::vector<std::uint8_t> closed(f_.cell_count(), 0), others(f_.cell_count(), 0);
     for (int poi = 0; poi < f_.poi_count(); ++poi)
-      if (present.waiting(poi)) closed[present.poi_cell(poi)] = 1;
+      if (present.waiting(poi)) closed[present.poi_cell(poi)] = others[present.poi_cell(poi)] = 1;
+    for (int poi : order)
+      if (present.waiting(poi)) others[present.poi_cell(poi)] = 0;
+    const std::vector<std::uint8_t> open(f_.cell_count(), 0);
     Track& track = tracks_[v];
     const auto fly = [&](const std::vector<Action>& actions) {
       for (Action a : actions) {
@@ -46,17 +52,32 @@ class FleetFlier {
         track.actions.push_back(a);
       }
     };
+    const auto way_to = [&](int target) {
+      std::optional<std::vector<Action>> best;
+      for (const std::vector<std::uint8_t>* kept : std::array<const std::vector<std::uint8_t>*, 3>{&closed, &others, &open})
+        if (auto leg = leg_to(v, target, *kept, true, last); leg && (!best || leg->size() < best->size()))
+          best = std::move(leg);
+      return best;
+    };
+    // A PoI a UAV planned before crosses is visited by it or by this one, whichever comes first.
+    std::vector<std::uint8_t> crossed(f_.cell_count(), 0);
+    for (const Track& other : tracks_)
+      if (other.planned)
+        for (int cell : other.cells) crossed[cell] = 1;
+    const auto visited_on = [&](const std::vector<Action>& leg) {
+      int at = track.cells.back();
+      for (Action a : leg)
+        if (const int to = f_.target(at, a); a != Action::Land && to >= 0) closed[to] = others[to] = 0, at = to;
+    };
     for (int poi : order) {
-      if (!present.waiting(poi)) continue;
       const int target = present.poi_cell(poi);
-      if (const auto leg = leg_to(v, target, closed, true, last)) {
+      if (!present.waiting(poi) || !closed[target] || crossed[target]) continue;  // visited on the way
+      if (const auto leg = way_to(target)) {
+        visited_on(*leg);
         fly(*leg);
-        closed[target] = 0;
       }
     }
-    const std::vector<std::uint8_t> open(f_.cell_count(), 0);
-    std::optional<std::vector<Action>> home = leg_to(v, f_.base_index(), closed, true, last);
-    if (!home) home = leg_to(v, f_.base_index(), open, true, last);
+    std::optional<std::vector<Action>> home = way_to(f_.base_index());
     if (!home) home = leg_to(v, f_.base_index(), open, false, last);
     if (home) {
       fly(*home);

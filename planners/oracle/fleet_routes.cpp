@@ -4,7 +4,6 @@
 
 #include "planners/oracle/exact_route.h"
 #include "planners/oracle/heuristic_route.h"
-#include "planners/oracle/leg_lengths.h"
 #include "planners/oracle/subset_routes.h"
 #include "sim/random.h"
 
@@ -67,8 +66,7 @@ std::vector<std::vector<int>> clear_distances(const RouteProblem& problem) {
 }
 
 StaticFleetRoutes exact_split(const RouteProblem& problem, int k) {
-  LegLengths legs(problem);
-  const SubsetRoutes sets(problem, legs);
+  const SubsetRoutes sets(problem);
   const std::uint32_t masks = std::uint32_t{1} << problem.candidates.size();
   std::vector<int> cost(masks);
   for (std::uint32_t m = 0; m < masks; ++m) cost[m] = sets.length(m) == SubsetRoutes::kNoRoute ? kNoFlight : sets.length(m) + 1;

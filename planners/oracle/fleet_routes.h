@@ -17,7 +17,8 @@ std::vector<int> sweep_order(const FieldDefinition& field, const Present& presen
 // The routes of a fleet of `k` on a static field (the fire of its start), all from the base.
 struct StaticFleetRoutes {
   std::vector<UavRoute> routes;  // k of them
-  // The value of the best flights that cross no other UAV's PoI, if the split is exact.
+  // If the split is exact: the value no fleet flight beats, the best split flown on shortest
+  // legs with no UAV in another's way.
   std::optional<FleetValue> bound;
 };
 

@@ -11,7 +11,7 @@ constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
 
 }  // namespace
 
-SubsetRoutes::SubsetRoutes(const RouteProblem& problem, LegLengths& legs)
+SubsetRoutes::SubsetRoutes(const RouteProblem& problem)
     : problem_(problem), n_(static_cast<int>(problem.candidates.size())) {
   const std::uint32_t masks = std::uint32_t{1} << n_;
   const auto& d = problem.distance;
@@ -21,25 +21,23 @@ SubsetRoutes::SubsetRoutes(const RouteProblem& problem, LegLengths& legs)
   last_.assign(masks, -1);
   length_[0] = 0;
   for (int k = 0; k < n_; ++k)
-    if (const int leg = legs.steps(LegLengths::in(0), 0, k + 1); leg >= 0)
-      best_[(std::size_t{1} << k) * n_ + k] = static_cast<std::uint16_t>(leg);
+    best_[(std::size_t{1} << k) * n_ + k] = static_cast<std::uint16_t>(d[0][k + 1]);
   for (std::uint32_t mask = 1; mask < masks; ++mask) {
     const int count = std::popcount(mask);
     for (std::uint32_t in = mask; in; in &= in - 1) {
       const int last = std::countr_zero(in);
       const std::size_t state = static_cast<std::size_t>(mask) * n_ + last;
       const int here = best_[state];
-      // A leg is never shorter than the distance: a state that cannot get home by it now never will.
-      if (here == kUnreached || !problem.lands(here + d[last + 1][0], count)) continue;
-      if (const int home = legs.steps(LegLengths::in(mask), last + 1, 0);
-          home >= 0 && problem.lands(here + home, count) && (length_[mask] == kNoRoute || here + home < length_[mask])) {
-        length_[mask] = here + home;
+      // More PoIs only lengthen the flight: a state that cannot get home now never will.
+      const int home = here + d[last + 1][0];
+      if (here == kUnreached || !problem.lands(home, count)) continue;
+      if (length_[mask] == kNoRoute || home < length_[mask]) {
+        length_[mask] = home;
         last_[mask] = static_cast<std::int8_t>(last);
       }
       for (std::uint32_t open = (masks - 1) & ~mask; open; open &= open - 1) {
         const int next = std::countr_zero(open);
-        const int leg = legs.steps(LegLengths::in(mask), last + 1, next + 1);
-        if (leg < 0) continue;
+        const int leg = d[last + 1][next + 1];
         const std::size_t slot = static_cast<std::size_t>(mask | (std::uint32_t{1} << next)) * n_ + next;
         if (here + leg < best_[slot]) {
           best_[slot] = static_cast<std::uint16_t>(here + leg);

@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "planners/oracle/leg_lengths.h"
 #include "planners/oracle/route_problem.h"
 
 namespace farlab {
@@ -11,15 +10,16 @@ namespace farlab {
 // The most candidates SubsetRoutes takes: its table holds 2^n * n entries.
 inline constexpr int kMaxSubsetPois = 16;
 
-// For every set of candidates, the fewest moves of a flight from the base that visits exactly
-// that set and lands (Held-Karp over (set, last PoI)), each leg as long as `legs` says: a flight
-// that crosses no PoI but those it visited, so that it takes its own set and no other UAV's.
-// Bit k of a set is node k + 1. Precondition: problem.candidates.size() <= kMaxSubsetPois.
+// For every set of candidates, the fewest moves of a flight from the base through that set and
+// home that lands (Held-Karp over (set, last PoI)), each leg the shortest path whatever it
+// crosses: no fleet flight in which a UAV visits exactly that set flies it in fewer, so the
+// sets' costs bound a fleet's flight from below. Bit k of a set is node k + 1.
+// Precondition: problem.candidates.size() <= kMaxSubsetPois.
 class SubsetRoutes {
  public:
   static constexpr int kNoRoute = -1;
 
-  SubsetRoutes(const RouteProblem& problem, LegLengths& legs);
+  explicit SubsetRoutes(const RouteProblem& problem);
 
   // The moves of the best flight through exactly `mask` back to the base (no landing), or
   // kNoRoute where no such flight lands.

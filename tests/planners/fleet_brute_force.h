@@ -8,11 +8,10 @@
 
 namespace farlab::testing {
 
-// The best fleet flight by the oracle's order on fleets (SPEC section 10) among those in which
-// no UAV enters another UAV's PoI or a PoI no UAV takes, UAVs never in each other's way: over
-// every assignment of the PoIs to K UAVs or to none, each UAV's fewest steps through exactly its
-// PoIs, in any order, by breadth-first search over (cell, own PoIs visited). Exponential: up to
-// 6 PoIs or so.
+// A bound no fleet flight beats by the oracle's order on fleets (SPEC section 10): over every
+// assignment of the PoIs to K UAVs or to none, each UAV's fewest steps through its PoIs, in any
+// order, by breadth-first search over (cell, own PoIs visited), another PoI's cell crossed as if
+// it were not there and UAVs never in each other's way. Exponential: up to 6 PoIs or so.
 inline FleetValue fleet_brute_force_best(const Field& field, int k) {
   const int pois = field.poi_count(), n = field.cell_count();
   const Params& p = field.params();
@@ -37,8 +36,7 @@ inline FleetValue fleet_brute_force_best(const Field& field, int k) {
           const int to = field.target(cell, static_cast<Action>(a));
           if (to < 0 || field.blocked(to)) continue;
           const int poi = field.poi_at(to);
-          if (poi >= 0 && bit_of[poi] < 0) continue;
-          const unsigned m = poi >= 0 ? mask | (1u << bit_of[poi]) : mask;
+          const unsigned m = poi >= 0 && bit_of[poi] >= 0 ? mask | (1u << bit_of[poi]) : mask;
           char& s = seen[(static_cast<std::size_t>(to) << own) | m];
           if (!s) {
             s = 1;

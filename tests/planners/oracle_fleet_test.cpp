@@ -147,10 +147,12 @@ TEST(OracleFleet, OneUavWaitsOnTheBaseForTheOnlyWayOut) {
   EXPECT_EQ(oracle->summary()["exact"], false);
 }
 
-TEST(OracleFleet, BeyondTheExactLimitTheLocalSearchFliesClean) {
+TEST(OracleFleet, BeyondTheExactLimitTheLocalSearchFliesCleanAndCloseToExact) {
   const Preset& preset = *find_preset("forest8");
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    Scenario s = with_fleet(generate_preset_scenario(preset, *find_configuration(preset, 16), seed), 3);
+  int heuristic_makespans = 0, exact_makespans = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Scenario s = with_fleet(generate_preset_scenario(preset, *find_configuration(preset, 16), seed), 3);
+    SCOPED_TRACE(s.name);
     auto values = testing::values_of("oracle", "best");
     values.set("fleet_exact_limit", "8");
     OraclePlanner oracle(std::make_shared<const Field>(s), values, 1);
@@ -158,9 +160,14 @@ TEST(OracleFleet, BeyondTheExactLimitTheLocalSearchFliesClean) {
     const FleetRecord r = flown(oracle);
     expect_clean(r);
     EXPECT_FALSE(oracle.exact());
-    const OraclePlanner& lone_field = oracle;
-    EXPECT_GE(fleet_value(r).visited, lone_visited(lone_field));
+    const auto exact = trained(s);
+    const FleetValue e = fleet_value(flown(*exact));
+    // (The exact split flown may need a wait the heuristic's does not: either may land first.)
+    EXPECT_EQ(fleet_value(r).visited, e.visited);
+    heuristic_makespans += fleet_value(r).makespan;
+    exact_makespans += e.makespan;
   }
+  EXPECT_LE(heuristic_makespans, exact_makespans * 11 / 10);
 }
 
 TEST(OracleFleet, SaveAndLoadGiveTheSameJointFlight) {
