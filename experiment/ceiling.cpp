@@ -16,7 +16,7 @@ bool is_ceiling(const PlannerRegistry& registry, std::string_view planner, std::
   return info && planner == kCeilingPlanner && preset == info->presets.front().name;
 }
 
-Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& registry, std::uint64_t seed) {
+Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& registry, std::uint64_t seed, bool fleet) {
   const PlannerInfo& oracle = registry.at(kCeilingPlanner);
   const PlannerValues values = job_values(registry, kCeilingPlanner, oracle.presets.front().name);
   std::vector<Metrics> flights;
@@ -26,15 +26,15 @@ Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& regist
     const std::unique_ptr<Planner> planner = registry.make(world, values, seed);
     // The oracle plans in one go, whatever the budget; nothing to stop.
     planner->train({}, {}, {});
-    flights.push_back(greedy_episode(*planner).metrics);
-    exact = exact && planner->summary().value("exact", false);
+    flights.push_back(fly_greedy(*planner, *world, fleet).metrics);
+    exact = exact && field.fleet_size() == 1 && planner->summary().value("exact", false);
   }
   return {unseen_flights(flights), exact};
 }
 
 Ceiling CeilingCache::of(const JobSpec& job, const Field& field, const PlannerRegistry& registry) {
-  return cache_.of(fmt::format("{} unseen {}", field_key(job.id), job.unseen),
-                   [&] { return fly_ceiling(field, job.unseen, registry, job.id.seed); });
+  return cache_.of(fmt::format("{} unseen {} fleet {}", field_key(job.id), job.unseen, job.id.fleet),
+                   [&] { return fly_ceiling(field, job.unseen, registry, job.id.seed, job.id.fleet > 0); });
 }
 
 }  // namespace farlab::experiment

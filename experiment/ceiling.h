@@ -16,9 +16,12 @@ inline constexpr std::string_view kCeilingPlanner = "oracle";
 bool is_ceiling(const PlannerRegistry& registry, std::string_view planner, std::string_view preset);
 
 // SPEC section 11: on each of the field's first `count` unseen realisations, the oracle's default
-// preset made on that realisation (so it plans with it), seeded with `seed`, planned and flown there.
-// Exact only when every flight is (the timed search is exact up to 16 PoIs, without fleeing PoIs).
-Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& registry, std::uint64_t seed);
+// preset made on that realisation (so it plans with it), seeded with `seed`, planned and flown there
+// (its fleet episode with `fleet`, SPEC section 10). Exact only when every flight is (the timed
+// search is exact up to 16 PoIs, without fleeing PoIs; a fleet of more than one never is, until
+// the oracle plans fleets).
+Ceiling fly_ceiling(const Field& field, int count, const PlannerRegistry& registry, std::uint64_t seed,
+                    bool fleet = false);
 
 // The ceilings of an experiment's fields, each computed once in this process: every job of a field
 // (planner, preset, seed of a field's fire) compares its unseen flights with the same realisations.

@@ -89,6 +89,15 @@ ExperimentPlan make_plan(const ExperimentOptions& o, const PlannerRegistry& regi
     throw std::invalid_argument(fmt::format("--unseen {}: the fields' fire does not spread; add --dynamic", unseen));
   plan.unseen = unseen;
   plan.shield = o.shield;
+  for (std::size_t i = 0; i < o.fleets.size(); ++i) {
+    const int k = o.fleets[i];
+    if (k < 1 || k > kMaxFleet)
+      throw std::invalid_argument(fmt::format("--fleet {}: a fleet has 1 to {} UAVs", k, kMaxFleet));
+    if (std::find(o.fleets.begin(), o.fleets.begin() + static_cast<long>(i), k) !=
+        o.fleets.begin() + static_cast<long>(i))
+      throw std::invalid_argument(fmt::format("--fleet {}: given twice", k));
+  }
+  plan.fleets = o.fleets;
   return plan;
 }
 

@@ -40,6 +40,9 @@ struct ExperimentOptions {
   std::optional<int> unseen;
   // --no-shield: fly every policy without its way-home shield (SPEC section 11), to measure it.
   bool shield = true;
+  // --fleet K (repeatable, or a list): each fleet size a row set of its own, every job flying its
+  // planner's greedy fleet episode on the field with that fleet (SPEC section 10); empty: the lone UAV.
+  std::vector<int> fleets;
   std::string program = "farlab-headless";  // with its version: written into every line and the manifest
   std::string command_line;
 };

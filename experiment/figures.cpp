@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
+#include <utility>
 
 namespace farlab::experiment {
 
@@ -85,6 +87,44 @@ render::ResultsCharts dynamic_charts(const std::vector<const Table4Row*>& rows, 
   return out;
 }
 
+// The fleets' rows of one figure: per field and configuration (a heading each), the fleet sizes
+// along the x axis, a bar per planner (and preset, where a planner runs several), PoIs rescued and lost.
+ResultFigure fleet_figure(const std::string& file, const std::vector<const Table4Row*>& rows) {
+  ResultFigure figure{file, {}, {}};
+  std::set<std::pair<std::string, std::string>> presets;
+  for (const Table4Row* r : rows) presets.insert({r->planner, r->preset_label(false)});
+  const auto several = [&](const std::string& planner) {
+    return std::count_if(presets.begin(), presets.end(), [&](const auto& p) { return p.first == planner; }) > 1;
+  };
+  for (const Table4Row* r : rows) {
+    render::ResultRow row;
+    row.group = r->configuration ? fmt::format("{} {}-{}-{}", r->preset, r->configuration->pois,
+                                               r->configuration->fires, r->configuration->obstacles)
+                                 : r->scenario_file;
+    row.configuration = fmt::format("{} UAV{}", r->fleet, r->fleet == 1 ? "" : "s");
+    row.planner =
+        several(r->planner) ? fmt::format("{} ({})", planner_label(*r), r->preset_label(false)) : planner_label(*r);
+    row.coverage = r->coverage;
+    row.safety = r->safety;
+    row.energy = r->energy;
+    row.runs = r->seeds;
+    figure.rows.push_back(std::move(row));
+  }
+  render::ResultsCharts& charts = figure.charts;
+  charts.title = fmt::format("Fleets on {}: PoIs per flight against the fleet's size",
+                             render::display_group(rows.front()->group()));
+  charts.columns = 2;
+  for (const auto& [title, value] :
+       {std::pair{"PoIs rescued", &FleetColumns::rescued}, std::pair{"PoIs lost", &FleetColumns::lost}}) {
+    render::ResultsChart& c = charts.charts.emplace_back();
+    c.title = title;
+    c.scale = render::ChartScale::Count;
+    c.y_label = "PoIs";
+    for (const Table4Row* r : rows) c.values.push_back((*r->fleet_columns).*value);
+  }
+  return figure;
+}
+
 }  // namespace
 
 std::vector<ResultFigure> result_figures(const Table4& table) {
@@ -107,6 +147,16 @@ std::vector<ResultFigure> result_figures(const Table4& table) {
     figure.charts = dynamic_charts(rows, render::display_group(figure.rows.front().group));
     figure.height = kDynamicFigureHeight;
   }
+  // The fleets' rows by figure, in the table's order: per field, the sizes in order.
+  std::vector<std::pair<std::string, std::vector<const Table4Row*>>> fleets;
+  for (const Table4Row& r : table.rows) {
+    if (!r.fleet_columns) continue;
+    const std::string file = "fleet_" + (r.preset.empty() ? std::string("scenarios") : r.preset) + ".png";
+    auto at = std::find_if(fleets.begin(), fleets.end(), [&](const auto& f) { return f.first == file; });
+    if (at == fleets.end()) at = fleets.insert(fleets.end(), {file, {}});
+    at->second.push_back(&r);
+  }
+  for (const auto& [file, rows] : fleets) figures.push_back(fleet_figure(file, rows));
   return figures;
 }
 

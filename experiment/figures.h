@@ -20,7 +20,8 @@ inline constexpr int kDynamicFigureHeight = 1560;
 // A figure as data: the file it goes to, its bars and its charts.
 struct ResultFigure {
   // fig7.png, fig8.png, fig9.png for Forest8, 10 and 12; scenarios.png for scenario files;
-  // fire_forest8.png (fire_scenarios.png) for the rows on spreading fire.
+  // fire_forest8.png (fire_scenarios.png) for the rows on spreading fire; fleet_forest8.png
+  // (fleet_scenarios.png) for the fleets' rows.
   std::string file;
   std::vector<render::ResultRow> rows;
   render::ResultsCharts charts;
@@ -37,7 +38,8 @@ using FigurePainter = std::function<void(const std::filesystem::path& png, const
 // deviation over seeds; the scenario files' rows share one figure. In the table's order. Then, per
 // preset with rows on spreading fire, their figure: PoIs rescued and lost per planner by the
 // class they had at the start, the gap to the clairvoyant ceiling and, where the policies flew
-// unseen fires, CR on their own fire beside CR on those.
+// unseen fires, CR on their own fire beside CR on those. Then, per preset with fleets' rows, their
+// figure: PoIs rescued and lost against the fleet's size, a bar per planner (and preset).
 std::vector<ResultFigure> result_figures(const Table4& table);
 
 }  // namespace farlab::experiment

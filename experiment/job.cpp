@@ -14,8 +14,9 @@ std::string JobIdentity::key() const {
   const std::string field = preset.empty() ? scenario_file
                                            : fmt::format("{} {}-{}-{}", preset, configuration.pois, configuration.fires,
                                                          configuration.obstacles);
-  return fmt::format("{} seed {} {} ({}){}{}", field, seed, planner, planner_preset,
-                     fresh_fire ? " on fresh fires" : "", shield ? "" : " without shield");
+  return fmt::format("{} seed {} {} ({}){}{}{}", field, seed, planner, planner_preset,
+                     fresh_fire ? " on fresh fires" : "", shield ? "" : " without shield",
+                     fleet > 0 ? fmt::format(" fleet of {}", fleet) : "");
 }
 
 Scenario job_scenario(const JobSpec& job) {
@@ -31,6 +32,7 @@ Scenario job_scenario(const JobSpec& job) {
     s.dynamics = job.dynamics;
     s.dynamics->seed = job.id.seed;
   }
+  if (job.id.fleet > 0) s.fleet = job.id.fleet;
   return s;
 }
 
@@ -51,6 +53,7 @@ nlohmann::ordered_json job_to_json(const JobSpec& job) {
   j["budget"] = {{"episodes", job.budget.episodes}, {"seconds", job.budget.seconds}};
   j["fresh_fire"] = id.fresh_fire;
   j["shield"] = id.shield;
+  if (id.fleet > 0) j["fleet"] = id.fleet;
   if (job.dynamics) j["dynamics"] = dynamics_to_json(*job.dynamics);
   j["unseen"] = job.unseen;
   return j;
@@ -74,6 +77,7 @@ JobSpec job_from_json(const nlohmann::json& j) {
     job.budget = {j.at("budget").at("episodes").get<int>(), j.at("budget").at("seconds").get<double>()};
     id.fresh_fire = j.at("fresh_fire").get<bool>();
     id.shield = j.at("shield").get<bool>();
+    id.fleet = j.value("fleet", 0);
     if (j.contains("dynamics")) job.dynamics = read_dynamics(JsonField(j.at("dynamics"), "job"));
     job.unseen = j.at("unseen").get<int>();
     return job;

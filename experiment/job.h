@@ -25,8 +25,11 @@ struct JobIdentity {
   std::string planner_preset;  // always named, the default preset too
   bool fresh_fire = false;     // trained on a fresh realisation of the fire every episode
   bool shield = true;          // flown through the planner's way-home shield (its default); false: --no-shield
+  // The field's fleet size (--fleet, SPEC section 10): the greedy flight is the planner's fleet
+  // episode; 0: the lone UAV of an experiment without --fleet.
+  int fleet = 0;
 
-  // One line naming the job, e.g. "forest8 16-8-4 seed 3 qlearning (tuned)".
+  // One line naming the job, e.g. "forest8 16-8-4 seed 3 qlearning (tuned)" ("... fleet of 2").
   std::string key() const;
   friend bool operator==(const JobIdentity&, const JobIdentity&) = default;
 };
@@ -43,7 +46,7 @@ struct JobSpec {
 
 // The job's field: generated from (preset, configuration, seed) as `generate --preset P --pois N
 // --seed S --fire-seed S` draws it with the job's dynamics, or the scenario file's (its fire
-// replaced by the job's dynamics, if any, with the job's seed).
+// replaced by the job's dynamics, if any, with the job's seed), flown by the job's fleet, if any.
 Scenario job_scenario(const JobSpec& job);
 
 // The job as plain JSON (the scenario embedded), to send to another process, and back; the

@@ -92,6 +92,12 @@ ordered_json experiment_manifest(const ManifestFacts& f, const nlohmann::ordered
          "with s, planned and flown: once per field and seed in each process; every line holds it"}};
   }
 
+  if (!plan.fleets.empty())
+    m["fleets"] = {{"sizes", plan.fleets},
+                   {"rule",
+                    "each size a set of rows: every job flies its planner's greedy fleet episode (SPEC section 10) on "
+                    "its field with that many UAVs; its unseen flights and ceiling too"}};
+
   ordered_json planners = ordered_json::array();
   for (const PlannerSetting& p : f.planners)
     planners.push_back({{"planner", p.choice.planner},

@@ -19,24 +19,27 @@ std::vector<Configuration> ExperimentPlan::configurations(const Preset& preset) 
 
 std::vector<JobSpec> plan_jobs(const ExperimentPlan& plan) {
   std::vector<JobSpec> jobs;
+  const std::vector<int> fleets = plan.fleets.empty() ? std::vector<int>{0} : plan.fleets;
   const auto add = [&](JobIdentity field, std::shared_ptr<const Scenario> scenario) {
-    for (std::uint64_t seed = plan.first_seed; seed <= plan.last_seed; ++seed)
-      for (const PlannerChoice& p : plan.planners)
-        for (bool fresh : {false, true}) {
-          if (fresh ? !(plan.on_fresh_fires && p.has_fresh_fire) : !plan.on_one_fire && p.has_fresh_fire) continue;
-          JobSpec job;
-          job.id = field;
-          job.id.seed = seed;
-          job.id.planner = p.planner;
-          job.id.planner_preset = p.preset;
-          job.id.fresh_fire = fresh;
-          job.id.shield = plan.shield;
-          job.scenario = scenario;
-          job.budget = plan.budgets.of(p.planner, p.preset);
-          job.dynamics = plan.dynamics;
-          job.unseen = plan.unseen;
-          jobs.push_back(std::move(job));
-        }
+    for (int fleet : fleets)
+      for (std::uint64_t seed = plan.first_seed; seed <= plan.last_seed; ++seed)
+        for (const PlannerChoice& p : plan.planners)
+          for (bool fresh : {false, true}) {
+            if (fresh ? !(plan.on_fresh_fires && p.has_fresh_fire) : !plan.on_one_fire && p.has_fresh_fire) continue;
+            JobSpec job;
+            job.id = field;
+            job.id.seed = seed;
+            job.id.planner = p.planner;
+            job.id.planner_preset = p.preset;
+            job.id.fresh_fire = fresh;
+            job.id.shield = plan.shield;
+            job.id.fleet = fleet;
+            job.scenario = scenario;
+            job.budget = plan.budgets.of(p.planner, p.preset);
+            job.dynamics = plan.dynamics;
+            job.unseen = plan.unseen;
+            jobs.push_back(std::move(job));
+          }
   };
   for (const Preset* preset : plan.presets)
     for (const Configuration& c : plan.configurations(*preset)) {

@@ -43,8 +43,9 @@ struct ExperimentPlan {
   std::optional<Dynamics> dynamics;
   bool on_one_fire = true;
   bool on_fresh_fires = false;
-  int unseen = 0;      // realisations each greedy policy is flown on after training
-  bool shield = true;  // false: every policy flies without its way-home shield
+  int unseen = 0;           // realisations each greedy policy is flown on after training
+  bool shield = true;       // false: every policy flies without its way-home shield
+  std::vector<int> fleets;  // the fleet sizes, each a set of rows; empty: the lone UAV
 
   // The configurations of a preset the plan runs.
   std::vector<Configuration> configurations(const Preset& preset) const;

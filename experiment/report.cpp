@@ -31,6 +31,12 @@ ReportOutcome write_report(const std::filesystem::path& folder, const PlannerReg
     write_file_atomically(folder / "front.md", front);
     out.files.push_back(folder / "front.md");
   }
+  if (const std::string fleet = fleet_markdown(out.table); !fleet.empty()) {
+    write_file_atomically(folder / "fleet.md", fleet);
+    out.files.push_back(folder / "fleet.md");
+    write_file_atomically(folder / "fleet.csv", fleet_csv(out.table));
+    out.files.push_back(folder / "fleet.csv");
+  }
   if (paint)
     for (const ResultFigure& figure : result_figures(out.table)) {
       paint(folder / figure.file, figure);

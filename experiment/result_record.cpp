@@ -15,12 +15,13 @@ namespace {
 
 using nlohmann::ordered_json;
 
-constexpr std::array<std::string_view, 35> kKnownKeys = {
+constexpr std::array<std::string_view, 36> kKnownKeys = {
     "format",     "program",        "preset",  "configuration", "scenario_file",    "scenario",         "seed",
     "planner",    "planner_preset", "budget",  "coverage",      "safety",           "energy",           "steps",
     "collisions", "returned",       "reward",  "reward_parts",  "rescue_step",      "episodes_trained", "train_seconds",
     "host",       "rank",           "summary", "lost",          "visited",          "dynamics",         "fresh_fire",
-    "start_risk", "unseen",         "ceiling", "shield",        "shield_overrides", "best_return",      "front"};
+    "start_risk", "unseen",         "ceiling", "shield",        "shield_overrides", "best_return",      "front",
+    "fleet"};
 
 bool known_key(std::string_view key) {
   for (std::string_view k : kKnownKeys)
@@ -66,7 +67,46 @@ UnseenFlights read_unseen(const JsonField& f) {
   return u;
 }
 
+ordered_json fleet_json(const FleetOutcome& f) {
+  ordered_json uavs = ordered_json::array();
+  for (const UavMetrics& u : f.uavs)
+    uavs.push_back({{"steps", u.steps},
+                    {"collisions", u.collisions},
+                    {"visited", u.visited},
+                    {"energy", u.energy},
+                    {"returned", u.returned},
+                    {"reward", u.reward}});
+  return {{"size", f.size}, {"landed", f.landed}, {"uavs", std::move(uavs)}};
+}
+
+FleetOutcome read_fleet(const JsonField& f) {
+  FleetOutcome out;
+  out.size = f.member("size").as_int();
+  out.landed = f.member("landed").as_int();
+  const JsonField uavs = f.member("uavs");
+  for (std::size_t i = 0; i < uavs.array_size(); ++i) {
+    const JsonField u = uavs.element(i);
+    out.uavs.push_back({u.member("steps").as_int(), u.member("collisions").as_int(), u.member("visited").as_int(),
+                        u.member("energy").as_number(), u.member("returned").as_bool(),
+                        u.member("reward").as_number()});
+  }
+  if (out.size < 1 || out.size > kMaxFleet) f.member("size").fail(fmt::format("must be 1 to {}", kMaxFleet));
+  if (static_cast<int>(out.uavs.size()) != out.size) uavs.fail(fmt::format("must hold {} UAVs, the size", out.size));
+  return out;
+}
+
 }  // namespace
+
+int FleetOutcome::rescued() const {
+  int n = 0;
+  for (const UavMetrics& u : uavs) n += u.visited;
+  return n;
+}
+
+FleetOutcome fleet_outcome(const FleetMetrics& metrics) {
+  return {metrics.size, metrics.landed,
+          std::vector<UavMetrics>(metrics.uavs.begin(), metrics.uavs.begin() + metrics.size)};
+}
 
 std::string result_line(const ResultRecord& r) {
   ordered_json j;
@@ -112,6 +152,7 @@ std::string result_line(const ResultRecord& r) {
     j["front"] = {{"on_front", r.front->on_front}};
     if (r.front->hypervolume_ratio) j["front"]["hypervolume_ratio"] = *r.front->hypervolume_ratio;
   }
+  if (r.fleet) j["fleet"] = fleet_json(*r.fleet);
   j["episodes_trained"] = r.episodes_trained;
   j["train_seconds"] = r.train_seconds;
   j["host"] = r.host;
@@ -180,6 +221,10 @@ ResultRecord record_from_json(const nlohmann::json& line, std::string_view sourc
   if (const auto front = f.optional_member("front")) {
     r.front = FrontPlace{front->member("on_front").as_bool(), std::nullopt};
     if (const auto ratio = front->optional_member("hypervolume_ratio")) r.front->hypervolume_ratio = ratio->as_number();
+  }
+  if (const auto fleet = f.optional_member("fleet")) {
+    r.fleet = read_fleet(*fleet);
+    r.id.fleet = r.fleet->size;
   }
   for (const auto& [key, value] : line.items())
     if (!known_key(key)) r.summary[key] = value;

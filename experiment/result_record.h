@@ -10,6 +10,7 @@
 
 #include "experiment/job.h"
 #include "sim/dynamics.h"
+#include "sim/fleet_metrics.h"
 #include "sim/metrics.h"
 #include "sim/metrics_spread.h"
 
@@ -56,13 +57,28 @@ struct FrontPlace {
   friend bool operator==(const FrontPlace&, const FrontPlace&) = default;
 };
 
+// A fleet's flight (--fleet, SPEC section 10) beside its fleet metrics: its size, the UAVs that
+// landed, and each UAV's part.
+struct FleetOutcome {
+  int size = 0;
+  int landed = 0;
+  std::vector<UavMetrics> uavs;  // size() of them
+
+  // The PoIs its UAVs visited, each visited by one.
+  int rescued() const;
+  friend bool operator==(const FleetOutcome&, const FleetOutcome&) = default;
+};
+
+// The fleet outcome of a fleet's metrics.
+FleetOutcome fleet_outcome(const FleetMetrics& metrics);
+
 // One finished job, as a line of results.jsonl holds it.
 struct ResultRecord {
   JobIdentity id;
   std::string program;   // "farlab-headless 0.1.0"
   std::string scenario;  // the field's name, e.g. "forest8-16-8-4-s3"
   TrainingBudget budget;
-  Metrics metrics;  // of the greedy episode after training (SPEC section 3)
+  Metrics metrics;  // of the greedy episode after training (SPEC section 3); a fleet's: FleetMetrics::fleet
   long episodes_trained = 0;
   double train_seconds = 0;
   std::string host;  // the machine that ran it, and its MPI rank (0 alone): for reading timings
@@ -79,6 +95,8 @@ struct ResultRecord {
   std::optional<BestReturn> best_return;  // on a static field
   // On a static field of at most kMaxFrontPois reachable PoIs: the flight against the exact front.
   std::optional<FrontPlace> front;
+  // A fleet's job: the fleet beside its metrics (the fleet's best return and front are not computed).
+  std::optional<FleetOutcome> fleet;
 };
 
 // The record as one line of results.jsonl: a JSON object on one line, then '\n'. Keys: format,
@@ -91,6 +109,9 @@ struct ResultRecord {
 // safety, energy as {mean, std}, returned, rescued [per flight], shield_overrides} (when flown) and ceiling {the same
 // members, exact} (when computed). On a static field best_return {reward, energy, exact} (when
 // computed) and, with an exact front, front {on_front, hypervolume_ratio (when the front spans a volume)}.
+// A fleet's job (SPEC section 10) has its fleet's metrics under the metrics' names (steps the
+// makespan, returned when every UAV landed) and fleet {size, landed, uavs [{steps, collisions,
+// visited, energy, returned, reward} per UAV]}.
 std::string result_line(const ResultRecord& record);
 
 // Reads a line's object back; throws FileError naming `source` and the field.

@@ -34,6 +34,20 @@ std::array<StartRiskOutcome, kRiskCount> start_risk(const Field& field, const Ep
   return out;
 }
 
+// A dynamic field's columns of the record: the fire, each start class's PoIs, the shield's
+// overrides, and the flights on unseen fires beside the ceiling there.
+void add_dynamic(ResultRecord& r, const JobSpec& job, const Planner& planner, const EpisodeState& end, int overrides,
+                 FieldReferences& references, const PlannerRegistry& registry) {
+  const Field& field = planner.field();
+  r.dynamics = field.scenario().dynamics;
+  r.start_risk = start_risk(field, end);
+  r.shield_overrides = overrides;
+  if (job.unseen == 0) return;
+  if (!is_ceiling(registry, job.id.planner, job.id.planner_preset))
+    r.unseen = fly_unseen(planner, job.unseen, job.id.fleet > 0);
+  r.ceiling = references.ceilings.of(job, field, registry);
+}
+
 }  // namespace
 
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,
@@ -46,25 +60,28 @@ std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& r
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (stop.stop_requested()) return std::nullopt;
 
-  const EpisodeRecord episode = greedy_episode(*planner);
-  const Trajectory flown = make_trajectory(*field, std::string(planner->name()), episode);
   ResultRecord r;
   r.id = job.id;
   r.program = program;
   r.scenario = field->scenario().name;
   r.budget = job.budget;
-  r.metrics = flown.metrics;
   r.episodes_trained = static_cast<long>(planner->records().size());
   r.train_seconds = seconds;
   r.summary = planner->summary();
+  if (job.id.fleet > 0) {
+    // The field's best return and its front are a lone UAV's: a fleet's job flies beside neither.
+    const FleetRecord flight = greedy_fleet_episode(*planner);
+    r.metrics = flight.metrics.fleet;
+    r.fleet = fleet_outcome(flight.metrics);
+    if (field->dynamic())
+      add_dynamic(r, job, *planner, flight.final_state().shared(), static_cast<int>(flight.shielded.size()), references,
+                  registry);
+    return r;
+  }
+  const EpisodeRecord episode = greedy_episode(*planner);
+  r.metrics = make_trajectory(*field, std::string(planner->name()), episode).metrics;
   if (field->dynamic()) {
-    r.dynamics = field->scenario().dynamics;
-    r.start_risk = start_risk(*field, episode.final_state);
-    r.shield_overrides = static_cast<int>(episode.shielded.size());
-    if (job.unseen > 0) {
-      if (!is_ceiling(registry, job.id.planner, job.id.planner_preset)) r.unseen = fly_unseen(*planner, job.unseen);
-      r.ceiling = references.ceilings.of(job, *field, registry);
-    }
+    add_dynamic(r, job, *planner, episode.final_state, static_cast<int>(episode.shielded.size()), references, registry);
   } else {
     if (job.id.planner == kCeilingPlanner && job.id.planner_preset == kBestReturnPreset)
       r.best_return = BestReturn{r.metrics.reward, r.metrics.energy, r.summary.value("exact", false)};  // its own

@@ -34,7 +34,9 @@ struct FieldReferences {
 // world)) and takes the clairvoyant ceiling on them from `references`; the ceiling's own job (the
 // oracle's default preset) takes the ceiling alone, its flight on a realisation being the ceiling.
 // On a static field it takes the field's best return from `references`, and places the flight on
-// the field's exact front, where there is one. The same job gives the same record on every run,
+// the field's exact front, where there is one. A fleet's job (job.id.fleet) flies the planner's
+// greedy fleet episode (greedy_fleet_episode), and its unseen flights and ceiling are fleets' too;
+// it has no best return or front. The same job gives the same record on every run,
 // but for train_seconds. Nothing when `stop` was requested: a planner cut short is not the job's
 // result.
 std::optional<ResultRecord> run_job(const JobSpec& job, const PlannerRegistry& registry, std::string_view program,

@@ -20,6 +20,7 @@ struct RowKey {
   int group_rank;  // preset side; scenario files after every preset
   std::string group;
   int pois, fires, obstacles;  // negated: the hardest configuration first
+  int fleet;                   // each fleet size a set of rows, the lone UAV's first
   int planner_rank;
   std::string planner;
   int preset_rank;
@@ -27,8 +28,8 @@ struct RowKey {
   bool fresh_fire;
   bool unshielded;
   auto tie() const {
-    return std::tie(group_rank, group, pois, fires, obstacles, planner_rank, planner, preset_rank, planner_preset,
-                    fresh_fire, unshielded);
+    return std::tie(group_rank, group, pois, fires, obstacles, fleet, planner_rank, planner, preset_rank,
+                    planner_preset, fresh_fire, unshielded);
   }
   bool operator<(const RowKey& o) const { return tie() < o.tie(); }
 };
@@ -50,6 +51,7 @@ RowKey row_key(const ResultRecord& r, const PlannerRegistry& registry) {
   k.planner_preset = r.id.planner_preset;
   k.fresh_fire = r.id.fresh_fire;
   k.unshielded = !r.id.shield;
+  k.fleet = r.id.fleet;
   for (std::size_t i = 0; i < planners.size(); ++i) {
     if (planners[i].name != r.id.planner) continue;
     k.planner_rank = static_cast<int>(i);
@@ -192,10 +194,10 @@ std::vector<CeilingColumns> unseen_ceilings(const std::vector<const ResultRecord
         r->id.preset.empty() ? std::nullopt : std::optional(r->id.configuration);
     const std::string& group = r->id.preset.empty() ? r->id.scenario_file : r->id.preset;
     auto at = std::find_if(out.begin(), out.end(), [&](const CeilingColumns& c) {
-      return c.group == group && c.configuration == configuration;
+      return c.group == group && c.configuration == configuration && c.fleet == r->id.fleet;
     });
     if (at == out.end()) {
-      at = out.insert(out.end(), CeilingColumns{group, configuration, 0, 0, {}});
+      at = out.insert(out.end(), CeilingColumns{group, configuration, r->id.fleet, 0, 0, {}});
       by_seed.emplace_back();
     }
     by_seed[static_cast<std::size_t>(at - out.begin())].emplace(r->id.seed, r);
@@ -221,7 +223,8 @@ void add_oracle_gaps(Table4& table, const PlannerRegistry& registry) {
   for (Table4Row& row : table.rows) {
     if (!row.dynamic || row.dynamic->ceiling) continue;
     const auto oracle = std::find_if(table.rows.begin(), table.rows.end(), [&](const Table4Row& o) {
-      return o.dynamic && o.dynamic->ceiling && o.group() == row.group() && o.configuration == row.configuration;
+      return o.dynamic && o.dynamic->ceiling && o.group() == row.group() && o.configuration == row.configuration &&
+             o.fleet == row.fleet;
     });
     if (oracle == table.rows.end()) continue;
     std::vector<double> gaps;
@@ -295,6 +298,17 @@ std::optional<FrontColumns> front_columns(const std::vector<const ResultRecord*>
   return f;
 }
 
+FleetColumns fleet_columns(const std::vector<const ResultRecord*>& runs) {
+  std::vector<double> rescued, lost, makespan, landed;
+  for (const ResultRecord* r : runs) {
+    rescued.push_back(r->fleet->rescued());
+    lost.push_back(r->metrics.lost);
+    makespan.push_back(r->metrics.steps);
+    landed.push_back(r->fleet->landed);
+  }
+  return {mean_std(rescued), mean_std(lost), mean_std(makespan), mean_std(landed)};
+}
+
 }  // namespace
 
 Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry& registry) {
@@ -346,6 +360,9 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
     else
       row.optima = optima_columns(s.runs, oracle);
     row.front = front_columns(s.runs);
+    row.fleet = id.fleet;
+    if (std::all_of(s.runs.begin(), s.runs.end(), [](const ResultRecord* r) { return r->fleet.has_value(); }))
+      row.fleet_columns = fleet_columns(s.runs);
     table.rows.push_back(std::move(row));
   }
   add_oracle_gaps(table, registry);
@@ -467,15 +484,16 @@ std::string unseen_markdown(const Table4& table) {
   };
   const auto ceiling_of = [&](const Table4Row& r) {
     return std::find_if(table.ceilings.begin(), table.ceilings.end(), [&](const CeilingColumns& c) {
-      return c.group == r.group() && c.configuration == r.configuration;
+      return c.group == r.group() && c.configuration == r.configuration && c.fleet == r.fleet;
     });
   };
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const Table4Row& r = table.rows[i];
-    const bool first =
-        i == 0 || table.rows[i - 1].group() != r.group() || table.rows[i - 1].configuration != r.configuration;
-    const bool last = i + 1 == table.rows.size() || table.rows[i + 1].group() != r.group() ||
-                      table.rows[i + 1].configuration != r.configuration;
+    const auto same_field = [&](const Table4Row& o) {
+      return o.group() == r.group() && o.configuration == r.configuration && o.fleet == r.fleet;
+    };
+    const bool first = i == 0 || !same_field(table.rows[i - 1]);
+    const bool last = i + 1 == table.rows.size() || !same_field(table.rows[i + 1]);
     if (r.dynamic && r.dynamic->unseen) {
       const UnseenColumns& u = *r.dynamic->unseen;
       line(first, group_text(r), configuration_text(r), r.planner, r.preset_label(), u,
@@ -562,6 +580,18 @@ std::string front_markdown(const Table4& table) {
   return out;
 }
 
+namespace {
+
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
 std::string table4_csv(const Table4& table) {
   std::string out =
       "preset,pois,fires,obstacles,scenario_file,planner,planner_preset,seeds,energy_mean,energy_std,safety_mean,"
@@ -570,13 +600,9 @@ std::string table4_csv(const Table4& table) {
       "unseen_coverage_mean,unseen_coverage_std,unseen_lost_mean,unseen_lost_std,unseen_rescued_mean,"
       "unseen_rescued_std,unseen_returned,ceiling_share,foresight_mean,foresight_std,energy_of_oracle,"
       "best_return_fields,best_return_exact,energy_of_best_return,return_of_best_return,worst_return_of_best_return,"
-      "worst_seed\n";
-  const auto quoted = [](const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  };
+      "worst_seed";
+  const bool fleets = std::any_of(table.rows.begin(), table.rows.end(), [](const Table4Row& r) { return r.fleet > 0; });
+  out += fleets ? ",fleet\n" : "\n";
   for (const Table4Row& r : table.rows) {
     const auto count = [&](int Configuration::*m) {
       return r.configuration ? fmt::format("{}", (*r.configuration).*m) : "";
@@ -601,12 +627,99 @@ std::string table4_csv(const Table4& table) {
                            o->fields, o->exact, o->energy_of_best_return, o->return_of_best_return,
                            o->worst_return_of_best_return ? fmt::format("{}", *o->worst_return_of_best_return) : "",
                            o->worst_return_of_best_return ? fmt::format("{}", o->worst_seed) : "");
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(r.preset),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}{}\n", quoted(r.preset),
                        count(&Configuration::pois), count(&Configuration::fires), count(&Configuration::obstacles),
                        quoted(r.scenario_file), quoted(r.planner), quoted(r.planner_preset), r.seeds, r.energy.mean,
                        r.energy.std, r.safety.mean, r.safety.std, r.coverage.mean, r.coverage.std, r.returned,
                        r.exact ? fmt::format("{}", *r.exact) : "", paper(&PaperRow::energy), paper(&PaperRow::safety),
-                       paper(&PaperRow::coverage), dynamic + optima);
+                       paper(&PaperRow::coverage), dynamic + optima, fleets ? fmt::format(",{}", r.fleet) : "");
+  }
+  return out;
+}
+
+namespace {
+
+// The fleet sizes of the table's fleet rows, smallest first.
+std::vector<int> fleet_sizes(const Table4& table) {
+  std::set<int> sizes;
+  for (const Table4Row& r : table.rows)
+    if (r.fleet_columns) sizes.insert(r.fleet);
+  return {sizes.begin(), sizes.end()};
+}
+
+}  // namespace
+
+std::string fleet_markdown(const Table4& table) {
+  const std::vector<int> sizes = fleet_sizes(table);
+  if (sizes.empty()) return "";
+  std::string out =
+      "# Fleets\n\n"
+      "SPEC section 10: K UAVs from one base, each with its own battery, flying the planner's greedy fleet episode "
+      "(by default every UAV flies the planner's own policy, in UAV order). Per fleet size, the mean ± std over "
+      "the seeds of PoIs rescued (by any UAV) and lost, the makespan (joint steps until the last UAV is done), EC "
+      "(the mean over the UAVs) and the UAVs landed on the base.\n\n"
+      "| Environment | PoI, fires, obstacles | planner | preset |";
+  std::string rule = "|---|---|---|---|";
+  for (int k : sizes) {
+    out += fmt::format(" {0} UAVs: seeds | {0}: rescued | {0}: lost | {0}: makespan | {0}: EC | {0}: landed |", k);
+    rule += "---:|---|---|---|---|---|";
+  }
+  out += "\n" + rule + "\n";
+  // A line per field, planner and preset, in the table's order; its fleet rows by size.
+  std::vector<std::vector<const Table4Row*>> lines;
+  for (const Table4Row& r : table.rows) {
+    if (!r.fleet_columns) continue;
+    const auto same = [&](const std::vector<const Table4Row*>& line) {
+      const Table4Row& o = *line.front();
+      return o.group() == r.group() && o.configuration == r.configuration && o.planner == r.planner &&
+             o.preset_label(false) == r.preset_label(false);
+    };
+    const auto at = std::find_if(lines.begin(), lines.end(), same);
+    if (at == lines.end())
+      lines.push_back({&r});
+    else
+      at->push_back(&r);
+  }
+  std::string last_block;
+  for (const auto& line : lines) {
+    const Table4Row& first = *line.front();
+    const std::string block = group_text(first) + configuration_text(first);
+    const bool new_block = block != last_block;
+    last_block = block;
+    out += fmt::format("| {} | {} | {} | {} |", new_block ? group_text(first) : "",
+                       new_block ? configuration_text(first) : "", planner_label(first), first.preset_label(false));
+    for (int k : sizes) {
+      const auto r = std::find_if(line.begin(), line.end(), [&](const Table4Row* r) { return r->fleet == k; });
+      if (r == line.end()) {
+        out += " | | | | | |";
+        continue;
+      }
+      const FleetColumns& f = *(*r)->fleet_columns;
+      out += fmt::format(" {} | {} | {} | {} | {} | {} |", (*r)->seeds, count_cell(f.rescued), count_cell(f.lost),
+                         count_cell(f.makespan), cell((*r)->energy), count_cell(f.landed));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string fleet_csv(const Table4& table) {
+  if (fleet_sizes(table).empty()) return "";
+  std::string out =
+      "preset,pois,fires,obstacles,scenario_file,planner,planner_preset,fresh_fire,shield,fleet,seeds,rescued_mean,"
+      "rescued_std,lost_mean,lost_std,makespan_mean,makespan_std,energy_mean,energy_std,landed_mean,landed_std,"
+      "returned\n";
+  for (const Table4Row& r : table.rows) {
+    if (!r.fleet_columns) continue;
+    const FleetColumns& f = *r.fleet_columns;
+    const auto count = [&](int Configuration::*m) {
+      return r.configuration ? fmt::format("{}", (*r.configuration).*m) : "";
+    };
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quoted(r.preset),
+                       count(&Configuration::pois), count(&Configuration::fires), count(&Configuration::obstacles),
+                       quoted(r.scenario_file), quoted(r.planner), quoted(r.planner_preset), r.fresh_fire, r.shield,
+                       r.fleet, r.seeds, f.rescued.mean, f.rescued.std, f.lost.mean, f.lost.std, f.makespan.mean,
+                       f.makespan.std, r.energy.mean, r.energy.std, f.landed.mean, f.landed.std, r.returned);
   }
   return out;
 }

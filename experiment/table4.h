@@ -33,6 +33,7 @@ struct UnseenColumns {
 struct CeilingColumns {
   std::string group;  // Table4Row::group()
   std::optional<Configuration> configuration;
+  int fleet = 0;  // Table4Row::fleet
   int seeds = 0;
   int exact = 0;  // seeds whose every ceiling flight was proven the best that lands
   UnseenColumns flights;
@@ -75,6 +76,13 @@ struct FrontColumns {
   int ratio_flights = 0;      // those flights
 };
 
+// A fleet's row (SPEC section 10): per flight, over the seeds.
+struct FleetColumns {
+  MeanStd rescued, lost;  // PoIs
+  MeanStd makespan;       // joint steps until the last UAV is done
+  MeanStd landed;         // UAVs
+};
+
 // One row of Table IV: a planner (with one preset) on one configuration, over its seeds.
 struct Table4Row {
   std::string preset;                          // the scenario preset; empty for a scenario file
@@ -84,18 +92,22 @@ struct Table4Row {
   std::string planner_preset;
   bool fresh_fire = false;  // trained on a fresh fire every episode
   bool shield = true;       // flown through the way-home shield (--no-shield: false)
+  int fleet = 0;            // the fleet's size (--fleet); 0: the lone UAV
   int seeds = 0;
-  MeanStd energy, safety, coverage;       // EC, SR, CR
-  int returned = 0;                       // seeds whose UAV landed back on the base
-  std::optional<int> exact;               // seeds whose route was proven best, for a planner that says (the oracle)
-  std::optional<PaperRow> paper;          // the paper's Table IV, beside the qlearning rows
-  std::optional<DynamicColumns> dynamic;  // the row's fields spread their fire
-  std::optional<OptimaColumns> optima;    // static rows whose lines hold the best return
-  std::optional<FrontColumns> front;      // every seed's field had an exact front
+  MeanStd energy, safety, coverage;           // EC, SR, CR
+  int returned = 0;                           // seeds whose UAV landed back on the base
+  std::optional<int> exact;                   // seeds whose route was proven best, for a planner that says (the oracle)
+  std::optional<PaperRow> paper;              // the paper's Table IV, beside the qlearning rows
+  std::optional<DynamicColumns> dynamic;      // the row's fields spread their fire
+  std::optional<OptimaColumns> optima;        // static rows whose lines hold the best return
+  std::optional<FrontColumns> front;          // every seed's field had an exact front
+  std::optional<FleetColumns> fleet_columns;  // a fleet's row
 
-  // The preset as the tables name it: "tuned", "tuned, fresh fires", "tuned, no shield".
-  std::string preset_label() const {
-    return planner_preset + (fresh_fire ? ", fresh fires" : "") + (shield ? "" : ", no shield");
+  // The preset as the tables name it: "tuned", "tuned, fresh fires", "tuned, no shield", "tuned, fleet of 2";
+  // without the fleet, as the fleet table names its rows.
+  std::string preset_label(bool with_fleet = true) const {
+    return planner_preset + (fresh_fire ? ", fresh fires" : "") + (shield ? "" : ", no shield") +
+           (with_fleet && fleet > 0 ? ", fleet of " + std::to_string(fleet) : "");
   }
 
   // The row's field: "forest8" or the scenario file.
@@ -121,8 +133,16 @@ Table4 make_table4(std::span<const ResultRecord> records, const PlannerRegistry&
 // both optima (EC over the oracle's and over the best return's, return over the best return, the
 // worst field). Nothing in it depends on timing.
 std::string table4_markdown(const Table4& table);
-// The same rows as CSV, numbers in full precision, one header line.
+// The same rows as CSV, numbers in full precision, one header line; a last column `fleet` when
+// some row is a fleet's.
 std::string table4_csv(const Table4& table);
+
+// The fleets' rows as Markdown (SPEC section 10): a line per field, planner and preset with, per
+// fleet size, the PoIs rescued and lost, the makespan, EC and the UAVs landed. Empty when no row
+// is a fleet's.
+std::string fleet_markdown(const Table4& table);
+// The fleets' rows as CSV, a line per row, numbers in full precision; empty when none.
+std::string fleet_csv(const Table4& table);
 
 // The dynamic rows as Markdown. First, where flown, the policies on fires they never saw: PoIs
 // rescued and lost, flights landed, the share of the clairvoyant ceiling on the same realisations

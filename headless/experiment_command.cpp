@@ -12,6 +12,7 @@
 #include "headless/job_progress.h"
 #include "headless/numeric_flags.h"
 #include "headless/result_figure_png.h"
+#include "sim/scenario.h"
 
 namespace farlab::headless {
 
@@ -170,6 +171,11 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
          "with spreading fire: fly every policy without its way-home shield (the planners' shield "
          "parameter), to measure what the shield is worth; results go in their own --out")
       ->group(fire);
+  add_number_flag(*sub, "--fleet", o.fleets,
+                  "fly fleets of K UAVs (SPEC section 10), each size a set of rows of its own: every job flies its "
+                  "planner's greedy fleet episode (repeatable, or a list: 1,2,3); the report's fleet.md, fleet.csv "
+                  "and fleet_*.png set the sizes side by side. Default: the lone UAV",
+                  IntegerRange<int>{1, kMaxFleet});
   sub->add_option("--report", f->report,
                   "only (re)write the report of the experiment in this folder from its results.jsonl (safe while "
                   "it runs)");

@@ -1,5 +1,7 @@
 #include "python/episode_queries.h"
 
+#include <fmt/format.h>
+
 #include "sim/episode_record.h"
 #include "sim/trajectory_file.h"
 
@@ -16,6 +18,27 @@ py::object visited_bits(const EpisodeState& state) {
 py::object trajectory_object(const Field& field, const std::vector<Action>& actions, py::handle planner) {
   return to_python(
       trajectory_to_json(make_trajectory(field, string_argument(planner, "planner"), replay(field, actions))));
+}
+
+void fleet_not_written(std::string_view what) {
+  PyErr_SetString(PyExc_NotImplementedError,
+                  fmt::format("{}: a fleet's episode (SPEC section 10) is not drawn or written by this module yet; "
+                              "metrics() and actions tell it",
+                              what)
+                      .c_str());
+  throw py::error_already_set();
+}
+
+py::list fleet_actions(const FleetLog& log, int size) {
+  py::list out;
+  for (std::size_t k = 0; k < log.actions().size(); ++k) {
+    py::list joint;
+    for (int u = 0; u < size; ++u)
+      joint.append((log.flew()[k] >> u) & 1u ? py::object(py::int_(static_cast<int>(log.actions()[k][u])))
+                                             : py::object(py::none()));
+    out.append(joint);
+  }
+  return out;
 }
 
 }  // namespace farlab::python

@@ -12,6 +12,7 @@
 #include "python/python_values.h"
 #include "python/step_names.h"
 #include "sim/dynamics_request.h"
+#include "sim/fleet_record.h"
 #include "sim/generation.h"
 #include "sim/observation.h"
 #include "sim/scenario_file.h"
@@ -98,6 +99,37 @@ py::array_t<float> record_observations(const Field& field, const EpisodeRecord& 
   return out;
 }
 
+// A fleet's replay (SPEC section 10) as Python values: per joint step the K cells (the start
+// first), the K rewards and events (None for a UAV done flying), then the fleet's metrics.
+py::dict fleet_replay_dict(const Field& field, const FleetRecord& r) {
+  const int k = r.size();
+  py::list cells, rewards, events;
+  for (const FleetState& s : r.states) {
+    py::list step;
+    for (int u = 0; u < k; ++u) {
+      const Cell c = field.cell(s.uav(u).cell);
+      step.append(py::make_tuple(c.x, c.y));
+    }
+    cells.append(step);
+  }
+  for (const FleetStepResult& s : r.results) {
+    py::list reward, event;
+    for (int u = 0; u < k; ++u) {
+      reward.append(s.took_step(u) ? py::object(py::float_(s.uavs[u].reward)) : py::object(py::none()));
+      event.append(s.took_step(u) ? py::reinterpret_borrow<py::object>(event_name(s.uavs[u].event))
+                                  : py::object(py::none()));
+    }
+    rewards.append(reward);
+    events.append(event);
+  }
+  py::dict out;
+  out["cells"] = cells;
+  out["rewards"] = rewards;
+  out["events"] = events;
+  out["metrics"] = fleet_metrics_dict(r.metrics, field);
+  return out;
+}
+
 }  // namespace
 
 // Every argument is a handle, checked by python_values.h's converters; the public signatures,
@@ -127,6 +159,14 @@ void bind_files(py::module_& m) {
     py::dict out = replay_dict(field, record);
     if (with_observations) out["observations"] = record_observations(field, record);
     return out;
+  });
+  m.def("replay_fleet", [](py::handle scenario, py::handle actions, py::handle fleet) {
+    const Field field(scenario_argument(scenario, fleet));
+    std::vector<JointAction> joint;
+    const py::list steps = py::list(py::reinterpret_borrow<py::object>(actions));
+    for (std::size_t t = 0; t < steps.size(); ++t)
+      joint.push_back(joint_action_argument(steps[t], fmt::format("actions[{}]", t), field.fleet_size()));
+    return fleet_replay_dict(field, replay_fleet(field, joint));
   });
   m.def("generate", [](py::handle preset, py::handle pois, py::handle size, py::handle fires, py::handle obstacles,
                        py::handle seed, py::handle name, py::handle dynamic, py::handle every, py::handle p_burn,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <string>
 
 #include "sim/json_reader.h"
@@ -105,6 +106,12 @@ Scenario scenario_argument(py::handle value) {
   if (py::isinstance<py::dict>(value)) return scenario_from_json(from_python(value, "scenario"), "scenario");
   if (!is_path(value)) wrong_type(value, "scenario", "a path or a dict in the scenario format");
   return read_scenario_file(path_argument(value, "scenario"));
+}
+
+Scenario scenario_argument(py::handle value, py::handle fleet) {
+  Scenario s = scenario_argument(value);
+  if (!fleet.is_none()) s.fleet = int_argument(fleet, "fleet", 1, kMaxFleet);
+  return s;
 }
 
 int int_argument(py::handle value, std::string_view what, int lo, int hi) {
@@ -214,6 +221,52 @@ void action_sequence(py::handle value, std::string_view what, std::vector<Action
 
 py::dict metrics_dict(const Metrics& metrics, const Field& field) {
   return to_python(metrics_to_json(metrics, true, field.dynamic()));
+}
+
+JointAction joint_action_argument(py::handle value, std::string_view what, int size) {
+  std::vector<Action> actions;
+  action_sequence(value, what, actions);
+  if (actions.size() != static_cast<std::size_t>(size))
+    throw py::value_error(
+        fmt::format("{}: expected {} actions, one per UAV of the fleet (an int array of shape ({},)), "
+                    "got {}",
+                    what, size, size, actions.size()));
+  JointAction joint{};
+  std::copy(actions.begin(), actions.end(), joint.begin());
+  return joint;
+}
+
+void joint_action_rows(py::handle value, std::string_view what, int rows, int size, std::vector<Action>& out) {
+  const std::string expected =
+      fmt::format("an int array of shape ({}, {}), one action per UAV of each environment", rows, size);
+  const py::array array = py::array::ensure(value);
+  if (!array) {
+    PyErr_Clear();
+    wrong_type(value, what, expected);
+  }
+  if (array.ndim() != 2 || array.shape(0) != rows || array.shape(1) != size)
+    throw py::value_error(
+        fmt::format("{}: expected {}, got shape {}", what, expected, std::string(py::str(array.attr("shape")))));
+  action_sequence(array.attr("reshape")(-1), what, out);
+}
+
+py::dict fleet_metrics_dict(const FleetMetrics& metrics, const Field& field) {
+  py::dict out = metrics_dict(metrics.fleet, field);
+  out["landed"] = metrics.landed;
+  py::list uavs;
+  for (int u = 0; u < metrics.size; ++u) {
+    const UavMetrics& m = metrics.uavs[u];
+    py::dict d;
+    d["steps"] = m.steps;
+    d["collisions"] = m.collisions;
+    d["visited"] = m.visited;
+    d["energy"] = m.energy;
+    d["returned"] = m.returned;
+    d["reward"] = m.reward;
+    uavs.append(d);
+  }
+  out["uavs"] = uavs;
+  return out;
 }
 
 }  // namespace farlab::python

@@ -15,6 +15,7 @@
 
 #include "sim/cell.h"
 #include "sim/field.h"
+#include "sim/fleet_metrics.h"
 #include "sim/metrics.h"
 #include "sim/scenario.h"
 
@@ -40,6 +41,8 @@ bool is_path(py::handle value);
 std::filesystem::path path_argument(py::handle value, std::string_view what);
 // A scenario given as a path to a scenario file or as a dict in the scenario format.
 Scenario scenario_argument(py::handle value);
+// The same, flown by a fleet of `fleet` UAVs (SPEC section 10: an int 1..8) unless it is None.
+Scenario scenario_argument(py::handle value, py::handle fleet);
 
 // An int or NumPy integer in lo..hi. A bool is not one: True is no count, size or seed.
 int int_argument(py::handle value, std::string_view what, int lo = INT_MIN, int hi = INT_MAX);
@@ -78,8 +81,19 @@ Action action_argument(py::handle value, std::string_view what = "action");
 // (ints or letters, as action_argument takes them). A bad entry is named by its index: actions[3].
 void action_sequence(py::handle value, std::string_view what, std::vector<Action>& out);
 
+// A fleet's joint action (SPEC section 10): `size` actions, one per UAV, as action_sequence takes
+// them (an int array of shape (size,), a list, or a str of letters); a done UAV's entry is read by
+// no one, but must be an action. A wrong count is a ValueError naming the shape expected.
+JointAction joint_action_argument(py::handle value, std::string_view what, int size);
+// The joint actions of `rows` fleets of `size` UAVs into `out`, row-major (rows * size of them):
+// an int array (or nested lists) of shape (rows, size). Another shape is a ValueError naming both.
+void joint_action_rows(py::handle value, std::string_view what, int rows, int size, std::vector<Action>& out);
+
 // The metrics under the names a trajectory file of the field gives them (SPEC sections 3 and 7:
 // `lost` and the visits per class on a dynamic field).
 py::dict metrics_dict(const Metrics& metrics, const Field& field);
+// A fleet's metrics (SPEC section 10): the fleet's under those names, `landed`, and `uavs`, per UAV
+// its steps, collisions, visited, energy, returned and reward.
+py::dict fleet_metrics_dict(const FleetMetrics& metrics, const Field& field);
 
 }  // namespace farlab::python

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <concepts>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -7,12 +9,40 @@
 #include <vector>
 
 #include "sim/episode.h"
+#include "sim/fleet.h"
 #include "sim/present.h"
 
 namespace farlab {
 
+// What a slot of the lockstep stepper flies: a lone UAV's episode, one action per slot, or a
+// fleet's (SPEC section 10), one action per UAV of the field's fleet.
+template <class State>
+struct LockstepFlight;
+
+template <>
+struct LockstepFlight<EpisodeState> {
+  using Result = StepResult;
+  static EpisodeState start(const Field& world) { return start_episode(world); }
+  static int actions(const Field&) { return 1; }
+  static StepResult step(const Field& world, EpisodeState& state, std::span<const Action> actions) {
+    return farlab::step(world, state, actions[0]);
+  }
+};
+
+template <>
+struct LockstepFlight<FleetState> {
+  using Result = FleetStepResult;
+  static FleetState start(const Field& world) { return FleetState(world); }
+  static int actions(const Field& world) { return world.fleet_size(); }
+  static FleetStepResult step(const Field& world, FleetState& state, std::span<const Action> actions) {
+    JointAction joint{};
+    std::copy(actions.begin(), actions.end(), joint.begin());
+    return farlab::step(world, state, joint);
+  }
+};
+
 // Episodes of one field flown in lockstep, a synchronous vector environment (as EnvPool's and
-// Gymnasium's are): one step() moves the episode in every slot by that slot's action. For those
+// Gymnasium's are): one step() moves the episode in every slot by that slot's actions. For those
 // who fly many episodes at once: A2C's rollouts, Python's VectorEnv. It takes actions, not
 // policies: what chooses them is the caller's.
 //
@@ -21,44 +51,59 @@ namespace farlab {
 // field itself, or a realisation of its spreading fire of the caller's choosing. An episode that
 // ends is replaced in the same step by the next, on the base with a full battery at tick 0 (SPEC
 // section 2): every slot's episode is running between steps, and the one that ended stays
-// readable (ended_present) until the next step.
+// readable (ended_state) until the next step.
 //
-// A joint action (SPEC section 10) fits this shape: with K UAVs per episode `actions` would hold K
-// per slot, slot-major, and step() hand each slot's K to the joint step.
-class LockstepEpisodes {
+// A fleet's episodes (State = FleetState) take the fleet's K actions per slot, slot-major, each
+// slot's K a joint step's; a fleet's episode ends when no UAV flies.
+template <class State>
+class Lockstep {
  public:
+  using Flight = LockstepFlight<State>;
+  using Result = typename Flight::Result;
   using Worlds = std::function<std::shared_ptr<const Field>(std::uint64_t episode)>;
 
   // Starts episodes 0..size-1.
-  LockstepEpisodes(int size, Worlds worlds);
+  Lockstep(int size, Worlds worlds);
 
   // Replaces every slot's episode with a new one, numbered on from those started so far.
   void restart();
-  // Flies one step of every slot's episode, slot i by actions[i] (size() of them).
+  // Flies one step of every slot's episode, slot i by actions[i * K .. i * K + K - 1] with K =
+  // actions_per_slot() (size() * K of them).
   void step(std::span<const Action> actions);
 
   int size() const { return static_cast<int>(slots_.size()); }
+  // 1 for lone UAVs, the fleet's size for fleets.
+  int actions_per_slot() const { return per_slot_; }
   // Episodes started so far.
   std::uint64_t started() const { return started_; }
 
-  // The running episode in `slot`: its number, its world and its present.
+  // The running episode in `slot`: its number, its world and its state.
   std::uint64_t episode(int slot) const { return at(slot).episode; }
   const Field& world(int slot) const { return *at(slot).world; }
-  const EpisodeState& state(int slot) const { return at(slot).state; }
-  Present present(int slot) const { return {world(slot), state(slot)}; }
+  const State& state(int slot) const { return at(slot).state; }
   // What the slot's last step did; not done before the first step of a new start.
-  const StepResult& last(int slot) const { return at(slot).last; }
+  const Result& last(int slot) const { return at(slot).last; }
+  // Whether the slot's last step ended its episode.
+  bool ended(int slot) const { return at(slot).ended; }
+  // When ended(slot): the episode that ended on it, as it ended, and its world.
+  const State& ended_state(int slot) const { return at(slot).ended_state; }
+  const Field& ended_world(int slot) const { return *at(slot).ended_world; }
+
+  Present present(int slot) const requires std::same_as<State, EpisodeState> { return {world(slot), state(slot)}; }
   // When last(slot).done(): the episode that ended on it, as it ended.
-  Present ended_present(int slot) const { return {*at(slot).ended_world, at(slot).ended_state}; }
+  Present ended_present(int slot) const requires std::same_as<State, EpisodeState> {
+    return {ended_world(slot), ended_state(slot)};
+  }
 
  private:
   struct Slot {
     std::uint64_t episode = 0;
     std::shared_ptr<const Field> world;
-    EpisodeState state;
-    StepResult last;
+    State state;
+    Result last;
+    bool ended = false;
     std::shared_ptr<const Field> ended_world;
-    EpisodeState ended_state;
+    State ended_state;
   };
 
   const Slot& at(int slot) const { return slots_[static_cast<std::size_t>(slot)]; }
@@ -67,7 +112,14 @@ class LockstepEpisodes {
 
   Worlds worlds_;
   std::vector<Slot> slots_;
+  int per_slot_ = 1;
   std::uint64_t started_ = 0;
 };
+
+using LockstepEpisodes = Lockstep<EpisodeState>;
+using LockstepFleets = Lockstep<FleetState>;
+
+extern template class Lockstep<EpisodeState>;
+extern template class Lockstep<FleetState>;
 
 }  // namespace farlab

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Environment steps per second under a random policy, on one core (SPEC section 9's targets):
-farlab.VectorEnv (n = 256) including the NumPy round trip, farlab.Env.step from a Python loop,
+farlab.VectorEnv (n = 256) including the NumPy round trip, the same with fleets of K = 3 (joint steps), farlab.Env.step from a Python loop,
 and the plain-Python environment a user would otherwise write (plain_env.py).
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench/bench.py [--seconds 3] [--preset forest8]
@@ -31,17 +31,19 @@ def timed(seconds, run):
     return steps / (time.process_time() - cpu), steps / (time.perf_counter() - wall)
 
 
-def vector_env(scenario, n, copy, seconds, draw_each_call=False):
+def vector_env(scenario, n, copy, seconds, draw_each_call=False, fleet=1):
     """Random actions drawn beforehand, a row per call, as the Python loop below does: what is timed is
     the environment and the NumPy round trip. With draw_each_call, the policy also draws them each call
-    (NumPy's generator then takes about 5 us of a call)."""
-    envs = farlab.VectorEnv(scenario, n, copy=copy)
+    (NumPy's generator then takes about 5 us of a call). With fleet=K each environment is a fleet of K
+    UAVs (SPEC section 10) taking (n, K) actions; a step counts once per environment (a joint step)."""
+    envs = farlab.VectorEnv(scenario, n, copy=copy, fleet=fleet)
     rng = np.random.default_rng(0)
-    rows = itertools.cycle(rng.integers(0, 5, (1000, n)))
+    shape = (n,) if fleet == 1 else (n, fleet)
+    rows = itertools.cycle(rng.integers(0, 5, (1000,) + shape))
 
     def run():
         for _ in range(100):
-            envs.step(rng.integers(0, 5, n) if draw_each_call else next(rows))  # every output array each call
+            envs.step(rng.integers(0, 5, shape) if draw_each_call else next(rows))  # every output array each call
         return 100 * n
 
     return timed(seconds, run)
@@ -66,6 +68,7 @@ def main():
     parser.add_argument("--seconds", type=float, default=3.0, help="time per measurement")
     parser.add_argument("--preset", default="forest8", help="the field: this preset's first row, seed 1")
     parser.add_argument("-n", type=int, default=256, help="VectorEnv size")
+    parser.add_argument("--fleet", type=int, default=3, help="the fleet's size of the fleet rows")
     args = parser.parse_args()
     scenario = farlab.generate(preset=args.preset, seed=1)
     print(f"field {scenario['name']} ({scenario['width']}x{scenario['height']}), random policy, "
@@ -74,6 +77,10 @@ def main():
         (f"VectorEnv n={args.n}, copy=False", vector_env(scenario, args.n, False, args.seconds), 10e6),
         (f"VectorEnv n={args.n}, copy=True", vector_env(scenario, args.n, True, args.seconds), 10e6),
         ("  the same, actions drawn per call", vector_env(scenario, args.n, True, args.seconds, True), None),
+        (f"VectorEnv n={args.n}, K={args.fleet}, copy=False",
+         vector_env(scenario, args.n, False, args.seconds, fleet=args.fleet), None),
+        (f"VectorEnv n={args.n}, K={args.fleet}, copy=True",
+         vector_env(scenario, args.n, True, args.seconds, fleet=args.fleet), None),
         ("Env.step, Python loop", python_loop(farlab.Env(scenario), args.seconds), 1e6),
         ("plain-Python env, Python loop", python_loop(PlainEnv(scenario), args.seconds), None),
     ]

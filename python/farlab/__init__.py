@@ -15,8 +15,8 @@ NumPy arrays. See docs/python.md.
 
 from ._farlab import ACTIONS, EVENTS, PLANES, REWARD_PARTS, FileError
 from .env import Env
-from .files import (check_trajectory, generate, presets, read_scenario, read_trajectory, replay, write_scenario,
-                    write_trajectory)
+from .files import (check_trajectory, generate, presets, read_scenario, read_trajectory, replay, replay_fleet,
+                    write_scenario, write_trajectory)
 from .forecasts import forecast
 from .gymnasium_api import spaces
 from .planners import Planner, planners
@@ -26,5 +26,6 @@ from .vector_env import VectorEnv
 N, E, S, W, L = range(5)
 
 __all__ = ["ACTIONS", "EVENTS", "PLANES", "REWARD_PARTS", "FileError", "Planner", "check_trajectory", "forecast",
-           "generate", "planners", "presets", "read_scenario", "read_trajectory", "register", "replay", "write_scenario",
+           "generate", "planners", "presets", "read_scenario", "read_trajectory", "register", "replay", "replay_fleet",
+           "write_scenario",
            "write_trajectory", "Env", "VectorEnv", "spaces", "N", "E", "S", "W", "L"]

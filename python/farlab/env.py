@@ -9,8 +9,22 @@ from .vector_reward import reward_kind, reward_space, step_vector
 
 
 def observation_shape(env):
-    """(planes, height, width) of an observation of `env`'s field."""
-    return (len(PLANES), env.height, env.width)
+    """(planes, height, width) of an observation of `env`'s field; a fleet's (K, planes, height, width)."""
+    shape = (len(PLANES), env.height, env.width)
+    return shape if env.fleet_size == 1 else (env.fleet_size,) + shape
+
+
+def action_space_of(env):
+    """Discrete(5) for a lone UAV, MultiDiscrete([5] * K) for a fleet of K: an action per UAV."""
+    if env.fleet_size == 1:
+        return spaces.Discrete(5, seed=env.seed)
+    return spaces.MultiDiscrete([5] * env.fleet_size, seed=env.seed)
+
+
+def check_reward_kind(env, vector_reward):
+    if vector_reward and env.fleet_size > 1:
+        raise ValueError('reward="vector": a fleet\'s rewards are per UAV (info["uav_rewards"]), not in parts; '
+                         'use reward="scalar"')
 
 
 def _fire_seed_option(options):
@@ -49,17 +63,25 @@ class Env(_farlab.Env, EpisodeQueries, EnvBase):
 
     With reward="vector" the reward of a step is its four parts (end, poi, col, pow) as a NumPy
     vector, described by reward_space, as MO-Gymnasium's environments give it; the scalar reward
-    (their sum) is the default."""
+    (their sum) is the default.
+
+    On a fleet's scenario (SPEC section 10: fleet=K, 1..8, over the scenario's own size) with K > 1 a step
+    takes K actions, an
+    int array of shape (K,) (action_space is MultiDiscrete([5] * K); a done UAV's entry is read by no one),
+    the observation is each UAV's, (K, planes, height, width), the reward the fleet's (the sum), and info
+    adds "uav_rewards" (K,) and "uav_done" (K,); "event" and "reward_part" are lists of K (None for a UAV
+    that did not fly). docs/python.md maps this onto PettingZoo's parallel API."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
-    def __init__(self, scenario, seed=0, render_mode=None, render_size=(512, 512), reward="scalar"):
+    def __init__(self, scenario, seed=0, render_mode=None, render_size=(512, 512), reward="scalar", fleet=None):
         self._vector_reward = reward_kind(reward)
-        _farlab.Env.__init__(self, scenario, seed, render_mode, render_size)
+        _farlab.Env.__init__(self, scenario, seed, render_mode, render_size, fleet)
+        check_reward_kind(self, self._vector_reward)
         if self._vector_reward:
             self.reward_space = reward_space(self)
         self.observation_space = spaces.Box(0.0, 1.0, observation_shape(self), np.float32, seed=self.seed)
-        self.action_space = spaces.Discrete(5, seed=self.seed)
+        self.action_space = action_space_of(self)
         # np_random too is seeded from the start, as the spaces are, so that an environment is a function
         # of its arguments (Gymnasium seeds it on reset(seed=...) only, as reset below does too).
         EnvBase.reset(self, seed=self.seed)

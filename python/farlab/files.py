@@ -38,6 +38,15 @@ def replay(scenario, actions, *, observations=False):
     return _farlab.replay(scenario, actions, observations)
 
 
+def replay_fleet(scenario, actions, *, fleet=None):
+    """Replays a fleet's joint actions (SPEC section 10) from the start by the sim in C++, stopping where no UAV
+    flies: `actions` one entry per joint step, each K actions (ints 0..4 or letters; a done UAV's entry is read
+    by no one). Returns per joint step the K cells (the start first), the K rewards and events (None for a UAV
+    done flying), and the fleet's metrics (with landed and uavs, per UAV). `fleet`=K flies K UAVs whatever
+    the scenario says (as Env's fleet does)."""
+    return _farlab.replay_fleet(scenario, actions, fleet)
+
+
 def generate(*, preset=None, pois=None, size=None, fires=None, obstacles=None, seed=0, name=None, dynamic=False,
              every=None, p_burn=None, wind_to=None, wind_speed=None, fire_seed=None, flee=False):
     """Draws a random scenario from a seed (SPEC section 1), as farlab-headless generate: a preset's row

@@ -3,7 +3,7 @@
 import numpy as np
 
 from . import _farlab
-from .env import EpisodeQueries, observation_shape
+from .env import EpisodeQueries, action_space_of, check_reward_kind, observation_shape
 from .gymnasium_api import spaces
 from .vector_reward import reward_kind, reward_space, steps_vectors
 
@@ -26,20 +26,29 @@ class VectorEnv(_farlab.VectorEnv):
     same read-only arrays each time, overwritten by the next call (fastest: copy what you keep).
 
     With reward="vector" the rewards are (n, 4): each step's four parts (end, poi, col, pow), as
-    Env's reward="vector" gives them, a new array every call; single_reward_space describes a row."""
+    Env's reward="vector" gives them, a new array every call; single_reward_space describes a row.
+
+    On a fleet's scenario (SPEC section 10: fleet=K, as Env's, with K > 1) each environment is a fleet's: step takes (n, K)
+    actions, the observations are (n, K, planes, height, width), the rewards each fleet's (n,), and info adds
+    "uav_rewards" and "uav_done" (n, K); "event" and "reward_part" are (n, K) codes, -1 for a UAV that did
+    not fly."""
 
     metadata = {"autoreset_mode": "same_step", "render_modes": ["rgb_array"], "render_fps": 4}
 
-    def __init__(self, scenario, n, seed=0, copy=True, render_mode=None, render_size=(512, 512), reward="scalar"):
+    def __init__(self, scenario, n, seed=0, copy=True, render_mode=None, render_size=(512, 512), reward="scalar",
+                 fleet=None):
         self._vector_reward = reward_kind(reward)
-        _farlab.VectorEnv.__init__(self, scenario, n, seed, copy, render_mode, render_size)
+        _farlab.VectorEnv.__init__(self, scenario, n, seed, copy, render_mode, render_size, fleet)
+        check_reward_kind(self, self._vector_reward)
         if self._vector_reward:
             self.single_reward_space = reward_space(self)
         shape = observation_shape(self)
         self.single_observation_space = spaces.Box(0.0, 1.0, shape, np.float32, seed=self.seed)
-        self.single_action_space = spaces.Discrete(5, seed=self.seed)
+        self.single_action_space = action_space_of(self)
         self.observation_space = spaces.Box(0.0, 1.0, (self.num_envs,) + shape, np.float32, seed=self.seed)
-        self.action_space = spaces.MultiDiscrete([5] * self.num_envs, seed=self.seed)
+        per_uav = [5] * self.fleet_size
+        self.action_space = spaces.MultiDiscrete([per_uav if self.fleet_size > 1 else 5] * self.num_envs,
+                                                 seed=self.seed)
 
     def reset(self, *, seed=None, options=None):
         """Starts n new episodes; `seed` replaces the environment's seed. `options` is not used."""
@@ -49,7 +58,8 @@ class VectorEnv(_farlab.VectorEnv):
 
     def step(self, actions):
         """Steps every episode with its action, resetting those that end: (observations, rewards, terminated,
-        truncated, info). `actions`: n actions, an integer array of shape (n,), a list, or a str of letters."""
+        truncated, info). `actions`: n actions, an integer array of shape (n,), a list, or a str of letters; on a
+        fleet's scenario an int array of shape (n, K)."""
         if not self._vector_reward:
             return self._step(actions)
         observations, rewards, terminated, truncated, info = self._step(actions)

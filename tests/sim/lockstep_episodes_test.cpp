@@ -150,5 +150,38 @@ TEST(LockstepEpisodes, KeepsTheEndedEpisodeUntilTheNextStep) {
   EXPECT_EQ(lockstep.episode(0), 1u);
 }
 
+// Fleets of two (SPEC section 10), K actions per slot slot-major: each slot's fleet is the fleet
+// flown alone by the joint step, and is replaced when no UAV flies.
+TEST(LockstepFleets, EqualTheFleetsFlownOneByOne) {
+  Scenario s = spreading(short_flights());
+  s.fleet = 2;
+  const auto field = std::make_shared<const Field>(s);
+  constexpr int kSlots = 3, kSteps = 40;
+  LockstepFleets lockstep(kSlots, [&](std::uint64_t) { return field; });
+  ASSERT_EQ(lockstep.actions_per_slot(), 2);
+  std::vector<FleetState> alone(kSlots, FleetState(*field));
+  int ended = 0;
+  for (int t = 0; t < kSteps; ++t) {
+    std::vector<Action> actions;
+    for (int i = 0; i < kSlots; ++i)
+      for (int u = 0; u < 2; ++u) actions.push_back(action_of(2 * i + u, t));
+    lockstep.step(actions);
+    for (int i = 0; i < kSlots; ++i) {
+      SCOPED_TRACE(::testing::Message() << "step " << t << ", slot " << i);
+      const FleetStepResult r = step(*field, alone[i], JointAction{actions[2 * i], actions[2 * i + 1]});
+      ASSERT_EQ(lockstep.last(i), r);
+      ASSERT_EQ(lockstep.ended(i), alone[i].done());
+      if (alone[i].done()) {
+        ++ended;
+        ASSERT_EQ(lockstep.ended_state(i), alone[i]);
+        alone[i] = FleetState(*field);
+      }
+      ASSERT_EQ(lockstep.state(i), alone[i]);
+    }
+  }
+  EXPECT_GE(ended, kSlots) << "the fleets must end and restart for the test to show anything";
+  EXPECT_THROW(lockstep.step(std::vector<Action>(kSlots, E)), std::invalid_argument) << "K actions per slot";
+}
+
 }  // namespace
 }  // namespace farlab
