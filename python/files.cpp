@@ -162,10 +162,15 @@ void bind_files(py::module_& m) {
   });
   m.def("replay_fleet", [](py::handle scenario, py::handle actions, py::handle fleet) {
     const Field field(scenario_argument(scenario, fleet));
+    const int k = field.fleet_size();
+    if (!PyList_Check(actions.ptr()) && !PyTuple_Check(actions.ptr()) && !py::isinstance<py::array>(actions))
+      throw py::type_error(fmt::format(
+          "actions: expected a sequence of joint actions, {} per step (an int array of shape (steps, {})), got {}", k, k,
+          type_name(actions)));
     std::vector<JointAction> joint;
-    const py::list steps = py::list(py::reinterpret_borrow<py::object>(actions));
+    const py::list steps(py::reinterpret_borrow<py::object>(actions));
     for (std::size_t t = 0; t < steps.size(); ++t)
-      joint.push_back(joint_action_argument(steps[t], fmt::format("actions[{}]", t), field.fleet_size()));
+      joint.push_back(joint_action_argument(steps[t], fmt::format("actions[{}]", t), k));
     return fleet_replay_dict(field, replay_fleet(field, joint));
   });
   m.def("generate", [](py::handle preset, py::handle pois, py::handle size, py::handle fires, py::handle obstacles,

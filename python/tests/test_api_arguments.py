@@ -53,6 +53,7 @@ BAD = {
     "env_or_scenario": [12, None, {}, GOOD, farlab.Env(GOOD)],
     "members": [0, 10001, 1.5, "10", True, None],
     "ticks": [0, 1001, 1.5, "3", None],
+    "fleet": [0, 9, "2", 1.5, True],
 }
 # Where the same name means something else, and values only one callable refuses.
 BAD_FOR = {
@@ -61,6 +62,9 @@ BAD_FOR = {
     ("Env.reset", "options"): [5, [1], {"fire_seed": 1}, {"bogus": 1}],
     ("VectorEnv.call", "name"): [5, None, "nosuch", "_metrics"],
     ("VectorEnv.get_attr", "name"): [5, None, "nosuch"],
+    # A fleet of one's joint actions are rows of one: (N, 1) is good there.
+    ("replay_fleet", "actions"): [7, None, 1.5, "ES", [7], [[0], "Q"], [[True]], np.zeros(N), np.array([[9]] * N),
+                                  np.zeros((N, 2), np.int64)],
 }
 # Messages that may name an argument by another word too: the registry's "unknown planner 'sarsa'".
 NAMED_AS = {("Planner", "name"): ("name", "planner"),
@@ -89,7 +93,8 @@ def good_arguments(callable_name, files):
             "values": None, "episodes": 1, "seconds": 0, "env": farlab.Env(GOOD), "pois": None, "size": None,
             "fires": None, "obstacles": None, "every": None, "p_burn": None, "wind_to": None, "wind_speed": None,
             "fire_seed": None, "dynamic": False, "flee": False, "observations": False,
-            "actions": ["E"] * N if callable_name == "VectorEnv.step" else "ES",
+            "actions": ["E"] * N if callable_name == "VectorEnv.step" else [["E"], ["S"]]
+            if callable_name == "replay_fleet" else "ES", "fleet": None,
             "trajectory": files["trajectory"], "path": files.get(callable_name), "env_or_scenario": SPREADING,
             "members": 10, "ticks": 3}
     if callable_name == "Planner":
@@ -141,7 +146,7 @@ def call_with(call, arguments, **extra):
 
 
 def test_the_walk_reaches_the_whole_api():
-    assert {"generate", "replay", "read_scenario", "Env", "Env.step", "Env.reset", "Env.trajectory", "VectorEnv",
+    assert {"generate", "replay", "replay_fleet", "read_scenario", "Env", "Env.step", "Env.reset", "Env.trajectory", "VectorEnv",
             "VectorEnv.step", "VectorEnv.call", "VectorEnv.get_attr", "Planner", "Planner.train",
             "Planner.act"} <= set(CALLABLES)
     for name, make in CALLABLES.items():

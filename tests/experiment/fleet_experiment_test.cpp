@@ -110,7 +110,7 @@ TEST_F(FleetExperiment, EachFleetSizeIsARowSetWithTheFleetsMetricsTableAndFigure
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| Forest 8 (8x8) | 4, 2, 0 | qlearning | tuned | 2 | "), std::string::npos) << md;
-  EXPECT_NE(md.find("| | | oracle | best | 2 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("|  |  | oracle | best | 2 | "), std::string::npos) << md;
   const std::string csv = read_text(dir_ / "fleets" / "fleet.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << csv;  // the header, 2 planners x 2 sizes
   EXPECT_NE(csv.find("forest8,4,2,0,,qlearning,tuned,false,true,2,2,"), std::string::npos) << csv;
@@ -144,14 +144,16 @@ TEST_F(FleetExperiment, UnseenFiresAreFlownByTheFleet) {
     EXPECT_EQ(j["ceiling"]["count"], 3) << j;
     // A fleet's ceiling is not proven the best until the oracle plans fleets.
     EXPECT_EQ(j["ceiling"]["exact"], false) << j;
-    if (j["planner"] == "qlearning") EXPECT_EQ(j["unseen"]["count"], 3) << j;
+    if (j["planner"] == "qlearning") {
+      EXPECT_EQ(j["unseen"]["count"], 3) << j;
+    }
   }
   EXPECT_TRUE(fs::exists(dir_ / "out" / "fleet.md"));
   EXPECT_NE(read_text(dir_ / "out" / "dynamic.md").find("tuned, fresh fires, fleet of 2"), std::string::npos);
 }
 
 TEST_F(FleetExperiment, BadFleetSizesExitTwoWithOneLine) {
-  for (const std::string& fleet : {"--fleet 0", "--fleet 9", "--fleet 2,2", "--fleet two"}) {
+  for (const std::string fleet : {"--fleet 0", "--fleet 9", "--fleet 2,2", "--fleet two"}) {
     const auto r = run(kGrid + " " + fleet + " --out " + (dir_ / "out").string());
     EXPECT_EQ(r.status, 2) << fleet << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << fleet << ": " << r.err;
