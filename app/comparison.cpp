@@ -9,7 +9,7 @@ RunResult measure_run(const Planner& planner, const TrainingRequest& request, in
   r.seed = request.seed;
   r.episodes = episodes;
   r.train_seconds = train_seconds;
-  r.episode = greedy_episode(planner);
+  r.episode = greedy_flight(planner);
   r.summary = planner.summary();
   return r;
 }
@@ -43,7 +43,7 @@ double value(const Metrics& m, ComparedMetric metric) {
 std::optional<std::size_t> Comparison::best(ComparedMetric metric) const {
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < results_.size(); ++i)
-    if (!best || value(results_[i].episode.metrics, metric) > value(results_[*best].episode.metrics, metric)) best = i;
+    if (!best || value(metrics_of(results_[i].episode), metric) > value(metrics_of(results_[*best].episode), metric)) best = i;
   return best;
 }
 

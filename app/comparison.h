@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/flown_episode.h"
 #include "app/training_session.h"
 #include "planners/planner.h"
 #include "sim/metrics.h"
@@ -24,7 +25,7 @@ struct RunResult {
   std::uint64_t seed = 0;
   int episodes = 0;  // episodes trained
   double train_seconds = 0;
-  EpisodeRecord episode;   // the greedy episode, its metrics in episode.metrics
+  FlownEpisode episode;    // the greedy flight, its metrics in metrics_of(episode)
   nlohmann::json summary;  // Planner::summary() (the oracle's "exact")
 };
 

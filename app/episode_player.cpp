@@ -7,7 +7,7 @@
 
 namespace farlab::app {
 
-void EpisodePlayer::load(std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source) {
+void EpisodePlayer::load(std::shared_ptr<const Field> field, FlownEpisode episode, std::string source) {
   if (!field) throw std::invalid_argument("EpisodePlayer::load: no field");
   field_ = std::move(field);
   record_ = std::move(episode);
@@ -96,21 +96,52 @@ bool EpisodePlayer::advance(double seconds) {
   return true;
 }
 
-Cell EpisodePlayer::cell() const { return empty() ? Cell{} : record_.cells[step_]; }
+Cell EpisodePlayer::cell(int u) const {
+  if (empty()) return {};
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) return field_->cell(fleet->states[step_].uav(u).cell);
+  return std::get<EpisodeRecord>(record_).cells[step_];
+}
 
-double EpisodePlayer::battery() const { return empty() ? 0.0 : record_.states[step_].battery; }
+double EpisodePlayer::battery(int u) const {
+  if (empty()) return 0.0;
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) return fleet->states[step_].uav(u).battery;
+  return std::get<EpisodeRecord>(record_).states[step_].battery;
+}
 
-const StepResult* EpisodePlayer::last_result() const { return step_ > 0 ? &record_.results[step_ - 1] : nullptr; }
+EpisodeEnd EpisodePlayer::end(int u) const {
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) return fleet->states[step_].uav(u).end;
+  return std::get<EpisodeRecord>(record_).states[step_].end;
+}
 
-std::optional<Action> EpisodePlayer::last_action() const {
-  if (step_ == 0) return std::nullopt;
-  return record_.actions[step_ - 1];
+EpisodeState EpisodePlayer::state() const {
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) return fleet->states[step_].view(0);
+  return std::get<EpisodeRecord>(record_).states[step_];
+}
+
+const StepResult* EpisodePlayer::last_result(int u) const {
+  if (step_ == 0) return nullptr;
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) {
+    const FleetStepResult& r = fleet->results[step_ - 1];
+    return r.took_step(u) ? &r.uavs[u] : nullptr;
+  }
+  return &std::get<EpisodeRecord>(record_).results[step_ - 1];
+}
+
+std::optional<Action> EpisodePlayer::last_action(int u) const {
+  if (!last_result(u)) return std::nullopt;
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) return fleet->actions[step_ - 1][u];
+  return std::get<EpisodeRecord>(record_).actions[step_ - 1];
 }
 
 bool EpisodePlayer::last_shielded() const {
-  return step_ > 0 && std::binary_search(record_.shielded.begin(), record_.shielded.end(), step_);
+  const std::vector<int>& shielded = shielded_of(record_);
+  return step_ > 0 && std::binary_search(shielded.begin(), shielded.end(), step_);
 }
 
-Metrics EpisodePlayer::metrics_so_far() const { return empty() ? Metrics{} : record_.metrics_after[step_]; }
+Metrics EpisodePlayer::metrics_so_far() const {
+  if (empty()) return Metrics{};
+  if (const auto* fleet = std::get_if<FleetRecord>(&record_)) return fleet->metrics_after[step_].fleet;
+  return std::get<EpisodeRecord>(record_).metrics_after[step_];
+}
 
 }  // namespace farlab::app

@@ -2,10 +2,10 @@
 
 #include <memory>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
+#include "app/flown_episode.h"
 #include "sim/cell.h"
 #include "sim/episode.h"
 #include "sim/episode_record.h"
@@ -22,9 +22,10 @@ class EpisodePlayer {
   static constexpr double kMaxSpeed = 240;
   static constexpr double kDefaultSpeed = 4;
 
-  // Loads an episode recorded on `field`; `source` says where it came from ("qlearning (tuned)", a file name).
-  // Starts at step 0, paused; the speed is kept. Throws std::invalid_argument if `field` is null.
-  void load(std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source);
+  // Loads an episode recorded on `field`, the lone UAV's or a fleet's; `source` says where it came from
+  // ("qlearning (tuned)", a file name). Starts at step 0, paused; the speed is kept. Throws std::invalid_argument
+  // if `field` is null.
+  void load(std::shared_ptr<const Field> field, FlownEpisode episode, std::string source);
   // Loads the episode `actions` fly (those after it ended are dropped), recording it once.
   void load(std::shared_ptr<const Field> field, const std::vector<Action>& actions, std::string source);
   // Unloads the episode; the speed is kept.
@@ -35,12 +36,12 @@ class EpisodePlayer {
   // The field the episode runs on. Precondition: !empty().
   const Field& field() const { return *field_; }
   std::shared_ptr<const Field> field_ptr() const { return field_; }
-  // The actions actually flown.
-  std::span<const Action> actions() const { return record_.actions; }
   const std::string& source() const { return source_; }
 
-  // Steps in the episode.
-  int steps() const { return record_.steps(); }
+  // UAVs flying the episode: 1 for the lone UAV's, the fleet's size for a fleet's.
+  int uavs() const { return uav_count(record_); }
+  // (Joint) steps in the episode.
+  int steps() const { return steps_of(record_); }
   // Steps shown so far, 0..steps().
   int step() const { return step_; }
   // Shows the first `step` steps, clamped to 0..steps(); keeps playing if playing.
@@ -66,27 +67,30 @@ class EpisodePlayer {
   // step changed. Pauses at the end.
   bool advance(double seconds);
 
-  // The UAV cell after step() steps; {0, 0} when empty.
-  Cell cell() const;
-  // The battery En_T (Eq. 6) after step() steps; 0 when empty.
-  double battery() const;
-  // The episode's state after step() steps (the PoIs visited so far). Precondition: !empty().
-  const EpisodeState& state() const { return record_.states[step_]; }
-  // The step that led to step(); null at step 0.
-  const StepResult* last_result() const;
-  // The action of that step; none at step 0.
-  std::optional<Action> last_action() const;
-  // Whether the planner's way-home shield chose that action over its policy's (SPEC section 11).
+  // UAV u's cell after step() steps; {0, 0} when empty.
+  Cell cell(int u = 0) const;
+  // UAV u's battery En_T (Eq. 6) after step() steps; 0 when empty.
+  double battery(int u = 0) const;
+  // How UAV u stands after step() steps: Running while it flies. Precondition: !empty().
+  EpisodeEnd end(int u = 0) const;
+  // The episode's state after step() steps (the PoIs visited and lost so far, the fire), as UAV 0 sees it in a
+  // fleet. Precondition: !empty().
+  EpisodeState state() const;
+  // What UAV u did in the step that led to step(); null at step 0 and for a UAV that no longer flew then.
+  const StepResult* last_result(int u = 0) const;
+  // UAV u's action of that step; none when last_result(u) is null.
+  std::optional<Action> last_action(int u = 0) const;
+  // Whether the planner's way-home shield chose an action of that step over its policy's (SPEC section 11).
   bool last_shielded() const;
   // The metrics of the first step() steps: the full replay's metrics at the end; default metrics when empty.
   Metrics metrics_so_far() const;
-  // The whole episode as recorded; an empty record when nothing is loaded.
-  const EpisodeRecord& record() const { return record_; }
+  // The whole episode as recorded; an empty lone record when nothing is loaded.
+  const FlownEpisode& episode() const { return record_; }
 
  private:
   std::shared_ptr<const Field> field_;
   std::string source_;
-  EpisodeRecord record_;  // the state and metrics after every step: scrubbing costs nothing
+  FlownEpisode record_;  // the states and metrics after every step: scrubbing costs nothing
   int step_ = 0;
   bool playing_ = false;
   double speed_ = kDefaultSpeed;

@@ -131,6 +131,15 @@ void FieldEditor::set_name(std::string name) {
   replace(std::move(next));
 }
 
+bool FieldEditor::set_fleet(int size) {
+  size = std::clamp(size, 1, kMaxFleet);
+  if (size == scenario_.fleet) return false;
+  Scenario next = scenario_;
+  next.fleet = size;
+  replace(std::move(next));
+  return true;
+}
+
 void FieldEditor::undo() {
   end_stroke();
   if (undo_.empty()) return;

@@ -44,6 +44,9 @@ class FieldEditor {
   void reset(Scenario scenario);
   void set_params(const Params& params);
   void set_name(std::string name);
+  // Sets the UAVs flying from the base (SPEC section 10), clamped to 1..kMaxFleet, as one undo
+  // step. Returns whether it changed.
+  bool set_fleet(int size);
   // Sets the spreading fire (none: a static field) as part of the current stroke, so that a
   // slider dragged is one undo step: end_stroke() when it is let go. Returns whether it changed.
   bool set_dynamics(const std::optional<Dynamics>& dynamics);

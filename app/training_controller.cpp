@@ -8,7 +8,7 @@
 
 namespace farlab::app {
 
-void show_flight(EpisodePlayer& player, std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source) {
+void show_flight(EpisodePlayer& player, std::shared_ptr<const Field> field, FlownEpisode episode, std::string source) {
   player.load(std::move(field), std::move(episode), std::move(source));
   player.to_end();
 }
@@ -117,7 +117,7 @@ TrainingNews TrainingController::update(const std::shared_ptr<const Field>& fiel
     session_.with_planner([&](const Planner& planner) {
       RunResult run = measure_run(planner, request, snapshot_.episode, snapshot_.seconds);
       show_flight(player, field, run.episode, fmt::format("{} ({})", run.planner, run.preset));
-      const Metrics& m = run.episode.metrics;
+      const Metrics& m = metrics_of(run.episode);
       news.message = fmt::format("{} ({}): CR {:.2f}  SR {:.2f}  EC {:.2f}  after {} episodes in {:.1f} s", run.planner,
                                  run.preset, m.coverage, m.safety, m.energy, run.episodes, run.train_seconds);
       comparison_.add(std::move(run));

@@ -19,7 +19,7 @@
 namespace farlab::app {
 
 // Loads a flight into the player at its end: the whole flight first, Home replays it from the take-off.
-void show_flight(EpisodePlayer& player, std::shared_ptr<const Field> field, EpisodeRecord episode, std::string source);
+void show_flight(EpisodePlayer& player, std::shared_ptr<const Field> field, FlownEpisode episode, std::string source);
 
 // What TrainingController::update() found in the session's snapshot.
 struct TrainingNews {

@@ -233,7 +233,7 @@ void TrainingSession::train(std::stop_token stop, TrainingBudget budget) {
       cut_short = stop.stop_requested() && (total_episodes_ == 0 || episode_ < total_episodes_);
     }
     // The trained planner's flight, however recently the last one was flown.
-    EpisodeRecord greedy = greedy_episode(*planner_);
+    FlownEpisode greedy = greedy_flight(*planner_);
     std::lock_guard lock(mutex_);
     greedy_ = std::move(greedy);
     end = cut_short ? TrainingState::Stopped : TrainingState::Finished;
@@ -261,9 +261,9 @@ void TrainingSession::on_episode(const TrainingProgress& progress, const std::st
   // microseconds, a greedy flight about as long.
   const Clock::time_point now = Clock::now();
   const bool refresh = now - last_greedy_ >= kGreedyInterval;
-  std::optional<EpisodeRecord> greedy;
+  std::optional<FlownEpisode> greedy;
   if (refresh) {
-    greedy = greedy_episode(*planner_);
+    greedy = greedy_flight(*planner_);
     last_greedy_ = now;
   }
 
@@ -347,7 +347,7 @@ void TrainingSession::switch_to(std::shared_ptr<const Field> field) {
       next = registry_->make(field, planner_->values(), request_.seed);  // a refused load may have left half
     }
   }
-  EpisodeRecord greedy = greedy_episode(*next);
+  FlownEpisode greedy = greedy_flight(*next);
   last_greedy_ = Clock::now();
   {
     std::lock_guard lock(mutex_);

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/flown_episode.h"
 #include "planners/planner.h"
 #include "planners/registry.h"
 #include "sim/episode.h"
@@ -50,7 +51,7 @@ struct TrainingSnapshot {
   int total_episodes = 0;               // from TrainingProgress (the budget the planner works to)
   double seconds = 0;                   // training wall time so far, pauses excluded
   double episodes_per_second = 0;       // recent rate
-  std::optional<EpisodeRecord> greedy;  // set only when a greedy trajectory newer than the one last taken exists
+  std::optional<FlownEpisode> greedy;   // set only when a greedy flight newer than the one last taken exists
   std::string error;                    // what() of an exception thrown by the planner (state Failed)
   // The answer to the newest request_inspection() not yet handed over, with the state it inspected.
   std::optional<std::pair<EpisodeState, CellOverlay>> inspection;
@@ -153,7 +154,7 @@ class TrainingSession {
   int total_episodes_ = 0;
   double episodes_per_second_ = 0;
   Stopwatch watch_;
-  std::optional<EpisodeRecord> greedy_;
+  std::optional<FlownEpisode> greedy_;
   std::string error_;
   std::optional<EpisodeState> inspect_at_;  // asked, not yet answered
   std::optional<std::pair<EpisodeState, CellOverlay>> inspection_;

@@ -104,13 +104,15 @@ void draw_swatch(ImDrawList* dl, const LegendItem& item, ImVec2 min, float w, co
       const int pieces = 12;
       for (int i = 0; i < pieces; ++i) {
         const float x0 = min.x + w * i / pieces, x1 = min.x + w * (i + 1) / pieces;
-        add_line(dl, ImVec2(x0, mid.y), ImVec2(x1 + 0.5f, mid.y), im(path_color((i + 0.5f) / pieces)), t);
+        add_line(dl, ImVec2(x0, mid.y), ImVec2(x1 + 0.5f, mid.y), im(path_color((i + 0.5f) / pieces, item.uav)), t);
       }
-      draw_arrowhead(dl, ImVec2(min.x + 0.62f * w, mid.y), ImVec2(1, 0), 0.42f * s, 0.38f * s, im(path_color(0.6f)));
+      draw_arrowhead(dl, ImVec2(min.x + 0.62f * w, mid.y), ImVec2(1, 0), 0.42f * s, 0.38f * s,
+                     im(path_color(0.6f, item.uav)));
       break;
     }
     case LegendSymbol::Collision: draw_collision(dl, ImVec2(min.x + 0.5f * s, mid.y), 1.6f * s); break;
-    case LegendSymbol::Uav: draw_uav(dl, min, s); break;
+    case LegendSymbol::Uav: draw_uav(dl, min, s, kUavColors[item.uav].body); break;
+    case LegendSymbol::LostUav: draw_lost_uav(dl, min, s); break;
     case LegendSymbol::GreedyArrow: {
       const ImU32 c = im(palette::kArrow);
       add_line(dl, ImVec2(min.x + 0.1f * s, mid.y), ImVec2(min.x + 0.6f * s, mid.y), c, std::max(1.5f, 0.08f * s));
@@ -178,10 +180,18 @@ std::vector<LegendItem> scene_legend(const Scene& scene) {
   if (lost > 0) items.push_back({LegendSymbol::LostPoi, "Lost to the fire (" + std::to_string(lost) + ")"});
   if (std::any_of(scene.rescue_step.begin(), scene.rescue_step.end(), [](int s) { return s >= 0; }))
     items.push_back({LegendSymbol::Rescued, scene.number_rescues ? "Rescued (step n)" : "Rescued"});
-  if (scene.path.size() > 1)
-    items.push_back({LegendSymbol::Path, "Path, step 0 \u2192 " + std::to_string(scene.path.size() - 1)});
+  const auto& flights = scene.flights;
+  const std::size_t steps = flights.empty() ? 0 : flights.front().path.size() - 1;
+  if (flights.size() == 1) {
+    if (steps > 0) items.push_back({LegendSymbol::Path, "Path, step 0 \u2192 " + std::to_string(steps)});
+  } else {
+    for (int u = 0; u < static_cast<int>(flights.size()); ++u)
+      items.push_back({LegendSymbol::Path, "UAV " + std::to_string(u), 0, u});
+  }
   if (!scene.collisions.empty()) items.push_back({LegendSymbol::Collision, "Collision"});
-  if (scene.uav) items.push_back({LegendSymbol::Uav, "UAV"});
+  if (flights.size() == 1 && flights.front().uav) items.push_back({LegendSymbol::Uav, "UAV"});
+  if (std::any_of(flights.begin(), flights.end(), [](const Flight& f) { return f.uav && f.fate == UavFate::Lost; }))
+    items.push_back({LegendSymbol::LostUav, "Lost UAV"});
   if (scene.overlay && !scene.overlay->greedy.empty()) items.push_back({LegendSymbol::GreedyArrow, "Greedy action"});
   if (scene.overlay)
     if (const auto range = value_range(*scene.overlay)) {

@@ -36,16 +36,19 @@ enum class LegendSymbol {
   // (tests/render/golden_pixels_test.cpp) keeps its pixels.
   ForecastHeat,
   LostChance,
+  LostUav,
 };
 
 struct LegendItem {
   LegendSymbol symbol;
   std::string label;
   Rgb color = 0;
+  int uav = 0;  // whose colours a Path or Uav symbol shows (palette::kUavColors)
 };
 
 // The entries for what a scene shows: each kind of cell and PoI present, rescues, the path
-// and collisions if there are any, the UAV, the overlay.
+// and collisions if there are any, the UAV, the overlay. A fleet's UAVs get an entry each, its
+// path's colours, its marker and "UAV u" (numbered from 0, as the trajectory files order them).
 std::vector<LegendItem> scene_legend(const Scene& scene);
 
 // The size of the boxed legend, its entries flowing into rows no wider than `max_width`.

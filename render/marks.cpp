@@ -16,6 +16,9 @@ namespace farlab::render {
 
 namespace {
 
+// Text smaller than this is left out: it would not read.
+constexpr float kSmallestLabelPx = 7;
+
 ImVec2 point(ImVec2 min, float size, float fx, float fy) { return {min.x + fx * size, min.y + fy * size}; }
 
 // A teardrop: a circle of radius r at (cx, cy) (fractions of the square) drawn up to a tip
@@ -75,7 +78,6 @@ void draw_poi(ImDrawList* dl, ImVec2 min, float size, Risk risk, bool rescued, s
   const ImU32 white = im(0xFFFFFF);
   // The number fits the disc: shrink the strong font for long labels or small cells, and drop
   // it for the check mark where it would shrink below legibility (large fields).
-  constexpr float kSmallestLabelPx = 7;
   Fonts fit = fonts;
   const float room = 0.50f * size;
   float px = std::min(fonts.px(TextRole::Strong), 0.36f * size);
@@ -121,7 +123,6 @@ void draw_lost_chance(ImDrawList* dl, ImVec2 min, float size, double chance, con
                std::max(2, static_cast<int>(std::ceil(48 * share))));
     add_polyline(dl, arc, im(palette::kForecastFire), false, t);
   }
-  constexpr float kSmallestLabelPx = 7;
   const long percent = std::lround(100 * share);
   // Rounding must not make a chance look nil or certain when it is neither.
   const std::string label = percent == 0 && share > 0     ? "<1%"
@@ -137,8 +138,8 @@ void draw_lost_chance(ImDrawList* dl, ImVec2 min, float size, double chance, con
   draw_text(dl, fit, TextRole::Strong, c, im(0xFFFFFF), label, Align::Centre, Align::Centre);
 }
 
-void draw_uav(ImDrawList* dl, ImVec2 min, float size) {
-  const ImU32 body = im(palette::kUav);
+void draw_uav(ImDrawList* dl, ImVec2 min, float size, Rgb body_rgb) {
+  const ImU32 body = im(body_rgb);
   const float arm = std::max(1.5f, 0.07f * size);
   const std::array<ImVec2, 4> rotors = {point(min, size, 0.22f, 0.22f), point(min, size, 0.78f, 0.22f),
                                         point(min, size, 0.78f, 0.78f), point(min, size, 0.22f, 0.78f)};
@@ -149,6 +150,29 @@ void draw_uav(ImDrawList* dl, ImVec2 min, float size) {
     add_circle(dl, r, 0.16f * size, body, 32, std::max(1.0f, 0.035f * size));
   }
   add_rounded_rect_filled(dl, point(min, size, 0.38f, 0.38f), point(min, size, 0.62f, 0.62f), body, 0.05f * size);
+}
+
+void draw_lost_uav(ImDrawList* dl, ImVec2 min, float size, Rgb body) {
+  draw_uav(dl, min, size, body);
+  dl->AddRectFilled(point(min, size, 0.04f, 0.04f), point(min, size, 0.96f, 0.96f), im(palette::kPaper, 150));
+  const float t = std::max(2.0f, 0.09f * size);
+  for (const auto& [color, thickness] :
+       {std::pair{im(palette::kPaper), t + std::max(2.0f, 0.06f * size)}, std::pair{im(palette::kInk), t}}) {
+    add_line(dl, point(min, size, 0.12f, 0.12f), point(min, size, 0.88f, 0.88f), color, thickness);
+    add_line(dl, point(min, size, 0.12f, 0.88f), point(min, size, 0.88f, 0.12f), color, thickness);
+  }
+}
+
+void draw_uav_number(ImDrawList* dl, ImVec2 min, float size, int uav, const Fonts& fonts) {
+  const ImVec2 c = point(min, size, 0.80f, 0.20f);
+  const float r = 0.21f * size;
+  add_circle_filled(dl, c, r + std::max(1.0f, 0.03f * size), im(palette::kPaper), 24);
+  add_circle_filled(dl, c, r, im(kUavColors[uav].path_end), 24);
+  const float px = 1.45f * r;
+  if (px < kSmallestLabelPx) return;
+  Fonts fit = fonts;
+  fit.size[static_cast<int>(TextRole::Strong)] = px;
+  draw_text(dl, fit, TextRole::Strong, c, im(palette::kPaper), std::to_string(uav), Align::Centre, Align::Centre);
 }
 
 void draw_collision(ImDrawList* dl, ImVec2 centre, float size) {

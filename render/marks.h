@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "render/fonts.h"
+#include "render/palette.h"
 #include "sim/risk.h"
 
 namespace farlab::render {
@@ -27,7 +28,14 @@ void draw_lost_poi(ImDrawList* dl, ImVec2 min, float size);
 // of that share of a white ring, from twelve o'clock clockwise, and the chance in per cent
 // inside the disc where it is large enough to read.
 void draw_lost_chance(ImDrawList* dl, ImVec2 min, float size, double chance, const Fonts& fonts);
-void draw_uav(ImDrawList* dl, ImVec2 min, float size);
+// A UAV, its frame and hub in `body` (a fleet's UAV: kUavColors[u].body).
+void draw_uav(ImDrawList* dl, ImVec2 min, float size, Rgb body = palette::kUav);
+// A UAV lost where it stands (its battery empty, or a crash that ended its flight): the UAV
+// faded, struck through corner to corner.
+void draw_lost_uav(ImDrawList* dl, ImVec2 min, float size, Rgb body = palette::kUav);
+// A fleet's UAV's number on a disc of its path's dark colour over the marker's top-right rotor:
+// the UAV is known by its number as well as by its colour.
+void draw_uav_number(ImDrawList* dl, ImVec2 min, float size, int uav, const Fonts& fonts);
 // A cross centred on `centre` (a cell's side): where the UAV hit fire or an obstacle.
 void draw_collision(ImDrawList* dl, ImVec2 centre, float size);
 // A filled arrowhead with its tip at `tip`, pointing along the unit vector `direction`.

@@ -2,9 +2,11 @@
 
 #include <imgui.h>
 
+#include <array>
 #include <cstdint>
 
 #include "sim/risk.h"
+#include "sim/scenario.h"
 
 namespace farlab::render {
 
@@ -68,7 +70,28 @@ constexpr Rgb risk_color(Risk risk) {
   return palette::kInk;
 }
 
-// The path's colour at a fraction (0: first step, 1: last) of the episode.
-inline Rgb path_color(float fraction) { return mix(palette::kPathStart, palette::kPathEnd, fraction); }
+// A UAV's colours in a fleet (SPEC section 10): its path's ramp, light at the start to dark at
+// the end, and its marker's body. UAV 0 keeps the lone UAV's, so a fleet of one looks as the lone
+// UAV does. The hues are Paul Tol's "muted" scheme, made for colour-blind readers, without its
+// green (the LR PoIs') and with its indigo as the lone UAV's violet; the markers also carry the
+// UAV's number, so that no UAV is known by its colour alone.
+struct UavColors {
+  Rgb path_start, path_end, body;
+};
+inline constexpr std::array<UavColors, kMaxFleet> kUavColors = {{
+    {palette::kPathStart, palette::kPathEnd, palette::kUav},  // violet
+    {0x9FD4CA, 0x1D5E54, 0x1D5E54},                           // teal
+    {0xDE9DBA, 0x6E1340, 0x6E1340},                           // wine
+    {0xD9D98C, 0x5A5A0E, 0x5A5A0E},                           // olive
+    {0xB4DEF2, 0x23739B, 0x23739B},                           // cyan
+    {0xEDB1B9, 0x923443, 0x923443},                           // rose
+    {0xEBDD9F, 0x7F6D1C, 0x7F6D1C},                           // sand
+    {0xC2CAD3, 0x3A4756, 0x3A4756},                           // slate
+}};
+
+// UAV u's path colour at a fraction (0: first step, 1: last) of the episode.
+inline Rgb path_color(float fraction, int uav = 0) {
+  return mix(kUavColors[uav].path_start, kUavColors[uav].path_end, fraction);
+}
 
 }  // namespace farlab::render

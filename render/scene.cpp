@@ -1,6 +1,7 @@
 #include "render/scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -8,6 +9,7 @@
 #include "render/marks.h"
 #include "render/palette.h"
 #include "render/portable_shapes.h"
+#include "render/record_view.h"
 #include "render/text.h"
 #include "render/vec2_math.h"
 #include "sim/world.h"
@@ -93,26 +95,32 @@ void draw_greedy_arrows(ImDrawList* dl, const FieldView& v, const Field& field, 
   }
 }
 
-// The path in step order, light to dark, with an arrowhead on each move. Each move keeps to
-// the right of its direction of travel, so that flying a corridor out and back shows two lanes
-// with opposite arrows instead of one line drawn over itself.
-void draw_path(ImDrawList* dl, const FieldView& v, const Scene& scene) {
+// How far right of the cells' centres UAV u's path keeps, as a share of a cell: UAVs flying a
+// corridor the same way keep lanes of their own; the lone UAV's is the first.
+constexpr std::array<float, kMaxFleet> kLanes = {0.12f, 0.24f, 0.04f, 0.32f, 0.18f, 0.08f, 0.28f, 0.36f};
+
+// UAV u's path in step order, light to dark in its colours, with an arrowhead on each move. Each
+// move keeps to the right of its direction of travel, so that flying a corridor out and back
+// shows two lanes with opposite arrows instead of one line drawn over itself.
+void draw_path(ImDrawList* dl, const FieldView& v, const std::vector<Cell>& path, int uav, int path_steps) {
   struct Move {
     ImVec2 from, to, d, n;
     int step;
   };
   std::vector<Move> moves;
-  for (std::size_t i = 0; i + 1 < scene.path.size(); ++i) {
-    const Cell a = scene.path[i], b = scene.path[i + 1];
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Cell a = path[i], b = path[i + 1];
     if (a == b) continue;  // a collision, an attempt to leave the field, a hover or the landing
     const ImVec2 d(static_cast<float>(b.x - a.x), static_cast<float>(b.y - a.y));
     moves.push_back({v.centre(a), v.centre(b), d, ImVec2(-d.y, d.x), static_cast<int>(i) + 1});
   }
   if (moves.empty()) return;
-  const float lane = 0.12f * v.cell;
+  const float lane = kLanes[uav] * v.cell;
   const float thickness = std::max(2.0f, 0.075f * v.cell);
-  const int steps = std::max(scene.path_steps, moves.back().step);
-  const auto color = [&](int step) { return im(path_color(steps > 1 ? (step - 1.0f) / (steps - 1.0f) : 0.0f)); };
+  const int steps = std::max(path_steps, moves.back().step);
+  const auto color = [&](int step) {
+    return im(path_color(steps > 1 ? (step - 1.0f) / (steps - 1.0f) : 0.0f, uav));
+  };
 
   // Each move from its start corner to its end corner; a corner joins two lanes.
   std::vector<ImVec2> corners;
@@ -151,6 +159,37 @@ void draw_path(ImDrawList* dl, const FieldView& v, const Scene& scene) {
     const Move& m = moves[k];
     const ImVec2 mid = (m.from + m.to) * 0.5f + m.n * lane + m.d * (0.13f * v.cell);
     draw_arrowhead(dl, mid, m.d, 0.27f * v.cell, 0.25f * v.cell, color(m.step));
+  }
+}
+
+// The UAVs' markers, those sharing a cell (the base, at the start and after landings) side by
+// side in it; a lone UAV's fills 0.8 of its cell. A fleet's carry their numbers.
+void draw_uavs(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fonts& fonts) {
+  const int count = static_cast<int>(scene.flights.size());
+  for (int u = 0; u < count; ++u) {
+    const Flight& f = scene.flights[u];
+    if (!f.uav) continue;
+    int sharing = 0, place = 0;  // markers on this cell, and this one's place among them
+    for (int w = 0; w < count; ++w) {
+      if (scene.flights[w].uav != f.uav) continue;
+      ++sharing;
+      if (w < u) ++place;
+    }
+    const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<float>(sharing))));
+    const int rows = (sharing + side - 1) / side;
+    const float slot = v.cell / static_cast<float>(side);
+    const float size = sharing == 1 ? 0.8f * v.cell : 0.94f * slot;
+    const ImVec2 centre = sharing == 1 ? v.centre(*f.uav)
+                                       : v.corner(*f.uav) + ImVec2((place % side + 0.5f) * slot,
+                                                                   (place / side + 0.5f) * slot +
+                                                                       0.5f * (side - rows) * slot);
+    const ImVec2 min(centre.x - 0.5f * size, centre.y - 0.5f * size);
+    const Rgb body = kUavColors[u].body;
+    if (f.fate == UavFate::Lost)
+      draw_lost_uav(dl, min, size, body);
+    else
+      draw_uav(dl, min, size, body);
+    if (count > 1) draw_uav_number(dl, min, size, u, fonts);
   }
 }
 
@@ -222,27 +261,47 @@ std::optional<std::pair<int, int>> arrival_range(std::span<const int> steps) {
   return r;
 }
 
-Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step) {
+namespace {
+
+using namespace record_view;
+
+template <class Record>
+Scene scene_of(const Field& field, const Record& r, int step) {
+  if (r.states.empty()) return scene_of(field, start_of(field, r), step);
   Scene s;
   s.field = &field;
-  if (episode.states.empty()) return episode_scene(field, replay(field, {}), step);
-  const EpisodeRecord& r = episode;
   const int total = r.steps();
   const int k = step < 0 ? total : std::min(step, total);
-  s.path.assign(r.cells.begin(), r.cells.begin() + k + 1);
   s.path_steps = total;
   s.rescue_step = r.rescue_step;
   for (int& at : s.rescue_step)
     if (at > k) at = -1;
-  for (int i = 0; i < k; ++i) {
-    if (r.results[i].event != StepEvent::Collision) continue;
-    const Cell from = r.cells[i];
-    const int a = static_cast<int>(r.actions[i]);
-    s.collisions.push_back({from, Cell{from.x + kActionDx[a], from.y + kActionDy[a]}, i + 1});
+  for (int u = 0; u < uav_count(r); ++u) {
+    Flight& f = s.flights.emplace_back();
+    for (int i = 0; i <= k; ++i) f.path.push_back(cell_at(field, r, i, u));
+    f.uav = f.path.back();
+    f.fate = fate_of(end_at(r, k, u));
   }
-  s.uav = r.cells[k];
-  if (field.dynamic()) s.state = r.states[k];
+  for (int i = 0; i < k; ++i)
+    for (int u = 0; u < uav_count(r); ++u) {
+      const StepResult* result = result_at(r, i, u);
+      if (!result || result->event != StepEvent::Collision) continue;
+      const Cell from = cell_at(field, r, i, u);
+      const int a = static_cast<int>(action_at(r, i, u));
+      s.collisions.push_back({from, Cell{from.x + kActionDx[a], from.y + kActionDy[a]}, i + 1});
+    }
+  if (field.dynamic()) s.state = world_at(r, k);
   return s;
+}
+
+}  // namespace
+
+Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step) {
+  return scene_of(field, episode, step);
+}
+
+Scene fleet_scene(const Field& field, const FleetRecord& episode, int step) {
+  return scene_of(field, episode, step);
 }
 
 void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fonts& fonts, bool background) {
@@ -272,7 +331,8 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
     draw_area_outline(dl, v, field);
   }
   if (scene.overlay) draw_greedy_arrows(dl, v, field, *scene.overlay);
-  draw_path(dl, v, scene);
+  for (int u = 0; u < static_cast<int>(scene.flights.size()); ++u)
+    draw_path(dl, v, scene.flights[u].path, u, scene.path_steps);
   for (int p = 0; p < field.poi_count(); ++p) {
     const Poi& poi = field.pois()[p];
     const Cell cell = now ? field.cell(poi_cell(field, *scene.state, p)) : poi.cell;
@@ -290,11 +350,7 @@ void draw_scene(ImDrawList* dl, const FieldView& v, const Scene& scene, const Fo
     const ImVec2 a = v.centre(c.from), b = v.centre(c.into);
     draw_collision(dl, (a + b) * 0.5f, v.cell);
   }
-  if (scene.uav) {
-    const float size = 0.8f * v.cell;
-    const ImVec2 c = v.centre(*scene.uav);
-    draw_uav(dl, ImVec2(c.x - 0.5f * size, c.y - 0.5f * size), size);
-  }
+  draw_uavs(dl, v, scene, fonts);
 }
 
 }  // namespace farlab::render

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -10,27 +11,39 @@
 #include "render/fonts.h"
 #include "sim/cell_overlay.h"
 #include "sim/episode_record.h"
+#include "sim/fleet_record.h"
 #include "sim/field.h"
 #include "sim/fire_chances.h"
 
 namespace farlab::render {
 
-// The UAV, on `from`, tried to fly into the fire or obstacle cell `into` at `step`.
+// A UAV, on `from`, tried to fly into the fire or obstacle cell `into` (or another UAV's) at `step`.
 struct CollisionMark {
   Cell from;
   Cell into;
   int step = 0;
 };
 
+// How a UAV stands at the step a scene shows (SPEC section 10).
+enum class UavFate : std::uint8_t { Flying, Landed, Lost };
+
+// One UAV's part of a scene: its path so far and its marker.
+struct Flight {
+  std::vector<Cell> path;   // cells flown in step order, the start first; fewer than two: no path drawn
+  std::optional<Cell> uav;  // where its marker is drawn; none: not drawn
+  UavFate fate = UavFate::Flying;  // a lost UAV's marker is struck through
+};
+
 // Everything a scene picture shows, as plain data: the window and the headless renderer
 // both build one from their state and draw it with draw_scene.
 struct Scene {
   const Field* field = nullptr;
-  std::vector<Cell> path;  // cells flown in step order, the start first; none: no path drawn
-  int path_steps = 0;      // steps the colour ramp spans: the whole episode, so a partial path keeps its colours
+  // One per UAV in UAV order (0..K-1), each path and marker in its colours (palette::kUavColors):
+  // the lone UAV is a fleet of one. None: no path and no UAV drawn.
+  std::vector<Flight> flights;
+  int path_steps = 0;  // steps the colour ramps span: the whole episode, so a partial path keeps its colours
   std::vector<CollisionMark> collisions;
   std::vector<int> rescue_step;  // per PoI: the step it was visited at, or -1; empty: none visited
-  std::optional<Cell> uav;       // where the UAV is drawn; none: not drawn
   std::optional<CellOverlay> overlay;
   // On a dynamic field (SPEC section 7), the state whose fire and PoIs are drawn: the fire of
   // its tick, each PoI where it stands with its class then, lost PoIs burnt. None: as defined.
@@ -48,6 +61,10 @@ struct Scene {
 // The scene of a recorded episode after `step` steps (all of them for step < 0), with the UAV
 // where it is then. An empty record ({}): the field alone, the UAV on the base.
 Scene episode_scene(const Field& field, const EpisodeRecord& episode, int step = -1);
+// The same of a fleet's episode after `step` joint steps: every UAV's path and where each is
+// then, a landed one on the base, a lost one struck through where it was lost. A fleet of one
+// gives the scene of the lone UAV's record of the same flight.
+Scene fleet_scene(const Field& field, const FleetRecord& episode, int step = -1);
 
 // Draws the scene's field into `view`: free cells paper white (unless `background` is false:
 // drawn on paper already), the other cells, value heat, grid, greedy arrows, path and

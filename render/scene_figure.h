@@ -16,11 +16,17 @@
 
 namespace farlab::render {
 
-// A video frame's step counter and battery gauge.
+// One UAV's gauge in a video frame's status line.
+struct UavGauge {
+  double battery = 1;  // En_T / CE after `step` steps
+  UavFate fate = UavFate::Flying;
+};
+
+// A video frame's step counter and battery gauges: the lone UAV's, or one per UAV of a fleet.
 struct PlaybackStatus {
   int step = 0;
   int steps = 0;
-  double battery = 1;  // En_T / CE after `step` steps
+  std::vector<UavGauge> uavs{UavGauge{}};
   int rescued = 0;
   int pois = 0;
   std::optional<int> lost;  // PoIs lost to the fire so far, on a dynamic field
@@ -67,5 +73,10 @@ SceneFigure episode_figure(const Field& field, const EpisodeRecord& episode, std
 // Frame `step` (0 to the number of steps) of that episode's video: the path so far, the UAV
 // where it is, the metrics so far, a step counter and a battery gauge.
 SceneFigure episode_frame(const Field& field, const EpisodeRecord& episode, std::string_view planner, int step);
+// The same of a fleet's episode (SPEC section 10): every UAV's path in its colours, the fleet's
+// metrics, a legend entry per UAV, and in a frame a gauge per UAV. After its landing a UAV is
+// left out of the figure; a lost one stays, struck through. A fleet of one draws as the lone UAV.
+SceneFigure fleet_figure(const Field& field, const FleetRecord& episode, std::string_view planner);
+SceneFigure fleet_frame(const Field& field, const FleetRecord& episode, std::string_view planner, int step);
 
 }  // namespace farlab::render

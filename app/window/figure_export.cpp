@@ -44,13 +44,13 @@ void export_figure_png(const std::filesystem::path& path, const render::SceneFig
   render::write_png_file(path, image);  // its errors name the path already
 }
 
-VideoExport::VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, EpisodeRecord episode,
+VideoExport::VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, FlownEpisode episode,
                          std::string planner, int width, int height, double fps)
     : output_(std::move(output)),
       field_(std::move(field)),
       episode_(std::move(episode)),
       planner_(std::move(planner)),
-      frames_((static_cast<void>(non_null(field_)), episode_.steps() + 1)),  // a null field throws first
+      frames_((static_cast<void>(non_null(field_)), steps_of(episode_) + 1)),  // a null field throws first
       writer_(std::make_unique<render::VideoWriter>(output_, format_of(output_), width, height, fps)),
       renderer_(std::make_unique<FramebufferTarget>(width, height)) {}
 
@@ -58,7 +58,7 @@ bool VideoExport::advance(int frames) {
   if (!writer_) return false;
   try {
     for (int i = 0; i < frames && next_ < frames_; ++i, ++next_)
-      writer_->add_frame(draw_figure(renderer_, render::episode_frame(*field_, episode_, planner_, next_)));
+      writer_->add_frame(draw_figure(renderer_, frame_of(*field_, episode_, planner_, next_)));
     if (next_ < frames_) return true;
     writer_->finish();
   } catch (...) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/flown_episode.h"
 #include "render/frame_renderer.h"
 #include "render/scene_figure.h"
 #include "render/video_file.h"
@@ -21,7 +22,7 @@ namespace farlab::app {
 // place). Throws std::runtime_error naming the path when it cannot be drawn or written.
 void export_figure_png(const std::filesystem::path& path, const render::SceneFigure& figure, int width, int height);
 
-// An episode's video (render::episode_frame, one frame per step and the start) made a few frames
+// An episode's video (frame_of: one frame per step and the start, a fleet's or the lone UAV's) made a few frames
 // per UI frame, so the window stays responsive. MP4, GIF or a folder of PNG frames, by the
 // output's name (render::video_format_of); the output appears only once the last frame is in.
 class VideoExport {
@@ -29,7 +30,7 @@ class VideoExport {
   // Throws std::invalid_argument for an output that names no video format or a null field,
   // render::VideoError when ffmpeg is missing or cannot start, std::runtime_error when the
   // frames cannot be drawn.
-  VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, EpisodeRecord episode,
+  VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, FlownEpisode episode,
               std::string planner, int width, int height, double fps);
   VideoExport(const VideoExport&) = delete;
   VideoExport& operator=(const VideoExport&) = delete;
@@ -47,7 +48,7 @@ class VideoExport {
  private:
   std::filesystem::path output_;
   std::shared_ptr<const Field> field_;
-  EpisodeRecord episode_;
+  FlownEpisode episode_;
   std::string planner_;
   int frames_ = 0;                               // steps of the episode and its start
   int next_ = 0;                                 // the step of the next frame

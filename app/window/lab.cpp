@@ -195,8 +195,9 @@ void Lab::save_scenario(const std::filesystem::path& path) {
 
 void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
-  write_out(path,
-            [&] { write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), player_.record())); });
+  const auto* lone = std::get_if<EpisodeRecord>(&player_.episode());
+  if (!lone) return message("a fleet's flight cannot be saved as a trajectory from the window yet", true);
+  write_out(path, [&] { write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), *lone)); });
 }
 
 void Lab::save_planner(const std::filesystem::path& path) {
@@ -221,7 +222,7 @@ void Lab::start_video(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to record: train a planner or open a trajectory", true);
   // Announced when the last frame is in.
   write_out(
-      path, [&] { video_.emplace(path, player_.field_ptr(), player_.record(), player_.source(), 720, 720, 10.0); },
+      path, [&] { video_.emplace(path, player_.field_ptr(), player_.episode(), player_.source(), 720, 720, 10.0); },
       false);
 }
 
@@ -301,7 +302,7 @@ void Lab::refresh_overlay() {
 render::SceneFigure Lab::current_figure() const {
   render::SceneFigure figure =
       player_.empty() ? render::episode_figure(*document_.field(), {}, "")
-                      : render::episode_frame(player_.field(), player_.record(), player_.source(), player_.step());
+                      : frame_of(player_.field(), player_.episode(), player_.source(), player_.step());
   if (player_.empty() && !preview_.empty() && preview_.tick() > 0) {
     figure.scene.state = preview_.state();
     figure.subtitle += fmt::format("{}fire after step {} (tick {}), {} PoIs lost", figure.subtitle.empty() ? "" : "; ",

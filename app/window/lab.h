@@ -97,6 +97,8 @@ class Lab {
   void draw_dynamics_panel();
   void draw_training_panel();
   void draw_player_panel();
+  void draw_lone_uav_rows();  // the player's UAV at the step shown
+  void draw_fleet_rows();     // each UAV of a fleet at the joint step shown
   // The player's Forecast toggle and its members and ticks (lab_forecast_panel.cpp).
   void draw_forecast_controls();
   void draw_compare_panel();

@@ -50,6 +50,12 @@ void Lab::draw_edit_panel() {
     editor.set_name(name);
   }
   ImGui::Text("%d x %d cells, base (%d, %d)", s.width, s.height, s.base.x, s.base.y);
+  int fleet = s.fleet;
+  ImGui::SetNextItemWidth(8 * ImGui::GetFontSize());
+  // Steps of one, each an undo step of its own (a slider dragged would make one per frame).
+  if (ImGui::InputInt("fleet size", &fleet, 1, 1) && fleet != s.fleet && may_edit()) editor.set_fleet(fleet);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("UAVs flying from the base together (SPEC section 10); saved with the scenario");
   if (field) {
     ImGui::Text("%zu fires, %zu obstacles, %d PoIs", s.fires.size(), s.obstacles.size(), field->poi_count());
     ImGui::Text("HR %d   MR %d   LR %d", field->count(Risk::High), field->count(Risk::Moderate),

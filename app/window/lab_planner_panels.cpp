@@ -11,6 +11,7 @@
 
 #include "app/window/lab.h"
 #include "planners/oracle/oracle_objective.h"
+#include "render/palette.h"
 #include "sim/action_words.h"
 
 namespace farlab::app {
@@ -155,6 +156,67 @@ void Lab::draw_training_panel() {
   }
 }
 
+void Lab::draw_lone_uav_rows() {
+  const Cell cell = player_.cell();
+  ImGui::Text("step %d of %d   UAV (%d, %d)", player_.step(), player_.steps(), cell.x, cell.y);
+  const double ce = player_.field().params().CE;
+  ImGui::Text("battery %.3f of %.3g", player_.battery(), ce);
+  ImGui::ProgressBar(static_cast<float>(std::clamp(player_.battery() / ce, 0.0, 1.0)), ImVec2(-1, 0), "");
+  if (const StepResult* r = player_.last_result()) {
+    const std::optional<Action> a = player_.last_action();
+    ImGui::Text("action %s   reward %+.4f", a ? action_word(*a) : "-", r->reward);
+    ImGui::TextDisabled("%s, energy %.3f", event_name(r->event), r->energy);
+    if (player_.last_shielded())
+      ImGui::TextColored(kShieldColor, "shield: the policy's action would have closed the way home");
+  } else {
+    ImGui::TextDisabled("at the start, on the base");
+  }
+}
+
+void Lab::draw_fleet_rows() {
+  ImGui::Text("joint step %d of %d   %d UAVs", player_.step(), player_.steps(), player_.uavs());
+  if (player_.last_shielded())
+    ImGui::TextColored(kShieldColor, "shield: a policy's action would have closed a way home");
+  if (!ImGui::BeginTable("##fleet", 5, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) return;
+  ImGui::TableSetupColumn("UAV");
+  ImGui::TableSetupColumn("cell");
+  ImGui::TableSetupColumn("battery", ImGuiTableColumnFlags_WidthStretch, 2.0f);
+  ImGui::TableSetupColumn("state");
+  ImGui::TableSetupColumn("last step", ImGuiTableColumnFlags_WidthStretch, 2.0f);
+  ImGui::TableHeadersRow();
+  const double ce = player_.field().params().CE;
+  for (int u = 0; u < player_.uavs(); ++u) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    // The light end of its path's colours: the dark end does not read on the panel's background.
+    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(render::im(render::kUavColors[u].path_start)), "UAV %d", u);
+    ImGui::TableNextColumn();
+    const Cell cell = player_.cell(u);
+    ImGui::Text("(%d, %d)", cell.x, cell.y);
+    ImGui::TableNextColumn();
+    const double battery = player_.battery(u);
+    ImGui::ProgressBar(static_cast<float>(std::clamp(battery / ce, 0.0, 1.0)), ImVec2(-1, 0),
+                       fmt::format("{:.0f}%", 100 * std::max(0.0, battery) / ce).c_str());
+    ImGui::TableNextColumn();
+    switch (player_.end(u)) {
+      case EpisodeEnd::Running: ImGui::TextUnformatted("flying"); break;
+      case EpisodeEnd::Landed: ImGui::TextUnformatted("landed"); break;
+      case EpisodeEnd::StepCap: ImGui::TextUnformatted("step cap"); break;
+      case EpisodeEnd::BatteryExhausted:
+      case EpisodeEnd::Collision: ImGui::TextColored(ImVec4(0.95f, 0.35f, 0.3f, 1), "lost"); break;
+    }
+    ImGui::TableNextColumn();
+    if (const StepResult* r = player_.last_result(u)) {
+      const std::optional<Action> a = player_.last_action(u);
+      ImGui::TextUnformatted(fmt::format("{} {:+.3f}", a ? action_word(*a) : "-", r->reward).c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s, energy %.3f", event_name(r->event), r->energy);
+    } else {
+      ImGui::TextDisabled(player_.step() == 0 ? "on the base" : "done");
+    }
+  }
+  ImGui::EndTable();
+}
+
 void Lab::draw_player_panel() {
   if (!ImGui::CollapsingHeader("Episode", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (player_.empty()) {
@@ -176,7 +238,7 @@ void Lab::draw_player_panel() {
   int step = player_.step();
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderInt("##scrub", &step, 0, player_.steps(), "step %d")) drive_player().seek(step);
-  draw_shielded_marks(player_.record().shielded, player_.steps());
+  draw_shielded_marks(shielded_of(player_.episode()), player_.steps());
   float speed = static_cast<float>(player_.speed());
   ImGui::SetNextItemWidth(-5 * ImGui::GetFontSize());
   if (ImGui::SliderFloat("speed", &speed, 0.25f, 240.0f, "%.2g steps/s", ImGuiSliderFlags_Logarithmic)) {
@@ -185,20 +247,12 @@ void Lab::draw_player_panel() {
 
   ImGui::Separator();
   const Metrics m = player_.metrics_so_far();
-  const Cell cell = player_.cell();
-  ImGui::Text("step %d of %d   UAV (%d, %d)", player_.step(), player_.steps(), cell.x, cell.y);
-  const double ce = player_.field().params().CE;
-  ImGui::Text("battery %.3f of %.3g", player_.battery(), ce);
-  ImGui::ProgressBar(static_cast<float>(std::clamp(player_.battery() / ce, 0.0, 1.0)), ImVec2(-1, 0), "");
-  if (const StepResult* r = player_.last_result()) {
-    const std::optional<Action> a = player_.last_action();
-    ImGui::Text("action %s   reward %+.4f", a ? action_word(*a) : "-", r->reward);
-    ImGui::TextDisabled("%s, energy %.3f", event_name(r->event), r->energy);
-    if (player_.last_shielded())
-      ImGui::TextColored(kShieldColor, "shield: the policy's action would have closed the way home");
+  if (player_.uavs() > 1) {
+    draw_fleet_rows();
   } else {
-    ImGui::TextDisabled("at the start, on the base");
+    draw_lone_uav_rows();
   }
+
   if (ImGui::BeginTable("##metrics", 4, ImGuiTableFlags_SizingStretchSame)) {
     const auto cell_text = [](const char* label, std::string value) {
       ImGui::TableNextColumn();
@@ -215,7 +269,8 @@ void Lab::draw_player_panel() {
     cell_text("r_pow", fmt::format("{:.3f}", m.reward_parts.pow));
     ImGui::EndTable();
   }
-  ImGui::Text("collisions %d   %s", m.collisions, m.returned ? "landed on the base" : "not home");
+  ImGui::Text("collisions %d   %s", m.collisions,
+              m.returned ? (player_.uavs() > 1 ? "all landed on the base" : "landed on the base") : "not home");
   if (player_.field().dynamic()) {
     const EpisodeState& s = player_.state();
     ImGui::Text("lost to the fire so far %d of %d   fire tick %d", s.lost_count, player_.field().poi_count(), s.tick);
@@ -264,15 +319,15 @@ void Lab::draw_compare_panel() {
                           static_cast<unsigned long long>(r.seed));
       }
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", r.episode.metrics.coverage);
+      ImGui::Text("%.2f", metrics_of(r.episode).coverage);
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", r.episode.metrics.safety);
+      ImGui::Text("%.2f", metrics_of(r.episode).safety);
       ImGui::TableNextColumn();
-      ImGui::Text("%.2f", r.episode.metrics.energy);
+      ImGui::Text("%.2f", metrics_of(r.episode).energy);
       ImGui::TableNextColumn();
-      ImGui::Text("%d", r.episode.metrics.steps);
+      ImGui::Text("%d", metrics_of(r.episode).steps);
       ImGui::TableNextColumn();
-      ImGui::Text(r.planner == "oracle" ? "%.2f*" : "%.2f", r.episode.metrics.reward);
+      ImGui::Text(r.planner == "oracle" ? "%.2f*" : "%.2f", metrics_of(r.episode).reward);
       if (r.planner == "oracle" && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kOracleObjective.data());
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(duration_text(r.train_seconds).c_str());

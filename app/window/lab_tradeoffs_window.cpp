@@ -29,7 +29,9 @@ render::FrontPoints tradeoff_points(const FieldFront& f, std::span<const RunResu
   points.hr_objective = f.space.hr_objective;
   for (const FrontPoint& p : f.front.points) points.front.push_back(values_of(p.point));
   for (const RunResult& r : runs) {
-    const FlightPlacement placed = place_flight(f.front, f.space, f.volume, objective_point(r.episode));
+    const auto* lone = std::get_if<EpisodeRecord>(&r.episode);
+    if (!lone) continue;  // the front is the lone UAV's (SPEC section 12); a fleet's flight has no place on it
+    const FlightPlacement placed = place_flight(f.front, f.space, f.volume, objective_point(*lone));
     std::string label = fmt::format("{} ({})", r.planner, r.preset);
     if (placed.hypervolume_ratio) label += fmt::format(" {:.3f}", *placed.hypervolume_ratio);
     if (placed.standing == FrontStanding::NotLanded) label += " (no landing)";

@@ -17,9 +17,10 @@ RunResult row(std::string planner, std::string preset, double coverage, double s
   RunResult r;
   r.planner = std::move(planner);
   r.preset = std::move(preset);
-  r.episode.metrics.coverage = coverage;
-  r.episode.metrics.safety = safety;
-  r.episode.metrics.energy = energy;
+  EpisodeRecord& episode = r.episode.emplace<EpisodeRecord>();
+  episode.metrics.coverage = coverage;
+  episode.metrics.safety = safety;
+  episode.metrics.energy = energy;
   return r;
 }
 
@@ -48,11 +49,35 @@ TEST(Comparison, MeasureRunFliesTheGreedyEpisodeAndReplaysIt) {
     EXPECT_EQ(r.seed, 5u);
     EXPECT_EQ(r.episodes, static_cast<int>(planner->records().size()));
     EXPECT_EQ(r.train_seconds, 0.5);
-    EXPECT_EQ(r.episode, greedy_episode(*planner));
-    EXPECT_FALSE(r.episode.actions.empty());
-    EXPECT_EQ(r.episode, replay(*field, r.episode.actions));  // the record is the episode flown
+    const EpisodeRecord& flown = std::get<EpisodeRecord>(r.episode);
+    EXPECT_EQ(flown, greedy_episode(*planner));
+    EXPECT_FALSE(flown.actions.empty());
+    EXPECT_EQ(flown, replay(*field, flown.actions));  // the record is the episode flown
     EXPECT_EQ(r.summary, planner->summary());
   }
+}
+
+// On a field flying three UAVs the run's flight is the fleet's greedy flight, its metrics the fleet's.
+TEST(Comparison, OnAFleetsFieldTheRunFliesTheFleet) {
+  PlannerRegistry registry;
+  register_builtin_planners(registry);
+  Scenario s = small_field()->scenario();
+  s.fleet = 3;
+  const auto field = std::make_shared<const Field>(s);
+  TrainingRequest request;
+  request.planner = "qlearning";
+  request.preset = "paper";
+  request.budget.episodes = 200;
+  const auto planner = registry.make("qlearning", field, 5, "paper");
+  planner->train(request.budget, {}, {});
+  const RunResult r = measure_run(*planner, request, 200, 0.5);
+  const FleetRecord& flown = std::get<FleetRecord>(r.episode);
+  EXPECT_EQ(flown, greedy_fleet_episode(*planner));
+  EXPECT_EQ(flown.size(), 3);
+  EXPECT_EQ(uav_count(r.episode), 3);
+  EXPECT_EQ(steps_of(r.episode), flown.steps());
+  EXPECT_EQ(metrics_of(r.episode), flown.metrics.fleet);
+  EXPECT_EQ(uav_count(greedy_flight(*registry.make("qlearning", small_field(), 5, "paper"))), 1);
 }
 
 TEST(Comparison, TheOraclesSummarySaysWhetherItIsExact) {
@@ -72,7 +97,7 @@ TEST(Comparison, ARunAgainReplacesItsRowInPlace) {
   c.add(row("qlearning", "paper", 0.2, 1, 0.1));
   c.add(row("qlearning", "tuned", 1, 0.9, 0.2));
   EXPECT_EQ(planners_of(c), (std::vector<std::string>{"qlearning/tuned", "oracle/exact", "qlearning/paper"}));
-  EXPECT_EQ(c.results()[0].episode.metrics.coverage, 1);
+  EXPECT_EQ(metrics_of(c.results()[0].episode).coverage, 1);
   EXPECT_EQ(c.find("qlearning", "paper"), 2u);
   EXPECT_FALSE(c.find("ga", "paper"));
   c.clear();

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "sim/fleet_record.h"
 #include "sim/trajectory.h"
 #include "tests/sim/ascii_field.h"
 
@@ -23,6 +24,9 @@ std::shared_ptr<const Field> small_field(Params params = {}) {
 // Visit the PoI, fly on, hit the fire, fly back and land: six steps, then two the episode never gets to.
 const std::vector<Action> kFlight = {East, East, South, West, West, Land, East, East};
 constexpr int kFlown = 6;
+
+// The lone UAV's record the player holds.
+const EpisodeRecord& lone(const EpisodePlayer& player) { return std::get<EpisodeRecord>(player.episode()); }
 
 EpisodePlayer loaded(std::vector<Action> actions = kFlight) {
   EpisodePlayer player;
@@ -41,7 +45,7 @@ TEST(EpisodePlayer, StartsEmpty) {
   EXPECT_EQ(player.last_result(), nullptr);
   EXPECT_FALSE(player.last_action());
   EXPECT_EQ(player.metrics_so_far(), Metrics{});
-  EXPECT_EQ(player.record().steps_taken(), 0u);
+  EXPECT_EQ(lone(player).steps_taken(), 0u);
   EXPECT_EQ(player.speed(), 4.0);
   player.play();
   EXPECT_FALSE(player.playing());
@@ -70,10 +74,10 @@ TEST(EpisodePlayer, LoadStartsPausedAtStepZeroAndKeepsTheActionsFlown) {
   EXPECT_EQ(player.step(), 0);
   EXPECT_FALSE(player.playing());
   ASSERT_EQ(player.steps(), kFlown);
-  EXPECT_EQ(std::vector<Action>(player.actions().begin(), player.actions().end()),
+  EXPECT_EQ(lone(player).actions,
             std::vector<Action>(kFlight.begin(), kFlight.begin() + kFlown));
-  EXPECT_EQ(player.record().steps_taken(), static_cast<std::size_t>(kFlown));
-  EXPECT_EQ(player.record().final_state.end, EpisodeEnd::Landed);
+  EXPECT_EQ(lone(player).steps_taken(), static_cast<std::size_t>(kFlown));
+  EXPECT_EQ(lone(player).final_state.end, EpisodeEnd::Landed);
 }
 
 TEST(EpisodePlayer, DropsTheActionsAfterTheBatteryRunsOut) {
@@ -82,7 +86,7 @@ TEST(EpisodePlayer, DropsTheActionsAfterTheBatteryRunsOut) {
   EpisodePlayer player;
   player.load(small_field(params), {South, South, East, East, North}, "battery");
   EXPECT_EQ(player.steps(), 3);
-  EXPECT_EQ(player.record().final_state.end, EpisodeEnd::BatteryExhausted);
+  EXPECT_EQ(lone(player).final_state.end, EpisodeEnd::BatteryExhausted);
   player.to_end();
   EXPECT_LE(player.battery(), kEmptyBattery);
 }
@@ -248,13 +252,13 @@ TEST(EpisodePlayer, LoadAndClearKeepTheSpeed) {
   EXPECT_TRUE(player.empty());
   EXPECT_EQ(player.steps(), 0);
   EXPECT_EQ(player.source(), "");
-  EXPECT_EQ(player.record().steps_taken(), 0u);
+  EXPECT_EQ(lone(player).steps_taken(), 0u);
   EXPECT_EQ(player.speed(), 30.0);
 }
 
 TEST(EpisodePlayer, EachStepShowsWhatTheReplayDid) {
   const EpisodePlayer reference = loaded();
-  const EpisodeRecord& r = reference.record();
+  const EpisodeRecord& r = lone(reference);
   EpisodePlayer player = loaded();
   const std::vector<Cell> cells = {{0, 0}, {1, 0}, {2, 0}, {2, 0}, {1, 0}, {0, 0}, {0, 0}};
   const std::vector<StepEvent> events = {StepEvent::Visit, StepEvent::Blind, StepEvent::Collision,
@@ -287,7 +291,7 @@ TEST(EpisodePlayer, BatteryDropsByEachStepsEnergy) {
     EXPECT_EQ(player.last_result()->energy, energy[k - 1]) << "step " << k;
     EXPECT_EQ(player.battery(), battery) << "step " << k;
   }
-  EXPECT_EQ(player.battery(), player.record().final_state.battery);
+  EXPECT_EQ(player.battery(), lone(player).final_state.battery);
 }
 
 TEST(EpisodePlayer, MetricsSoFarMatchAReplayOfTheStepsShown) {
@@ -301,9 +305,61 @@ TEST(EpisodePlayer, MetricsSoFarMatchAReplayOfTheStepsShown) {
     EXPECT_EQ(player.metrics_so_far(), replay(*field, std::span(kFlight).first(k)).metrics) << "step " << k;
   }
   EXPECT_EQ(player.metrics_so_far(), replay(*field, kFlight).metrics);
-  EXPECT_EQ(player.metrics_so_far(), player.record().metrics);
+  EXPECT_EQ(player.metrics_so_far(), lone(player).metrics);
   EXPECT_TRUE(player.metrics_so_far().returned);
   EXPECT_EQ(player.metrics_so_far().collisions, 1);
+}
+
+// Two UAVs (SPEC section 10): UAV 0 visits the PoI and lands after three joint steps, UAV 1 flies
+// south and back and lands after four. The player steps and scrubs the joint steps, each UAV's
+// cell, battery and state as the record has them.
+TEST(EpisodePlayer, PlaysAFleetsJointStepsUavByUav) {
+  Scenario s = testing::ascii_field({"BP..", "..F.", "...."});
+  s.fleet = 2;
+  const auto field = std::make_shared<const Field>(s);
+  std::vector<JointAction> flight(4);
+  flight[0][0] = East, flight[0][1] = South;
+  flight[1][0] = West, flight[1][1] = South;
+  flight[2][0] = Land, flight[2][1] = North;
+  flight[3][1] = North;  // UAV 1 back on the base; UAV 0's entry is not read
+  flight.push_back(JointAction{});
+  flight[4][1] = Land;
+  const FleetRecord record = replay_fleet(*field, flight);
+  ASSERT_EQ(record.steps(), 5);
+  EpisodePlayer player;
+  player.load(field, record, "fleet flight");
+  EXPECT_EQ(player.uavs(), 2);
+  EXPECT_EQ(player.steps(), 5);
+  EXPECT_EQ(player.cell(0), (Cell{0, 0}));
+  EXPECT_EQ(player.cell(1), (Cell{0, 0}));
+  EXPECT_EQ(player.last_result(0), nullptr);
+
+  player.step_forward();
+  EXPECT_EQ(player.cell(0), (Cell{1, 0}));
+  EXPECT_EQ(player.cell(1), (Cell{0, 1}));
+  EXPECT_EQ(player.last_result(0)->event, StepEvent::Visit);
+  EXPECT_EQ(player.last_action(1), South);
+  EXPECT_EQ(player.battery(1), record.states[1].uav(1).battery);
+  EXPECT_LT(player.battery(0), player.battery(1)) << "the visit's extra energy is UAV 0's alone";
+
+  player.seek(3);
+  EXPECT_EQ(player.end(0), EpisodeEnd::Landed);
+  EXPECT_EQ(player.end(1), EpisodeEnd::Running);
+  EXPECT_EQ(player.cell(1), (Cell{0, 1}));
+  player.step_forward();
+  EXPECT_EQ(player.last_result(0), nullptr) << "a landed UAV takes no step";
+  EXPECT_FALSE(player.last_action(0));
+  EXPECT_EQ(player.last_action(1), North);
+  EXPECT_EQ(player.metrics_so_far(), record.metrics_after[4].fleet);
+  EXPECT_EQ(player.state().visited_count, record.states[4].view(0).visited_count);
+
+  player.to_end();
+  EXPECT_EQ(player.end(1), EpisodeEnd::Landed);
+  EXPECT_EQ(player.metrics_so_far(), record.metrics.fleet);
+  EXPECT_TRUE(player.metrics_so_far().returned);
+  EXPECT_EQ(std::get<FleetRecord>(player.episode()), record);
+  player.step_back();
+  EXPECT_EQ(player.step(), 4);
 }
 
 }  // namespace

@@ -17,6 +17,24 @@ FieldEditor small_editor() {
   }));
 }
 
+TEST(FieldEditor, TheFleetSizeIsOneUndoStepWithinOneToEight) {
+  FieldEditor editor = small_editor();
+  EXPECT_EQ(editor.scenario().fleet, 1);
+  EXPECT_FALSE(editor.set_fleet(1)) << "no change";
+  EXPECT_FALSE(editor.can_undo());
+  EXPECT_TRUE(editor.set_fleet(3));
+  EXPECT_EQ(editor.scenario().fleet, 3);
+  EXPECT_TRUE(editor.set_fleet(20));
+  EXPECT_EQ(editor.scenario().fleet, kMaxFleet);
+  EXPECT_TRUE(editor.set_fleet(0));
+  EXPECT_EQ(editor.scenario().fleet, 1);
+  editor.undo();
+  EXPECT_EQ(editor.scenario().fleet, kMaxFleet);
+  editor.undo();
+  EXPECT_EQ(editor.scenario().fleet, 3);
+  EXPECT_EQ(Field(editor.scenario()).fleet_size(), 3);
+}
+
 TEST(FieldEditor, PaintingReplacesWhatACellHeld) {
   FieldEditor editor = small_editor();
   EXPECT_TRUE(editor.paint({2, 2}, Tool::Fire));

@@ -69,7 +69,7 @@ TEST_F(Controlled, ATrainingThatEndsIsMeasuredShownAndCompared) {
   EXPECT_EQ(run.episodes, 300);
   ASSERT_FALSE(player.empty());
   EXPECT_EQ(player.source(), "qlearning (paper)");
-  EXPECT_EQ(std::vector<Action>(player.actions().begin(), player.actions().end()), run.episode.actions);
+  EXPECT_EQ(player.episode(), run.episode);
   EXPECT_EQ(player.step(), player.steps()) << "shown at its end";
   EXPECT_TRUE(c.has_planner_to_save(field));
   EXPECT_NE(c.planner_file_text().find("farlab-planner/1"), std::string::npos);

@@ -27,7 +27,7 @@ void expect_numbered_from_one(const std::vector<TrainingRecord>& records, int co
 // What the UI would have drawn: every snapshot's records and the greedy flights handed over.
 struct Taken {
   std::vector<TrainingRecord> records;
-  std::optional<EpisodeRecord> greedy;
+  std::optional<FlownEpisode> greedy;
   int greedy_count = 0;
   std::vector<FieldChange> changes;
   TrainingSnapshot last;
@@ -140,7 +140,7 @@ TEST(TrainingSession, TrainsToTheBudgetAndHandsOverEveryRecordAndTheGreedyFlight
   EXPECT_TRUE(session.with_planner([&](const Planner& p) {
     ran = true;
     EXPECT_EQ(p.records().size(), 300u);
-    EXPECT_EQ(greedy_episode(p), *taken.greedy) << "the last flight handed over is the trained planner's";
+    EXPECT_EQ(FlownEpisode(greedy_episode(p)), *taken.greedy) << "the last flight handed over is the trained planner's";
   }));
   EXPECT_TRUE(ran);
   session.pause();
@@ -208,7 +208,7 @@ TEST(TrainingSession, StopWhileTrainingKeepsWhatWasLearned) {
   std::size_t learned = 0;
   EXPECT_TRUE(session.with_planner([&](const Planner& p) {
     learned = p.records().size();
-    EXPECT_EQ(greedy_episode(p), *taken.greedy);
+    EXPECT_EQ(FlownEpisode(greedy_episode(p)), *taken.greedy);
   }));
   expect_numbered_from_one(taken.records, static_cast<int>(learned));
   EXPECT_LT(taken.last.episode, kEndless);
@@ -409,7 +409,7 @@ TEST(TrainingSession, GoingOnWhereAnObstacleMovedCarriesTheQTableOver) {
       EXPECT_EQ(carried.at("q"), learned.at("q")) << "every state's values as learned";
       EXPECT_EQ(carried.at("epsilon"), learned.at("epsilon"));
       ASSERT_TRUE(taken.greedy);
-      EXPECT_EQ(greedy_episode(p), *taken.greedy) << "the flight shown is of the edited field";
+      EXPECT_EQ(FlownEpisode(greedy_episode(p)), *taken.greedy) << "the flight shown is of the edited field";
     });
   }));
 

@@ -89,7 +89,8 @@ TEST_F(RenderGolden, Figure6Scene) {
   const Field field(golden_scenario());
   SceneFigure figure = episode_frame(field, replay(field, golden_flight()), "hand", 12);
   ASSERT_EQ(figure.scene.collisions.size(), 1u);
-  ASSERT_TRUE(figure.scene.uav);
+  ASSERT_EQ(figure.scene.flights.size(), 1u);
+  ASSERT_TRUE(figure.scene.flights[0].uav);
   // A learner's greedy action in every free cell, in turn each of the five, and its value.
   CellOverlay overlay;
   for (int i = 0; i < field.cell_count(); ++i) {
