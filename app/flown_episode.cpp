@@ -25,9 +25,4 @@ const Metrics& metrics_of(const FlownEpisode& episode) {
   return std::get<EpisodeRecord>(episode).metrics;
 }
 
-render::SceneFigure frame_of(const Field& field, const FlownEpisode& episode, std::string_view planner, int step) {
-  if (const auto* fleet = std::get_if<FleetRecord>(&episode)) return render::fleet_frame(field, *fleet, planner, step);
-  return render::episode_frame(field, std::get<EpisodeRecord>(episode), planner, step);
-}
-
 }  // namespace farlab::app

@@ -1,11 +1,9 @@
 #pragma once
 
-#include <string_view>
 #include <variant>
 #include <vector>
 
 #include "planners/planner.h"
-#include "render/scene_figure.h"
 #include "sim/episode_record.h"
 #include "sim/field.h"
 #include "sim/fleet_record.h"
@@ -30,7 +28,5 @@ int steps_of(const FlownEpisode& episode);
 const std::vector<int>& shielded_of(const FlownEpisode& episode);
 // The metrics of the whole episode (a fleet's: FleetMetrics::fleet).
 const Metrics& metrics_of(const FlownEpisode& episode);
-// The figure of its frame after `step` steps: render::episode_frame or render::fleet_frame.
-render::SceneFigure frame_of(const Field& field, const FlownEpisode& episode, std::string_view planner, int step);
 
 }  // namespace farlab::app

@@ -44,6 +44,11 @@ void export_figure_png(const std::filesystem::path& path, const render::SceneFig
   render::write_png_file(path, image);  // its errors name the path already
 }
 
+render::SceneFigure frame_of(const Field& field, const FlownEpisode& episode, std::string_view planner, int step) {
+  if (const auto* fleet = std::get_if<FleetRecord>(&episode)) return render::fleet_frame(field, *fleet, planner, step);
+  return render::episode_frame(field, std::get<EpisodeRecord>(episode), planner, step);
+}
+
 VideoExport::VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, FlownEpisode episode,
                          std::string planner, int width, int height, double fps)
     : output_(std::move(output)),

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/flown_episode.h"
@@ -17,6 +18,10 @@ namespace farlab::app {
 // The window's pictures and videos, drawn by the same FrameRenderer and figure code as
 // farlab-headless render and video, into a framebuffer object of the window's OpenGL context,
 // and written by the same writers. Call everything on the thread whose context is current.
+
+// The figure of an episode's frame after `step` steps: render::episode_frame, or
+// render::fleet_frame for a fleet's.
+render::SceneFigure frame_of(const Field& field, const FlownEpisode& episode, std::string_view planner, int step);
 
 // Writes a scene figure as a width x height PNG, atomically (a temporary file renamed into
 // place). Throws std::runtime_error naming the path when it cannot be drawn or written.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../sim/ascii_field.h"
+#include "sim/field.h"
 
 namespace farlab::app {
 namespace {
