@@ -178,11 +178,11 @@ void Lab::draw_fleet_rows() {
   if (player_.last_shielded())
     ImGui::TextColored(kShieldColor, "shield: a policy's action would have closed a way home");
   if (!ImGui::BeginTable("##fleet", 5, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) return;
-  ImGui::TableSetupColumn("UAV");
-  ImGui::TableSetupColumn("cell");
-  ImGui::TableSetupColumn("battery", ImGuiTableColumnFlags_WidthStretch, 2.0f);
-  ImGui::TableSetupColumn("state");
-  ImGui::TableSetupColumn("last step", ImGuiTableColumnFlags_WidthStretch, 2.0f);
+  ImGui::TableSetupColumn("UAV", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("cell", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("battery", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableSetupColumn("state", ImGuiTableColumnFlags_WidthFixed);
+  ImGui::TableSetupColumn("last step", ImGuiTableColumnFlags_WidthStretch, 1.0f);
   ImGui::TableHeadersRow();
   const double ce = player_.field().params().CE;
   for (int u = 0; u < player_.uavs(); ++u) {
