@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "app/flown_episode.h"
 #include "render/frame_renderer.h"
 #include "render/scene_figure.h"
 #include "render/video_file.h"
@@ -17,11 +19,15 @@ namespace farlab::app {
 // farlab-headless render and video, into a framebuffer object of the window's OpenGL context,
 // and written by the same writers. Call everything on the thread whose context is current.
 
+// The figure of an episode's frame after `step` steps: render::episode_frame, or
+// render::fleet_frame for a fleet's.
+render::SceneFigure frame_of(const Field& field, const FlownEpisode& episode, std::string_view planner, int step);
+
 // Writes a scene figure as a width x height PNG, atomically (a temporary file renamed into
 // place). Throws std::runtime_error naming the path when it cannot be drawn or written.
 void export_figure_png(const std::filesystem::path& path, const render::SceneFigure& figure, int width, int height);
 
-// An episode's video (render::episode_frame, one frame per step and the start) made a few frames
+// An episode's video (frame_of: one frame per step and the start, a fleet's or the lone UAV's) made a few frames
 // per UI frame, so the window stays responsive. MP4, GIF or a folder of PNG frames, by the
 // output's name (render::video_format_of); the output appears only once the last frame is in.
 class VideoExport {
@@ -29,7 +35,7 @@ class VideoExport {
   // Throws std::invalid_argument for an output that names no video format or a null field,
   // render::VideoError when ffmpeg is missing or cannot start, std::runtime_error when the
   // frames cannot be drawn.
-  VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, EpisodeRecord episode,
+  VideoExport(std::filesystem::path output, std::shared_ptr<const Field> field, FlownEpisode episode,
               std::string planner, int width, int height, double fps);
   VideoExport(const VideoExport&) = delete;
   VideoExport& operator=(const VideoExport&) = delete;
@@ -47,7 +53,7 @@ class VideoExport {
  private:
   std::filesystem::path output_;
   std::shared_ptr<const Field> field_;
-  EpisodeRecord episode_;
+  FlownEpisode episode_;
   std::string planner_;
   int frames_ = 0;                               // steps of the episode and its start
   int next_ = 0;                                 // the step of the next frame
