@@ -1,5 +1,6 @@
 #include "planners/planner.h"
 
+#include "planners/fleet/right_of_way.h"
 #include "planners/way_home_shield.h"
 
 #include <limits>
@@ -32,7 +33,7 @@ JointAction Planner::act_fleet(const FleetPresent& present) const {
   for (int u = 0; u < moved.size(); ++u) {
     if (!moved.uav(u).flying()) continue;
     const EpisodeState view = moved.view(u);
-    joint[u] = act(present.present(view));
+    joint[u] = give_way(present, moved, u, act(present.present(view)));
     present.resolve(moved, u, joint[u]);
   }
   return joint;

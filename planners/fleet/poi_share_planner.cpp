@@ -1,5 +1,6 @@
 #include "planners/fleet/poi_share_planner.h"
 
+#include "planners/fleet/right_of_way.h"
 #include "planners/fleet/sweep_shares.h"
 #include "sim/poi_share.h"
 
@@ -45,7 +46,7 @@ JointAction PoiSharePlanner::act_fleet(const FleetPresent& present) const {
     if (!moved.uav(u).flying()) continue;
     const PoiShare share = present.share(shares_[u]);
     const EpisodeState state = share.state_of(moved.view(u));
-    joint[u] = learners_[u]->act(share.present(state));
+    joint[u] = give_way(present, moved, u, learners_[u]->act(share.present(state)));
     present.resolve(moved, u, joint[u]);
   }
   return joint;
