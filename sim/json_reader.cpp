@@ -197,7 +197,7 @@ std::string_view JsonField::require_format(std::initializer_list<std::string_vie
                                 it->is_string() ? json_quoted(it->get_ref<const std::string&>()) : describe_json(*it)));
 }
 
-void JsonField::reject_unknown_members(std::initializer_list<std::string_view> known, std::string_view problem) const {
+void JsonField::reject_unknown_members(std::span<const std::string_view> known, std::string_view problem) const {
   require_object();
   for (const auto& [key, value] : value_->items())
     if (std::find(known.begin(), known.end(), key) == known.end())

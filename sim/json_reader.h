@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,7 +55,10 @@ class JsonField {
   // Requires an object whose "format" member is one of `formats`; returns the one it is.
   std::string_view require_format(std::initializer_list<std::string_view> formats) const;
   // Requires an object; fails on the first member not in `known`, saying `problem`.
-  void reject_unknown_members(std::initializer_list<std::string_view> known, std::string_view problem) const;
+  void reject_unknown_members(std::initializer_list<std::string_view> known, std::string_view problem) const {
+    reject_unknown_members(std::span<const std::string_view>(known.begin(), known.size()), problem);
+  }
+  void reject_unknown_members(std::span<const std::string_view> known, std::string_view problem) const;
 
   // A member that must be present ("is missing" otherwise); requires an object.
   JsonField member(std::string_view key) const;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "sim/atomic_write.h"
@@ -94,14 +96,22 @@ nlohmann::ordered_json dynamics_to_json(const Dynamics& d) {
 }
 
 std::string_view scenario_format(const Scenario& s) {
+  if (s.fleet > 1) return kScenarioFormatV3;
   return s.no_fly.empty() && !s.dynamics ? kScenarioFormat : kScenarioFormatV2;
 }
 
 Scenario read_scenario_field(const JsonField& f) {
-  const bool v2 = f.require_format({kScenarioFormat, kScenarioFormatV2}) == kScenarioFormatV2;
-  f.reject_unknown_members(
-      {"format", "name", "width", "height", "base", "fires", "obstacles", "pois", "params", "dynamics", "no_fly"},
-      "unknown field");
+  constexpr std::array<std::string_view, 3> formats = {kScenarioFormat, kScenarioFormatV2, kScenarioFormatV3};
+  const std::string_view format = f.require_format({formats[0], formats[1], formats[2]});
+  const int version = static_cast<int>(std::find(formats.begin(), formats.end(), format) - formats.begin()) + 1;
+  // A feature of a later version in an earlier file is refused: an older reader would drop it.
+  const auto require = [&](const JsonField& m, int needed) {
+    if (version < needed)
+      m.fail(fmt::format("needs format {} (the file says {})", json_quoted(formats[needed - 1]), json_quoted(format)));
+  };
+  f.reject_unknown_members({"format", "name", "width", "height", "base", "fires", "obstacles", "pois", "params",
+                            "dynamics", "no_fly", "fleet"},
+                           "unknown field");
   Scenario s;
   if (auto m = f.optional_member("name")) s.name = m->as_string();
   s.width = f.member("width").as_int();
@@ -111,17 +121,18 @@ Scenario read_scenario_field(const JsonField& f) {
   s.obstacles = f.member("obstacles").as_cells();
   s.pois = f.member("pois").as_cells();
   if (auto m = f.optional_member("no_fly")) {
-    if (!v2)
-      m->fail(fmt::format("needs format {} (the file says {})", json_quoted(kScenarioFormatV2),
-                          json_quoted(kScenarioFormat)));
+    require(*m, 2);
     s.no_fly = m->as_cells();
   }
   if (auto m = f.optional_member("params")) s.params = read_params(*m);
   if (auto m = f.optional_member("dynamics")) {
-    if (!v2)
-      m->fail(fmt::format("needs format {} (the file says {})", json_quoted(kScenarioFormatV2),
-                          json_quoted(kScenarioFormat)));
+    require(*m, 2);
     s.dynamics = read_dynamics(*m);
+  }
+  if (auto m = f.optional_member("fleet")) {
+    require(*m, 3);
+    m->reject_unknown_members({"size"}, "unknown field");
+    s.fleet = m->member("size").as_int();
   }
   if (auto problem = find_scenario_problem(s)) f.fail_at(problem->field, problem->message);
   return s;
@@ -151,6 +162,7 @@ nlohmann::ordered_json scenario_to_json(const Scenario& s) {
   if (!s.no_fly.empty()) j["no_fly"] = cells_to_json(s.no_fly);
   j["params"] = params_to_json(s.params);
   if (s.dynamics) j["dynamics"] = dynamics_to_json(*s.dynamics);
+  if (s.fleet > 1) j["fleet"] = {{"size", s.fleet}};
   return j;
 }
 

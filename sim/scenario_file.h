@@ -10,10 +10,12 @@
 namespace farlab {
 
 inline constexpr std::string_view kScenarioFormat = "farlab-scenario/1";
-// With a v2 feature (SPEC section 7: dynamics; section 8: no_fly cells); readers take both.
+// With a v2 feature (SPEC section 7: dynamics; section 8: no_fly cells).
 inline constexpr std::string_view kScenarioFormatV2 = "farlab-scenario/2";
+// With a fleet of more than one UAV (SPEC section 10), v2 features or not; readers take all three.
+inline constexpr std::string_view kScenarioFormatV3 = "farlab-scenario/3";
 
-// The format a scenario is written in: /2 when it uses a v2 feature, else /1.
+// The format a scenario is written in: /3 with a fleet, else /2 when it uses a v2 feature, else /1.
 std::string_view scenario_format(const Scenario& scenario);
 
 // Reads and checks a scenario file (SPEC section 5); throws FileError naming file, field and problem.
@@ -28,8 +30,8 @@ Scenario read_scenario_field(const JsonField& field);
 Dynamics read_dynamics(const JsonField& field);
 nlohmann::ordered_json dynamics_to_json(const Dynamics& dynamics);
 
-// The scenario as a file holds it, keys in SPEC order, params (and dynamics) in full, as /1
-// unless it uses a v2 feature; throws
+// The scenario as a file holds it, keys in SPEC order, params (and dynamics) in full, the
+// fleet only when it has more than one UAV, in scenario_format; throws
 // std::invalid_argument for a scenario find_scenario_problem rejects, so every file written reads back.
 nlohmann::ordered_json scenario_to_json(const Scenario& scenario);
 // Writes a scenario file atomically; std::invalid_argument if invalid, std::system_error on I/O failure.

@@ -1,5 +1,8 @@
-// The trajectory reader (read_trajectory_file without the disk): FileError or a trajectory that
-// writes back and reads again the same, and that `evaluate` can replay and compare.
+// The trajectory reader (read_any_trajectory_file without the disk): FileError or a trajectory, a
+// lone UAV's or a fleet's, that writes back and reads again the same, and that `evaluate` can
+// replay and compare.
+#include <variant>
+
 #include "sim/field.h"
 #include "sim/file_error.h"
 #include "sim/json_reader.h"
@@ -10,12 +13,17 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace farlab;
   try {
-    const Trajectory trajectory =
-        trajectory_from_json(parse_json_text(fuzz::as_text(data, size), "fuzz.json"), "fuzz.json");
-    const nlohmann::json written = trajectory_to_json(trajectory);
-    fuzz::require(trajectory_from_json(written, "written") == trajectory, "a trajectory read writes back the same");
-    const Field field(trajectory.scenario);
-    trajectory_disagreements(trajectory, replay(field, trajectory.actions));
+    const AnyTrajectory read =
+        any_trajectory_from_json(parse_json_text(fuzz::as_text(data, size), "fuzz.json"), "fuzz.json");
+    std::visit(
+        [](const auto& trajectory) {
+          const nlohmann::json written = trajectory_to_json(trajectory);
+          fuzz::require(any_trajectory_from_json(written, "written") == AnyTrajectory(trajectory),
+                        "a trajectory read writes back the same");
+          const Field field(trajectory.scenario);
+          trajectory_disagreements(trajectory, replay_trajectory(field, trajectory));
+        },
+        read);
   } catch (const FileError&) {
   }
   return 0;

@@ -44,9 +44,10 @@ TEST(NoFlyFiles, ReaderRejectsNoFlyInVersion1AndBadNoFlyCells) {
   nlohmann::json j = nlohmann::json::parse(scenario_to_json(shaped()).dump());
   j["format"] = "farlab-scenario/1";
   EXPECT_EQ(rejection(j), "s.json: no_fly: needs format \"farlab-scenario/2\" (the file says \"farlab-scenario/1\")");
-  j["format"] = "farlab-scenario/3";
+  j["format"] = "farlab-scenario/4";
   EXPECT_EQ(rejection(j),
-            "s.json: format: expected \"farlab-scenario/1\" or \"farlab-scenario/2\", got \"farlab-scenario/3\"");
+            "s.json: format: expected \"farlab-scenario/1\" or \"farlab-scenario/2\" or \"farlab-scenario/3\", got "
+            "\"farlab-scenario/4\"");
   j["format"] = "farlab-scenario/2";
   j["no_fly"][0] = {2, 0};  // the PoI's cell
   EXPECT_EQ(rejection(j), "s.json: no_fly[0]: cell (2, 0) is already used by pois[0]");

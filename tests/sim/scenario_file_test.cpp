@@ -144,6 +144,41 @@ TEST(ScenarioFile, RoundTripsDynamicsAsV2AndStaticAsV1) {
   }
 }
 
+TEST(ScenarioFile, RoundTripsAFleetAsV3AndAFleetOfOneAsBefore) {
+  Scenario s = spec_scenario();
+  s.fleet = 3;
+  nlohmann::ordered_json j = scenario_to_json(s);
+  EXPECT_EQ(j["format"], "farlab-scenario/3");
+  EXPECT_EQ(j["fleet"].dump(), R"({"size":3})");
+  EXPECT_EQ(round_trip_through_file(s), s);
+  s.dynamics = Dynamics{};
+  s.no_fly = {{7, 7}};
+  EXPECT_EQ(scenario_to_json(s)["format"], "farlab-scenario/3");  // v2 features in a /3 file
+  EXPECT_EQ(round_trip_through_file(s), s);
+  s.fleet = kMaxFleet;
+  EXPECT_EQ(round_trip_through_file(s), s);
+  // One UAV is written as today, without a fleet: /2 here, the SPEC example's text for /1.
+  s.fleet = 1;
+  j = scenario_to_json(s);
+  EXPECT_EQ(j["format"], "farlab-scenario/2");
+  EXPECT_FALSE(j.contains("fleet"));
+  Scenario one = spec_scenario();
+  one.fleet = 1;
+  EXPECT_EQ(to_file_text(scenario_to_json(one)), to_file_text(scenario_to_json(spec_scenario())));
+}
+
+TEST(ScenarioFile, AV3FileMayCarryAFleetOfOneOrNone) {
+  nlohmann::json doc = nlohmann::json::parse(kSpecScenario);
+  doc["format"] = "farlab-scenario/3";
+  EXPECT_EQ(scenario_from_json(doc, "x"), spec_scenario());
+  doc["fleet"] = {{"size", 1}};
+  EXPECT_EQ(scenario_from_json(doc, "x"), spec_scenario());
+  doc["fleet"]["size"] = 8;
+  EXPECT_EQ(scenario_from_json(doc, "x").fleet, 8);
+  doc["dynamics"] = {{"every", 4}};
+  EXPECT_EQ(scenario_from_json(doc, "x").dynamics->every, 4);
+}
+
 TEST(ScenarioFile, DynamicsTakeSpecDefaultsAndSeedsAsText) {
   nlohmann::json doc = nlohmann::json::parse(kSpecScenario);
   doc["format"] = "farlab-scenario/2";
@@ -329,10 +364,10 @@ std::string file_text(const BadInput& c) {
 // Kept unwrapped so each case stays one line.
 // clang-format off
 const BadInput kBadScenarios[] = {
-    {"WrongFormat", R"({"format": "farlab-scenario/9"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-scenario/9")"},
-    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2"))"},
-    {"FormatNumber", R"({"format": 1})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got 1)"},
-    {"TrajectoryFormat", R"({"format": "farlab-trajectory/1"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-trajectory/1")"},
+    {"WrongFormat", R"({"format": "farlab-scenario/9"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2" or "farlab-scenario/3", got "farlab-scenario/9")"},
+    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2" or "farlab-scenario/3"))"},
+    {"FormatNumber", R"({"format": 1})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2" or "farlab-scenario/3", got 1)"},
+    {"TrajectoryFormat", R"({"format": "farlab-trajectory/1"})", R"(format: expected "farlab-scenario/1" or "farlab-scenario/2" or "farlab-scenario/3", got "farlab-trajectory/1")"},
     {"UnknownField", R"({"colour": "red"})", "colour: unknown field"},
     {"UnknownOddKey", R"({"a b": 1})", R"(["a b"]: unknown field)"},
     {"NameNumber", R"({"name": 3})", "name: must be a string, got 3"},
@@ -415,6 +450,16 @@ const BadInput kBadScenarios[] = {
     {"DynamicsFleeNumber", R"({"format": "farlab-scenario/2", "dynamics": {"flee": 1}})", "dynamics.flee: must be true or false, got 1"},
     {"DynamicsUnknownKey", R"({"format": "farlab-scenario/2", "dynamics": {"spread": 0.3}})", "dynamics.spread: unknown field"},
     {"DynamicsNotObject", R"({"format": "farlab-scenario/2", "dynamics": 7})", "dynamics: must be an object, got 7"},
+    {"FleetInV1", R"({"fleet": {"size": 2}})", "fleet: needs format \"farlab-scenario/3\" (the file says \"farlab-scenario/1\")"},
+    {"FleetOfOneInV1", R"({"fleet": {"size": 1}})", "fleet: needs format \"farlab-scenario/3\" (the file says \"farlab-scenario/1\")"},
+    {"FleetInV2", R"({"format": "farlab-scenario/2", "fleet": {"size": 2}})", "fleet: needs format \"farlab-scenario/3\" (the file says \"farlab-scenario/2\")"},
+    {"FleetSizeZero", R"({"format": "farlab-scenario/3", "fleet": {"size": 0}})", "fleet.size: is 0, outside 1..8"},
+    {"FleetSizeNine", R"({"format": "farlab-scenario/3", "fleet": {"size": 9}})", "fleet.size: is 9, outside 1..8"},
+    {"FleetSizeString", R"({"format": "farlab-scenario/3", "fleet": {"size": "2"}})", "fleet.size: must be an integer, got string"},
+    {"FleetSizeFraction", R"({"format": "farlab-scenario/3", "fleet": {"size": 2.5}})", "fleet.size: must be an integer, got 2.5"},
+    {"FleetSizeMissing", R"({"format": "farlab-scenario/3", "fleet": {}})", "fleet.size: is missing"},
+    {"FleetUnknownKey", R"({"format": "farlab-scenario/3", "fleet": {"size": 2, "speed": 1}})", "fleet.speed: unknown field"},
+    {"FleetNotObject", R"({"format": "farlab-scenario/3", "fleet": 2})", "fleet: must be an object, got 2"},
     {"DynamicsTicksTooOften", R"({"format": "farlab-scenario/2", "params": {"E_base": 1e-6}, "dynamics": {"every": 1}})", "dynamics.every: the fire could tick 10000001 times in one episode, more than the 20000 supported: raise every or set params.max_steps"},
 };
 // clang-format on

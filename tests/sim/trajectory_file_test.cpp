@@ -278,13 +278,14 @@ std::string file_text(const BadInput& c) {
 // Kept unwrapped so each case stays one line.
 // clang-format off
 const BadInput kBadTrajectories[] = {
-    {"WrongFormat", R"({"format": "farlab-scenario/1"})", R"(format: expected "farlab-trajectory/1" or "farlab-trajectory/2", got "farlab-scenario/1")"},
-    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-trajectory/1" or "farlab-trajectory/2"))"},
+    {"WrongFormat", R"({"format": "farlab-scenario/1"})", R"(format: expected "farlab-trajectory/1" or "farlab-trajectory/2" or "farlab-trajectory/3", got "farlab-scenario/1")"},
+    {"MissingFormat", R"({"format": null})", R"(format: is missing (expected "farlab-trajectory/1" or "farlab-trajectory/2" or "farlab-trajectory/3"))"},
     {"UnknownField", R"({"seed": 3})", "seed: unknown field"},
     {"MissingScenario", R"({"scenario": null})", "scenario: is missing"},
     {"ScenarioNotObject", R"({"scenario": "forest8"})", "scenario: must be an object, got string"},
-    {"SpecPlaceholderScenario", kSpecTrajectory, R"(scenario.format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2"))", Text::Whole},
-    {"ScenarioWrongFormat", R"({"scenario": {"format": "farlab-scenario/3"}})", R"(scenario.format: expected "farlab-scenario/1" or "farlab-scenario/2", got "farlab-scenario/3")"},
+    {"SpecPlaceholderScenario", kSpecTrajectory, R"(scenario.format: is missing (expected "farlab-scenario/1" or "farlab-scenario/2" or "farlab-scenario/3"))", Text::Whole},
+    {"ScenarioWrongFormat", R"({"scenario": {"format": "farlab-scenario/4"}})", R"(scenario.format: expected "farlab-scenario/1" or "farlab-scenario/2" or "farlab-scenario/3", got "farlab-scenario/4")"},
+    {"FleetInAV1Trajectory", R"({"scenario": {"format": "farlab-scenario/3", "fleet": {"size": 2}}})", R"(format: is "farlab-trajectory/1", but its scenario has a fleet of 2 UAVs (write "farlab-trajectory/3"))"},
     {"ScenarioWidthString", R"({"scenario": {"width": "8"}})", "scenario.width: must be an integer, got string"},
     {"ScenarioFireOutside", R"({"scenario": {"fires": [[3, 4], [5, 1], [9, 1]]}})", "scenario.fires[2]: cell (9, 1) is outside the 8x8 field"},
     {"ScenarioPoiOnFire", R"({"scenario": {"pois": [[5, 1]]}})", "scenario.pois[0]: cell (5, 1) is already used by fires[1]"},
