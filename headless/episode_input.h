@@ -7,14 +7,21 @@
 #include <vector>
 
 #include "sim/episode_record.h"
+#include "sim/fleet_record.h"
 
 namespace farlab::headless {
 
 // What render and video draw: a field and, from a trajectory file, the planner's episode.
+// A lone UAV's episode is in `episode`; a fleet's (field->fleet_size() > 1, a farlab-trajectory/3
+// file or a farlab-scenario/3 one) in `fleet`, `episode` then holding only the start of the
+// scenario as a lone UAV would fly it, so that a drawing of `episode` shows the field.
 struct EpisodeInput {
   std::shared_ptr<const Field> field;
   std::string planner;
   EpisodeRecord episode;  // replayed once from the file; without a trajectory, no steps
+  FleetRecord fleet;      // a fleet's, likewise; empty (no states) for a lone UAV
+
+  bool is_fleet() const { return field->fleet_size() > 1; }
 };
 
 // Reads --scenario and/or --trajectory (either may be empty, not both). A trajectory must agree

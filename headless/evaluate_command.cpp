@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include "headless/command.h"
 #include "headless/numeric_flags.h"
@@ -21,12 +22,14 @@ struct EvaluateOptions {
 
 // The same actions flown on `count` other realisations of the fire (seeds seed + 1 ..
 // seed + count): the mean and std of CR, lost, SR and EC, how robust the plan is to the fire.
-nlohmann::ordered_json realisations_json(const Trajectory& t, int count) {
+template <class T>
+nlohmann::ordered_json realisations_json(const T& t, int count) {
   const Field field(t.scenario);
   const std::uint64_t seed = t.scenario.dynamics->seed;
   std::vector<Metrics> flights;
   for (int k = 1; k <= count; ++k)
-    flights.push_back(replay(fire_realisation(field, seed + static_cast<std::uint64_t>(k)), t.actions).metrics);
+    flights.push_back(
+        flight_metrics(replay_trajectory(fire_realisation(field, seed + static_cast<std::uint64_t>(k)), t).metrics));
   const MetricsSpread spread = spread_of(flights);
   nlohmann::ordered_json j;
   j["count"] = count;
@@ -39,13 +42,15 @@ nlohmann::ordered_json realisations_json(const Trajectory& t, int count) {
   return j;
 }
 
-int run_evaluate(const EvaluateOptions& o) {
-  const Trajectory t = read_trajectory_file(o.path);
+// A lone UAV's trajectory or a fleet's: the same checks and the same output, the fleet's metrics
+// with `landed` and `uavs`.
+template <class T>
+int evaluate(const EvaluateOptions& o, const T& t) {
   if (o.realisations > 0 && !t.scenario.dynamics)
     throw UsageError(
         fmt::format("--realisations {}: {} is flown on a static field (no dynamics)", o.realisations, o.path));
   const Field field(t.scenario);
-  const EpisodeRecord r = replay(field, t.actions);
+  const auto r = replay_trajectory(field, t);
   const nlohmann::ordered_json metrics = metrics_to_json(r.metrics, true, field.dynamic());
   if (o.realisations > 0)
     std::cout << to_file_text({{"metrics", metrics}, {"realisations", realisations_json(t, o.realisations)}});
@@ -58,6 +63,10 @@ int run_evaluate(const EvaluateOptions& o) {
   return disagreements.empty() ? 0 : 1;
 }
 
+int run_evaluate(const EvaluateOptions& o) {
+  return std::visit([&](const auto& t) { return evaluate(o, t); }, read_any_trajectory_file(o.path));
+}
+
 }  // namespace
 
 void add_evaluate_command(CLI::App& app, CommandRun& run) {
@@ -66,7 +75,7 @@ void add_evaluate_command(CLI::App& app, CommandRun& run) {
       "evaluate",
       "Replay a trajectory file's actions on its scenario and print the metrics as JSON; exit 1 when "
       "the file's cells or metrics disagree with the replay");
-  sub->add_option("--trajectory", o->path, "trajectory file (farlab-trajectory/1 or /2)")->required();
+  sub->add_option("--trajectory", o->path, "trajectory file (farlab-trajectory/1, /2 or /3, a fleet's)")->required();
   add_number_flag(*sub, "--realisations", o->realisations,
                   "on a dynamic field, also fly the actions on N other fire seeds (seed+1 .. seed+N) and report "
                   "the mean and std of coverage, lost, safety and energy",

@@ -28,6 +28,7 @@ struct GenerateOptions {
   std::string shape;
   std::string output;
   DynamicsRequest dynamics;
+  int fleet = 1;
 };
 
 // With `shaped`, the preset gives the counts only.
@@ -102,6 +103,7 @@ int run_generate(const GenerateOptions& o) {
                                  : o.preset.empty() ? sized_request(o)
                                                     : preset_request(o));
   s.dynamics = flagged_dynamics(o.dynamics, o.seed);
+  s.fleet = o.fleet;
   if (auto problem = find_scenario_problem(s))
     throw UsageError(fmt::format("{}: {}", problem->field, problem->message));
   for (const FieldIssue& issue : check_field(s)) fmt::print(stderr, "farlab-headless: warning: {}\n", issue.message);
@@ -130,6 +132,9 @@ void add_generate_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--name", o->name, "scenario name (default from the preset, counts and seed)");
   sub->add_option("-o,--output", o->output, "scenario file to write (default: standard output)");
   add_dynamics_flags(*sub, o->dynamics, "the fire's realisation (default: --seed)");
+  add_number_flag(*sub, "--fleet", o->fleet,
+                  "UAVs flying from the base (SPEC section 10; default 1); more than one writes farlab-scenario/3",
+                  IntegerRange<int>{1, kMaxFleet});
   sub->callback([o, &run] { run = [o] { return run_generate(*o); }; });
 }
 

@@ -91,6 +91,23 @@ nlohmann::ordered_json describe(const PlannerValues& values) {
   return j;
 }
 
+// The greedy flight as a run folder holds it.
+struct Flight {
+  nlohmann::ordered_json metrics;  // metrics.json's, before the planner's summary
+  Metrics summary;                 // the lone UAV's, or the fleet's as a whole
+};
+
+// Makes the run folder and writes a lone UAV's greedy episode, or a fleet's (SPEC section 10), as
+// its trajectory.json.
+template <class Record>
+Flight write_flight(const std::filesystem::path& out, const Field& field, const Planner& planner,
+                    const Record& episode) {
+  const auto trajectory = make_trajectory(field, std::string(planner.name()), episode);
+  std::filesystem::create_directories(out);
+  write_trajectory_file(out / "trajectory.json", trajectory);
+  return {metrics_to_json(trajectory.metrics, true, field.dynamic()), flight_metrics(trajectory.metrics)};
+}
+
 int run_train(const TrainOptions& o) {
   PlannerRegistry registry;
   register_builtin_planners(registry);
@@ -131,11 +148,10 @@ int run_train(const TrainOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const Trajectory trajectory = make_trajectory(*field, std::string(planner->name()), greedy_episode(*planner));
-  fs::create_directories(out);
-  write_trajectory_file(out / "trajectory.json", trajectory);
+  Flight flight = field->fleet_size() > 1 ? write_flight(out, *field, *planner, greedy_fleet_episode(*planner))
+                                          : write_flight(out, *field, *planner, greedy_episode(*planner));
   write_file_atomically(out / "curves.csv", training_curves_csv(planner->records(), planner->extra_columns()));
-  nlohmann::ordered_json metrics = metrics_to_json(trajectory.metrics, true, field->dynamic());
+  nlohmann::ordered_json& metrics = flight.metrics;
   const nlohmann::json summary = planner->summary();
   for (const auto& [key, value] : summary.items()) metrics[key] = value;
   write_file_atomically(out / "metrics.json", to_file_text(metrics));
@@ -157,7 +173,7 @@ int run_train(const TrainOptions& o) {
   run["wall_seconds"] = wall;
   write_file_atomically(out / "run.json", to_file_text(run));
 
-  const Metrics& m = trajectory.metrics;
+  const Metrics& m = flight.summary;
   fmt::print(
       "{} ({}) on {}: CR {:.3f}  SR {:.3f}  EC {:.3f}  steps {}  returned {}  reward {:.4f}  [{:.2f} s, {} "
       "episodes{}]\n",
@@ -181,7 +197,7 @@ void add_train_command(CLI::App& app, CommandRun& run) {
       "train",
       "Train a planner on a scenario and write a run folder: trajectory.json, curves.csv, metrics.json, "
       "run.json; Ctrl-C stops early and keeps what was learned");
-  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1 or /2)");
+  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1, /2 or /3: a fleet flies the planner's greedy policy, SPEC section 10)");
   sub->add_option("--planner", o->planner, "planner name (see --list; default qlearning)");
   sub->add_option("--preset", o->preset, "the planner's preset (default: its first)");
   add_number_flag(*sub, "--episodes", o->episodes, "training episodes (default: the preset's)", IntegerRange<int>{1});
