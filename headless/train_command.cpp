@@ -197,7 +197,9 @@ void add_train_command(CLI::App& app, CommandRun& run) {
       "train",
       "Train a planner on a scenario and write a run folder: trajectory.json, curves.csv, metrics.json, "
       "run.json; Ctrl-C stops early and keeps what was learned");
-  sub->add_option("--scenario", o->scenario, "scenario file (farlab-scenario/1, /2 or /3: a fleet flies the planner's greedy policy, SPEC section 10)");
+  sub->add_option(
+      "--scenario", o->scenario,
+      "scenario file (farlab-scenario/1, /2 or /3: a fleet flies the planner's greedy policy, SPEC section 10)");
   sub->add_option("--planner", o->planner, "planner name (see --list; default qlearning)");
   sub->add_option("--preset", o->preset, "the planner's preset (default: its first)");
   add_number_flag(*sub, "--episodes", o->episodes, "training episodes (default: the preset's)", IntegerRange<int>{1});

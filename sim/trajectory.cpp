@@ -46,11 +46,9 @@ void compare_real(std::vector<std::string>& out, std::string_view name, double f
     out.push_back(fmt::format("metrics.{}: file has {}, replay gives {}", name, file, replayed));
 }
 
-void compare_int(std::vector<std::string>& out, std::string_view name, long file, long replayed) {
-  if (file != replayed) out.push_back(fmt::format("metrics.{}: file has {}, replay gives {}", name, file, replayed));
-}
-
-void compare_bool(std::vector<std::string>& out, std::string_view name, bool file, bool replayed) {
+// Counts and flags, which must be equal.
+template <class T>
+void compare_exact(std::vector<std::string>& out, std::string_view name, T file, T replayed) {
   if (file != replayed) out.push_back(fmt::format("metrics.{}: file has {}, replay gives {}", name, file, replayed));
 }
 
@@ -61,15 +59,15 @@ void compare_metrics(std::vector<std::string>& out, const Metrics& f, const Metr
   compare_real(out, "coverage", f.coverage, m.coverage);
   compare_real(out, "safety", f.safety, m.safety);
   compare_real(out, "energy", f.energy, m.energy);
-  compare_int(out, "steps", f.steps, m.steps);
-  compare_int(out, "collisions", f.collisions, m.collisions);
-  compare_bool(out, "returned", f.returned, m.returned);
+  compare_exact(out, "steps", f.steps, m.steps);
+  compare_exact(out, "collisions", f.collisions, m.collisions);
+  compare_exact(out, "returned", f.returned, m.returned);
   compare_real(out, "reward", f.reward, m.reward);
-  if (dynamic) compare_int(out, "lost", f.lost, m.lost);
+  if (dynamic) compare_exact(out, "lost", f.lost, m.lost);
   if (detailed && dynamic)
     for (Risk k : kAllRisks)
-      compare_int(out, fmt::format("visited.{}", risk_name(k)), f.visited[static_cast<int>(k)],
-                  m.visited[static_cast<int>(k)]);
+      compare_exact(out, fmt::format("visited.{}", risk_name(k)), f.visited[static_cast<int>(k)],
+                    m.visited[static_cast<int>(k)]);
   if (detailed) {
     compare_real(out, "reward_parts.end", f.reward_parts.end, m.reward_parts.end);
     compare_real(out, "reward_parts.poi", f.reward_parts.poi, m.reward_parts.poi);
@@ -86,7 +84,8 @@ void compare_metrics(std::vector<std::string>& out, const Metrics& f, const Metr
 }
 
 void compare_step_count(std::vector<std::string>& out, std::size_t actions, std::size_t steps, const char* step) {
-  if (steps < actions) out.push_back(fmt::format("actions[{}]: the episode already ended after {} {}", steps, step, steps));
+  if (steps < actions)
+    out.push_back(fmt::format("actions[{}]: the episode already ended after {} {}", steps, step, steps));
 }
 
 // The first UAV whose cell in entry i of a fleet's cells is not the replay's.
@@ -131,16 +130,16 @@ std::vector<std::string> trajectory_disagreements(const FleetTrajectory& t, cons
   const FleetMetrics& f = t.metrics;
   const FleetMetrics& m = r.metrics;
   compare_metrics(out, f.fleet, m.fleet, t.scenario.dynamics.has_value(), t.detailed_metrics);
-  compare_int(out, "landed", f.landed, m.landed);
+  compare_exact(out, "landed", f.landed, m.landed);
   for (int u = 0; u < t.size(); ++u) {
     const UavMetrics& a = f.uavs[u];
     const UavMetrics& b = m.uavs[u];
     const auto name = [u](const char* metric) { return fmt::format("uavs[{}].{}", u, metric); };
-    compare_int(out, name("steps"), a.steps, b.steps);
-    compare_int(out, name("collisions"), a.collisions, b.collisions);
-    compare_int(out, name("visited"), a.visited, b.visited);
+    compare_exact(out, name("steps"), a.steps, b.steps);
+    compare_exact(out, name("collisions"), a.collisions, b.collisions);
+    compare_exact(out, name("visited"), a.visited, b.visited);
     compare_real(out, name("energy"), a.energy, b.energy);
-    compare_bool(out, name("returned"), a.returned, b.returned);
+    compare_exact(out, name("returned"), a.returned, b.returned);
     compare_real(out, name("reward"), a.reward, b.reward);
   }
   return out;

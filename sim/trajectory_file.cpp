@@ -30,8 +30,8 @@ int read_count(const JsonField& f) {
 // Reads a lone UAV's metrics, or a fleet's besides `landed` and `uavs` when `fleet`.
 // Returns whether the file gave the detailed metrics (reward parts and rescue steps).
 bool read_metrics(const JsonField& f, Metrics& m, bool dynamic, bool fleet = false) {
-  std::vector<std::string_view> known = {"coverage", "safety",       "energy",     "steps", "collisions",
-                                         "returned", "reward",       "reward_parts", "rescue_step"};
+  std::vector<std::string_view> known = {"coverage", "safety", "energy",       "steps",      "collisions",
+                                         "returned", "reward", "reward_parts", "rescue_step"};
   if (dynamic) known.insert(known.end(), {"lost", "visited"});
   if (fleet) known.insert(known.end(), {"landed", "uavs"});
   f.reject_unknown_members(known, "unknown metric");
@@ -94,8 +94,8 @@ Scenario read_embedded_scenario(const JsonField& f, std::string_view format) {
                            : expected == kTrajectoryFormatV3 ? fmt::format("has a fleet of {} UAVs", s.fleet)
                            : expected == kTrajectoryFormatV2 ? "has dynamics or no-fly cells"
                                                              : "uses no v2 feature";
-  f.fail_at("format", fmt::format("is {}, but its scenario {} (write {})", json_quoted(format), what,
-                                  json_quoted(expected)));
+  f.fail_at("format",
+            fmt::format("is {}, but its scenario {} (write {})", json_quoted(format), what, json_quoted(expected)));
 }
 
 // Each cell of `cells` inside the scenario's field.
@@ -240,8 +240,8 @@ ordered_json checked_trajectory_json(const T& t, ordered_json actions, ordered_j
   }
   // A fleet of one would read back as a lone UAV's: its file is a Trajectory's.
   if (!same_kind)
-    throw std::invalid_argument(
-        fmt::format("cannot write trajectory: a fleet's needs a scenario with 2 or more UAVs, not {}", t.scenario.fleet));
+    throw std::invalid_argument(fmt::format(
+        "cannot write trajectory: a fleet's needs a scenario with 2 or more UAVs, not {}", t.scenario.fleet));
   return j;
 }
 

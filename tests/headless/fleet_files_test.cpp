@@ -47,9 +47,9 @@ class FleetFiles : public ::testing::Test {
     Scenario s = testing::ascii_field({"BP..", "P...", "...."});
     s.fleet = 2;
     const Field field(s);
-    return make_trajectory(field, "hand",
-                           replay_fleet(field, {{joint({E, S}), joint({W, N}), joint({L, S}), joint({N, N}),
-                                                 joint({N, L})}}));
+    return make_trajectory(
+        field, "hand",
+        replay_fleet(field, {{joint({E, S}), joint({W, N}), joint({L, S}), joint({N, N}), joint({N, L})}}));
   }
   // The two UAVs' file, written by sim and read back as JSON to tamper with.
   nlohmann::json two_uavs_file() const {

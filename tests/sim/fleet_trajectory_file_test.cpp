@@ -126,8 +126,9 @@ TEST(FleetTrajectoryFile, AUavLostToItsBatteryTakesDashesFromThen) {
     any_trajectory_from_json(tampered, "t.json");
     FAIL();
   } catch (const FileError& e) {
-    EXPECT_STREQ(e.what(),
-                 R"(t.json: actions[3]: joint step 4: UAV 0 is done flying (its battery ran out), but has "N" (expected "-"))");
+    EXPECT_STREQ(
+        e.what(),
+        R"(t.json: actions[3]: joint step 4: UAV 0 is done flying (its battery ran out), but has "N" (expected "-"))");
   }
 }
 
@@ -238,8 +239,8 @@ TEST(FleetTrajectoryFile, TamperedFilesDisagreeWithTheReplayNamingTheUav) {
   FleetTrajectory energy = t;
   energy.metrics.uavs[1].energy = 0.5;
   EXPECT_EQ(trajectory_disagreements(energy, replayed),
-            std::vector<std::string>{fmt::format("metrics.uavs[1].energy: file has 0.5, replay gives {}",
-                                                 replayed.metrics.uavs[1].energy)});
+            std::vector<std::string>{
+                fmt::format("metrics.uavs[1].energy: file has 0.5, replay gives {}", replayed.metrics.uavs[1].energy)});
   FleetTrajectory cells = t;
   cells.cells[2][1] = {1, 0};
   EXPECT_EQ(trajectory_disagreements(cells, replayed),
