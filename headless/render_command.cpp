@@ -66,7 +66,7 @@ void check_overlay_flags(const RenderOptions& o) {
 
 // What the planner offers to draw for the visited set after `step` steps of the episode.
 CellOverlay planner_overlay(const RenderOptions& o, const EpisodeInput& in) {
-  const EpisodeState& state = in.episode.states[std::max(o.step, 0)];
+  const EpisodeState state = in.state(std::max(o.step, 0));
   PlannerRegistry registry;
   register_builtin_planners(registry);
   std::unique_ptr<Planner> planner;
@@ -95,22 +95,22 @@ int run_render(const RenderOptions& o) {
   check_overlay_flags(o);
   check_png_output("--output", o.output);
   const EpisodeInput in = read_episode_input(o.scenario, o.trajectory);
-  const int steps = in.episode.steps();
+  const int steps = in.steps();
   if (o.step > steps) throw UsageError(fmt::format("--step {}: {} has {} steps", o.step, o.trajectory, steps));
   if (fire_overlay_asked(o) && !in.field->dynamic())
     throw UsageError(
         fmt::format("--overlay {}: the scenario has no dynamics (SPEC section 7): nothing spreads", o.overlay));
   // With --step, the episode as it stands then, the picture of a video's frame of that step: the path so
   // far, on a dynamic field the fire and the PoIs, and the status line.
-  render::SceneFigure figure = o.step >= 0 ? render::episode_frame(*in.field, in.episode, in.planner, o.step)
-                                           : render::episode_figure(*in.field, in.episode, in.planner);
+  render::SceneFigure figure = in.figure(o.step);
   if (planner_overlay_asked(o)) figure.scene.overlay = planner_overlay(o, in);
   figure.scene.arrival = o.overlay == "arrival";
   // The forecast starts from the state whose fire the picture shows, so that the cells burning
   // in it are the forecast's certain ones.
-  if (o.overlay == "forecast")
-    figure.scene.forecast =
-        fire_chances(forecast_fire(Present(*in.field, in.episode.states[o.step >= 0 ? o.step : steps]), o.forecast));
+  if (o.overlay == "forecast") {
+    const EpisodeState from = in.state(o.step >= 0 ? o.step : steps);
+    figure.scene.forecast = fire_chances(forecast_fire(Present(*in.field, from), o.forecast));
+  }
   figure.legend = render::scene_legend(figure.scene);
   write_figure_png(o.output, figure, o.width, o.height);
   return 0;

@@ -43,15 +43,14 @@ int run_video(const VideoOptions& o) {
   else
     check_output_path("--output", o.output);
   const EpisodeInput in = read_episode_input("", o.trajectory);
-  const Field& field = *in.field;
-  const int steps = in.episode.steps();
+  const int steps = in.steps();
   render::VideoWriter writer(o.output, *format, o.width, o.height, o.fps);
   render::OffscreenRenderer renderer(o.width, o.height);
   if (!renderer.font_warning().empty()) fmt::print(stderr, "farlab-headless: warning: {}\n", renderer.font_warning());
   // One frame per step: the start, then the state after each action.
   for (int step = 0; step <= steps; ++step) {
     // The picture `render --step` draws of the same step at the same size, by the same call.
-    writer.add_frame(render::render_scene_figure(renderer, render::episode_frame(field, in.episode, in.planner, step)));
+    writer.add_frame(render::render_scene_figure(renderer, in.figure(step)));
   }
   writer.finish();
   return 0;
