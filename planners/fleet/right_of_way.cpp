@@ -31,7 +31,9 @@ Action give_way(const FleetPresent& present, const FleetState& moved, int u, Act
   if (wanted == Action::Land || to < 0 || to == field.base_index()) return wanted;
   const int v = holder(moved, to, u);
   if (v < 0) return wanted;
-  if (v > u)
+  // v yet to move may move on; v that moved there in this step most likely will. v that stayed
+  // is waiting, perhaps for u's own cell: u steps aside.
+  if (v > u || moved.uav(v).cell != present.fleet().uav(v).cell)
     if (const auto stay = wait(field, from)) return *stay;
   const EpisodeState view = moved.view(u);
   const Present now = present.present(view);

@@ -167,14 +167,19 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
 Action GaPlanner::act(const Present& present) const {
   const EpisodeState& state = present.state();
   const auto at = static_cast<std::size_t>(state.steps);
-  if (at < best_flight_.states.size()) {
-    const EpisodeState& planned = best_flight_.states[at];
-    const Action a = best_flight_.actions[at];
-    // On another realisation of the fire the evolved flight still fits where the UAV stands
-    // where the flight put it, with the same PoIs visited, and the fire of now lets it go on.
-    if (planned == state || (planned.cell == state.cell && planned.visited == state.visited &&
-                             ((mask_.bits(present) >> static_cast<int>(a)) & 1u)))
-      return a;
+  if (at < best_flight_.actions.size() && best_flight_.states[at] == state) return best_flight_.actions[at];
+  // Off the evolved flight's step (on another realisation of the fire, or later than planned for
+  // a fleet's UAV that waited for another), the flight goes on from its last step on the UAV's
+  // cell having visited no PoI the UAV has not (others may have taken more), if the fire of now
+  // lets it. The last such step: a flight that loops passes a cell twice, and from the last
+  // visit on it only moves forward.
+  const std::uint8_t allowed = mask_.bits(present);
+  for (std::size_t k = best_flight_.actions.size(); k-- > 0;) {
+    const EpisodeState& planned = best_flight_.states[k];
+    if (planned.cell != state.cell || !planned.visited.minus(state.visited).empty()) continue;
+    const Action a = best_flight_.actions[k];
+    if ((allowed >> static_cast<int>(a)) & 1u) return a;
+    break;
   }
   return home_.act(present);
 }
