@@ -25,12 +25,6 @@ void keep(EpisodeInput& in, FleetRecord replayed) {
 
 }  // namespace
 
-render::SceneFigure EpisodeInput::figure(int step) const {
-  if (is_fleet())
-    return step >= 0 ? render::fleet_frame(*field, fleet, planner, step) : render::fleet_figure(*field, fleet, planner);
-  return step >= 0 ? render::episode_frame(*field, episode, planner, step) : render::episode_figure(*field, episode, planner);
-}
-
 EpisodeInput read_episode_input(const std::string& scenario_path, const std::string& trajectory_path) {
   if (scenario_path.empty() && trajectory_path.empty()) throw UsageError("give --scenario FILE or --trajectory FILE");
   EpisodeInput in;

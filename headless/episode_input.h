@@ -6,7 +6,6 @@
 #include <string_view>
 #include <vector>
 
-#include "render/scene_figure.h"
 #include "sim/episode_record.h"
 #include "sim/fleet_record.h"
 
@@ -28,8 +27,6 @@ struct EpisodeInput {
   // The state after `step` steps as a lone UAV sees it: UAV 0's view for a fleet (the fire, the
   // PoIs and the tick are every UAV's).
   EpisodeState state(int step) const { return is_fleet() ? fleet.states[step].view(0) : episode.states[step]; }
-  // The figure of the whole flight, or with `step` >= 0 the frame of that step (a video's).
-  render::SceneFigure figure(int step = -1) const;
 };
 
 // Reads --scenario and/or --trajectory (either may be empty, not both). A trajectory must agree

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "headless/command.h"
+#include "headless/episode_figure.h"
 #include "headless/episode_input.h"
 #include "headless/figure_png.h"
 #include "headless/forecast_flags.h"
@@ -102,7 +103,7 @@ int run_render(const RenderOptions& o) {
         fmt::format("--overlay {}: the scenario has no dynamics (SPEC section 7): nothing spreads", o.overlay));
   // With --step, the episode as it stands then, the picture of a video's frame of that step: the path so
   // far, on a dynamic field the fire and the PoIs, and the status line.
-  render::SceneFigure figure = in.figure(o.step);
+  render::SceneFigure figure = input_figure(in, o.step);
   if (planner_overlay_asked(o)) figure.scene.overlay = planner_overlay(o, in);
   figure.scene.arrival = o.overlay == "arrival";
   // The forecast starts from the state whose fire the picture shows, so that the cells burning

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "headless/command.h"
+#include "headless/episode_figure.h"
 #include "headless/episode_input.h"
 #include "headless/numeric_flags.h"
 #include "headless/output_path.h"
@@ -50,7 +51,7 @@ int run_video(const VideoOptions& o) {
   // One frame per step: the start, then the state after each action.
   for (int step = 0; step <= steps; ++step) {
     // The picture `render --step` draws of the same step at the same size, by the same call.
-    writer.add_frame(render::render_scene_figure(renderer, in.figure(step)));
+    writer.add_frame(render::render_scene_figure(renderer, input_figure(in, step)));
   }
   writer.finish();
   return 0;

@@ -46,12 +46,16 @@ FleetRecord greedy_fleet_episode(const Planner& planner, const Field& world) {
     const FleetPresent present(world, state);
     JointAction joint = planner.act_fleet(present);
     bool overrode = false;
+    // In UAV order, each UAV's way home judged on the step as the UAVs before it took it; an
+    // action the shield chose gives way to the other UAVs as the policies' do.
+    FleetState moved = state;
     for (int u = 0; u < state.size(); ++u) {
-      if (!state.uav(u).flying()) continue;
-      const EpisodeState view = state.view(u);
+      if (!moved.uav(u).flying()) continue;
+      const EpisodeState view = moved.view(u);
       const ShieldedAction a = shield.filter(present.present(view), joint[u]);
       overrode |= a.overrode;
-      joint[u] = a.action;
+      joint[u] = a.overrode ? give_way(present, moved, u, a.action) : a.action;
+      present.resolve(moved, u, joint[u]);
     }
     if (overrode) shielded.push_back(state.steps() + 1);
     return joint;
