@@ -33,7 +33,7 @@ py::array_t<float> Env::observation() const {
 }
 
 py::object Env::render() {
-  if (fleet_) fleet_not_written("render");
+  if (fleet_) return renderer_.render(*field_, fleet_->log().actions());
   return renderer_.render(*field_, actions());
 }
 

@@ -20,13 +20,9 @@ py::object trajectory_object(const Field& field, const std::vector<Action>& acti
       trajectory_to_json(make_trajectory(field, string_argument(planner, "planner"), replay(field, actions))));
 }
 
-void fleet_not_written(std::string_view what) {
-  PyErr_SetString(PyExc_NotImplementedError,
-                  fmt::format("{}: a fleet's episode (SPEC section 10) is not drawn or written by this module yet; "
-                              "metrics() and actions tell it",
-                              what)
-                      .c_str());
-  throw py::error_already_set();
+py::object fleet_trajectory_object(const Field& field, const std::vector<JointAction>& actions, py::handle planner) {
+  return to_python(trajectory_to_json(
+      make_trajectory(field, string_argument(planner, "planner"), replay_fleet(field, actions))));
 }
 
 py::list fleet_actions(const FleetLog& log, int size) {

@@ -18,10 +18,6 @@ namespace farlab::python {
 
 namespace py = pybind11;
 
-// A fleet's picture and trajectory file (farlab-trajectory/3) are not this module's yet: a
-// NotImplementedError naming `what`.
-[[noreturn]] void fleet_not_written(std::string_view what);
-
 // A fleet's joint actions so far (SPEC section 10): per joint step a list of K ints, None for a
 // UAV no longer flying.
 py::list fleet_actions(const FleetLog& log, int size);
@@ -30,6 +26,8 @@ py::list fleet_actions(const FleetLog& log, int size);
 py::object visited_bits(const EpisodeState& state);
 // The episode as a trajectory file holds it, `planner` (a str) naming its planner.
 py::object trajectory_object(const Field& field, const std::vector<Action>& actions, py::handle planner);
+// A fleet's, as a farlab-trajectory/3 file holds it.
+py::object fleet_trajectory_object(const Field& field, const std::vector<JointAction>& actions, py::handle planner);
 
 // render_mode and render_size of what renders episodes (Env, VectorEnv and its episodes): T gives renderer().
 template <typename Class>
@@ -126,7 +124,7 @@ void def_episode_queries(Class& c) {
            })
       .def("_trajectory",
            [](const T& e, py::handle planner) {
-             if (e.fleet_state()) fleet_not_written("trajectory");
+             if (e.fleet_state()) return fleet_trajectory_object(e.field(), e.fleet_log().actions(), planner);
              return trajectory_object(e.field(), e.actions(), planner);
            })
       .def("_render", &T::render);

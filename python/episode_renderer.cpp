@@ -35,6 +35,14 @@ EpisodeRenderer::EpisodeRenderer(py::handle render_mode, py::handle render_size)
 py::object EpisodeRenderer::mode() const { return rgb_array_ ? py::object(py::str("rgb_array")) : py::none(); }
 
 py::object EpisodeRenderer::render(const Field& field, const std::vector<Action>& actions) {
+  return image([&] { return render::episode_figure(field, replay(field, actions), ""); });
+}
+
+py::object EpisodeRenderer::render(const Field& field, const std::vector<JointAction>& actions) {
+  return image([&] { return render::fleet_figure(field, replay_fleet(field, actions), ""); });
+}
+
+py::object EpisodeRenderer::image(const std::function<render::SceneFigure()>& figure) {
   if (!rgb_array_) return py::none();
   if (!renderer_) {
     renderer_ = std::make_unique<render::OffscreenRenderer>(width_, height_);
@@ -42,8 +50,7 @@ py::object EpisodeRenderer::render(const Field& field, const std::vector<Action>
     if (const std::string& warning = renderer_->font_warning(); !warning.empty())
       if (PyErr_WarnEx(PyExc_RuntimeWarning, warning.c_str(), 1) != 0) throw py::error_already_set();
   }
-  const render::Image& image =
-      render::render_scene_figure(*renderer_, render::episode_figure(field, replay(field, actions), ""));
+  const render::Image& image = render::render_scene_figure(*renderer_, figure());
   py::array_t<std::uint8_t> out({image.height, image.width, 3});
   std::uint8_t* rgb = out.mutable_data();
   for (std::size_t i = 0, n = static_cast<std::size_t>(image.width) * image.height; i < n; ++i)

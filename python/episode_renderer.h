@@ -2,12 +2,15 @@
 
 #include <pybind11/pybind11.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "render/offscreen_renderer.h"
+#include "render/scene_figure.h"
 #include "sim/cell.h"
 #include "sim/field.h"
+#include "sim/fleet.h"
 
 namespace farlab::python {
 
@@ -22,6 +25,8 @@ class EpisodeRenderer {
   EpisodeRenderer(py::handle render_mode, py::handle render_size);
 
   py::object render(const Field& field, const std::vector<Action>& actions);
+  // A fleet's (SPEC section 10) from its joint actions.
+  py::object render(const Field& field, const std::vector<JointAction>& actions);
   py::object mode() const;
   int width() const { return width_; }
   int height() const { return height_; }
@@ -30,6 +35,9 @@ class EpisodeRenderer {
   bool rgb_array_;
   int width_;
   int height_;
+  // The figure as an (height, width, 3) array, or None without "rgb_array".
+  py::object image(const std::function<render::SceneFigure()>& figure);
+
   std::unique_ptr<render::OffscreenRenderer> renderer_;  // made on the first frame, then kept
 };
 

@@ -102,7 +102,7 @@ py::array_t<float> VectorEnv::observation(int i) const {
 }
 
 py::object VectorEnv::render(int i) {
-  if (fleets_) fleet_not_written("render");
+  if (fleets_) return renderer_.render(*field_, fleet_log(i).actions());
   return renderer_.render(*field_, actions(i));
 }
 

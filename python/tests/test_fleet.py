@@ -168,12 +168,20 @@ def test_bad_joint_actions_raise_a_clear_error():
         farlab.Env(scenario, fleet="2")
 
 
-def test_what_a_fleet_cannot_do_yet_says_so():
+def test_a_fleets_trajectory_is_a_v3_file_and_its_picture_an_image():
     scenario = FIELDS["small"]
     env = farlab.Env(scenario, fleet=K, render_mode="rgb_array")
-    with pytest.raises(NotImplementedError, match="trajectory: a fleet"):
-        env.trajectory()
-    with pytest.raises(NotImplementedError, match="render: a fleet"):
-        env.render()
+    env.reset(seed=1)
+    env.step(np.zeros(K, int))
+    trajectory = env.trajectory()
+    assert trajectory["format"] == "farlab-trajectory/3"
+    assert len(trajectory["actions"]) == 1 and len(trajectory["actions"][0]) == K
+    assert len(trajectory["cells"]) == 2 and len(trajectory["cells"][0]) == K
+    image = env.render()
+    assert image.ndim == 3 and image.shape[2] == 3 and image.std() > 0
+
+
+def test_what_a_fleet_cannot_do_says_so():
+    scenario = FIELDS["small"]
     with pytest.raises(ValueError, match="reward=\"vector\""):
         farlab.Env(scenario, fleet=K, reward="vector")
