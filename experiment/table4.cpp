@@ -655,7 +655,7 @@ std::string fleet_markdown(const Table4& table) {
   std::string out =
       "# Fleets\n\n"
       "SPEC section 10: K UAVs from one base, each with its own battery, flying the planner's greedy fleet episode "
-      "(by default every UAV flies the planner's own policy, in UAV order). Per fleet size, the mean ± std over "
+      "(docs/fleets.md: the oracle plans the fleet's flight; a learner flies one learner per UAV, each on its share of the PoIs). Per fleet size, the mean ± std over "
       "the seeds of PoIs rescued (by any UAV) and lost, the makespan (joint steps until the last UAV is done), EC "
       "(the mean over the UAVs) and the UAVs landed on the base.\n\n"
       "| Environment | PoI, fires, obstacles | planner | preset |";

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <type_traits>
+#include <variant>
 #include <nlohmann/json.hpp>
 
 #include "planners/planner_file.h"
@@ -63,15 +65,24 @@ void Lab::message(std::string text, bool error) {
 bool Lab::open_file(const std::filesystem::path& path, OpenAs as) {
   try {
     if (is_trajectory_file(path)) {
-      Trajectory trajectory = read_trajectory_file(path);
+      const AnyTrajectory any = read_any_trajectory_file(path);
       if (!may_edit()) return false;
-      document_.open(trajectory.scenario, {});
-      sync();
-      if (document_.field()) {
-        // Not replaced by the live flight of a training that goes on (keep training while I edit).
-        show_flight(drive_player(), document_.field(), replay(*document_.field(), trajectory.actions),
-                    fmt::format("{} ({})", trajectory.planner, path.filename().string()));
-      }
+      std::visit(
+          [&](const auto& trajectory) {
+            document_.open(trajectory.scenario, {});
+            sync();
+            if (!document_.field()) return;
+            const Field& field = *document_.field();
+            FlownEpisode flown;
+            if constexpr (std::is_same_v<std::decay_t<decltype(trajectory)>, FleetTrajectory>)
+              flown = replay_trajectory(field, trajectory);
+            else
+              flown = replay(field, trajectory.actions);
+            // Not replaced by the live flight of a training that goes on (keep training while I edit).
+            show_flight(drive_player(), document_.field(), std::move(flown),
+                        fmt::format("{} ({})", trajectory.planner, path.filename().string()));
+          },
+          any);
     } else {
       Scenario scenario = read_scenario_file(path);
       if (!may_edit()) return false;
@@ -195,9 +206,12 @@ void Lab::save_scenario(const std::filesystem::path& path) {
 
 void Lab::save_trajectory(const std::filesystem::path& path) {
   if (player_.empty()) return message("no episode to save: train a planner or open a trajectory", true);
-  const auto* lone = std::get_if<EpisodeRecord>(&player_.episode());
-  if (!lone) return message("a fleet's flight cannot be saved as a trajectory from the window yet", true);
-  write_out(path, [&] { write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), *lone)); });
+  // A lone flight is written as farlab-trajectory/1 or /2, a fleet's as /3.
+  write_out(path, [&] {
+    std::visit(
+        [&](const auto& flown) { write_trajectory_file(path, make_trajectory(player_.field(), player_.source(), flown)); },
+        player_.episode());
+  });
 }
 
 void Lab::save_planner(const std::filesystem::path& path) {
