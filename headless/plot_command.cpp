@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <variant>
 
 #include "headless/command.h"
 #include "headless/episode_input.h"
@@ -30,8 +31,8 @@ struct PlotOptions {
 std::string curves_title(const std::filesystem::path& curves) {
   const std::filesystem::path folder = curves.parent_path();
   try {
-    const Trajectory t = read_trajectory_file(folder / "trajectory.json");
-    return fmt::format("Training of {} on {}", t.planner, t.scenario.name);
+    return std::visit([](const auto& t) { return fmt::format("Training of {} on {}", t.planner, t.scenario.name); },
+                      read_any_trajectory_file(folder / "trajectory.json"));
   } catch (const std::exception&) {
   }
   const std::string name = std::filesystem::absolute(folder).lexically_normal().filename().string();
