@@ -2,17 +2,10 @@
 
 #include <bit>
 #include <cstdint>
-#include <limits>
 
 #include "planners/oracle/class_gate.h"
 
 namespace farlab {
-
-namespace {
-
-constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
-
-}  // namespace
 
 Route exact_route(const RouteProblem& problem, bool priority_first) {
   const int n = static_cast<int>(problem.candidates.size());
@@ -22,7 +15,7 @@ Route exact_route(const RouteProblem& problem, bool priority_first) {
   const auto allowed = [&](std::uint32_t mask, int k) { return gate.allows(mask, k); };
 
   // best[mask * n + last]: fewest steps from the base visiting exactly `mask`, ending at `last`.
-  std::vector<std::uint16_t> best(static_cast<std::size_t>(full + 1) * n, kUnreached);
+  std::vector<std::uint16_t> best(static_cast<std::size_t>(full + 1) * n, kUnreachedSteps);
   for (int k = 0; k < n; ++k)
     if (allowed(0, k)) best[(std::size_t{1} << k) * n + k] = static_cast<std::uint16_t>(d[0][k + 1]);
 
@@ -34,7 +27,7 @@ Route exact_route(const RouteProblem& problem, bool priority_first) {
     const int count = std::popcount(mask);
     for (int last = 0; last < n; ++last) {
       const std::uint16_t here = best[static_cast<std::size_t>(mask) * n + last];
-      if (here == kUnreached) continue;
+      if (here == kUnreachedSteps) continue;
       const int home = here + d[last + 1][0];
       // Adding PoIs only lengthens the flight and adds visits: a state that cannot get home
       // now never will.
@@ -66,7 +59,7 @@ Route exact_route(const RouteProblem& problem, bool priority_first) {
     const std::uint32_t rest = mask & ~(std::uint32_t{1} << last);
     int previous = -1;
     for (int p = 0; p < n && rest; ++p)
-      if ((rest >> p & 1) && best[static_cast<std::size_t>(rest) * n + p] != kUnreached &&
+      if ((rest >> p & 1) && best[static_cast<std::size_t>(rest) * n + p] != kUnreachedSteps &&
           best[static_cast<std::size_t>(rest) * n + p] + d[p + 1][last + 1] == here && allowed(rest, last)) {
         previous = p;
         break;

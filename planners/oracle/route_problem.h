@@ -28,6 +28,9 @@ struct RouteProblem {
   const Field* field;
 };
 
+// A Held-Karp table's steps for a (visited set, last PoI) that no route reaches.
+inline constexpr std::uint16_t kUnreachedSteps = 0xffff;
+
 // A route: PoI nodes in visiting order and its flight steps back to the base (no landing).
 struct Route {
   std::vector<int> order;

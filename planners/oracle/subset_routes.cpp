@@ -1,21 +1,14 @@
 #include "planners/oracle/subset_routes.h"
 
 #include <bit>
-#include <limits>
 
 namespace farlab {
-
-namespace {
-
-constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
-
-}  // namespace
 
 SubsetRoutes::SubsetRoutes(const RouteProblem& problem)
     : problem_(problem), n_(static_cast<int>(problem.candidates.size())) {
   const std::uint32_t masks = std::uint32_t{1} << n_;
   const auto& d = problem.distance;
-  best_.assign(static_cast<std::size_t>(masks) * n_, kUnreached);
+  best_.assign(static_cast<std::size_t>(masks) * n_, kUnreachedSteps);
   previous_.assign(best_.size(), -1);
   length_.assign(masks, kNoRoute);
   last_.assign(masks, -1);
@@ -30,7 +23,7 @@ SubsetRoutes::SubsetRoutes(const RouteProblem& problem)
       const int here = best_[state];
       // More PoIs only lengthen the flight: a state that cannot get home now never will.
       const int home = here + d[last + 1][0];
-      if (here == kUnreached || !problem.lands(home, count)) continue;
+      if (here == kUnreachedSteps || !problem.lands(home, count)) continue;
       if (length_[mask] == kNoRoute || home < length_[mask]) {
         length_[mask] = home;
         last_[mask] = static_cast<std::int8_t>(last);

@@ -8,7 +8,7 @@ namespace farlab {
 
 namespace {
 
-constexpr int kUnreached = std::numeric_limits<int>::max();
+constexpr int kNeverArrives = std::numeric_limits<int>::max();
 
 PoiSet as_set(std::uint32_t mask) {
   PoiSet s;
@@ -36,7 +36,7 @@ TimedRoute exact_timed_route(const TimedProblem& problem, bool priority_first) {
 
   // time[mask * n + last]: the earliest steps at which a flight from the start has visited
   // exactly `mask` and stands on `last`; previous[...] the candidate before `last`, or -1.
-  std::vector<int> time(static_cast<std::size_t>(full + 1) * n, kUnreached);
+  std::vector<int> time(static_cast<std::size_t>(full + 1) * n, kNeverArrives);
   std::vector<std::int8_t> previous(time.size(), -1);
   TimedRoute best;
   std::uint32_t best_mask = 0;
@@ -74,7 +74,7 @@ TimedRoute exact_timed_route(const TimedProblem& problem, bool priority_first) {
     for (std::uint32_t in = mask; in; in &= in - 1) {
       const int last = std::countr_zero(in);
       const int steps = time[static_cast<std::size_t>(mask) * n + last];
-      if (steps != kUnreached) expand(mask, last, problem.candidate_cell(last), steps);
+      if (steps != kNeverArrives) expand(mask, last, problem.candidate_cell(last), steps);
     }
 
   for (std::uint32_t mask = best_mask; best_last >= 0;) {
