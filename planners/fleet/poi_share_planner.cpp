@@ -46,7 +46,12 @@ JointAction PoiSharePlanner::act_fleet(const FleetPresent& present) const {
     if (!moved.uav(u).flying()) continue;
     const PoiShare share = present.share(shares_[u]);
     const EpisodeState state = share.state_of(moved.view(u));
-    joint[u] = give_way(present, moved, u, learners_[u]->act(share.present(state)));
+    // A share with nothing left to rescue (taken by others, lost to the fire) is a state its
+    // learner may never have met, on the base above all, where it would wait for ever.
+    const bool done = state.visited.size() + state.lost_count == share.field().poi_count();
+    const bool on_base = state.cell == share.field().base_index();
+    joint[u] = done && on_base ? Action::Land
+                               : give_way(present, moved, u, learners_[u]->act(share.present(state)));
     present.resolve(moved, u, joint[u]);
   }
   return joint;

@@ -89,6 +89,37 @@ TEST(PoiSharePlanner, EachUavLearnsAndRescuesItsShareAndEveryUavLands) {
     for (int poi : shares[u]) EXPECT_EQ(flight.rescuer[poi], u) << "PoI " << poi;
 }
 
+// A learner that never lands: it flies north, whatever it is asked.
+class NorthForEver final : public Planner {
+ public:
+  NorthForEver(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
+      : Planner(std::move(field), values, seed) {}
+  std::string_view name() const override { return "qlearning"; }
+  void train(const TrainingBudget&, const ProgressCallback&, std::stop_token) override {}
+  Action act(const Present&) const override { return Action::North; }
+  CellOverlay inspect(const EpisodeState&) const override { return {}; }
+  nlohmann::json save() const override { return {}; }
+  void load(const nlohmann::json&) override {}
+};
+
+TEST(PoiSharePlanner, AUavWhoseShareOthersTookLandsOnTheBase) {
+  // Both PoIs east of the base: UAV 0's share is the near one, UAV 1's the far one.
+  const auto field = std::make_shared<const Field>(with_fleet(ascii_field({"BP..P", "....."}), 2));
+  const PoiSharePlanner planner(field, testing::values_of("qlearning", "tuned"), 1,
+                                [](std::shared_ptr<const Field> share, const PlannerValues& values, std::uint64_t seed) {
+                                  return std::make_unique<NorthForEver>(std::move(share), values, seed);
+                                });
+  FleetState state(*field);
+  JointAction east_and_wait{};
+  east_and_wait[0] = Action::East;
+  east_and_wait[1] = Action::North;  // off the field: UAV 1 stays on the base
+  for (int k = 0; k < 4; ++k) step(*field, state, east_and_wait);  // UAV 0 takes both PoIs
+  ASSERT_EQ(state.shared().visited.size(), 2);
+  const JointAction next = planner.act_fleet(FleetPresent(*field, state));
+  EXPECT_EQ(next[1], Action::Land);
+  EXPECT_EQ(next[0], Action::North);  // a UAV off the base still flies its learner
+}
+
 TEST(PoiSharePlanner, ALoneFieldMakesTheLoneLearner) {
   const auto field = std::make_shared<const Field>(ascii_field({"B.P", "..."}));
   const auto planner = testing::builtin_registry().make("qlearning", field, 1);
