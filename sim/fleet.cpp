@@ -17,6 +17,9 @@ struct FleetWorld {
   int waiting_poi(int cell) const { return world.waiting_poi(cell); }
   Risk risk(int poi) const { return world.risk(poi); }
 };
+// Spelt out for compilers without aggregate deduction (clang before 17).
+template <class World>
+FleetWorld(const World&, const FleetState&, int, int) -> FleetWorld<World>;
 
 // A UAV's own part of the episode state, into and out of the shared one.
 void load(EpisodeState& s, const UavState& uav) {

@@ -89,9 +89,17 @@ class Lockstep {
   const State& ended_state(int slot) const { return at(slot).ended_state; }
   const Field& ended_world(int slot) const { return *at(slot).ended_world; }
 
-  Present present(int slot) const requires std::same_as<State, EpisodeState> { return {world(slot), state(slot)}; }
+  // Member templates, so that the explicit instantiation of a fleet's stepper leaves them out
+  // (clang instantiates a constrained member of an explicitly instantiated class regardless).
+  template <class S = State>
+    requires std::same_as<S, EpisodeState>
+  Present present(int slot) const {
+    return {world(slot), state(slot)};
+  }
   // When last(slot).done(): the episode that ended on it, as it ended.
-  Present ended_present(int slot) const requires std::same_as<State, EpisodeState> {
+  template <class S = State>
+    requires std::same_as<S, EpisodeState>
+  Present ended_present(int slot) const {
     return {ended_world(slot), ended_state(slot)};
   }
 
