@@ -45,10 +45,22 @@ for file in "${files[@]}"; do
   report=$(objdump -d -C --no-show-raw-insn "$file" | awk -v file="$file" -v excluded="$excluded" '
     BEGIN { while ((getline name < excluded) > 0) skip[name] = 1 }
     # A function starts with "ADDRESS <NAME>:".
-    /^[0-9a-f]+ <.*>:$/ { fn = substr($0, index($0, "<") + 1); fn = substr(fn, 1, length(fn) - 2); next }
+    /^[0-9a-f]+ <.*>:$/ { fn = substr($0, index($0, "<") + 1); fn = substr(fn, 1, length(fn) - 2); first = 1; skip_to = ""; next }
     {
       split($0, column, "\t")
       split(column[2], word, " ")
+      # clang'"'"'s -fsanitize=function opens a function with a jmp over its type signature, data
+      # that objdump decodes as instructions (an "rcpps" among them): skip to the jmp'"'"'s target.
+      address = column[1]
+      gsub(/[ :]/, "", address)
+      if (skip_to != "") {
+        if (address != skip_to) next
+        skip_to = ""
+      }
+      if (first) {
+        first = 0
+        if (word[1] == "jmp") { skip_to = word[2]; next }
+      }
       if (word[1] ~ /^v?(rsqrt|rcp)(ps|ss|pd|sd|ph|sh|14ps|14ss|14pd|14sd|28ps|28ss|28pd|28sd)$/ ||
           word[1] ~ /^vexp2p[sd]$/ || word[1] ~ /^pf(rcp|rsqrt)/) {
         if (fn in skip) theirs[fn] = theirs[fn] " " word[1]
