@@ -149,14 +149,8 @@ TEST_F(FleetPixels, TheStepViewShowsLandedUavsOnTheBaseAndALostOneStruckThrough)
 // The 6x5 field of the scene tests and its 16-step flight, with a collision, a rescue and a
 // landing: flown by a fleet of one, every picture is the lone UAV's to the byte.
 TEST_F(FleetPixels, AFleetOfOneIsDrawnAsTheLoneUav) {
-  Scenario s;
-  s.name = "pixels";
-  s.width = 6;
-  s.height = 5;
-  s.fires = {{3, 1}};
-  s.obstacles = {{5, 4}};
-  s.pois = {{3, 2}, {1, 1}, {0, 4}};
-  const std::vector<Action> actions = {E, E, E, S, W, W, W, S, S, S, S, N, N, N, N, L};
+  const Scenario s = testing::small_scenario();
+  const std::vector<Action> actions = testing::small_flight();
   const Field field(s);
   const EpisodeRecord lone = replay(field, actions);
   std::vector<JointAction> joints;

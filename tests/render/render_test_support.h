@@ -39,6 +39,26 @@ class TempFolderTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// A 6x5 field: base (0, 0), fire (3, 1), obstacle (5, 4); PoIs HR (3, 2), MR (1, 1), LR (0, 4).
+inline Scenario small_scenario() {
+  Scenario s;
+  s.name = "pixels";
+  s.width = 6;
+  s.height = 5;
+  s.fires = {{3, 1}};
+  s.obstacles = {{5, 4}};
+  s.pois = {{3, 2}, {1, 1}, {0, 4}};
+  return s;
+}
+
+// East along the top row into the fire (a collision), back, down the left column to the LR PoI,
+// back up and land: 16 steps.
+inline std::vector<Action> small_flight() {
+  using A = Action;
+  return {A::East,  A::East,  A::East,  A::South, A::West,  A::West,  A::West,  A::South,
+          A::South, A::South, A::South, A::North, A::North, A::North, A::North, A::Land};
+}
+
 // A PNG read back with stb_image, as RGBA; width 0 if it cannot be read.
 inline render::Image load_png(const std::string& path) {
   render::Image image;

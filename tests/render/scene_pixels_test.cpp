@@ -13,26 +13,8 @@ namespace farlab {
 namespace {
 
 using namespace render;
-
-// A 6x5 field: base (0, 0), fire (3, 1), obstacle (5, 4); PoIs HR (3, 2), MR (1, 1), LR (0, 4).
-Scenario small_scenario() {
-  Scenario s;
-  s.name = "pixels";
-  s.width = 6;
-  s.height = 5;
-  s.fires = {{3, 1}};
-  s.obstacles = {{5, 4}};
-  s.pois = {{3, 2}, {1, 1}, {0, 4}};
-  return s;
-}
-
-// East along the top row into the fire (a collision), back, down the left column to the LR PoI,
-// back up and land: 16 steps.
-std::vector<Action> small_flight() {
-  using A = Action;
-  return {A::East,  A::East,  A::East,  A::South, A::West,  A::West,  A::West,  A::South,
-          A::South, A::South, A::South, A::North, A::North, A::North, A::North, A::Land};
-}
+using testing::small_flight;
+using testing::small_scenario;
 
 class ScenePixels : public testing::TempFolderTest {
  protected:
