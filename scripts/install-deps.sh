@@ -16,7 +16,7 @@ packages=(
   # figure text (DejaVu Sans, read by render/fonts.cpp)
   fonts-dejavu-core
   # video, virtual display and screenshots (tests, recordings)
-  ffmpeg xvfb xdotool x11-apps imagemagick
+  ffmpeg xvfb xdotool x11-apps x11-utils imagemagick
   # experiments over MPI
   libopenmpi-dev openmpi-bin
   # the Python module (python/) and its tests, for Debian's /usr/bin/python3

@@ -1,7 +1,7 @@
 # Sourced by the window tests: skip/fail in ctest's terms, and a private Xvfb for the test.
 #   start_window_test  a work folder ($work), a private Xvfb and the lab's settings in $work, all
 #                      gone at exit, as is a farlab started in the background whose pid is in $farlab_pid
-#   start_xvfb WORK    starts Xvfb (its display number in WORK/display), exports DISPLAY
+#   start_xvfb WORK    starts Xvfb on a free display (its number in WORK/display), exports DISPLAY
 #   stop_xvfb          ends it
 
 skip() {
@@ -18,19 +18,31 @@ xvfb_pid=""
 start_xvfb() {
   local work=$1
   command -v Xvfb >/dev/null || skip "Xvfb not found (Debian package xvfb; scripts/install-deps.sh installs it)"
-  # -displayfd: Xvfb picks a free display number itself and writes it once it accepts clients, so
-  # parallel tests and a developer's own X server never collide.
-  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
-  xvfb_pid=$!
-  for _ in $(seq 100); do
-    [[ -s $work/display ]] && break
-    kill -0 "$xvfb_pid" 2>/dev/null || { cat "$work/xvfb.log" >&2; fail "Xvfb exited before accepting clients"; }
-    sleep 0.1
+  command -v xdpyinfo >/dev/null || skip "xdpyinfo not found (Debian package x11-utils; scripts/install-deps.sh installs it)"
+  # A random display number well above a developer's own, not -displayfd's lowest free one: CI once
+  # met "Failed to open display :0" when a window test took the number another had just given up.
+  # -displayfd still tells when the server accepts clients; xdpyinfo then proves a client gets in.
+  local attempt display
+  for attempt in $(seq 10); do
+    display=$((200 + RANDOM % 800))
+    [[ -e /tmp/.X$display-lock ]] && continue
+    : >"$work/display"
+    Xvfb ":$display" -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+    xvfb_pid=$!
+    for _ in $(seq 100); do
+      [[ -s $work/display ]] && break
+      kill -0 "$xvfb_pid" 2>/dev/null || break
+      sleep 0.1
+    done
+    if [[ -s $work/display ]] && DISPLAY=":$display" xdpyinfo >/dev/null 2>&1; then
+      export DISPLAY=":$display"
+      return
+    fi
+    stop_xvfb
+    xvfb_pid=""
   done
-  local display
-  display=$(tr -dc '0-9' <"$work/display")
-  [[ -n $display ]] || { cat "$work/xvfb.log" >&2; fail "Xvfb did not report a display within 10 s"; }
-  export DISPLAY=":$display"
+  [[ -f $work/xvfb.log ]] && cat "$work/xvfb.log" >&2
+  fail "no Xvfb accepted a client in $attempt attempts"
 }
 
 stop_xvfb() {
