@@ -9,6 +9,7 @@
 
 #include "planners/episode_record.h"
 #include "planners/ga/parallel_for.h"
+#include "planners/planned_flight.h"
 #include "planners/training_run.h"
 
 namespace farlab {
@@ -165,22 +166,10 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
 }
 
 Action GaPlanner::act(const Present& present) const {
-  const EpisodeState& state = present.state();
-  const auto at = static_cast<std::size_t>(state.steps);
-  if (at < best_flight_.actions.size() && best_flight_.states[at] == state) return best_flight_.actions[at];
-  // Off the evolved flight's step (on another realisation of the fire, or later than planned for
-  // a fleet's UAV that waited for another), the flight goes on from its last step on the UAV's
-  // cell having visited no PoI the UAV has not (others may have taken more), if the fire of now
-  // lets it. The last such step: a flight that loops passes a cell twice, and from the last
-  // visit on it only moves forward.
-  const std::uint8_t allowed = mask_.bits(present);
-  for (std::size_t k = best_flight_.actions.size(); k-- > 0;) {
-    const EpisodeState& planned = best_flight_.states[k];
-    if (planned.cell != state.cell || !planned.visited.minus(state.visited).empty()) continue;
-    const Action a = best_flight_.actions[k];
-    if ((allowed >> static_cast<int>(a)) & 1u) return a;
-    break;
-  }
+  if (const auto planned = planned_action(std::span<const EpisodeState>(best_flight_.states),
+                                          std::span<const Action>(best_flight_.actions), present.state(),
+                                          [&] { return mask_.bits(present); }))
+    return *planned;
   return home_.act(present);
 }
 

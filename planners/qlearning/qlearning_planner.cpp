@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "planners/flight_letters.h"
+#include "planners/planned_flight.h"
 #include "planners/qlearning/route_polish.h"
 #include "planners/qlearning/table_memory.h"
 #include "planners/training_run.h"
@@ -211,8 +212,9 @@ void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitio
 
 Action QLearningPlanner::act(const Present& present) const {
   const EpisodeState& state = present.state();
-  const auto at = static_cast<std::size_t>(state.steps);
-  if (at < flight_.size() && flight_states_[at] == state) return flight_[at];
+  if (const auto planned = planned_action(std::span<const EpisodeState>(flight_states_), std::span<const Action>(flight_),
+                                          state, [&] { return allowed(present); }))
+    return *planned;
   const QState k = key(state);
   const int row = table_.find(k);
   return best(row < 0 ? initial_row(k, present) : table_.values(row), allowed(present)).first;
