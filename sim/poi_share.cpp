@@ -22,14 +22,19 @@ EpisodeState PoiShare::state_of(const EpisodeState& view) const {
   s.cell = view.cell;
   s.steps = view.steps;
   s.collisions = view.collisions;
-  s.visited_count = view.visited_count;
   s.battery = view.battery;
   s.end = view.end;
   s.tick = view.tick;
   s.unvisited_low = 0;
   for (int i = 0; i < static_cast<int>(keep_.size()); ++i) {
     const int poi = keep_[i];
-    if (view.visited.contains(poi)) s.visited.insert(i);
+    // Counted as a lone flight of the share counts its visits, whoever made them: the learner's
+    // input (visited/PoIs) never saw this UAV's visits of other shares' PoIs, nor a share's PoI
+    // taken by another UAV left out (DDQN's fleets looped on such inputs until their batteries emptied).
+    if (view.visited.contains(poi)) {
+      s.visited.insert(i);
+      ++s.visited_count;
+    }
     if (view.lost.contains(poi)) {
       s.lost.insert(i);
       ++s.lost_count;

@@ -45,9 +45,10 @@ TEST(SweepShares, StartsAfterTheWidestGapWhereverItIs) {
 TEST(PoiShare, AUavsStateOnItsShareHoldsItsPoisOnly) {
   const Field f(ascii_field({"BPP.", "....", "P..P"}));
   EpisodeState view = start_episode(f);
+  view.visited.insert(0);  // this UAV took PoI 0, of another share, on its way
   view.visited.insert(1);  // another UAV took PoI 1
   view.visited.insert(2);  // this UAV took PoI 2
-  view.visited_count = 1;
+  view.visited_count = 2;
   view.cell = f.index({0, 2});
   const PoiShare share(share_field(f, std::vector<int>{1, 2, 3}), {1, 2, 3});
   const EpisodeState s = share.state_of(view);
@@ -55,7 +56,8 @@ TEST(PoiShare, AUavsStateOnItsShareHoldsItsPoisOnly) {
   EXPECT_TRUE(s.visited.contains(0));
   EXPECT_TRUE(s.visited.contains(1));
   EXPECT_FALSE(s.visited.contains(2));
-  EXPECT_EQ(s.visited_count, 1);
+  // As a lone flight of the share would count them: the share's PoIs visited, by any UAV.
+  EXPECT_EQ(s.visited_count, 2);
   EXPECT_EQ(s.unvisited_low, 1);
   EXPECT_EQ(s.cell, view.cell);
 }
