@@ -3,6 +3,7 @@
 #include "planners/fleet/right_of_way.h"
 #include "planners/way_home_shield.h"
 
+#include <cstdlib>
 #include <limits>
 
 namespace farlab {
@@ -39,6 +40,22 @@ JointAction Planner::act_fleet(const FleetPresent& present) const {
   return joint;
 }
 
+namespace {
+
+// Whether another UAV still flying is within two moves of UAV u: one that may stand in its way
+// at the next step.
+bool near_another(const FieldDefinition& field, const FleetState& fleet, int u) {
+  const Cell at = field.cell(fleet.uav(u).cell);
+  for (int v = 0; v < fleet.size(); ++v) {
+    if (v == u || !fleet.uav(v).flying()) continue;
+    const Cell other = field.cell(fleet.uav(v).cell);
+    if (std::abs(other.x - at.x) + std::abs(other.y - at.y) <= 2) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 FleetRecord greedy_fleet_episode(const Planner& planner, const Field& world) {
   const WayHomeShield shield(planner, world);
   std::vector<int> shielded;
@@ -46,15 +63,19 @@ FleetRecord greedy_fleet_episode(const Planner& planner, const Field& world) {
     const FleetPresent present(world, state);
     JointAction joint = planner.act_fleet(present);
     bool overrode = false;
-    // In UAV order, each UAV's way home judged on the step as the UAVs before it took it; an
-    // action the shield chose gives way to the other UAVs as the policies' do.
+    // In UAV order, each UAV's way home judged on the step as the UAVs before it took it, and
+    // each action as the UAV flies it after giving way (the shield once sent a UAV home through a
+    // cell another held: it waited instead, and the fire closed its way). Near another UAV, a way
+    // home must also hold with a step held up on it: the UAV that gives way loses that step.
     FleetState moved = state;
     for (int u = 0; u < state.size(); ++u) {
       if (!moved.uav(u).flying()) continue;
       const EpisodeState view = moved.view(u);
-      const ShieldedAction a = shield.filter(present.present(view), joint[u]);
+      const auto flown = [&](Action a) { return give_way(present, moved, u, a); };
+      const ShieldedAction a = shield.filter(present.present(view), joint[u], {near_another(world, moved, u) ? 1 : 0, flown});
       overrode |= a.overrode;
-      joint[u] = a.overrode ? give_way(present, moved, u, a.action) : a.action;
+      // Every action gives way again: a UAV before this one may now stay where its policy left.
+      joint[u] = flown(a.action);
       present.resolve(moved, u, joint[u]);
     }
     if (overrode) shielded.push_back(state.steps() + 1);

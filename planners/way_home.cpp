@@ -31,8 +31,11 @@ int last_move_from(const FieldDefinition& field, const EpisodeState& state, int 
 
 }  // namespace
 
-WayHome::WayHome(const Present& present, const Forecast& forecast)
-    : present_(&present), forecast_(&forecast), reached_(static_cast<std::size_t>(present.field().cell_count())) {}
+WayHome::WayHome(const Present& present, const Forecast& forecast, int held)
+    : present_(&present),
+      forecast_(&forecast),
+      held_(held),
+      reached_(static_cast<std::size_t>(present.field().cell_count())) {}
 
 int WayHome::last_move(const Present& present) { return last_move_from(present.field(), present.state(), 0); }
 
@@ -44,7 +47,8 @@ WayHome::After WayHome::after(Action action) const {
   a.landed = r.end == EpisodeEnd::Landed;
   a.lost = r.done() && !a.landed;
   a.cell = s.cell;
-  a.steps = s.steps;
+  // Hovering is safe, and the battery's count already takes each step held as a move.
+  a.steps = s.steps + (s.cell == field.base_index() ? 0 : held_);
   a.last_move = last_move_from(field, s, waiting_count(field, s));
   return a;
 }

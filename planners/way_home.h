@@ -21,8 +21,10 @@ struct WayHomeCount {
 // a PoI (at most one per waiting PoI), landing a step too and allowed to use the last of it.
 class WayHome {
  public:
-  // Both must outlive it; the forecast is from `present`, with at least the ticks its battery reaches.
-  WayHome(const Present& present, const Forecast& forecast);
+  // Both must outlive it; the forecast is from `present`, with at least the ticks its battery
+  // reaches. `held`: the steps the UAV may be held where an action leaves it before it can fly
+  // home (another UAV of its fleet in the way: a right of way costs the one who gives way a step).
+  WayHome(const Present& present, const Forecast& forecast, int held = 0);
 
   // Whether `action` keeps a way home in all members but at most `closed` of them; it stops
   // reading members as soon as either is certain.
@@ -49,6 +51,7 @@ class WayHome {
 
   const Present* present_;
   const Forecast* forecast_;
+  int held_;
   // The search's scratch: per cell the stamp of the search that reached it.
   mutable std::vector<unsigned> reached_;
   mutable unsigned stamp_ = 0;

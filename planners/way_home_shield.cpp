@@ -20,21 +20,26 @@ int members_allowed_to_close(const ShieldParams& params, const Forecast& forecas
   return static_cast<int>(std::floor(params.shield_risk * params.shield_members / std::max(1, forecast.ticks())));
 }
 
-ShieldedAction shield_action(const Present& present, Action policy, const ShieldParams& params, std::uint64_t seed) {
+ShieldedAction shield_action(const Present& present, Action policy, const ShieldParams& params, std::uint64_t seed,
+                             const FleetTraffic& traffic) {
   if (!params.shield || !present.field().dynamic()) return {policy, false};
+  const auto flown = [&traffic](Action a) { return traffic.flown ? traffic.flown(a) : a; };
   const Forecast forecast = forecast_fire(present, shield_forecast(present, params, seed));
-  const WayHome home(present, forecast);
-  if (home.keeps(policy, members_allowed_to_close(params, forecast))) return {policy, false};
+  const WayHome home(present, forecast, traffic.held);
+  const Action own = flown(policy);
+  if (home.keeps(own, members_allowed_to_close(params, forecast))) return {own, false};
   // The most robust way home, the policy's own action if none is more: while any action keeps a
   // way home in 1 - shield_risk of the members this is one of them, and when none does it is
-  // still the UAV's best chance (the policy's action may fly on into the pocket).
-  ShieldedAction best{policy, false};
-  WayHomeCount best_count = home.count(policy);
+  // still the UAV's best chance (the policy's action may fly on into the pocket). A move another
+  // UAV is in the way of is judged as the wait or the step aside that the UAV flies instead.
+  ShieldedAction best{own, false};
+  WayHomeCount best_count = home.count(own);
   for (Action a : {Action::North, Action::East, Action::South, Action::West, Action::Land}) {
-    if (a == policy) continue;
-    const WayHomeCount c = home.count(a);
+    const Action fa = flown(a);
+    if (a == policy || fa == own) continue;
+    const WayHomeCount c = home.count(fa);
     if (c.holds > best_count.holds || (c.holds == best_count.holds && c.landing_steps < best_count.landing_steps)) {
-      best = {a, true};
+      best = {fa, true};
       best_count = c;
     }
   }
@@ -48,9 +53,9 @@ WayHomeShield::WayHomeShield(const Planner& planner, const Field& world)
       active_(params_.shield && world.dynamic() &&
               !(planner.clairvoyant() && world.scenario() == planner.field().scenario())) {}
 
-ShieldedAction WayHomeShield::filter(const Present& present, Action policy) const {
+ShieldedAction WayHomeShield::filter(const Present& present, Action policy, const FleetTraffic& traffic) const {
   if (!active_) return {policy, false};
-  return shield_action(present, policy, params_, seed_);
+  return shield_action(present, policy, params_, seed_, traffic);
 }
 
 }  // namespace farlab

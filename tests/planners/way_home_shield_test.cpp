@@ -51,15 +51,15 @@ class ScriptedPlanner final : public Planner {
 // With p_burn 1 every member is the realisation: the fire takes x = 2..4 on tick 1 (after step 3)
 // and spreads a cell a tick, and from x = 3 on the corridor east of it is a pocket with no way
 // home. With p_burn p, each of x = 2..4 ignites on a tick with chance p while x = 3 below burns
-// alone. Without p_burn the fire does not spread.
-std::shared_ptr<const Field> corridor(std::optional<double> p_burn, std::uint64_t fire_seed = 5) {
+// alone. Without p_burn the fire does not spread. `fire_x` moves the source along the corridor.
+std::shared_ptr<const Field> corridor(std::optional<double> p_burn, std::uint64_t fire_seed = 5, int fire_x = 3) {
   Scenario s;
   s.width = 8;
   s.height = 2;
   s.base = {0, 0};
-  s.fires = {{3, 1}};
+  s.fires = {{fire_x, 1}};
   for (int x = 0; x < 8; ++x)
-    if (x != 3) s.obstacles.push_back({x, 1});
+    if (x != fire_x) s.obstacles.push_back({x, 1});
   s.params.CE = 2.0;  // 36 blind steps
   if (p_burn) s.dynamics = Dynamics{3, *p_burn, Wind::E, 0.0, fire_seed, false};
   return std::make_shared<const Field>(std::move(s));
@@ -106,6 +106,44 @@ TEST(WayHomeShield, CountsTheMembersInWhichTheWayHomeHolds) {
   // Back west at step 3, home at 4, landed at 5 in every member.
   EXPECT_EQ(home.count(Action::West).landing_steps, 5L * params.shield_members);
   EXPECT_EQ(shield_action(present, Action::East, params, 1).action, Action::West);
+}
+
+// A UAV of a fleet may be held a step by another in its way home. With the source below x = 2,
+// tick 1 (after step 3) takes x = 1..3: from x = 1 after step 1, East to x = 2 keeps its way home
+// (West at step 3, home before the tick), but not if the UAV is held there a step first; West
+// lands on the base, which no UAV holds up.
+TEST(WayHomeShield, AUavHeldAStepNeedsAWayHomeThatWaits) {
+  const auto field = corridor(1.0, 5, 2);
+  const EpisodeRecord start = replay(*field, std::vector<Action>{Action::East});
+  const Present present(*field, start.final_state);
+  const ShieldParams params;
+  const Forecast forecast = forecast_fire(present, shield_forecast(present, params, 1));
+  const WayHome free(present, forecast), held(present, forecast, 1);
+  EXPECT_EQ(free.count(Action::East).holds, params.shield_members);
+  EXPECT_EQ(held.count(Action::East).holds, 0);
+  EXPECT_EQ(held.count(Action::West).holds, params.shield_members);
+  EXPECT_EQ(shield_action(present, Action::East, params, 1).action, Action::East);
+  EXPECT_EQ(shield_action(present, Action::East, params, 1, {1, {}}).action, Action::West);
+}
+
+// In a fleet the shield judges each action as the UAV flies it after giving way, and returns
+// that. After two moves east on the corridor, west is the only way home, but another UAV holds
+// x = 1: the move west is flown as a wait. The shield returns a wait, never the move it could not fly.
+TEST(WayHomeShield, JudgesEachActionAsTheFleetFliesIt) {
+  const auto field = corridor(1.0);
+  const EpisodeRecord start = replay(*field, std::vector<Action>{Action::East, Action::East});
+  const Present present(*field, start.final_state);
+  const ShieldParams params;
+  const FleetTraffic west_held{0, [](Action a) { return a == Action::West ? Action::Land : a; }};
+  EXPECT_EQ(shield_action(present, Action::East, params, 1).action, Action::West);
+  const ShieldedAction shielded = shield_action(present, Action::East, params, 1, west_held);
+  EXPECT_TRUE(shielded.overrode);
+  EXPECT_NE(shielded.action, Action::West);
+  EXPECT_NE(shielded.action, Action::East);
+  // A policy's move flown as a wait that keeps the way home stands as that wait.
+  const FleetTraffic east_held{0, [](Action a) { return a == Action::East ? Action::Land : a; }};
+  EXPECT_EQ(shield_action(present, Action::East, params, 1, east_held).action, Action::Land);
+  EXPECT_FALSE(shield_action(present, Action::East, params, 1, east_held).overrode);
 }
 
 // A 1 % gamble at a step is lost on 1 % of the fires, and a flight meets many steps. With p_burn
