@@ -42,16 +42,19 @@ JointAction Planner::act_fleet(const FleetPresent& present) const {
 
 namespace {
 
-// Whether another UAV still flying is within two moves of UAV u: one that may stand in its way
-// at the next step.
-bool near_another(const FieldDefinition& field, const FleetState& fleet, int u) {
+// The other UAVs still flying within two moves of UAV u: each may stand in its way at the next
+// step, and hold it up a step on its way home (seen on a spreading Forest10: a UAV whose one way
+// home led through a cell beside the fire waited for one UAV there, then for another, and the
+// fire closed it).
+int near_others(const FieldDefinition& field, const FleetState& fleet, int u) {
   const Cell at = field.cell(fleet.uav(u).cell);
+  int near = 0;
   for (int v = 0; v < fleet.size(); ++v) {
     if (v == u || !fleet.uav(v).flying()) continue;
     const Cell other = field.cell(fleet.uav(v).cell);
-    if (std::abs(other.x - at.x) + std::abs(other.y - at.y) <= 2) return true;
+    near += std::abs(other.x - at.x) + std::abs(other.y - at.y) <= 2;
   }
-  return false;
+  return near;
 }
 
 }  // namespace
@@ -65,14 +68,14 @@ FleetRecord greedy_fleet_episode(const Planner& planner, const Field& world) {
     bool overrode = false;
     // In UAV order, each UAV's way home judged on the step as the UAVs before it took it, and
     // each action as the UAV flies it after giving way (the shield once sent a UAV home through a
-    // cell another held: it waited instead, and the fire closed its way). Near another UAV, a way
-    // home must also hold with a step held up on it: the UAV that gives way loses that step.
+    // cell another held: it waited instead, and the fire closed its way). Near other UAVs, a way
+    // home must also hold with a step held up by each: the UAV that gives way loses that step.
     FleetState moved = state;
     for (int u = 0; u < state.size(); ++u) {
       if (!moved.uav(u).flying()) continue;
       const EpisodeState view = moved.view(u);
       const auto flown = [&](Action a) { return give_way(present, moved, u, a); };
-      const ShieldedAction a = shield.filter(present.present(view), joint[u], {near_another(world, moved, u) ? 1 : 0, flown});
+      const ShieldedAction a = shield.filter(present.present(view), joint[u], {near_others(world, moved, u), flown});
       overrode |= a.overrode;
       // Every action gives way again: a UAV before this one may now stay where its policy left.
       joint[u] = flown(a.action);
