@@ -55,10 +55,8 @@ std::string utc_now() {
 
 int list_planners(const PlannerRegistry& registry) {
   for (const PlannerInfo& p : registry.all()) {
-    std::string presets;
-    for (const PlannerPreset& preset : p.presets) presets += (presets.empty() ? "" : ", ") + preset.name;
-    fmt::print("{:<10} {}\n{:<10} presets: {} (default {})\n", p.name, p.description, "", presets,
-               p.presets.front().name);
+    fmt::print("{:<10} {}\n{:<10} presets (default {}):\n", p.name, p.description, "", p.presets.front().name);
+    for (const PlannerPreset& preset : p.presets) fmt::print("{:<12} {}: {}\n", "", preset.name, preset.description);
   }
   return 0;
 }
@@ -209,7 +207,8 @@ void add_train_command(CLI::App& app, CommandRun& run) {
   sub->add_option("--set", o->settings, "set a parameter, NAME=VALUE (repeatable)");
   sub->add_option("--out", o->out, "run folder to write (created, with its parents, if missing)");
   sub->add_flag("--save-planner", o->save_planner, "also write planner.json, the trained planner (may be large)");
-  sub->add_flag("--list", o->list, "list the planners and their presets");
+  sub->add_flag("--list", o->list,
+                "list the planners and their presets, each with what it adds to the paper's algorithm");
   sub->add_flag("--describe", o->describe,
                 "print the parameters --planner, --preset and --set resolve to, as JSON, and train nothing "
                 "(needs no --scenario)");

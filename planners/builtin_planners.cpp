@@ -37,9 +37,11 @@ PlannerInfo learner_entry(std::string name, std::string description, const Param
 }  // namespace
 
 void register_builtin_planners(PlannerRegistry& registry) {
-  registry.add(learner_entry<QLearningPlanner>("qlearning",
-                                       "the paper's method: tabular Q-learning over (UAV cell, visited PoIs), Eq. 15",
-                                       qlearning_parameters(), qlearning_presets()));
+  registry.add(learner_entry<QLearningPlanner>(
+      "qlearning",
+      "the paper's algorithm, tabular Q-learning over (UAV cell, visited PoIs), Eq. 15; "
+      "tuned also searches the route after training and replays it (see its presets)",
+      qlearning_parameters(), qlearning_presets()));
   registry.add(learner_entry<DdqnPlanner>("ddqn",
                                   "Double DQN with prioritized experience replay (Algorithm 2, Eqs. 16-19, Table V)",
                                   ddqn_parameters(), ddqn_presets()));

@@ -25,9 +25,12 @@ struct ParameterSpec {
 };
 using ParameterSpecs = std::vector<ParameterSpec>;
 
-// A named preset as data: the values that differ from the defaults.
+// A named preset as data: the values that differ from the defaults, and in one sentence what the
+// preset adds to the paper's algorithm (search, replay, shaping, masks...), so that a reader of a
+// result can tell what learned it from what searched for it.
 struct PlannerPreset {
   std::string name;
+  std::string description;
   std::vector<std::pair<std::string, ParameterValue>> changes;
 };
 

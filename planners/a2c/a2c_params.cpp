@@ -33,8 +33,16 @@ std::vector<PlannerPreset> a2c_presets() {
   // no entropy bonus or clipping; Table V's learning rate for both networks, Table III's
   // discount, on the observation of SPEC section 4. The paper gives no episode count; one update per step makes these
   // slow.
-  return {{"tuned", {}},
+  return {{"tuned",
+           "adds to Eqs. 20-21 action masks (never into fire, obstacles or off the field, L only on the base; only "
+           "the way home once no PoI waits), per-action features (PoI class, steps closer to the next PoI and home, "
+           "battery to spare) in place of the observation planes, 16 episodes in lockstep with 5-step returns, an "
+           "entropy bonus, gradient clipping, Adam at 1e-3, and the policy whose greedy flight earned most kept "
+           "(keep_best)",
+           {}},
           {"paper",
+           "Eqs. 20-21 as written, nothing added: the observation planes, one episode at a time, one-step TD "
+           "advantages, no entropy bonus, masks or clipping, the final policy",
            {{"episodes", 5000},
             {"actor_learning_rate", 0.6},
             {"critic_learning_rate", 0.6},
@@ -51,6 +59,9 @@ std::vector<PlannerPreset> a2c_presets() {
             {"action_features", false}}},
           // dynamic: for spreading fire (docs/dynamics.md): the observation with distances, shaping.
           {"dynamic",
+           "for spreading fire: adds to Eqs. 20-21 flight distances beside the observation planes, potential-based "
+           "reward shaping, a constant entropy bonus, tuned's lockstep episodes, masks (without the way home) and its "
+           "kept best policy",
            {{"observation_planes", true},
             {"home_when_done", false},
             {"action_features", false},

@@ -42,8 +42,15 @@ std::vector<PlannerPreset> ddqn_presets() {
   // masking, no clipping, and the final network (no snapshot selection); Algorithm 2's one-step
   // target on the observation of SPEC section 4. The paper gives no
   // episode count; at batch 512 every step, 300 already take minutes.
-  return {{"tuned", {}},
+  return {{"tuned",
+           "adds to Algorithm 2 action masks (never into fire, obstacles or off the field, L only on the base; only "
+           "the way home once no PoI waits), per-action features (PoI class, steps closer to the next PoI and home, "
+           "battery to spare) in place of the observation planes, 5-step returns, the Huber loss, gradient clipping, "
+           "Adam at 1e-3 on batches of 64, and the network whose greedy flight earned most kept (keep_best)",
+           {}},
           {"paper",
+           "Table V where it speaks, nothing added: the observation planes, one-step targets, the squared loss, no "
+           "masks, no clipping, the final network",
            {{"episodes", 300},
             {"learning_rate", 0.6},
             {"batch_size", 512},
@@ -61,6 +68,8 @@ std::vector<PlannerPreset> ddqn_presets() {
           // dynamic: for spreading fire (docs/dynamics.md): the observation with distances, shaping, 5-step
           // targets, the discount of 0.99.
           {"dynamic",
+           "for spreading fire: adds to Algorithm 2 flight distances beside the observation planes, potential-based "
+           "reward shaping, 5-step returns, tuned's masks (without the way home) and its kept best network",
            {{"observation_planes", true},
             {"home_when_done", false},
             {"action_features", false},

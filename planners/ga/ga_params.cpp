@@ -27,7 +27,15 @@ const ParameterSchema<GaParams>& ga_parameters() {
 std::vector<PlannerPreset> ga_presets() {
   // paper: the paper gives only the fitness (its reward) and the stopping rule; its GA flies raw
   // action genes, collisions and all.
-  return {{"tuned", {}}, {"paper", {{"mask_actions", false}}}};
+  return {{"tuned",
+           "adds to Sec. IV-D a decoding that skips genes that cannot help where they fall (the mask); act replays "
+           "the fittest flight evolved, and a genome that ends in the air, or a state off the flight, goes the "
+           "shortest way home",
+           {}},
+          {"paper",
+           "Sec. IV-D's fitness (the episode's reward) and stopping rule on raw action genes, collisions and all; "
+           "act replays the fittest flight, the shortest way home off it",
+           {{"mask_actions", false}}}};
 }
 
 }  // namespace farlab

@@ -18,7 +18,16 @@ const ParameterSchema<MpcParams>& mpc_parameters() {
 }
 
 std::vector<PlannerPreset> mpc_presets() {
-  return {{"average", {}}, {"chance", {{"route_members", 0}}}, {"bold", {{"risk", 0.2}, {"route_risk", 0.2}}}};
+  return {{"average",
+           "not a learner: at every step the route that does best over forecast members, routes planned on 12 "
+           "members, the median and the chance-constrained fire",
+           {}},
+          {"chance",
+           "not a learner: average, with only the median and chance-constrained routes as candidates",
+           {{"route_members", 0}}},
+          {"bold",
+           "not a learner: average, a move or route allowed to fail in a fifth of the members",
+           {{"risk", 0.2}, {"route_risk", 0.2}}}};
 }
 
 }  // namespace farlab

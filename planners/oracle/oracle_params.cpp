@@ -32,12 +32,23 @@ const ParameterSchema<OracleParams>& oracle_parameters() {
 std::vector<PlannerPreset> oracle_presets() {
   // On a static field priority and replan plan once, as there is no tick: priority is the
   // static risk-first route and replan the best route.
-  return {{"best", {}},
+  return {{"best",
+           "not a learner: a route search with full knowledge of the field, the most PoIs that still land, least "
+           "energy (the ceiling)",
+           {}},
           // The exact search of the return keeps many routes per state: 16 PoIs take a fraction
           // of a second, 20 some fifteen seconds (docs/planners.md).
-          {"return", {{"best_return", true}, {"exact_limit", 16}}},
-          {"priority", {{"priority_first", true}, {"forecast", false}, {"replan", true}}},
-          {"replan", {{"forecast", false}, {"replan", true}}}};
+          {"return",
+           "not a learner: the landing flight of the largest return (the paper's reward), searched exactly up to 16 "
+           "PoIs",
+           {{"best_return", true}, {"exact_limit", 16}}},
+          {"priority",
+           "not a learner: every HR PoI, then every MR, then every LR, planned again at every fire tick on the fire "
+           "of the moment",
+           {{"priority_first", true}, {"forecast", false}, {"replan", true}}},
+          {"replan",
+           "not a learner: the best route planned again at every fire tick on the fire of the moment",
+           {{"forecast", false}, {"replan", true}}}};
 }
 
 }  // namespace farlab

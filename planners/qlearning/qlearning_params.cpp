@@ -46,22 +46,25 @@ const ParameterSchema<QLearningParams>& qlearning_parameters() {
 std::vector<PlannerPreset> qlearning_presets() {
   // tuned: measured on the Table IV rows against the oracle (docs/planners.md): a deterministic
   // field wants alpha = 1; gamma near 1 values coverage over the discount; the rest steers
-  // exploration, which Q-learning, being off-policy, may do any way it likes.
+  // exploration, which Q-learning, being off-policy, may do any way it likes. tuned-no-polish is
+  // tuned without the search, so that a table can set what was learnt beside it.
+  const std::vector<std::pair<std::string, ParameterValue>> learning = {
+      {"learning_rate", 1.0},    {"discount", 0.999}, {"epsilon_min", 0.01}, {"epsilon_decay", 0.99997},
+      {"episodes", 500000},      {"optimism", 1.0},   {"guide", 0.1},        {"mask_useless", true},
+      {"backward_replay", true}, {"homing", 0.01},    {"replay_best", true}};
+  auto tuned = learning;
+  tuned.insert(tuned.end(), {{"polish", true}, {"polish_restarts", 30}});
   return {{"tuned",
-           {{"learning_rate", 1.0},
-            {"discount", 0.999},
-            {"epsilon_min", 0.01},
-            {"epsilon_decay", 0.99997},
-            {"episodes", 500000},
-            {"optimism", 1.0},
-            {"guide", 0.1},
-            {"mask_useless", true},
-            {"backward_replay", true},
-            {"homing", 0.01},
-            {"replay_best", true},
-            {"polish", true},
-            {"polish_restarts", 30}}},
-          {"paper", {}}};
+           "adds to Eq. 15 alpha 1 and gamma 0.999, action masks (mask_useless), optimistic and map-guided "
+           "initial Q values, backward and best-episode replay, homing flights in training, and after training a "
+           "search, not learning: an iterated local search over the route (polish) whose flight act replays, the "
+           "table only off it",
+           tuned},
+          {"tuned-no-polish",
+           "tuned without the route search: every action act takes comes from the Q-table, learnt with tuned's "
+           "masks, initial values, replays and homing flights",
+           learning},
+          {"paper", "Table III as printed, nothing added: no masks, Q starts at 0, the table's greedy flight", {}}};
 }
 
 }  // namespace farlab

@@ -186,6 +186,12 @@ TEST_P(Conformance, CountsEpisodesOverItsLife) {
   for (std::size_t i = 0; i < p->records().size(); ++i) EXPECT_EQ(p->records()[i].episode, static_cast<int>(i) + 1);
 }
 
+// What a reader of a result needs to tell learning from search (issue 25): a preset says what it
+// adds to the paper's algorithm, or that it is not a learner.
+TEST_P(Conformance, EveryPresetSaysWhatItAddsToThePapersAlgorithm) {
+  for (const PlannerPreset& preset : info().presets) EXPECT_GE(preset.description.size(), 40u) << preset.name;
+}
+
 TEST_P(Conformance, ParametersRoundTripThroughTextAndJson) {
   for (const PlannerPreset& preset : info().presets) {
     SCOPED_TRACE(preset.name);

@@ -28,6 +28,18 @@ TEST(QLearning, PaperPresetIsTableIII) {
   EXPECT_EQ(p.guide, 0.0);
 }
 
+// The row beside tuned in a table that tells learning from search: tuned, less the route search.
+TEST(QLearning, TunedNoPolishIsTunedWithoutTheRouteSearch) {
+  const PlannerValues tuned = testing::values_of("qlearning", "tuned");
+  const PlannerValues learnt = testing::values_of("qlearning", "tuned-no-polish");
+  EXPECT_TRUE(std::get<bool>(tuned.value("polish")));
+  EXPECT_FALSE(std::get<bool>(learnt.value("polish")));
+  for (std::size_t i = 0; i < tuned.spec().size(); ++i) {
+    const std::string& name = tuned.spec()[i].name;
+    if (name.rfind("polish", 0) != 0) EXPECT_EQ(learnt.values()[i], tuned.values()[i]) << name;
+  }
+}
+
 TEST(QLearning, EpsilonDecaysPerEpisodeByEq1) {
   QLearningPlanner q(std::make_shared<const Field>(testing::ascii_field({"B.P", "..."})),
                      testing::values_of("qlearning", "paper"), 1);
