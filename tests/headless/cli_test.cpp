@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "planners/learning_speed.h"
 #include "sim/generation.h"
 #include "sim/scenario_file.h"
 #include "sim/trajectory_file.h"
@@ -110,7 +111,8 @@ TEST_F(Cli, TheOraclesFlightSaysWhatItMaximises) {
   EXPECT_NE(oracle.out.find("then the fewest steps, not the return; its preset `return` maximises the return"),
             std::string::npos)
       << oracle.out;
-  const auto learner = run("train --scenario " + path("f.json") + " --planner qlearning --episodes 20 --out " + path("q"));
+  const auto learner =
+      run("train --scenario " + path("f.json") + " --planner qlearning --episodes 20 --out " + path("q"));
   EXPECT_EQ(learner.out.find("not the return"), std::string::npos) << learner.out;
 }
 
@@ -464,6 +466,52 @@ TEST_F(Cli, DescribeUnknownPresetOrParameterIsOneLineAndExitTwo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   EXPECT_EQ(files_besides_stderr(), 0u);
+}
+
+// learning-speed: the stated field and planner seeds, each run as train_until_all_rescued measures it.
+TEST_F(Cli, LearningSpeedMeasuresEachSeedOnTheStatedField) {
+  const auto r =
+      run("learning-speed --planners qlearning --preset-of qlearning=tuned-no-polish --field forest8 --pois 4 "
+          "--field-seed 3 --seeds 2 --every 20 --out " +
+          path("speed.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(path("speed.json"));
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  EXPECT_EQ(doc["format"], "farlab-learning-speed/1");
+  EXPECT_EQ(doc["field"]["preset"], "forest8");
+  EXPECT_EQ(doc["field"]["seed"], 3);
+  ASSERT_EQ(doc["learners"].size(), 1u);
+  const nlohmann::json& q = doc["learners"][0];
+  EXPECT_EQ(q["preset"], "tuned-no-polish");
+  EXPECT_EQ(q["parameters"]["polish"], false);
+  ASSERT_EQ(q["per_seed"].size(), 2u);
+  const Preset& forest8 = *find_preset("forest8");
+  const auto field =
+      std::make_shared<const Field>(generate_preset_scenario(forest8, *find_configuration(forest8, 4), 3));
+  for (std::uint64_t seed : {1u, 2u}) {
+    const auto planner = testing::builtin_registry().make("qlearning", field, seed, "tuned-no-polish");
+    const LearningSpeed expected = train_until_all_rescued(*planner, {}, 20, {}, {});
+    const nlohmann::json& got = q["per_seed"][seed - 1];
+    EXPECT_EQ(got["seed"], seed);
+    EXPECT_EQ(got["reached"], expected.reached);
+    EXPECT_EQ(got["episodes"], expected.episodes);
+    EXPECT_EQ(got["checkpoints"], expected.checkpoints);
+  }
+  EXPECT_EQ(q["reached"], 2);
+}
+
+TEST_F(Cli, LearningSpeedRefusesBadRequestsAndWritesNothing) {
+  for (const std::string& args : {
+           "learning-speed --field forest8 --pois 5 --out " + path("s.json"),  // no such configuration
+           "learning-speed --field forest9 --out " + path("s.json"),           // no such preset
+           "learning-speed --planners ddqn --preset-of ddqn=paper --out " +
+               path("s.json"),                                                  // no kept best: no checkpoints
+           "learning-speed --planners qlearning --out " + path("none/s.json"),  // no such folder
+       }) {
+    const auto r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_EQ(files_besides_stderr(), 0u) << args;
+  }
 }
 
 }  // namespace
