@@ -36,7 +36,9 @@ TEST(QLearning, TunedNoPolishIsTunedWithoutTheRouteSearch) {
   EXPECT_FALSE(std::get<bool>(learnt.value("polish")));
   for (std::size_t i = 0; i < tuned.spec().size(); ++i) {
     const std::string& name = tuned.spec()[i].name;
-    if (name.rfind("polish", 0) != 0) EXPECT_EQ(learnt.values()[i], tuned.values()[i]) << name;
+    if (name.rfind("polish", 0) != 0) {
+      EXPECT_EQ(learnt.values()[i], tuned.values()[i]) << name;
+    }
   }
 }
 
