@@ -50,6 +50,8 @@ const std::map<std::string, std::vector<std::string>> kCompound = {
      {"oracle=-5", "oracle=1.5", "oracle=99999999999999999999", "oracle=abc", "oracle=", "oracle=0", "oracle=-5s",
       "oracle=nans", "oracle=1e999s"}},
     {"experiment --seeds", {"-3", "1.5", "99999999999999999999", "abc", "", "0", "3-1", "1--2"}},
+    {"learning-speed --budget", {"qlearning=-5", "qlearning=1.5", "qlearning=abc", "qlearning=", "qlearning=0"}},
+    {"learning-speed --seeds", {"-3", "1.5", "abc", "", "0", "3-1"}},
     {"import --params", {R"({"CE": -1})", R"({"CE": 1e999})", R"({"CE": "abc"})", R"({"max_steps": 1.5})"}},
 };
 
@@ -80,6 +82,10 @@ const std::set<std::string> kWords = {
     "experiment --presets",
     "experiment --scenarios",
     "experiment --planners",
+    "learning-speed --planners",
+    "learning-speed --preset-of",
+    "learning-speed --field",
+    "learning-speed --out",
     "experiment --preset-of",
     "experiment --out",
     "experiment --report",
@@ -137,6 +143,10 @@ class NumericFlags : public ::testing::Test {
         {"plot", "plot --curves " + input("run/curves.csv") + " -o " + out + "/c.png"},
         {"experiment",
          "experiment --scenarios " + input("fields") + " --planners oracle --seeds 1 --out " + out + "/e"},
+        {"learning-speed",
+         "learning-speed --planners qlearning --preset-of qlearning=tuned-no-polish --field forest8 "
+         "--pois 4 --seeds 1 --out " +
+             out + "/speed.json"},
         {"import", "import " + input("m.txt") + " -o " + out + "/s.json"},
         {"forecast", "forecast --trajectory " + input("fire-run/trajectory.json") + " --members 10 --ticks 3 -o " +
                          out + "/forecast.json"},

@@ -71,7 +71,7 @@ TEST_F(PlannerFile, AnUnknownPresetIsRefused) {
         try {
           read_planner_file(write("q.json", file.dump()), field_, registry_);
         } catch (const std::invalid_argument& e) {
-          EXPECT_STREQ(e.what(), "qlearning: unknown preset 'fast' (known: tuned, paper)");
+          EXPECT_STREQ(e.what(), "qlearning: unknown preset 'fast' (known: tuned, tuned-no-polish, paper)");
           throw;
         }
       },
