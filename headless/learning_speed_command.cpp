@@ -1,12 +1,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <csignal>
 #include <memory>
+#include <optional>
 
 #include "experiment/budget.h"
 #include "experiment/plan.h"
 #include "headless/command.h"
+#include "headless/interrupt_flag.h"
 #include "headless/numeric_flags.h"
 #include "headless/output_path.h"
 #include "headless/progress_bar.h"
@@ -33,13 +34,6 @@ struct LearningSpeedOptions {
   int every = 10;
   std::string out;
 };
-
-volatile std::sig_atomic_t interrupted = 0;
-
-void on_interrupt(int) {
-  interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
-}
 
 nlohmann::ordered_json spread_json(const LearningSpeedSummary::Spread& s) {
   return {{"median", s.median}, {"min", s.min}, {"max", s.max}};
@@ -72,8 +66,7 @@ int run_learning_speed(const LearningSpeedOptions& o) {
   }
   const auto field = std::make_shared<const Field>(generate_preset_scenario(*preset, *configuration, o.field_seed));
 
-  interrupted = 0;
-  std::signal(SIGINT, on_interrupt);
+  std::optional<InterruptFlag> interrupted(std::in_place);
   std::stop_source stop;
   const long total_runs = static_cast<long>(learners.size() * (last_seed - first_seed + 1));
   long runs_done = 0;
@@ -92,7 +85,7 @@ int run_learning_speed(const LearningSpeedOptions& o) {
       const LearningSpeed r = train_until_all_rescued(
           *planner, budget, o.every,
           [&](const TrainingProgress& p) {
-            if (interrupted) stop.request_stop();
+            if (interrupted->raised()) stop.request_stop();
             planned = p.total_episodes;
             bar.update(
                 runs_done, total_runs,
@@ -123,7 +116,7 @@ int run_learning_speed(const LearningSpeedOptions& o) {
                        {"per_seed", per_seed}});
   }
   bar.finish();
-  std::signal(SIGINT, SIG_DFL);
+  interrupted.reset();
   if (stop.stop_requested()) {
     fmt::print(stderr, "farlab-headless: interrupted: {} of {} runs done, nothing written\n", runs_done, total_runs);
     return 130;

@@ -1,14 +1,15 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <variant>
 
 #include "headless/command.h"
+#include "headless/interrupt_flag.h"
 #include "headless/numeric_flags.h"
 #include "headless/progress_bar.h"
 #include "planners/machine_dependence.h"
@@ -38,13 +39,6 @@ struct TrainOptions {
   bool list = false;
   bool describe = false;
 };
-
-volatile std::sig_atomic_t interrupted = 0;
-
-void on_interrupt(int) {
-  interrupted = 1;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
-}
 
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -129,21 +123,20 @@ int run_train(const TrainOptions& o) {
   const auto field = std::make_shared<const Field>(read_scenario_file(o.scenario));
   const std::unique_ptr<Planner> planner = registry.make(field, values, o.seed);
 
-  interrupted = 0;
-  std::signal(SIGINT, on_interrupt);
+  std::optional<InterruptFlag> interrupted(std::in_place);
   std::stop_source stop;
   ProgressBar bar("episodes");
   const auto start = std::chrono::steady_clock::now();
   planner->train(
       {o.episodes, o.seconds},
       [&](const TrainingProgress& p) {
-        if (interrupted) stop.request_stop();
+        if (interrupted->raised()) stop.request_stop();
         bar.update(p.episode, p.total_episodes,
                    p.last ? fmt::format("reward {:.3f}  PoIs {}", p.last->reward, p.last->visited) : "");
       },
       stop.get_token());
   bar.finish();
-  std::signal(SIGINT, SIG_DFL);
+  interrupted.reset();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   Flight flight = field->fleet_size() > 1 ? write_flight(out, *field, *planner, greedy_fleet_episode(*planner))

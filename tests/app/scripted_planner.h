@@ -111,7 +111,7 @@ inline PlannerInfo scripted_planner(std::string name, std::string description, s
   return {std::move(name),
           std::move(description),
           std::make_shared<const ParameterSpecs>(shield_parameter_specs()),
-          {{"only", {}}},
+          {{"only", "", {}}},
           [gate, fail_after, refuses_load](std::shared_ptr<const Field> f, const PlannerValues& v, std::uint64_t) {
             return std::make_unique<ScriptedPlanner>(std::move(f), v, gate, fail_after, refuses_load);
           }};
