@@ -7,6 +7,6 @@ spreading=(--dynamic --every 5 --p-burn 0.3 --wind-to SE --wind-speed 5 --unseen
 farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga,oracle --seeds 20 --fleet 1,2,3 --out static-forest10
 farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle --seeds 20 --fleet 1,2,3 --out static-forest12
 farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest10
-# After the rule that a UAV with nothing left in its share lands: the fields where UAVs did not land.
-farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga --seeds 7-11 --fleet 2,3 "${spreading[@]}" --out spreading-forest10-seeds7-11
 farlab-headless experiment --presets forest10 --pois 16 --planners ddqn,a2c --seeds 3 --fleet 1,3 --out deep-static-forest10
+# Not run yet (docs/fleets.md, "What is not there"):
+# farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest12
