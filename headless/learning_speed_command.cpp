@@ -101,7 +101,8 @@ int run_learning_speed(const LearningSpeedOptions& o) {
                           {"seconds", r.seconds},
                           {"checkpoints", r.checkpoints}});
     }
-    if (stop.stop_requested()) break;
+    // Stopped: the runs done are kept, a learner cut short with the seeds it finished.
+    if (stop.stop_requested() && runs.empty()) break;
     const LearningSpeedSummary s = summarize(runs);
     table.emplace_back(fmt::format("{} ({})", c.planner, c.preset), s);
     results.push_back({{"planner", c.planner},
@@ -114,11 +115,13 @@ int run_learning_speed(const LearningSpeedOptions& o) {
                        {"episodes", spread_json(s.episodes)},
                        {"seconds", spread_json(s.seconds)},
                        {"per_seed", per_seed}});
+    if (stop.stop_requested()) break;
   }
   bar.finish();
   interrupted.reset();
-  if (stop.stop_requested()) {
-    fmt::print(stderr, "farlab-headless: interrupted: {} of {} runs done, nothing written\n", runs_done, total_runs);
+  const bool stopped = stop.stop_requested();
+  if (stopped && runs_done == 0) {
+    fmt::print(stderr, "farlab-headless: interrupted before any run was done, nothing written\n");
     return 130;
   }
 
@@ -134,7 +137,12 @@ int run_learning_speed(const LearningSpeedOptions& o) {
   doc["every"] = o.every;
   doc["seconds"] = "training seconds, the checkpoints' flights left out; they depend on the machine";
   doc["learners"] = results;
+  if (stopped) doc["interrupted"] = fmt::format("{} of {} runs done", runs_done, total_runs);
   write_file_atomically(o.out, to_file_text(doc));
+  if (stopped) {
+    fmt::print(stderr, "farlab-headless: interrupted: {} of {} runs done, kept in {}\n", runs_done, total_runs, o.out);
+    return 130;
+  }
 
   fmt::print("{} ({} PoIs, seed {}), checkpoint every {} episodes, seeds {}-{}:\n", preset->name, configuration->pois,
              o.field_seed, o.every, first_seed, last_seed);
@@ -155,7 +163,7 @@ void add_learning_speed_command(CLI::App& app, CommandRun& run) {
       "learning-speed",
       "Measure how fast each learner learns a fixed field: the episodes and training seconds until its greedy "
       "flight first rescues every PoI and lands (CR 1), checked every --every episodes, over --seeds planner seeds; "
-      "writes --out (JSON); Ctrl-C stops and writes nothing");
+      "writes --out (JSON); Ctrl-C stops and keeps the runs done in it");
   sub->add_option("--planners", o->planners, "learners to measure (default qlearning,ddqn,a2c,ga)")->delimiter(',');
   sub->add_option("--preset-of", o->preset_of,
                   "PLANNER=PRESET: measure that preset instead of the default; repeat for several presets of one "
