@@ -22,12 +22,14 @@ start_xvfb() {
   # A random display number well above a developer's own, not -displayfd's lowest free one: CI once
   # met "Failed to open display :0" when a window test took the number another had just given up.
   # -displayfd still tells when the server accepts clients; xdpyinfo then proves a client gets in.
+  # -noreset: by default the server resets when its last client leaves (xdpyinfo, or xdotool
+  # polling for the window), and the sanitizer pass once met "Failed to open display" just after.
   local attempt display
   for attempt in $(seq 10); do
     display=$((200 + RANDOM % 800))
     [[ -e /tmp/.X$display-lock ]] && continue
     : >"$work/display"
-    Xvfb ":$display" -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+    Xvfb ":$display" -displayfd 3 -noreset -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
     xvfb_pid=$!
     for _ in $(seq 100); do
       [[ -s $work/display ]] && break
