@@ -58,6 +58,12 @@ work=""
 farlab_pid=""
 
 end_window_test() {
+  local status=$?
+  # A failed test shows what its X server said: a display the lab could not open is Xvfb's story.
+  if ((status != 0 && status != 77)) && [[ -n $work && -s $work/xvfb.log ]]; then
+    echo "Xvfb on $DISPLAY said:" >&2
+    cat "$work/xvfb.log" >&2
+  fi
   [[ -n $farlab_pid ]] && kill "$farlab_pid" 2>/dev/null || true
   stop_xvfb
   [[ -n $work ]] && rm -rf "$work"
