@@ -8,5 +8,4 @@ farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga,
 farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle --seeds 20 --fleet 1,2,3 --out static-forest12
 farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest10
 farlab-headless experiment --presets forest10 --pois 16 --planners ddqn,a2c --seeds 3 --fleet 1,3 --out deep-static-forest10
-# Not run yet (docs/fleets.md, "What is not there"):
-# farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest12
+farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest12
