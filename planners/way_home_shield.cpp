@@ -32,11 +32,15 @@ ShieldedAction shield_action(const Present& present, Action policy, const Shield
   // way home in 1 - shield_risk of the members this is one of them, and when none does it is
   // still the UAV's best chance (the policy's action may fly on into the pocket). A move another
   // UAV is in the way of is judged as the wait or the step aside that the UAV flies instead.
+  // Each action flown is counted once: in a fleet several may be flown as the same wait.
+  const auto bit = [](Action a) { return static_cast<unsigned>(1u << static_cast<int>(a)); };
+  unsigned counted = bit(own);
   ShieldedAction best{own, false};
   WayHomeCount best_count = home.count(own);
   for (Action a : {Action::North, Action::East, Action::South, Action::West, Action::Land}) {
     const Action fa = flown(a);
-    if (a == policy || fa == own) continue;
+    if (counted & bit(fa)) continue;
+    counted |= bit(fa);
     const WayHomeCount c = home.count(fa);
     if (c.holds > best_count.holds || (c.holds == best_count.holds && c.landing_steps < best_count.landing_steps)) {
       best = {fa, true};

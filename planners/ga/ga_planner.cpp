@@ -166,8 +166,7 @@ void GaPlanner::train(const TrainingBudget& budget, const ProgressCallback& prog
 }
 
 Action GaPlanner::act(const Present& present) const {
-  if (const auto planned = planned_action(std::span<const EpisodeState>(best_flight_.states),
-                                          std::span<const Action>(best_flight_.actions), present.state(),
+  if (const auto planned = planned_action(best_flight_.states, best_flight_.actions, present.state(),
                                           [&] { return mask_.bits(present); }))
     return *planned;
   return home_.act(present);

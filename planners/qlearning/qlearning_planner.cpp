@@ -212,8 +212,7 @@ void QLearningPlanner::replay_backwards(const std::vector<Transition>& transitio
 
 Action QLearningPlanner::act(const Present& present) const {
   const EpisodeState& state = present.state();
-  if (const auto planned = planned_action(std::span<const EpisodeState>(flight_states_), std::span<const Action>(flight_),
-                                          state, [&] { return allowed(present); }))
+  if (const auto planned = planned_action(flight_states_, flight_, state, [&] { return allowed(present); }))
     return *planned;
   const QState k = key(state);
   const int row = table_.find(k);
