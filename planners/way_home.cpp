@@ -6,15 +6,12 @@
 
 namespace farlab {
 
-namespace {
-
-// Whether a flight whose last move is its episode's step `last`, `moves` after leaving a state
-// of `steps` steps and `battery`, still lands with `waiting` PoIs out: each move may visit one
-// (alpha) while any waits. The landing may use the last of the battery (SPEC section 2).
-bool lands(const Params& p, double battery, int moves, int waiting, int last) {
+bool battery_lands(const Params& p, double battery, int moves, int waiting, int last) {
   if (p.max_steps && last + 1 > *p.max_steps) return false;
   return battery - (moves * p.E_base + std::min(moves, waiting) * p.alpha) > kEmptyBattery;
 }
+
+namespace {
 
 int waiting_count(const FieldDefinition& field, const EpisodeState& state) {
   int n = 0;
@@ -25,7 +22,7 @@ int waiting_count(const FieldDefinition& field, const EpisodeState& state) {
 // The largest step at which a flight from `state` may make its last move and still land.
 int last_move_from(const FieldDefinition& field, const EpisodeState& state, int waiting) {
   int last = state.steps;
-  while (lands(field.params(), state.battery, last + 1 - state.steps, waiting, last + 1)) ++last;
+  while (battery_lands(field.params(), state.battery, last + 1 - state.steps, waiting, last + 1)) ++last;
   return last;
 }
 

@@ -6,6 +6,11 @@
 
 namespace farlab {
 
+// Whether a flight whose last move is its episode's step `last`, `moves` after leaving a state
+// with `battery`, still lands with `waiting` PoIs out, counted conservatively: each move may visit
+// one (alpha) while any waits. The landing may use the last of the battery (SPEC section 2).
+bool battery_lands(const Params& p, double battery, int moves, int waiting, int last);
+
 // In how many of a forecast's members an action keeps a way home, and how soon those flights land.
 struct WayHomeCount {
   int holds = 0;

@@ -8,7 +8,9 @@ namespace farlab {
 
 PoiSharePlanner::PoiSharePlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed,
                                  const MakeLearner& make)
-    : Planner(std::move(field), std::move(values), seed), shares_(sweep_shares(*field_, field_->fleet_size())) {
+    : Planner(std::move(field), std::move(values), seed),
+      shares_(sweep_shares(*field_, field_->fleet_size())),
+      home_(*field_) {
   for (std::size_t u = 0; u < shares_.size(); ++u) {
     share_fields_.push_back(share_field(*field_, shares_[u]));
     learners_.push_back(make(share_fields_.back(), values_, seed_ + u));
@@ -47,11 +49,12 @@ JointAction PoiSharePlanner::act_fleet(const FleetPresent& present) const {
     const PoiShare share = present.share(shares_[u]);
     const EpisodeState state = share.state_of(moved.view(u));
     // A share with nothing left to rescue (taken by others, lost to the fire) is a state its
-    // learner may never have met, on the base above all, where it would wait for ever.
+    // learner may never have met (on the base above all, where it would wait for ever), and a
+    // plan may wander after its last rescue: a GA's flight of a Forest12 share looped until the
+    // battery was empty. The UAV flies home.
     const bool done = state.visited.size() + state.lost_count == share.field().poi_count();
-    const bool on_base = state.cell == share.field().base_index();
-    joint[u] = done && on_base ? Action::Land
-                               : give_way(present, moved, u, learners_[u]->act(share.present(state)));
+    const Action own = done ? home_.act(present.present(moved.view(u))) : learners_[u]->act(share.present(state));
+    joint[u] = give_way(present, moved, u, own);
     present.resolve(moved, u, joint[u]);
   }
   return joint;

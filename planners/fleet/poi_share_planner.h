@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "planners/home_policy.h"
 #include "planners/planner.h"
 
 namespace farlab {
@@ -14,7 +15,7 @@ namespace farlab {
 // parameter sharing (Planner::act_fleet's default) sends every UAV after the same PoI: a lone
 // policy has never seen a state where another UAV took the PoI it was flying to. A UAV still
 // visits any waiting PoI it flies over, and the other UAVs' cells block it as the joint step
-// says; its learner sees only its own share.
+// says; its learner sees only its own share. A UAV whose share has nothing left flies home.
 class PoiSharePlanner final : public Planner {
  public:
   // Makes a lone learner of the kind on a share's field.
@@ -43,6 +44,7 @@ class PoiSharePlanner final : public Planner {
   std::vector<std::vector<int>> shares_;
   std::vector<std::shared_ptr<const Field>> share_fields_;  // of the planner's own field
   std::vector<std::unique_ptr<Planner>> learners_;
+  HomePolicy home_;  // on the fleet's field
 };
 
 }  // namespace farlab

@@ -43,6 +43,7 @@ GaPlanner::GaPlanner(std::shared_ptr<const Field> field, const PlannerValues& va
       params_(ga_parameters().params(values_)),
       rng_(seed),
       home_(*field_),
+      off_plan_(*field_),
       mask_(*field_, params_.mask_actions),
       training_fires_(field_, seed, params_.fresh_fire),
       best_fitness_(kNoFitness),
@@ -169,7 +170,7 @@ Action GaPlanner::act(const Present& present) const {
   if (const auto planned = planned_action(best_flight_.states, best_flight_.actions, present.state(),
                                           [&] { return mask_.bits(present); }))
     return *planned;
-  return home_.act(present);
+  return field().dynamic() ? home_.act(present) : off_plan_.act(present);
 }
 
 CellOverlay GaPlanner::inspect(const EpisodeState& state) const {

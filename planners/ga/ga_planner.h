@@ -3,7 +3,8 @@
 #include "planners/action_mask.h"
 #include "planners/ga/ga_params.h"
 #include "planners/ga/genome_flight.h"
-#include "planners/ga/home_policy.h"
+#include "planners/home_policy.h"
+#include "planners/nearest_poi_flight.h"
 #include "planners/planner.h"
 #include "planners/training_fires.h"
 
@@ -13,8 +14,9 @@ namespace farlab {
 // episode's total reward under the paper's reward function; tournament selection, two-point
 // crossover, per-gene mutation and elitism; training stops when the best fitness has not
 // improved for `patience` generations. Fitness evaluation runs on `threads` threads.
-// act() replays the best genome's flight; off it, HomePolicy (an adjacent unvisited PoI, else
-// the shortest way home, then L). With fresh_fire each generation's fitness is its reward on a
+// act() replays the best genome's flight, resuming it where it can (planned_flight.h); off it,
+// NearestPoiFlight on a static field, HomePolicy on a dynamic one (an adjacent unvisited PoI,
+// else the shortest way home round the fire of the moment, then L). With fresh_fire each generation's fitness is its reward on a
 // realisation of the fire of its own, and the best genome is the fittest of the last generation.
 class GaPlanner final : public Planner {
  public:
@@ -44,6 +46,7 @@ class GaPlanner final : public Planner {
   GaParams params_;
   Rng rng_;
   HomePolicy home_;
+  NearestPoiFlight off_plan_;
   ActionMask mask_;
   TrainingFires training_fires_;  // generation g is evaluated on training episode g's fire
   std::vector<Gene> population_;  // population x genome_length genes, genome after genome

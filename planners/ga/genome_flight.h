@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "planners/action_mask.h"
-#include "planners/ga/home_policy.h"
+#include "planners/home_policy.h"
 #include "planners/reward_weights.h"
 #include "sim/episode.h"
 

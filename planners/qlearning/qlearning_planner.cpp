@@ -18,6 +18,7 @@ QLearningPlanner::QLearningPlanner(std::shared_ptr<const Field> field, const Pla
     : Planner(std::move(field), values, seed),
       params_(qlearning_parameters().params(values_)),
       paths_(*field_),
+      off_plan_(*field_),
       mask_(*field_, params_.mask_useless),
       time_in_state_(field_->dynamic() && params_.fire_tick),
       fire_mask_(field_->dynamic() && params_.mask_useless),
@@ -214,6 +215,9 @@ Action QLearningPlanner::act(const Present& present) const {
   const EpisodeState& state = present.state();
   if (const auto planned = planned_action(flight_states_, flight_, state, [&] { return allowed(present); }))
     return *planned;
+  // Off its polished flight a fleet's UAV meets sets of PoIs visited that training barely met,
+  // where the table's greedy actions may point at each other (docs/fleets.md).
+  if (!flight_.empty() && !field().dynamic()) return off_plan_.act(present);
   const QState k = key(state);
   const int row = table_.find(k);
   return best(row < 0 ? initial_row(k, present) : table_.values(row), allowed(present)).first;

@@ -5,6 +5,7 @@
 
 #include "planners/action_mask.h"
 #include "planners/flight_paths.h"
+#include "planners/nearest_poi_flight.h"
 #include "planners/planner.h"
 #include "planners/qlearning/q_table.h"
 #include "planners/qlearning/qlearning_params.h"
@@ -16,7 +17,8 @@ namespace farlab {
 // The paper's method: tabular Q-learning over (UAV cell, visited PoIs) on one field, and the
 // fire tick on a dynamic one, epsilon-greedy with per-episode decay (Eq. 1), Bellman update of Eq. 15.
 // With polish, on a static field, the best flight is improved after training (route_polish.h) and
-// act flies it wherever the state is the flight's at that step, the table elsewhere.
+// act flies it wherever the state is the flight's at that step, resumes it where it can
+// (planned_flight.h) and, off it on a static field, flies NearestPoiFlight; the table elsewhere.
 class QLearningPlanner final : public Planner {
  public:
   // `values` of qlearning_parameters().
@@ -72,6 +74,7 @@ class QLearningPlanner final : public Planner {
   QLearningParams params_;
   QTable table_;
   FlightPaths paths_;
+  NearestPoiFlight off_plan_;
   ActionMask mask_;     // with mask_useless
   bool time_in_state_;  // the fire tick
   bool fire_mask_;      // the mask also keeps out of the fire of the moment

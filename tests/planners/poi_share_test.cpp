@@ -104,7 +104,7 @@ class NorthForEver final : public Planner {
   void load(const nlohmann::json&) override {}
 };
 
-TEST(PoiSharePlanner, AUavWhoseShareOthersTookLandsOnTheBase) {
+TEST(PoiSharePlanner, AUavWhoseShareIsDoneFliesHomeAndLands) {
   // Both PoIs east of the base: UAV 0's share is the near one, UAV 1's the far one.
   const auto field = std::make_shared<const Field>(with_fleet(ascii_field({"BP..P", "....."}), 2));
   const PoiSharePlanner planner(field, testing::values_of("qlearning", "tuned"), 1,
@@ -115,11 +115,15 @@ TEST(PoiSharePlanner, AUavWhoseShareOthersTookLandsOnTheBase) {
   JointAction east_and_wait{};
   east_and_wait[0] = Action::East;
   east_and_wait[1] = Action::North;  // off the field: UAV 1 stays on the base
-  for (int k = 0; k < 4; ++k) step(*field, state, east_and_wait);  // UAV 0 takes both PoIs
+  step(*field, state, east_and_wait);  // UAV 0 takes its own PoI
+  JointAction next = planner.act_fleet(FleetPresent(*field, state));
+  EXPECT_EQ(next[0], Action::West);   // its share done: home, not its learner's north
+  EXPECT_EQ(next[1], Action::North);  // a share still waiting: the learner flies it
+  for (int k = 0; k < 3; ++k) step(*field, state, east_and_wait);  // UAV 0 takes the far PoI too
   ASSERT_EQ(state.shared().visited.size(), 2);
-  const JointAction next = planner.act_fleet(FleetPresent(*field, state));
-  EXPECT_EQ(next[1], Action::Land);
-  EXPECT_EQ(next[0], Action::North);  // a UAV off the base still flies its learner
+  next = planner.act_fleet(FleetPresent(*field, state));
+  EXPECT_EQ(next[0], Action::West);
+  EXPECT_EQ(next[1], Action::Land);  // taken by another: it lands where a lone learner would wait
 }
 
 TEST(PoiSharePlanner, ALoneFieldMakesTheLoneLearner) {

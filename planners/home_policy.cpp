@@ -1,4 +1,4 @@
-#include "planners/ga/home_policy.h"
+#include "planners/home_policy.h"
 
 #include "sim/grid_distances.h"
 #include "sim/world.h"
