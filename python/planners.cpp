@@ -112,9 +112,13 @@ void bind_planners(py::module_& m) {
     py::list out;
     for (const PlannerInfo& p : registry().all()) {
       py::list presets;
-      for (const PlannerPreset& preset : p.presets) presets.append(preset.name);
-      out.append(
-          py::dict(py::arg("name") = p.name, py::arg("description") = p.description, py::arg("presets") = presets));
+      py::dict preset_descriptions;
+      for (const PlannerPreset& preset : p.presets) {
+        presets.append(preset.name);
+        preset_descriptions[py::str(preset.name)] = preset.description;
+      }
+      out.append(py::dict(py::arg("name") = p.name, py::arg("description") = p.description,
+                          py::arg("presets") = presets, py::arg("preset_descriptions") = preset_descriptions));
     }
     return out;
   });

@@ -29,8 +29,9 @@ std::vector<PlannerPreset> ga_presets() {
   // action genes, collisions and all.
   return {{"tuned",
            "adds to Sec. IV-D a decoding that skips genes that cannot help where they fall (the mask); act replays "
-           "the fittest flight evolved, and a genome that ends in the air, or a state off the flight, goes the "
-           "shortest way home",
+           "the fittest flight evolved, resuming it where it can off it; a genome that ends in the air goes the "
+           "shortest way home, and a state off the flight with no step to resume from flies to the nearest waiting "
+           "PoI on a static field, home on spreading fire",
            {}},
           {"paper",
            "Sec. IV-D's fitness (the episode's reward) and stopping rule on raw action genes, collisions and all; "

@@ -57,8 +57,9 @@ std::vector<PlannerPreset> qlearning_presets() {
   return {{"tuned",
            "adds to Eq. 15 alpha 1 and gamma 0.999, action masks (mask_useless), optimistic and map-guided "
            "initial Q values, backward and best-episode replay, homing flights in training, and after training a "
-           "search, not learning: an iterated local search over the route (polish) whose flight act replays, the "
-           "table only off it",
+           "search, not learning: an iterated local search over the route (polish) whose flight act replays; off it "
+           "(a fleet's UAV, another fire) act resumes it where it can, else flies to the nearest waiting PoI on a "
+           "static field and by the table on spreading fire",
            tuned},
           {"tuned-no-polish",
            "tuned without the route search: every action act takes comes from the Q-table, learnt with tuned's "

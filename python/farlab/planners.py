@@ -4,7 +4,8 @@ from . import _farlab
 
 
 def planners():
-    """The planners by name, with their presets (the first is the default)."""
+    """The planners as dicts: name, description, presets (names; the first is the default) and
+    preset_descriptions (preset name -> what the preset adds to the paper's algorithm)."""
     return _farlab.planners()
 
 

@@ -11,6 +11,13 @@ def test_the_registry_lists_every_planner():
     assert all(p["presets"] for p in farlab.planners())
 
 
+def test_every_preset_says_what_it_adds():
+    for p in farlab.planners():
+        assert sorted(p["preset_descriptions"]) == sorted(p["presets"])
+        assert all(p["preset_descriptions"].values()), p["name"]
+    assert "polish" in farlab.planners()[0]["preset_descriptions"]["tuned"]
+
+
 def test_qlearning_learns_the_small_field_and_flies_it_greedily(small, tmp_path, headless):
     planner = farlab.Planner("qlearning", small, seed=1)
     assert planner.train(episodes=3000) == 3000 and planner.episodes_trained == 3000
