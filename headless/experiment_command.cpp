@@ -1,14 +1,15 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <csignal>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "experiment/experiment.h"
 #include "headless/command.h"
 #include "headless/dynamics_flags.h"
+#include "headless/interrupt_flag.h"
 #include "headless/job_progress.h"
 #include "headless/numeric_flags.h"
 #include "headless/result_figure_png.h"
@@ -23,13 +24,6 @@ struct ExperimentFlags {
   DynamicsRequest dynamics;
   std::string report;
 };
-
-volatile std::sig_atomic_t interrupted = 0;
-
-void on_interrupt(int signal) {
-  interrupted = 1;
-  std::signal(signal, SIG_DFL);  // a second Ctrl-C ends the program at once
-}
 
 // The command line as the shell passed it, for the manifest (quoted where a word needs it).
 std::string command_line() {
@@ -69,14 +63,12 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
   o.command_line = command_line();
 
   // Ctrl-C (or the SIGTERM a batch system or mpirun sends) stops the jobs at their next episode;
-  // a watcher turns the signal's flag into a stop request, which a handler may not make itself.
-  interrupted = 0;
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  // the jobs' threads report no progress of their own, so a watcher turns the flag into the stop.
+  std::optional<InterruptFlag> interrupted(std::in_place, std::initializer_list<int>{SIGINT, SIGTERM});
   std::stop_source stop;
-  std::jthread watcher([&stop](std::stop_token done) {
-    while (!done.stop_requested() && !interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (interrupted) stop.request_stop();
+  std::jthread watcher([&stop, &interrupted](std::stop_token done) {
+    while (!done.stop_requested() && !interrupted->raised()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (interrupted->raised()) stop.request_stop();
   });
 
   JobProgress bar;
@@ -95,8 +87,7 @@ int run_experiment(const ExperimentFlags& flags, const CLI::App& sub) {
   bar.finish();
   watcher.request_stop();
   watcher.join();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  interrupted.reset();  // the report below is quick: Ctrl-C ends it at once
   if (outcome.worker) return 0;
 
   fmt::print("experiment: {} jobs planned, {} already in results.jsonl, {} run now in {:.1f} s\n", outcome.planned,
