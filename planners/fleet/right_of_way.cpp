@@ -22,6 +22,24 @@ std::optional<Action> wait(const FieldDefinition& field, int cell) {
   return std::nullopt;
 }
 
+// Whether UAV v, off the base, can leave its cell for no other cell than `through`: fire,
+// obstacles and the field's edge close every other way, so that waiting for it to move on would
+// be waiting for ever if it wants `through` (seen on a spreading Forest12: UAV 1, walled in by the
+// fire beside the base, waited for UAV 0's cell while UAV 0 waited for its, until the fire took
+// that cell too).
+bool cornered(const FleetPresent& present, const FleetState& moved, int v, int through) {
+  const FieldDefinition& field = present.field();
+  const int at = moved.uav(v).cell;
+  if (at == field.base_index()) return false;
+  const EpisodeState view = moved.view(v);
+  const Present now = present.present(view);
+  for (const Action a : {Action::North, Action::East, Action::South, Action::West}) {
+    const int cell = field.target(at, a);
+    if (cell >= 0 && cell != through && !now.blocked(cell)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Action give_way(const FleetPresent& present, const FleetState& moved, int u, Action wanted) {
@@ -31,9 +49,9 @@ Action give_way(const FleetPresent& present, const FleetState& moved, int u, Act
   if (wanted == Action::Land || to < 0 || to == field.base_index()) return wanted;
   const int v = holder(moved, to, u);
   if (v < 0) return wanted;
-  // v yet to move may move on; v that moved there in this step most likely will. v that stayed
-  // is waiting, perhaps for u's own cell: u steps aside.
-  if (v > u || moved.uav(v).cell != present.fleet().uav(v).cell)
+  // v yet to move may move on, unless cornered; v that moved there in this step most likely
+  // will. v that stayed is waiting, perhaps for u's own cell: u steps aside.
+  if ((v > u && !cornered(present, moved, v, from)) || moved.uav(v).cell != present.fleet().uav(v).cell)
     if (const auto stay = wait(field, from)) return *stay;
   const EpisodeState view = moved.view(u);
   const Present now = present.present(view);
