@@ -28,6 +28,7 @@ void add_experiment_command(CLI::App& app, CommandRun& run);
 void add_forecast_command(CLI::App& app, CommandRun& run);
 void add_front_command(CLI::App& app, CommandRun& run);
 void add_learning_speed_command(CLI::App& app, CommandRun& run);
+void add_train_generalist_command(CLI::App& app, CommandRun& run);
 // import and export: maps to scenarios and back.
 void add_map_commands(CLI::App& app, CommandRun& run);
 // farlab-headless's command line: its name, --version, one subcommand required, every

@@ -19,6 +19,7 @@ void build_program(CLI::App& app, CommandRun& run) {
   add_forecast_command(app, run);
   add_front_command(app, run);
   add_learning_speed_command(app, run);
+  add_train_generalist_command(app, run);
   add_map_commands(app, run);
 }
 

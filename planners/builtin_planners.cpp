@@ -2,6 +2,7 @@
 #include "planners/ddqn/ddqn_planner.h"
 #include "planners/fleet/poi_share_planner.h"
 #include "planners/ga/ga_planner.h"
+#include "planners/generalist/generalist_planner.h"
 #include "planners/mpc/mpc_planner.h"
 #include "planners/oracle/oracle_planner.h"
 #include "planners/qlearning/qlearning_planner.h"
@@ -59,6 +60,11 @@ void register_builtin_planners(PlannerRegistry& registry) {
                                  "plans on a forecast of the fire from the present, replanning at every step: the "
                                  "route that rescues the most and lands on the fire of `risk` of the members",
                                  mpc_parameters(), mpc_presets()));
+  registry.add(learner_entry<GeneralistPlanner>(
+      "generalist",
+      "one model trained beforehand on other fields (imitating the oracle's routes) plans any field at once: a beam "
+      "search over its scores of the next PoI, every route flown and the best kept (docs/generalist.md)",
+      generalist_parameters(), generalist_presets()));
 }
 
 }  // namespace farlab

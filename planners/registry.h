@@ -57,7 +57,7 @@ class PlannerRegistry {
   std::vector<PlannerInfo> planners_;
 };
 
-// qlearning, ddqn, a2c, ga, oracle and mpc.
+// qlearning, ddqn, a2c, ga, oracle, mpc and generalist.
 void register_builtin_planners(PlannerRegistry& registry);
 
 }  // namespace farlab

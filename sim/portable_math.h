@@ -12,6 +12,7 @@ namespace farlab::portable {
 // every platform (SLEEF's documentation), within 1.0 ULP.
 inline double exp(double x) { return Sleef_cinz_expd1_u10purec(x); }
 inline float exp(float x) { return Sleef_cinz_expf1_u10purec(x); }
+inline double log(double x) { return Sleef_cinz_logd1_u10purec(x); }
 inline float log(float x) { return Sleef_cinz_logf1_u10purec(x); }
 inline double pow(double x, double y) { return Sleef_cinz_powd1_u10purec(x, y); }
 inline float pow(float x, float y) { return Sleef_cinz_powf1_u10purec(x, y); }

@@ -7,7 +7,7 @@ import farlab
 
 def test_the_registry_lists_every_planner():
     names = [p["name"] for p in farlab.planners()]
-    assert names == ["qlearning", "ddqn", "a2c", "ga", "oracle", "mpc"]
+    assert names == ["qlearning", "ddqn", "a2c", "ga", "oracle", "mpc", "generalist"]
     assert all(p["presets"] for p in farlab.planners())
 
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "planners/generalist/candidate_features.h"
+#include "planners/generalist/generalist_model.h"
 #include "planners/learning_speed.h"
 #include "sim/generation.h"
 #include "sim/scenario_file.h"
@@ -466,6 +468,23 @@ TEST_F(Cli, DescribeUnknownPresetOrParameterIsOneLineAndExitTwo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   EXPECT_EQ(files_besides_stderr(), 0u);
+}
+
+// train-generalist: a model file the generalist reads, recording the command that made it; the
+// same command makes the same file.
+TEST_F(Cli, TrainGeneralistWritesTheSameModelForTheSameCommand) {
+  for (const char* name : {"a.json", "b.json"}) {
+    const auto r = run("train-generalist --fields 4 --epochs 2 --hidden 4 --seed 3 --out " + path(name));
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const GeneralistModel model = GeneralistModel::read(path("a.json"));
+  EXPECT_EQ(model.layers(), (std::vector<int>{kFeatureCount, 4, 4, 1}));
+  EXPECT_NE(model.training.at("command").get<std::string>().find("--fields 4 --seed 3 --epochs 2 --hidden 4"),
+            std::string::npos);
+  std::ifstream a(path("a.json")), b(path("b.json"));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+  const auto bad = run("train-generalist --fields 4 --out " + path("none/m.json"));
+  EXPECT_EQ(bad.status, 2);
 }
 
 // learning-speed: the stated field and planner seeds, each run as train_until_all_rescued measures it.

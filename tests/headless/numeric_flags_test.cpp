@@ -86,6 +86,7 @@ const std::set<std::string> kWords = {
     "learning-speed --preset-of",
     "learning-speed --field",
     "learning-speed --out",
+    "train-generalist --out",
     "experiment --preset-of",
     "experiment --out",
     "experiment --report",
@@ -147,6 +148,7 @@ class NumericFlags : public ::testing::Test {
          "learning-speed --planners qlearning --preset-of qlearning=tuned-no-polish --field forest8 "
          "--pois 4 --seeds 1 --out " +
              out + "/speed.json"},
+        {"train-generalist", "train-generalist --fields 2 --epochs 1 --out " + out + "/model.json"},
         {"import", "import " + input("m.txt") + " -o " + out + "/s.json"},
         {"forecast", "forecast --trajectory " + input("fire-run/trajectory.json") + " --members 10 --ticks 3 -o " +
                          out + "/forecast.json"},

@@ -39,7 +39,7 @@ class Conformance : public ::testing::TestWithParam<std::string> {
     return std::make_shared<const Field>(map_scenario(map, MapFormat::Text, "irregular", "irregular"));
   }
   // The planners that plan rather than learn: their training is one flight, one record.
-  static bool plans(const std::string& name) { return name == "oracle" || name == "mpc"; }
+  static bool plans(const std::string& name) { return name == "oracle" || name == "mpc" || name == "generalist"; }
   static int budget(const std::string& name) {
     if (name == "qlearning") return 3000;
     if (name == "ga") return 40;
