@@ -7,6 +7,7 @@
 #include "headless/bench_fleet.h"
 #include "headless/bench_forecast.h"
 #include "headless/bench_front.h"
+#include "headless/bench_generalist.h"
 #include "headless/bench_mpc.h"
 #include "headless/bench_planners.h"
 #include "headless/bench_qlearning.h"
@@ -67,6 +68,7 @@ void register_benchmarks() {
   register_shield_benchmarks();
   register_front_benchmarks();
   register_fleet_benchmarks();
+  register_generalist_benchmarks();
 }
 
 int run_bench(std::vector<std::string> args) {
