@@ -14,10 +14,8 @@ namespace farlab::headless {
 
 namespace {
 
-void generalist_flight(benchmark::State& bench, const char* preset) {
-  const Preset& forest12 = *find_preset("forest12");
-  const auto field =
-      std::make_shared<const Field>(generate_preset_scenario(forest12, forest12.configurations.front(), 1));
+void generalist_flight(benchmark::State& bench, const Preset* field_preset, Configuration row, const char* preset) {
+  const auto field = std::make_shared<const Field>(generate_preset_scenario(*field_preset, row, 1));
   const PlannerValues values = builtin_values("generalist", preset);
   shipped_generalist_model();
   for (auto _ : bench) {
@@ -33,10 +31,15 @@ void generalist_flight(benchmark::State& bench, const char* preset) {
 }  // namespace
 
 void register_generalist_benchmarks() {
-  for (const char* preset : {"beam", "greedy"})
-    benchmark::RegisterBenchmark(fmt::format("generalist_flight/forest12-64/{}", preset).c_str(), generalist_flight,
-                                 preset)
+  const auto add = [](const Preset& p, const Configuration& row, const char* preset) {
+    benchmark::RegisterBenchmark(fmt::format("generalist_flight/{}-{}/{}", p.name, row.pois, preset).c_str(),
+                                 generalist_flight, &p, row, preset)
         ->Unit(benchmark::kMillisecond);
+  };
+  for (const Preset& p : presets())
+    for (const Configuration& row : p.configurations) add(p, row, "beam");
+  const Preset& forest12 = *find_preset("forest12");
+  for (const char* preset : {"wide", "greedy"}) add(forest12, forest12.configurations.front(), preset);
 }
 
 }  // namespace farlab::headless

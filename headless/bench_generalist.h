@@ -2,9 +2,9 @@
 
 namespace farlab::headless {
 
-// The generalist's whole flight on the hardest Forest12 row (64 PoIs; issue 24's target: within
-// 20 ms): made (the plan from the start, with the shipped model read beforehand) and flown, with
-// the beam of its default preset and of one.
+// The generalist's whole flight (issue 24's target: within 20 ms on Forest12 with 64 PoIs), made
+// (the plan from the start, the shipped model read beforehand) and flown, on the seed-1 field of
+// every Table IV row with its default beam, and on Forest12's 64 PoIs also wide and greedy.
 void register_generalist_benchmarks();
 
 }  // namespace farlab::headless

@@ -21,6 +21,10 @@ std::vector<PlannerPreset> generalist_presets() {
            "not trained on the field: one model trained beforehand on other fields (imitating the oracle) scores the "
            "next PoI, a beam of 8 routes, the best flown",
            {}},
+          {"wide",
+           "not trained on the field: the shipped model's routes by a beam of 32, every one flown and the best kept "
+           "(slower, for fields of many PoIs)",
+           {{"beam", 32}}},
           {"greedy",
            "not trained on the field: the shipped model's likeliest next PoI at every choice, one route, no search",
            {{"beam", 1}}}};

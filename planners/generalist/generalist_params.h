@@ -17,7 +17,7 @@ struct GeneralistParams {
 
 // The generalist's parameters by name, with their ranges and docs.
 const ParameterSchema<GeneralistParams>& generalist_parameters();
-// beam (the default) and greedy (a beam of one).
+// beam (the default, 8 wide), wide (32) and greedy (a beam of one).
 std::vector<PlannerPreset> generalist_presets();
 
 }  // namespace farlab
