@@ -38,8 +38,8 @@ void register_generalist_benchmarks() {
   };
   for (const Preset& p : presets())
     for (const Configuration& row : p.configurations) add(p, row, "beam");
-  const Preset& forest12 = *find_preset("forest12");
-  for (const char* preset : {"wide", "greedy"}) add(forest12, forest12.configurations.front(), preset);
+  for (const char* name : {"forest10", "forest12"})
+    for (const char* preset : {"wide", "greedy"}) add(*find_preset(name), find_preset(name)->configurations.front(), preset);
 }
 
 }  // namespace farlab::headless
