@@ -11,15 +11,14 @@ PresentPaths::PresentPaths(const Present& present) : present_(&present) {
   const FieldDefinition& f = present.field();
   closed_.assign(f.closed().begin(), f.closed().end());
   for (int cell : present.burning_cells()) closed_[cell] = 1;
-  const std::vector<std::uint8_t>& closed = closed_;
   waiting_at_.assign(static_cast<std::size_t>(f.cell_count()), -1);
   to_.resize(static_cast<std::size_t>(f.poi_count()) + 1);
-  grid_distances(f.width(), f.height(), closed, f.base_index(), to_[0]);
+  grid_distances(f.width(), f.height(), closed_, f.base_index(), to_[0]);
   for (int poi = 0; poi < f.poi_count(); ++poi) {
     if (!present.waiting(poi)) continue;
     waiting_.push_back(poi);
     waiting_at_[present.poi_cell(poi)] = poi;
-    grid_distances(f.width(), f.height(), closed, present.poi_cell(poi), to_[poi + 1]);
+    grid_distances(f.width(), f.height(), closed_, present.poi_cell(poi), to_[poi + 1]);
   }
 }
 
@@ -84,6 +83,8 @@ Candidates candidates(const PresentPaths& paths, const Decision& decision) {
     cost.push_back(energy);
   }
   const int poi_candidates = static_cast<int>(out.pois.size());
+  // Home stays a choice where the fire of now has closed the way to it: the flight hovers, and
+  // the shield looks for a way home.
   const int home = std::max(0, paths.steps(decision.cell, -1));
   out.pois.push_back(-1);
   out.steps_there.push_back(home);
