@@ -7,10 +7,10 @@
 namespace farlab {
 
 GeneralistPlanner::GeneralistPlanner(std::shared_ptr<const Field> field, const PlannerValues& values,
-                                     std::uint64_t seed, const GeneralistModel* model)
+                                     std::uint64_t seed)
     : Planner(std::move(field), values, seed),
       params_(generalist_parameters().params(values_)),
-      model_(model ? model : &shipped_generalist_model()),
+      model_(&shipped_generalist_model()),
       mask_(*field_, true) {
   if (field_->dynamic() || params_.replan) return;
   const EpisodeState start = start_episode(*field_);

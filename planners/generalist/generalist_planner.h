@@ -20,9 +20,8 @@ namespace farlab {
 // shield guards its flights.
 class GeneralistPlanner final : public Planner {
  public:
-  // `values` of generalist_parameters(); the model is `model`, or the shipped one.
-  GeneralistPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed,
-                    const GeneralistModel* model = nullptr);
+  // `values` of generalist_parameters(); the model is the shipped one (shipped_generalist_model).
+  GeneralistPlanner(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed);
 
   std::string_view name() const override { return "generalist"; }
   // Flies the field once, to record it: nothing is learnt on the field.
