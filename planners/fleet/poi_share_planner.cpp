@@ -2,9 +2,30 @@
 
 #include "planners/fleet/right_of_way.h"
 #include "planners/fleet/sweep_shares.h"
+#include "planners/way_home.h"
 #include "sim/poi_share.h"
+#include "sim/world.h"
 
 namespace farlab {
+
+namespace {
+
+// Whether a UAV flying `action` in `now` can still land, by the shortest way home on the field's
+// map after being held `held` steps, its battery counted as WayHome counts it.
+bool keeps_battery_home(const Present& now, const HomePolicy& home, Action action, int held) {
+  EpisodeState after;
+  const StepResult r = resolve_in_present(now, action, after);
+  if (r.end == EpisodeEnd::Landed) return true;
+  if (r.done()) return false;
+  const int steps_home = home.steps_home(after.cell);
+  if (steps_home < 0) return true;  // cut off on the map: no action helps
+  int waiting = 0;
+  for (int poi = 0; poi < now.field().poi_count(); ++poi) waiting += poi_waiting(after, poi);
+  const int moves = steps_home + held;
+  return battery_lands(now.field().params(), after.battery, moves, waiting, after.steps + moves);
+}
+
+}  // namespace
 
 PoiSharePlanner::PoiSharePlanner(std::shared_ptr<const Field> field, PlannerValues values, std::uint64_t seed,
                                  const MakeLearner& make)
@@ -53,7 +74,15 @@ JointAction PoiSharePlanner::act_fleet(const FleetPresent& present) const {
     // plan may wander after its last rescue: a GA's flight of a Forest12 share looped until the
     // battery was empty. The UAV flies home.
     const bool done = state.visited.size() + state.lost_count == share.field().poi_count();
-    const Action own = done ? home_.act(present.present(moved.view(u))) : learners_[u]->act(share.present(state));
+    const EpisodeState view = moved.view(u);
+    const Present world = present.present(view);
+    Action own = done ? home_.act(world) : learners_[u]->act(share.present(state));
+    // On a static field the shield has nothing to judge (SPEC section 11), but the battery still
+    // closes a way home, and a learner in states its training never met may fly on until the
+    // battery is empty (DDQN's fleets did on Forest10): held up a step by each other UAV, the
+    // UAV must still reach the base after its action, or it flies home.
+    if (!field_->dynamic() && !keeps_battery_home(world, home_, give_way(present, moved, u, own), moved.size() - 1))
+      own = home_.act(world);
     joint[u] = give_way(present, moved, u, own);
     present.resolve(moved, u, joint[u]);
   }

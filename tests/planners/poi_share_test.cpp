@@ -126,6 +126,32 @@ TEST(PoiSharePlanner, AUavWhoseShareIsDoneFliesHomeAndLands) {
   EXPECT_EQ(next[1], Action::Land);  // taken by another: it lands where a lone learner would wait
 }
 
+// A learner that flies east whatever it is asked.
+class EastForEver final : public Planner {
+ public:
+  EastForEver(std::shared_ptr<const Field> field, const PlannerValues& values, std::uint64_t seed)
+      : Planner(std::move(field), values, seed) {}
+  std::string_view name() const override { return "qlearning"; }
+  void train(const TrainingBudget&, const ProgressCallback&, std::stop_token) override {}
+  Action act(const Present&) const override { return Action::East; }
+  CellOverlay inspect(const EpisodeState&) const override { return {}; }
+  nlohmann::json save() const override { return {}; }
+  void load(const nlohmann::json&) override {}
+};
+
+TEST(PoiSharePlanner, OnAStaticFieldAUavTurnsHomeWhileItsBatteryStillBringsItThere) {
+  // A battery of about 8 steps, and PoIs 6 steps away: a learner flying on east would be lost.
+  Params params;
+  params.CE = 0.45;
+  const auto field = std::make_shared<const Field>(with_fleet(ascii_field({"B.....P", "......P"}, params), 2));
+  const PoiSharePlanner planner(field, testing::values_of("qlearning", "tuned"), 1,
+                                [](std::shared_ptr<const Field> share, const PlannerValues& values, std::uint64_t seed) {
+                                  return std::make_unique<EastForEver>(std::move(share), values, seed);
+                                });
+  const FleetRecord record = greedy_fleet_episode(planner);
+  EXPECT_EQ(record.metrics.landed, 2);
+}
+
 TEST(PoiSharePlanner, ALoneFieldMakesTheLoneLearner) {
   const auto field = std::make_shared<const Field>(ascii_field({"B.P", "..."}));
   const auto planner = testing::builtin_registry().make("qlearning", field, 1);
