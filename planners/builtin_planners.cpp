@@ -60,11 +60,13 @@ void register_builtin_planners(PlannerRegistry& registry) {
                                  "plans on a forecast of the fire from the present, replanning at every step: the "
                                  "route that rescues the most and lands on the fire of `risk` of the members",
                                  mpc_parameters(), mpc_presets()));
-  registry.add(learner_entry<GeneralistPlanner>(
+  PlannerInfo generalist = learner_entry<GeneralistPlanner>(
       "generalist",
       "one model trained beforehand on other fields (imitating the oracle's routes) plans any field at once: a beam "
       "search over its scores of the next PoI, every route flown and the best kept (docs/generalist.md)",
-      generalist_parameters(), generalist_presets()));
+      generalist_parameters(), generalist_presets());
+  generalist.plans_at_once = true;
+  registry.add(std::move(generalist));
 }
 
 }  // namespace farlab

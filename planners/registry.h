@@ -25,6 +25,9 @@ struct PlannerInfo {
   std::shared_ptr<const ParameterSpecs> parameters;
   std::vector<PlannerPreset> presets;  // the first is the default
   PlannerFactory make_planner;
+  // Plans any field as it is made, training nothing on it (the generalist): the window flies it
+  // on the field as soon as it is chosen and again after every edit, with no Train to press.
+  bool plans_at_once = false;
 
   // The values of a preset (empty: the default); throws std::invalid_argument naming an unknown
   // preset and listing the known ones.

@@ -243,6 +243,7 @@ void Lab::start_video(const std::filesystem::path& path) {
 void Lab::choose_planner(int planner, int preset) {
   choice_.planner = planner;
   choice_.preset = preset;
+  planned_at_once_.reset();
   // The parameter texts of the preset, from the registry's spec.
   const PlannerInfo& info = registry_.all()[planner];
   const PlannerValues values = info.values(info.presets[preset].name);
@@ -279,6 +280,15 @@ bool Lab::train(std::string_view planner, std::string_view preset) {
   if (!choose_planner_named(planner, preset)) return false;
   start_training();
   return training_.running() || training_.state() == TrainingState::Finished;
+}
+
+void Lab::plan_at_once() {
+  const std::shared_ptr<const Field>& field = document_.field();
+  if (!registry_.all()[choice_.planner].plans_at_once || !field || field == planned_at_once_) return;
+  if (training_.running()) return;  // the next frame after it ends
+  // Once per field, whatever comes of it: a failure is reported once, not every frame.
+  planned_at_once_ = field;
+  if (!training_.trained_on(field)) start_training();
 }
 
 void Lab::start_training() {
@@ -367,6 +377,7 @@ void Lab::frame() {
   refresh_overlay();
   refresh_forecast();
   refresh_front();
+  plan_at_once();
   if (video_) {
     try {
       if (!video_->advance(4)) {

@@ -142,6 +142,9 @@ class Lab {
   // Starts a training on the field (or reports why not).
   void launch(const TrainingRequest& request);
   void start_training();
+  // A planner that plans at once (PlannerInfo::plans_at_once) flies each new field, or the field
+  // when it is chosen, without Train.
+  void plan_at_once();
   void choose_planner(int planner, int preset);
   // By name; true when both were known (else the first of each).
   bool choose_planner_named(std::string_view planner, std::string_view preset);
@@ -197,6 +200,7 @@ class Lab {
   DialogPurpose dialog_purpose_ = DialogPurpose::OpenScenario;
 
   bool ask_stop_training_ = false;
+  std::shared_ptr<const Field> planned_at_once_;  // the field plan_at_once last flew; none after a choice
   bool show_new_field_ = false;
   bool show_shortcuts_ = false;
   int new_width_ = 8, new_height_ = 8;
