@@ -14,5 +14,7 @@ void bind_environments(py::module_& m);
 void bind_forecasts(py::module_& m);
 // The planners by name (planners.cpp): the one place that knows the planner registry.
 void bind_planners(py::module_& m);
+// The generalist's training data, the oracle's choices on drawn fields (imitation.cpp).
+void bind_imitation(py::module_& m);
 
 }  // namespace farlab::python

@@ -38,4 +38,5 @@ PYBIND11_MODULE(_farlab, m) {
   bind_environments(m);
   bind_planners(m);
   bind_forecasts(m);
+  bind_imitation(m);
 }

@@ -19,6 +19,7 @@ from .files import (check_trajectory, generate, presets, read_scenario, read_tra
                     write_scenario, write_trajectory)
 from .forecasts import forecast
 from .gymnasium_api import spaces
+from .imitation import imitation_batch
 from .planners import Planner, planners
 from .registration import register
 from .vector_env import VectorEnv
@@ -26,6 +27,6 @@ from .vector_env import VectorEnv
 N, E, S, W, L = range(5)
 
 __all__ = ["ACTIONS", "EVENTS", "PLANES", "REWARD_PARTS", "FileError", "Planner", "check_trajectory", "forecast",
-           "generate", "planners", "presets", "read_scenario", "read_trajectory", "register", "replay", "replay_fleet",
+           "generate", "imitation_batch", "planners", "presets", "read_scenario", "read_trajectory", "register", "replay", "replay_fleet",
            "write_scenario",
            "write_trajectory", "Env", "VectorEnv", "spaces", "N", "E", "S", "W", "L"]

@@ -54,6 +54,8 @@ BAD = {
     "members": [0, 10001, 1.5, "10", True, None],
     "ticks": [0, 1001, 1.5, "3", None],
     "fleet": [0, 9, "2", 1.5, True],
+    "fields": [0, 2**40, "2", 1.5, True, None],
+    "exact_limit": [0, 21, "5", 1.5, True, None],
 }
 # Where the same name means something else, and values only one callable refuses.
 BAD_FOR = {
@@ -96,7 +98,7 @@ def good_arguments(callable_name, files):
             "actions": ["E"] * N if callable_name == "VectorEnv.step" else [["E"], ["S"]]
             if callable_name == "replay_fleet" else "ES", "fleet": None,
             "trajectory": files["trajectory"], "path": files.get(callable_name), "env_or_scenario": SPREADING,
-            "members": 10, "ticks": 3}
+            "members": 10, "ticks": 3, "fields": 1, "exact_limit": 18}
     if callable_name == "Planner":
         good.update(name="qlearning", preset="")
     if callable_name.startswith("VectorEnv."):

@@ -54,3 +54,17 @@ def test_the_oracle_is_the_ceiling(forest8):
     oracle.train()
     assert oracle.metrics()["coverage"] == 1.0
     assert oracle.name == "oracle"
+
+
+def test_imitation_batch_gives_the_oracles_choices_on_the_fields_train_generalist_draws():
+    batch = farlab.imitation_batch(4, seed=1)
+    assert len(batch["scenarios"]) == 4 and len(batch["feature_names"]) == 14
+    features, decision, chosen = batch["features"], batch["decision"], batch["chosen"]
+    assert features.shape == (len(decision), 14) and len(chosen) == len(batch["field"]) > 0
+    rows = [int((decision == d).sum()) for d in range(len(chosen))]
+    assert all(0 <= c < n for c, n in zip(chosen, rows)) and min(rows) >= 2
+    # Every decision ends with home (is_home is the last row's flag), and the draw is the seed's.
+    is_home = batch["feature_names"].index("is_home")
+    assert all(features[decision == d][-1, is_home] == 1.0 for d in range(len(chosen)))
+    assert farlab.imitation_batch(4, seed=1)["scenarios"] == batch["scenarios"]
+    assert farlab.imitation_batch(4, seed=2)["scenarios"] != batch["scenarios"]
