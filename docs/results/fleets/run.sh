@@ -8,8 +8,4 @@ farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga,
 farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle --seeds 20 --fleet 1,2,3 --out static-forest12
 farlab-headless experiment --presets forest10 --pois 16 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest10
 farlab-headless experiment --presets forest10 --pois 16 --planners ddqn,a2c --seeds 10 --fleet 1,2,3 --out deep-static-forest10
-# The three DDQN flights deep-static-forest10 lost a UAV in, flown again with the battery guard of
-# a fleet's UAV on a static field (deep-static-forest10-guard holds both runs' lines and manifests).
-farlab-headless experiment --presets forest10 --pois 16 --planners ddqn --seeds 2-2 --fleet 2,3 --out ddqn-seed2
-farlab-headless experiment --presets forest10 --pois 16 --planners ddqn --seeds 8-8 --fleet 3 --out ddqn-seed8
 farlab-headless experiment --presets forest12 --pois 32 --planners qlearning,ga,oracle,mpc --seeds 20 --fleet 1,2,3 "${spreading[@]}" --out spreading-forest12
