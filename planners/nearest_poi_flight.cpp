@@ -11,8 +11,7 @@ NearestPoiFlight::NearestPoiFlight(const Field& field)
 Action NearestPoiFlight::act(const Present& now) const {
   const Field& f = *field_;
   const EpisodeState& s = now.state();
-  int waiting = 0;
-  for (int poi = 0; poi < f.poi_count(); ++poi) waiting += poi_waiting(s, poi);
+  const int waiting = waiting_count(f, s);
   int nearest = -1, nearest_steps = 0;
   for (int poi = 0; poi < f.poi_count(); ++poi) {
     if (!poi_waiting(s, poi)) continue;

@@ -11,13 +11,13 @@ bool battery_lands(const Params& p, double battery, int moves, int waiting, int 
   return battery - (moves * p.E_base + std::min(moves, waiting) * p.alpha) > kEmptyBattery;
 }
 
-namespace {
-
 int waiting_count(const FieldDefinition& field, const EpisodeState& state) {
   int n = 0;
   for (int poi = 0; poi < field.poi_count(); ++poi) n += poi_waiting(state, poi);
   return n;
 }
+
+namespace {
 
 // The largest step at which a flight from `state` may make its last move and still land.
 int last_move_from(const FieldDefinition& field, const EpisodeState& state, int waiting) {

@@ -10,6 +10,8 @@ namespace farlab {
 // with `battery`, still lands with `waiting` PoIs out, counted conservatively: each move may visit
 // one (alpha) while any waits. The landing may use the last of the battery (SPEC section 2).
 bool battery_lands(const Params& p, double battery, int moves, int waiting, int last);
+// The PoIs still waiting in `state`: the visits a flight from it may still pay alpha for.
+int waiting_count(const FieldDefinition& field, const EpisodeState& state);
 
 // In how many of a forecast's members an action keeps a way home, and how soon those flights land.
 struct WayHomeCount {

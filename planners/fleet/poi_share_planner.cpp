@@ -4,7 +4,6 @@
 #include "planners/fleet/sweep_shares.h"
 #include "planners/way_home.h"
 #include "sim/poi_share.h"
-#include "sim/world.h"
 
 namespace farlab {
 
@@ -19,10 +18,9 @@ bool keeps_battery_home(const Present& now, const HomePolicy& home, Action actio
   if (r.done()) return false;
   const int steps_home = home.steps_home(after.cell);
   if (steps_home < 0) return true;  // cut off on the map: no action helps
-  int waiting = 0;
-  for (int poi = 0; poi < now.field().poi_count(); ++poi) waiting += poi_waiting(after, poi);
   const int moves = steps_home + held;
-  return battery_lands(now.field().params(), after.battery, moves, waiting, after.steps + moves);
+  return battery_lands(now.field().params(), after.battery, moves, waiting_count(now.field(), after),
+                       after.steps + moves);
 }
 
 }  // namespace
@@ -68,22 +66,21 @@ JointAction PoiSharePlanner::act_fleet(const FleetPresent& present) const {
   for (int u = 0; u < moved.size(); ++u) {
     if (!moved.uav(u).flying()) continue;
     const PoiShare share = present.share(shares_[u]);
-    const EpisodeState state = share.state_of(moved.view(u));
+    const EpisodeState view = moved.view(u);
+    const EpisodeState state = share.state_of(view);
     // A share with nothing left to rescue (taken by others, lost to the fire) is a state its
     // learner may never have met (on the base above all, where it would wait for ever), and a
     // plan may wander after its last rescue: a GA's flight of a Forest12 share looped until the
     // battery was empty. The UAV flies home.
     const bool done = state.visited.size() + state.lost_count == share.field().poi_count();
-    const EpisodeState view = moved.view(u);
     const Present world = present.present(view);
-    Action own = done ? home_.act(world) : learners_[u]->act(share.present(state));
+    joint[u] = give_way(present, moved, u, done ? home_.act(world) : learners_[u]->act(share.present(state)));
     // On a static field the shield has nothing to judge (SPEC section 11), but the battery still
     // closes a way home, and a learner in states its training never met may fly on until the
     // battery is empty (DDQN's fleets did on Forest10): held up a step by each other UAV, the
     // UAV must still reach the base after its action, or it flies home.
-    if (!field_->dynamic() && !keeps_battery_home(world, home_, give_way(present, moved, u, own), moved.size() - 1))
-      own = home_.act(world);
-    joint[u] = give_way(present, moved, u, own);
+    if (!field_->dynamic() && !keeps_battery_home(world, home_, joint[u], moved.size() - 1))
+      joint[u] = give_way(present, moved, u, home_.act(world));
     present.resolve(moved, u, joint[u]);
   }
   return joint;
